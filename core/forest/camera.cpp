@@ -1,0 +1,34 @@
+#include "forest/camera.h"
+
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/trigonometric.hpp>
+
+namespace seedwood::core {
+
+glm::vec3 cameraEye(const Camera& c) {
+  const float yaw = glm::radians(c.yaw), pitch = glm::radians(c.pitch);
+  const glm::vec3 back{-std::sin(yaw) * std::cos(pitch), -std::cos(yaw) * std::cos(pitch), std::sin(pitch)};
+  return c.target + c.distance * back;
+}
+
+glm::mat4 cameraView(const Camera& c) {
+  return glm::lookAt(cameraEye(c), c.target, glm::vec3(0.0f, 0.0f, 1.0f));
+}
+
+glm::mat4 cameraProjection(const Camera& c, float aspect) {
+  return glm::perspective(glm::radians(c.fovY), aspect, c.nearPlane, c.farPlane);
+}
+
+Ray cameraRay(const Camera& c, float px, float py, float width, float height) {
+  const glm::mat4 inv = glm::inverse(cameraProjection(c, width / height) * cameraView(c));
+  const float x = 2.0f * (px + 0.5f) / width - 1.0f;
+  const float y = 1.0f - 2.0f * (py + 0.5f) / height;
+  glm::vec4 a = inv * glm::vec4(x, y, -1.0f, 1.0f);
+  glm::vec4 b = inv * glm::vec4(x, y, 1.0f, 1.0f);
+  const glm::vec3 p0 = glm::vec3(a) / a.w, p1 = glm::vec3(b) / b.w;
+  return Ray{p0, glm::normalize(p1 - p0)};
+}
+
+}  // namespace seedwood::core

@@ -1,0 +1,47 @@
+#pragma once
+/// Renderable geometry of trees: the one vertex format shared by the core mesher, the
+/// renderer and any game runtime. Layout is documented in docs/architecture.md.
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+namespace seedwood::core {
+
+/// One vertex, 36 bytes, tightly packed. World coordinates (z up), metres.
+/// - bark: uv.x goes once around the branch, uv.y = arc length / (pi * mean diameter) so bark is not stretched;
+///   color = bark RGBA8 (A = 255).
+/// - leaves: uv is the leaf quad's (0,0) base-left .. (1,1) tip-right; color RGB = leaf tint,
+///   A = leaf shape * 255 (0 needle, 128 elliptic, 255 round), which the renderer turns into an alpha mask.
+struct MeshVertex {
+  glm::vec3 position;
+  glm::vec3 normal;    ///< unit length
+  glm::vec2 uv;
+  uint32_t color;      ///< RGBA8, R in the low byte
+};
+static_assert(sizeof(MeshVertex) == 36);
+
+/// Indexed triangle list (counter-clockwise front faces).
+struct MeshPart {
+  std::vector<MeshVertex> vertices;
+  std::vector<uint32_t> indices;
+  void clear() { vertices.clear(); indices.clear(); }  ///< keeps capacity: no reallocation next frame
+};
+
+/// A tree's (or a whole forest's) geometry: opaque bark and alpha-tested leaves, drawn separately.
+struct Mesh {
+  MeshPart bark;
+  MeshPart leaves;
+  void clear() { bark.clear(); leaves.clear(); }
+  [[nodiscard]] size_t triangleCount() const { return (bark.indices.size() + leaves.indices.size()) / 3; }
+  [[nodiscard]] size_t vertexCount() const { return bark.vertices.size() + leaves.vertices.size(); }
+};
+
+/// Packs linear RGB in [0,1] and alpha in [0,1] into RGBA8 (R in the low byte).
+[[nodiscard]] inline uint32_t packColor(float r, float g, float b, float a = 1.0f) {
+  auto q = [](float v) { v = v < 0 ? 0 : (v > 1 ? 1 : v); return static_cast<uint32_t>(v * 255.0f + 0.5f); };
+  return q(r) | (q(g) << 8) | (q(b) << 16) | (q(a) << 24);
+}
+
+}  // namespace seedwood::core

@@ -1,0 +1,51 @@
+// Forward kinematics after Di Giacomo et al. 2001, Fig. 1 (MODEL.md §2.1), generalised to curved
+// mothers: a child starts at the mother's centreline point at arc length h and takes the arc's
+// local frame there; with zero curvature this is exactly o_i = o_p + h R_p e_z, R_i = R_p Rz(θ) Ry(φ).
+#include "skeleton/forward_kinematics.h"
+
+#include <glm/trigonometric.hpp>
+
+#include "forest/forest_desc.h"
+#include "skeleton/centerline.h"
+
+namespace seedwood::core {
+
+void restPose(const Skeleton& s, Pose& out) {
+  const size_t n = s.branches.size();
+  out.theta.resize(n);
+  out.phi.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    out.theta[i] = restTheta(s.branches[i]);
+    out.phi[i] = s.branches[i].phi0;
+  }
+}
+
+glm::mat3 jointRotation(const Branch& b, float theta, float phi) {
+  if (b.joint == JointKind::Leader) return rotationZ(b.theta0) * rotationX(theta) * rotationY(phi);
+  return rotationZ(theta) * rotationY(phi);
+}
+
+BranchFrame instanceFrame(const Transform& t) {
+  return BranchFrame{t.position, rotationZ(glm::radians(t.yaw))};
+}
+
+void forwardKinematics(const Skeleton& s, const Pose& pose, const BranchFrame& root, float scale,
+                       std::vector<BranchFrame>& out) {
+  const size_t n = s.branches.size();
+  out.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    const Branch& b = s.branches[i];
+    const glm::mat3 joint = jointRotation(b, pose.theta[i], pose.phi[i]);
+    if (b.parent == kNoBranch) {
+      out[i].origin = root.origin;
+      out[i].rotation = root.rotation * joint;
+      continue;
+    }
+    const Branch& m = s.branches[b.parent];
+    const BranchFrame& mf = out[b.parent];
+    out[i].origin = mf.origin + scale * (mf.rotation * centerlinePoint(m, b.offset));
+    out[i].rotation = mf.rotation * centerlineRotation(m, b.offset) * joint;
+  }
+}
+
+}  // namespace seedwood::core

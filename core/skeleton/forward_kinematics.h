@@ -1,0 +1,34 @@
+#pragma once
+/// Forward kinematics: skeleton + pose + instance transform → world frame of every branch.
+#include <span>
+#include <vector>
+
+#include <glm/mat3x3.hpp>
+#include <glm/vec3.hpp>
+
+#include "skeleton/pose.h"
+#include "skeleton/skeleton.h"
+
+namespace seedwood::core {
+
+struct Transform;
+
+/// World placement of one branch: base point and rotation (world ← branch; column 2 = branch axis z_i).
+struct BranchFrame {
+  glm::vec3 origin{0.0f};
+  glm::mat3 rotation{1.0f};
+};
+
+/// The rotation of the mother's frame at a child's insertion point, times the child's joint
+/// rotation, for given joint angles: R_child = R_mother · B_mother(h) · J(θ, φ). Pure.
+[[nodiscard]] glm::mat3 jointRotation(const Branch& child, float theta, float phi);
+
+/// Computes every branch's world frame, parents first, into `out` (resized, capacity reused).
+/// `root` is the tree's instance frame (rotation and origin); scale applies to positions only.
+void forwardKinematics(const Skeleton& s, const Pose& pose, const BranchFrame& root, float scale,
+                       std::vector<BranchFrame>& out);
+
+/// The instance frame of a tree transform (yaw about z, position). Pure.
+[[nodiscard]] BranchFrame instanceFrame(const Transform& t);
+
+}  // namespace seedwood::core

@@ -1,0 +1,215 @@
+// Skeleton generation: the paper's recursive seed model (Di Giacomo et al. 2001 §3, MODEL.md §2)
+// with Seedwood's designer parameters (MODEL.md §2.3), the fixed diameter/angle rule (§2.4,
+// Murray's law) and Perlin perturbation on a continuous branch coordinate (§2.5).
+//
+// Determinism: every branch draws from its own stream, derived from the tree seed and the
+// branch's stable id, so changing one branch's children never reshuffles its siblings.
+#include "skeleton/generate_skeleton.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <glm/mat3x3.hpp>
+#include <glm/trigonometric.hpp>
+
+#include "math/hash.h"
+#include "math/noise.h"
+#include "math/rng.h"
+#include "mesh/mesh.h"
+#include "skeleton/centerline.h"
+#include "skeleton/forward_kinematics.h"
+
+namespace seedwood::core {
+namespace {
+
+constexpr float kTwoPi = 2.0f * std::numbers::pi_v<float>;
+constexpr float kPi = std::numbers::pi_v<float>;
+constexpr uint64_t kTreeSalt = 0x5EED'3007'0000'0001ull;
+constexpr uint64_t kLeafSalt = 0x1EAF'1EAF'1EAF'1EAFull;
+constexpr uint32_t kMaxChildrenPerBranch = 250;  // ids hold 8 bits per level
+constexpr uint32_t kMaxLeavesPerBranch = 400;
+
+/// Per-tree constants shared by every branch.
+struct TreeContext {
+  const SpeciesParams& sp;
+  uint64_t seed;
+  float noiseOffset;  // s_tree of MODEL.md §2.5
+  /// Perlin perturbation n(f·u + s_tree + c) in [-1, 1] for parameter constant c.
+  [[nodiscard]] float noise(float u, float c) const {
+    return noise1(sp.noiseFrequency * u + noiseOffset + c);
+  }
+};
+
+float lerp(float a, float b, float t) { return a + (b - a) * t; }
+
+/// Bounds the curvature so that gravitropism stops at the vertical instead of curling past it.
+float limitBend(float curvature, float length, const glm::mat3& restWorld, float& azimuth, Rng& rng) {
+  const glm::vec3 up = glm::transpose(restWorld) * glm::vec3(0.0f, 0.0f, 1.0f);
+  const float horizontal = std::sqrt(up.x * up.x + up.y * up.y);
+  azimuth = horizontal > 1e-3f ? std::atan2(up.y, up.x) : rng.uniform(0.0f, kTwoPi);
+  const float fromUp = std::acos(std::clamp(up.z, -1.0f, 1.0f));
+  const float room = curvature > 0.0f ? fromUp : kPi - fromUp;
+  const float maxK = room / length;
+  return std::clamp(curvature, -maxK, maxK);
+}
+
+void addLeaves(const TreeContext& tc, Branch& b, BranchIndex index, std::vector<Leaf>& leaves) {
+  const SpeciesParams& sp = tc.sp;
+  Rng rng(deriveSeed(tc.seed ^ kLeafSalt, b.id));
+  const float perturbed = sp.leavesPerBranch * (1.0f + sp.noiseAmplitude * tc.noise(b.noisePhase, 71.3f));
+  const uint32_t count = std::min(kMaxLeavesPerBranch, static_cast<uint32_t>(std::max(0.0f, std::round(perturbed))));
+  b.firstLeaf = static_cast<uint32_t>(leaves.size());
+  b.leafCount = count;
+  const float golden = glm::radians(137.5f);
+  const float shape = sp.leafShape;
+  for (uint32_t j = 0; j < count; ++j) {
+    Leaf leaf;
+    leaf.branch = index;
+    const float t = (static_cast<float>(j) + 0.5f + 0.6f * (rng.uniform() - 0.5f)) / static_cast<float>(count);
+    leaf.along = b.length * (0.2f + 0.8f * t);
+    leaf.azimuth = static_cast<float>(j) * golden + 0.4f * rng.symmetric();
+    leaf.pitch = glm::radians(50.0f + 25.0f * rng.symmetric());
+    leaf.size = sp.leafSize * (1.0f + 0.2f * rng.symmetric());
+    leaf.width = leaf.size * sp.leafAspect;
+    const float tone = 1.0f + sp.leafColorVar * rng.symmetric();
+    const float hue = 1.0f + 0.5f * sp.leafColorVar * rng.symmetric();
+    leaf.color = packColor(sp.leafColor.r * tone * hue, sp.leafColor.g * tone, sp.leafColor.b * tone / hue, shape);
+    leaves.push_back(leaf);
+  }
+}
+
+}  // namespace
+
+float maxBranchAngle(float rho) {
+  rho = std::clamp(rho, 1e-4f, 1.0f);
+  const float d2 = std::cbrt(std::max(0.0f, 1.0f - rho * rho * rho));
+  const float c = (1.0f + rho * rho * rho * rho - d2 * d2 * d2 * d2) / (2.0f * rho * rho);
+  return std::acos(std::clamp(c, -1.0f, 1.0f));
+}
+
+void generateSkeleton(const SpeciesParams& sp, uint32_t seed, Skeleton& out) {
+  out.clear();
+  out.levels = static_cast<uint8_t>(std::clamp(sp.levels, 0, kMaxLevels));
+  out.barkColor = packColor(sp.barkColor.r, sp.barkColor.g, sp.barkColor.b, 1.0f);
+  out.leafDroop = glm::radians(sp.leafDroop);
+  const uint64_t treeSeed = deriveSeed(kTreeSalt, seed);
+  const TreeContext tc{sp, treeSeed, static_cast<float>(treeSeed >> 40) * (1.0f / 65536.0f)};
+  const float amp = sp.noiseAmplitude;
+
+  // Rest rotations in the tree frame, needed only to aim gravitropism; scratch reused per thread.
+  thread_local std::vector<glm::mat3> restWorld;
+  thread_local std::vector<float> noiseCoord;  // u_i of MODEL.md §2.5
+  restWorld.clear();
+  noiseCoord.clear();
+
+  {
+    Rng rng(deriveSeed(treeSeed, 1));
+    Branch trunk;
+    trunk.id = 1;
+    trunk.joint = JointKind::Leader;
+    trunk.theta0 = rng.uniform(0.0f, kTwoPi);
+    trunk.phi0 = 0.0f;
+    trunk.length = sp.trunkLength * (1.0f + 0.5f * amp * tc.noise(0.0f, 5.1f));
+    trunk.baseDiameter = sp.trunkDiameter;
+    trunk.tipDiameter = sp.trunkDiameter * sp.taper;
+    trunk.curvature = glm::radians(sp.trunkCurvature) * rng.uniform(0.3f, 1.0f);
+    trunk.bendAzimuth = rng.uniform(0.0f, kTwoPi);
+    trunk.wobble = sp.wobble * trunk.length;
+    trunk.noisePhase = rng.uniform(0.0f, 256.0f);
+    out.branches.push_back(trunk);
+    restWorld.push_back(rotationZ(trunk.theta0));
+    noiseCoord.push_back(0.0f);
+  }
+
+  // Breadth-first: parents before children, the children of a branch adjacent.
+  for (size_t i = 0; i < out.branches.size(); ++i) {
+    const Branch mother = out.branches[i];
+    if (mother.depth >= out.levels) continue;
+    const LevelParams& lp = sp.level[mother.depth];
+    const float u = noiseCoord[i];
+    Rng rng(deriveSeed(treeSeed, mother.id ^ 0xC41D'0000'0000'0000ull));
+
+    const float wanted = lp.children + lp.childrenVar * rng.symmetric() + amp * lp.children * tc.noise(u, 3.7f);
+    const uint32_t count = std::min(kMaxChildrenPerBranch, static_cast<uint32_t>(std::max(0.0f, std::round(wanted))));
+    const uint32_t sideCount = (lp.leader && count > 0) ? count - 1 : count;
+    const float rollStart = rng.uniform(0.0f, kTwoPi);
+
+    out.branches[i].firstChild = static_cast<BranchIndex>(out.branches.size());
+    out.branches[i].childCount = count;
+    for (uint32_t k = 0; k < count; ++k) {
+      const bool leader = lp.leader && k + 1 == count;
+      Branch c;
+      c.id = (mother.id << 8) | (k + 1);
+      c.parent = static_cast<BranchIndex>(i);
+      c.depth = static_cast<uint8_t>(mother.depth + 1);
+      Rng cr(deriveSeed(treeSeed, c.id));
+
+      const float t = leader ? 1.0f
+          : std::clamp((static_cast<float>(k) + 0.5f + 0.8f * (cr.uniform() - 0.5f)) / static_cast<float>(sideCount), 0.0f, 1.0f);
+      const float along = leader ? 1.0f : lerp(lp.insertMin, lp.insertMax, t);
+      c.offset = along * mother.length;
+      const float uc = u + static_cast<float>(k) + along;
+
+      const float falloff = leader ? 1.0f : 1.0f - lp.lengthFalloff * t;
+      c.length = std::max(0.01f, mother.length * lp.lengthRatio * falloff * (1.0f + amp * tc.noise(uc, 11.3f)));
+
+      // Fixed rule: a child is never thicker than its mother where it starts.
+      const float motherHere = lerp(mother.baseDiameter, mother.tipDiameter, along);
+      const float ratio = leader ? std::max(lp.radiusRatio, 0.85f) : lp.radiusRatio;
+      c.baseDiameter = std::clamp(ratio * motherHere * (1.0f + 0.3f * amp * tc.noise(uc, 23.9f)), 0.0005f, motherHere);
+      c.tipDiameter = c.baseDiameter * sp.taper;
+
+      // Fixed rule: the angle to the mother is at most Murray's angle for the diameter ratio.
+      const float wantAngle = leader ? glm::radians(0.3f * lp.angleVar * std::fabs(cr.symmetric()))
+                                     : glm::radians(lp.angle + lp.angleVar * cr.symmetric()) + 0.5f * amp * tc.noise(uc, 37.1f);
+      c.phi0 = std::clamp(wantAngle, 0.0f, maxBranchAngle(c.baseDiameter / motherHere));
+      c.theta0 = std::fmod(rollStart + static_cast<float>(k) * glm::radians(lp.rollStep) +
+                           glm::radians(lp.rollVar) * cr.symmetric() + kTwoPi, kTwoPi);
+      c.joint = std::fabs(std::sin(c.phi0)) < 0.25f ? JointKind::Leader : JointKind::Paper;
+
+      const glm::mat3 rest = restWorld[i] * centerlineRotation(mother, c.offset) * rotationZ(c.theta0) * rotationY(c.phi0);
+      const float wantCurvature = glm::radians(lp.curvature) * (1.0f + amp * tc.noise(uc, 51.7f));
+      c.curvature = limitBend(wantCurvature, c.length, rest, c.bendAzimuth, cr);
+      c.wobble = sp.wobble * c.length;
+      c.noisePhase = cr.uniform(0.0f, 256.0f);
+
+      out.branches.push_back(c);
+      restWorld.push_back(rest);
+      noiseCoord.push_back(uc);
+    }
+  }
+
+  for (size_t i = 0; i < out.branches.size(); ++i) {
+    Branch& b = out.branches[i];
+    b.firstLeaf = static_cast<uint32_t>(out.leaves.size());
+    if (b.childCount == 0 && b.depth >= 1) addLeaves(tc, b, static_cast<BranchIndex>(i), out.leaves);
+  }
+}
+
+Skeleton generateSkeleton(const SpeciesParams& species, uint32_t seed) {
+  Skeleton s;
+  generateSkeleton(species, seed, s);
+  return s;
+}
+
+uint64_t hashSkeleton(const Skeleton& s) {
+  Hasher h;
+  h.value(s.barkColor);
+  h.value(s.levels);
+  h.value(s.leafDroop);
+  for (const Branch& b : s.branches) {
+    h.value(b.id); h.value(b.parent); h.value(b.firstChild); h.value(b.childCount);
+    h.value(b.firstLeaf); h.value(b.leafCount); h.value(b.depth); h.value(b.joint);
+    h.value(b.offset); h.value(b.theta0); h.value(b.phi0); h.value(b.length);
+    h.value(b.baseDiameter); h.value(b.tipDiameter); h.value(b.curvature);
+    h.value(b.bendAzimuth); h.value(b.wobble); h.value(b.noisePhase);
+  }
+  for (const Leaf& l : s.leaves) {
+    h.value(l.branch); h.value(l.along); h.value(l.azimuth); h.value(l.pitch);
+    h.value(l.size); h.value(l.width); h.value(l.color);
+  }
+  return h.digest();
+}
+
+}  // namespace seedwood::core

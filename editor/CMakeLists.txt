@@ -1,0 +1,69 @@
+# seedwood_editor_lib: renderer (GL 3.3 core through glad), offscreen OSMesa context, GLFW + ImGui window.
+# The `seedwood` executable is editor/main.cpp + cli/ on top of it; tests link the library.
+# Why things are built the way they are: /work/shared/BUILD-NOTES.md (prebuilt ImGui GL3 backend fails on OSMesa).
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_package(glfw3 3.3 REQUIRED)
+
+# --- GL loader: glad 2, generated at configure time from the Khronos XML shipped with python3-glad (no network).
+find_program(GLAD_EXECUTABLE glad REQUIRED)
+set(SEEDWOOD_GLAD_DIR ${CMAKE_CURRENT_BINARY_DIR}/glad)
+if(NOT EXISTS ${SEEDWOOD_GLAD_DIR}/src/gl.c OR NOT EXISTS ${SEEDWOOD_GLAD_DIR}/include/glad/gl.h)
+  message(STATUS "Generating the GL 3.3 core loader with glad into ${SEEDWOOD_GLAD_DIR}")
+  execute_process(
+    COMMAND ${GLAD_EXECUTABLE} --reproducible --quiet --api gl:core=3.3 --out-path ${SEEDWOOD_GLAD_DIR} c
+    RESULT_VARIABLE glad_result
+    ERROR_VARIABLE glad_error)
+  if(NOT glad_result EQUAL 0 OR NOT EXISTS ${SEEDWOOD_GLAD_DIR}/src/gl.c)
+    message(FATAL_ERROR "glad failed (${glad_result}): ${glad_error}")
+  endif()
+endif()
+
+add_library(seedwood_glad STATIC ${SEEDWOOD_GLAD_DIR}/src/gl.c)
+target_include_directories(seedwood_glad SYSTEM PUBLIC ${SEEDWOOD_GLAD_DIR}/include)
+target_link_libraries(seedwood_glad PUBLIC ${CMAKE_DL_LIBS})
+
+# --- Our own build of ImGui's OpenGL3 backend, loading GL through glad (the archive's copy goes through GLX).
+set(SEEDWOOD_IMGUI_GL3_SOURCE /usr/share/doc/libimgui-dev/examples/backends/imgui_impl_opengl3.cpp)
+if(NOT EXISTS ${SEEDWOOD_IMGUI_GL3_SOURCE})
+  message(FATAL_ERROR "missing ${SEEDWOOD_IMGUI_GL3_SOURCE} (package libimgui-dev)")
+endif()
+set_source_files_properties(${SEEDWOOD_IMGUI_GL3_SOURCE} PROPERTIES
+  COMPILE_DEFINITIONS IMGUI_IMPL_OPENGL_LOADER_CUSTOM
+  INCLUDE_DIRECTORIES /usr/include/imgui/backends
+  COMPILE_OPTIONS "-include;glad/gl.h;-w")  # third-party code: not held to our warning set
+
+# --- The editor library. The source list is the table of contents.
+add_library(seedwood_editor_lib STATIC
+  render/shaders.cpp
+  render/link_program.cpp
+  render/renderer.cpp
+  render/read_framebuffer.cpp
+  render/offscreen_context.cpp
+  render/image_io.cpp
+  render/render_to_png.cpp
+  app/camera_controls.cpp
+  app/window.cpp
+  ${SEEDWOOD_IMGUI_GL3_SOURCE}
+)
+add_library(seedwood::editor ALIAS seedwood_editor_lib)
+target_include_directories(seedwood_editor_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(seedwood_editor_lib
+  PUBLIC seedwood_core seedwood_glad PkgConfig::IMGUI glfw PkgConfig::OSMESA PkgConfig::STB
+  PRIVATE seedwood_warnings)
+if(TARGET seedwood_widgets)
+  target_link_libraries(seedwood_editor_lib PUBLIC seedwood_widgets)
+endif()
+
+# --- The executable. The lead owns editor/main.cpp and editor/cli/; they are listed only once they exist,
+# so this file configures before they are written.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+  add_executable(seedwood main.cpp)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/command_line.cpp)
+    target_sources(seedwood PRIVATE cli/command_line.cpp)
+  endif()
+  target_link_libraries(seedwood PRIVATE seedwood_editor_lib seedwood_warnings)
+endif()

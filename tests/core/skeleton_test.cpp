@@ -1,0 +1,181 @@
+#include <cmath>
+#include <set>
+
+#include <glm/glm.hpp>
+#include <gtest/gtest.h>
+
+#include "skeleton/centerline.h"
+#include "skeleton/forward_kinematics.h"
+#include "skeleton/generate_skeleton.h"
+#include "test_species.h"
+
+namespace seedwood::core {
+namespace {
+
+float motherDiameterAt(const Branch& m, float h) {
+  return m.baseDiameter + (m.tipDiameter - m.baseDiameter) * (h / m.length);
+}
+
+}  // namespace
+
+TEST(Skeleton, SameSeedGivesBitIdenticalSkeleton) {
+  const SpeciesParams sp = test::naturalSpecies();
+  EXPECT_EQ(hashSkeleton(generateSkeleton(sp, 7)), hashSkeleton(generateSkeleton(sp, 7)));
+  Skeleton reused = generateSkeleton(sp, 99);
+  generateSkeleton(sp, 7, reused);  // reusing a buffer must not leak state
+  EXPECT_EQ(hashSkeleton(reused), hashSkeleton(generateSkeleton(sp, 7)));
+}
+
+TEST(Skeleton, DifferentSeedsGiveDifferentIndividuals) {
+  const SpeciesParams sp = test::naturalSpecies();
+  std::set<uint64_t> hashes;
+  std::set<size_t> counts;
+  for (uint32_t seed = 1; seed <= 20; ++seed) {
+    const Skeleton s = generateSkeleton(sp, seed);
+    hashes.insert(hashSkeleton(s));
+    counts.insert(s.branches.size());
+  }
+  EXPECT_EQ(hashes.size(), 20u);
+  EXPECT_GT(counts.size(), 3u) << "children variation should change branch counts between seeds";
+}
+
+TEST(Skeleton, CountsFollowTheParameters) {
+  const SpeciesParams sp = test::regularSpecies();
+  const Skeleton s = generateSkeleton(sp, 1);
+  const size_t expected = 1 + 3 + 3 * 4 + 3 * 4 * 2;
+  EXPECT_EQ(s.branches.size(), expected);
+  EXPECT_EQ(s.leaves.size(), 3u * 4u * 2u * 5u);
+  for (const Branch& b : s.branches) {
+    const uint32_t want = b.depth == 0 ? 3 : b.depth == 1 ? 4 : b.depth == 2 ? 2 : 0;
+    EXPECT_EQ(b.childCount, want);
+    EXPECT_EQ(b.leafCount, b.depth == 3 ? 5u : 0u);
+  }
+}
+
+TEST(Skeleton, FlatLayoutParentsFirstChildrenAdjacentIdsUnique) {
+  const Skeleton s = generateSkeleton(test::naturalSpecies(), 3);
+  std::set<uint64_t> ids;
+  for (size_t i = 0; i < s.branches.size(); ++i) {
+    const Branch& b = s.branches[i];
+    ids.insert(b.id);
+    if (i == 0) {
+      EXPECT_EQ(b.parent, kNoBranch);
+      continue;
+    }
+    ASSERT_LT(b.parent, i);
+    const Branch& m = s.branches[b.parent];
+    EXPECT_GE(i, m.firstChild);
+    EXPECT_LT(i, m.firstChild + m.childCount);
+    EXPECT_EQ(b.depth, m.depth + 1);
+    EXPECT_EQ(b.id >> 8, m.id) << "the id is the path of child indices";
+  }
+  EXPECT_EQ(ids.size(), s.branches.size());
+}
+
+TEST(Skeleton, ChildrenAttachWithinTheMotherAndObeyTheDiameterAngleRule) {
+  for (uint32_t seed = 1; seed <= 10; ++seed) {
+    const Skeleton s = generateSkeleton(test::naturalSpecies(), seed);
+    for (size_t i = 1; i < s.branches.size(); ++i) {
+      const Branch& b = s.branches[i];
+      const Branch& m = s.branches[b.parent];
+      EXPECT_GE(b.offset, 0.0f);
+      EXPECT_LE(b.offset, m.length * (1.0f + 1e-6f));
+      const float dm = motherDiameterAt(m, b.offset);
+      EXPECT_LE(b.baseDiameter, dm * (1.0f + 1e-6f)) << "a child is never thicker than its mother where it starts";
+      EXPECT_LE(b.phi0, maxBranchAngle(b.baseDiameter / dm) + 1e-6f);
+      EXPECT_GE(b.phi0, 0.0f);
+    }
+  }
+}
+
+TEST(Skeleton, MurrayAngleMatchesTheTableOfModelMd) {
+  const std::pair<float, float> table[] = {{0.05f, 88.0f}, {0.2f, 81.2f}, {0.5f, 63.2f},
+                                           {0.794f, 37.4f}, {0.95f, 15.4f}};
+  for (auto [rho, deg] : table) EXPECT_NEAR(glm::degrees(maxBranchAngle(rho)), deg, 0.15f) << "rho " << rho;
+  EXPECT_NEAR(maxBranchAngle(1.0f), 0.0f, 1e-3f);
+}
+
+TEST(Skeleton, LeaderJointOnlyNearTheMothersAxis) {
+  const Skeleton s = generateSkeleton(test::naturalSpecies(), 5);
+  int leaders = 0;
+  for (const Branch& b : s.branches) {
+    const bool nearAxis = std::fabs(std::sin(b.phi0)) < 0.25f;
+    EXPECT_EQ(b.joint == JointKind::Leader, nearAxis);
+    leaders += b.joint == JointKind::Leader;
+  }
+  EXPECT_GT(leaders, 1) << "trunk plus the level-2 leaders";
+}
+
+TEST(Skeleton, AddingALevelNeverReshufflesBranchesAlreadyThere) {
+  SpeciesParams two = test::naturalSpecies();
+  two.levels = 2;
+  SpeciesParams three = two;
+  three.levels = 3;
+  const Skeleton a = generateSkeleton(two, 11), b = generateSkeleton(three, 11);
+  ASSERT_GT(b.branches.size(), a.branches.size());
+  for (size_t i = 0; i < a.branches.size(); ++i) {
+    const Branch &x = a.branches[i], &y = b.branches[i];
+    EXPECT_EQ(x.id, y.id);
+    EXPECT_EQ(x.offset, y.offset);
+    EXPECT_EQ(x.theta0, y.theta0);
+    EXPECT_EQ(x.phi0, y.phi0);
+    EXPECT_EQ(x.length, y.length);
+    EXPECT_EQ(x.baseDiameter, y.baseDiameter);
+  }
+}
+
+TEST(ForwardKinematics, StraightMotherMatchesThePapersFigure1) {
+  SpeciesParams sp = test::regularSpecies();
+  const Skeleton s = generateSkeleton(sp, 2);
+  Pose pose;
+  restPose(s, pose);
+  std::vector<BranchFrame> frames;
+  forwardKinematics(s, pose, BranchFrame{}, 1.0f, frames);
+  for (size_t i = 1; i < s.branches.size(); ++i) {
+    const Branch& b = s.branches[i];
+    const BranchFrame& p = frames[b.parent];
+    const glm::vec3 o = p.origin + b.offset * p.rotation[2];
+    const glm::mat3 r = p.rotation * rotationZ(b.theta0) * rotationY(b.phi0);
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_NEAR(frames[i].origin[k], o[k], 1e-4f);
+      for (int c = 0; c < 3; ++c) EXPECT_NEAR(frames[i].rotation[c][k], r[c][k], 1e-5f);
+    }
+  }
+}
+
+TEST(ForwardKinematics, ChildrenSitOnTheirMothersCurvedCentreline) {
+  const Skeleton s = generateSkeleton(test::naturalSpecies(), 4);
+  Pose pose;
+  restPose(s, pose);
+  std::vector<BranchFrame> frames;
+  forwardKinematics(s, pose, BranchFrame{glm::vec3(3, -2, 0), rotationZ(0.7f)}, 1.0f, frames);
+  for (size_t i = 1; i < s.branches.size(); ++i) {
+    const Branch& b = s.branches[i];
+    const BranchFrame& p = frames[b.parent];
+    const glm::vec3 on = p.origin + p.rotation * centerlinePoint(s.branches[b.parent], b.offset);
+    EXPECT_LT(glm::length(on - frames[i].origin), 1e-4f);
+    // Frames stay orthonormal.
+    const glm::mat3 rtr = glm::transpose(frames[i].rotation) * frames[i].rotation;
+    for (int c = 0; c < 3; ++c)
+      for (int k = 0; k < 3; ++k) EXPECT_NEAR(rtr[c][k], c == k ? 1.0f : 0.0f, 1e-4f);
+  }
+}
+
+TEST(ForwardKinematics, WeepingBranchesEndUpPointingDown) {
+  SpeciesParams sp = test::regularSpecies();
+  sp.level[1].curvature = -60;  // strong droop
+  const Skeleton s = generateSkeleton(sp, 1);
+  Pose pose;
+  restPose(s, pose);
+  std::vector<BranchFrame> frames;
+  forwardKinematics(s, pose, BranchFrame{}, 1.0f, frames);
+  for (size_t i = 0; i < s.branches.size(); ++i) {
+    const Branch& b = s.branches[i];
+    if (b.depth != 2) continue;
+    const glm::vec3 tipAxis = frames[i].rotation * centerlineRotation(b, b.length)[2];
+    EXPECT_LT(tipAxis.z, frames[i].rotation[2].z) << "droop bends the tip towards the ground";
+    EXPECT_GE(tipAxis.z, -1.0f - 1e-5f);
+  }
+}
+
+}  // namespace seedwood::core
