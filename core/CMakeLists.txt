@@ -3,11 +3,31 @@
 add_library(seedwood_core STATIC
   math/noise.cpp
   species/validate_species.cpp
+  species/param_docs.cpp
   skeleton/generate_skeleton.cpp
   skeleton/centerline.cpp
   skeleton/forward_kinematics.cpp
+  lod/lod_view.cpp
+  lod/tree_bounds.cpp
+  lod/select_lod.cpp
+  lod/lod_budget.cpp
   mesh/build_mesh.cpp
   forest/camera.cpp
+  wind/trajectory.cpp
+  wind/wind_field.cpp
+  animation/joint_axes.cpp
+  animation/procedural_response.cpp
+  animation/animation_lod.cpp
+  animation/physical_store.cpp
+  animation/physics_step.cpp
+  animation/animate_tree.cpp
+  forest/forest.cpp
+  forest/picking.cpp
+  io/atomic_file.cpp
+  io/species_io.cpp
+  io/species_binary.cpp
+  io/forest_io.cpp
+  io/load_scene.cpp
 )
 add_library(seedwood::core ALIAS seedwood_core)
 

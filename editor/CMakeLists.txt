@@ -58,12 +58,20 @@ if(TARGET seedwood_widgets)
   target_link_libraries(seedwood_editor_lib PUBLIC seedwood_widgets)
 endif()
 
-# --- The executable. The lead owns editor/main.cpp and editor/cli/; they are listed only once they exist,
-# so this file configures before they are written.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
-  add_executable(seedwood main.cpp)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/command_line.cpp)
-    target_sources(seedwood PRIVATE cli/command_line.cpp)
-  endif()
-  target_link_libraries(seedwood PRIVATE seedwood_editor_lib seedwood_warnings)
+# --- The executable: main.cpp is one line; cli/ holds one file per subcommand.
+add_executable(seedwood
+  main.cpp
+  cli/command_line.cpp
+  cli/editor_command.cpp
+  cli/render_command.cpp
+  cli/info_command.cpp
+  cli/validate_command.cpp
+  cli/format_command.cpp
+  cli/docs_command.cpp
+)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/simulate_command.cpp)  # TEMP until it lands
+  target_sources(seedwood PRIVATE cli/simulate_command.cpp)
 endif()
+find_package(CLI11 REQUIRED)
+target_link_libraries(seedwood PRIVATE seedwood_editor_lib CLI11::CLI11 seedwood_warnings)
+target_compile_definitions(seedwood PRIVATE SEEDWOOD_PRESETS_DIR="${PROJECT_SOURCE_DIR}/presets")

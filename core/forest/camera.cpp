@@ -1,5 +1,6 @@
 #include "forest/camera.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -29,6 +30,21 @@ Ray cameraRay(const Camera& c, float px, float py, float width, float height) {
   glm::vec4 b = inv * glm::vec4(x, y, 1.0f, 1.0f);
   const glm::vec3 p0 = glm::vec3(a) / a.w, p1 = glm::vec3(b) / b.w;
   return Ray{p0, glm::normalize(p1 - p0)};
+}
+
+}  // namespace seedwood::core
+
+namespace seedwood::core {
+
+Camera frameBox(const Camera& c, const glm::vec3& lo, const glm::vec3& hi) {
+  Camera out = c;
+  out.target = 0.5f * (lo + hi);
+  const float radius = 0.5f * glm::length(hi - lo);
+  // Distance at which a sphere of that radius fits the vertical field of view, with a small margin.
+  out.distance = std::max(0.5f, 1.08f * radius / std::sin(glm::radians(0.5f * c.fovY)));
+  out.farPlane = std::max(c.farPlane, out.distance * 4.0f);
+  out.nearPlane = std::max(0.01f, out.distance * 0.005f);
+  return out;
 }
 
 }  // namespace seedwood::core

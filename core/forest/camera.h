@@ -34,3 +34,10 @@ struct Ray {
 [[nodiscard]] Ray cameraRay(const Camera& c, float px, float py, float width, float height);
 
 }  // namespace seedwood::core
+
+namespace seedwood::core {
+
+/// A camera keeping `c`'s angles and field of view, moved so the box [lo, hi] fills the view. Pure.
+[[nodiscard]] Camera frameBox(const Camera& c, const glm::vec3& lo, const glm::vec3& hi);
+
+}  // namespace seedwood::core

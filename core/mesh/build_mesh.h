@@ -4,6 +4,7 @@
 /// rebuilds geometry at each redraw), so it only appends into caller-owned, reused buffers.
 #include <span>
 
+#include "lod/branch_lod.h"
 #include "mesh/mesh.h"
 #include "skeleton/forward_kinematics.h"
 #include "skeleton/skeleton.h"
@@ -22,6 +23,13 @@ struct MeshDetail {
 /// Appends the tree's geometry to `out` (does not clear it: a forest appends many trees).
 /// `frames` come from forwardKinematics with the same `scale`. Pure apart from writing `out`.
 void buildMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const MeshDetail& detail,
+               Mesh& out);
+
+/// LOD form (MODEL.md §2.7): branch i is emitted with lod[i]'s segments, scaled by lod[i].scale about
+/// lod[i].base, and skipped when that scale is 0; its leaves are thinned to lod[i].leafDensity and grow
+/// to keep their area, fading in and out continuously as the density changes. `lod` comes from
+/// selectLod for the same skeleton, frames and scale. Appends to `out`; pure apart from writing `out`.
+void buildMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, std::span<const BranchLod> lod,
                Mesh& out);
 
 }  // namespace seedwood::core

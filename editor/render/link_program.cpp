@@ -1,7 +1,5 @@
 #include "render/link_program.h"
 
-#include <vector>
-
 namespace seedwood::editor {
 namespace {
 
@@ -16,10 +14,9 @@ std::string infoLog(GLuint object, bool isProgram) {
   return log;
 }
 
-GLuint compileShader(GLenum stage, std::initializer_list<const char*> chunks, const char* label, std::string* error) {
-  const std::vector<const char*> sources(chunks);
+GLuint compileShader(GLenum stage, std::span<const char* const> chunks, const char* label, std::string* error) {
   const GLuint shader = glCreateShader(stage);
-  glShaderSource(shader, static_cast<GLsizei>(sources.size()), sources.data(), nullptr);
+  glShaderSource(shader, static_cast<GLsizei>(chunks.size()), chunks.data(), nullptr);
   glCompileShader(shader);
   GLint ok = GL_FALSE;
   glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
@@ -36,8 +33,8 @@ GLuint compileShader(GLenum stage, std::initializer_list<const char*> chunks, co
 
 }  // namespace
 
-GLuint linkProgram(const char* label, std::initializer_list<const char*> vertexChunks,
-                   std::initializer_list<const char*> fragmentChunks, std::string* error) {
+GLuint linkProgram(const char* label, std::span<const char* const> vertexChunks,
+                   std::span<const char* const> fragmentChunks, std::string* error) {
   const GLuint vs = compileShader(GL_VERTEX_SHADER, vertexChunks, label, error);
   if (vs == 0) return 0;
   const GLuint fs = compileShader(GL_FRAGMENT_SHADER, fragmentChunks, label, error);

@@ -1,5 +1,5 @@
 #pragma once
-#include <initializer_list>
+#include <span>
 #include <string>
 
 #include "render/gl.h"
@@ -9,7 +9,7 @@ namespace seedwood::editor {
 /// Compiles a vertex and a fragment shader, each the concatenation of its source chunks, and links them.
 /// Needs a current context with glad loaded. Returns the program, or 0 with `*error` naming `label` and the
 /// compiler/linker log.
-[[nodiscard]] GLuint linkProgram(const char* label, std::initializer_list<const char*> vertexChunks,
-                                 std::initializer_list<const char*> fragmentChunks, std::string* error);
+[[nodiscard]] GLuint linkProgram(const char* label, std::span<const char* const> vertexChunks,
+                                 std::span<const char* const> fragmentChunks, std::string* error);
 
 }  // namespace seedwood::editor

@@ -1,6 +1,9 @@
 #include "mesh/build_mesh.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
@@ -93,6 +96,71 @@ TEST(Mesh, AppendsSoAForestSharesOneMesh) {
   EXPECT_EQ(two.vertexCount(), 2 * one.vertexCount());
   expectSane(two.bark);
   expectSane(two.leaves);
+}
+
+TEST(Mesh, LodOverloadAtFullSizeMatchesTheDetailOverloadBitForBit) {
+  const Skeleton s = generateSkeleton(test::naturalSpecies(), 4);
+  Pose pose;
+  restPose(s, pose);
+  std::vector<BranchFrame> frames;
+  forwardKinematics(s, pose, BranchFrame{}, 1.0f, frames);
+  const MeshDetail detail;
+  Mesh want;
+  buildMesh(s, frames, 1.0f, detail, want);
+  // The per-branch segment counts the detail overload derives, written out as a LOD.
+  std::vector<BranchLod> lod(s.branches.size());
+  for (size_t i = 0; i < s.branches.size(); ++i) {
+    const Branch& b = s.branches[i];
+    const float rel = std::sqrt(b.baseDiameter / s.branches[0].baseDiameter);
+    lod[i].base = frames[i].origin;
+    lod[i].radial = static_cast<uint8_t>(std::clamp(static_cast<int>(std::ceil(8.0f * rel)), 3, 8));
+    lod[i].rings = (b.curvature == 0.0f && b.wobble == 0.0f) ? 1 : 4;
+  }
+  Mesh got;
+  buildMesh(s, frames, 1.0f, lod, got);
+  ASSERT_EQ(got.bark.vertices.size(), want.bark.vertices.size());
+  ASSERT_EQ(got.leaves.vertices.size(), want.leaves.vertices.size());
+  EXPECT_EQ(got.bark.indices, want.bark.indices);
+  EXPECT_EQ(got.leaves.indices, want.leaves.indices);
+  auto bits = [](const MeshPart& p) {
+    return std::vector<uint8_t>(reinterpret_cast<const uint8_t*>(p.vertices.data()),
+                                reinterpret_cast<const uint8_t*>(p.vertices.data() + p.vertices.size()));
+  };
+  EXPECT_EQ(bits(got.bark), bits(want.bark));
+  EXPECT_EQ(bits(got.leaves), bits(want.leaves));
+}
+
+TEST(Mesh, LodLeafThinningKeepsAreaAndOnlyAddsLeavesAsDensityRises) {
+  const Skeleton s = generateSkeleton(test::naturalSpecies(), 1);
+  Pose pose;
+  restPose(s, pose);
+  std::vector<BranchFrame> frames;
+  forwardKinematics(s, pose, BranchFrame{}, 1.0f, frames);
+  std::vector<BranchLod> lod(s.branches.size());
+  for (size_t i = 0; i < s.branches.size(); ++i) lod[i].base = frames[i].origin;
+  auto leafArea = [&](float density, size_t& quads) {
+    for (BranchLod& l : lod) l.leafDensity = density;
+    Mesh m;
+    buildMesh(s, frames, 1.0f, lod, m);
+    quads = m.leaves.vertices.size() / 4;
+    double a = 0;
+    for (size_t i = 0; i < m.leaves.indices.size(); i += 3) {
+      const MeshPart& p = m.leaves;
+      a += 0.5 * glm::length(glm::cross(p.vertices[p.indices[i + 1]].position - p.vertices[p.indices[i]].position,
+                                        p.vertices[p.indices[i + 2]].position - p.vertices[p.indices[i]].position));
+    }
+    return a;
+  };
+  size_t fullQuads = 0, quads = 0, lastQuads = 0;
+  const double full = leafArea(1.0f, fullQuads);
+  EXPECT_EQ(fullQuads, s.leaves.size());
+  for (float d = 0.05f; d <= 1.0f; d += 0.05f) {
+    EXPECT_NEAR(leafArea(d, quads) / full, 1.0, 0.15) << d;
+    EXPECT_GE(quads, lastQuads);
+    lastQuads = quads;
+  }
+  // Continuity: a tiny change of density changes the area by a tiny amount.
+  EXPECT_NEAR(leafArea(0.3f, quads), leafArea(0.301f, quads), 0.01 * full);
 }
 
 }  // namespace seedwood::core

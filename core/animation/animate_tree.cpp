@@ -1,0 +1,237 @@
+// Hybrid animation after Di Giacomo et al. 2001 §4.3, as MODEL.md §6 reconstructs it:
+// - partition by depth, n_phys ≤ n_anim, physical set ancestor-closed (§6.1);
+// - procedural neighbours' velocities from the analytic derivative of eq. (1)-(2) (§6.2);
+// - procedural→physical instantaneous with matching angle and velocity (§6.3);
+// - physical→procedural smoothstep blend over T_B, reversible, records freed at u = 1 (§6.4);
+// - grab: n_phys ≥ δ_g + 1, release = settle, then blend, then free (§6.5);
+// - physics on a fixed step Δt_phys with a per-tree clock (§5.9).
+#include "animation/animate_tree.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace seedwood::core {
+namespace {
+
+constexpr uint32_t kMaxStepsPerFrame = 600;  // a long stall resynchronises the clock instead of catching up
+
+int depthCountOf(const Skeleton& s) { return std::min(static_cast<int>(s.levels) + 1, kDepthCount); }
+
+ProceduralInput proceduralInput(const TreeAnimationInput& in, const TreeAnimation& st, std::span<const glm::vec2> centers,
+                                std::span<const uint32_t> active, double t) {
+  ProceduralInput p;
+  p.field = in.field;
+  p.centers = centers;
+  p.active = active;
+  p.time = t;
+  p.levelAlpha = st.lod.alpha;
+  p.levelRate = st.lod.rate;
+  p.softClamp = in.field != nullptr && in.field->mode == AnimationMode::Default ? in.params->softClamp : 0.0f;
+  return p;
+}
+
+}  // namespace
+
+BranchMode depthMode(const TreeAnimation& st, int depth) {
+  if (depth < 0 || depth >= kDepthCount) return BranchMode::Fixed;
+  if (st.recorded[depth] != 0) {
+    return st.blend[depth] <= 0.0f && depth < st.physicalDepth ? BranchMode::Physical : BranchMode::Blending;
+  }
+  return st.lod.alpha[depth] > 0.0f ? BranchMode::Procedural : BranchMode::Fixed;
+}
+
+float depthBlend(const TreeAnimation& st, int depth) {
+  if (depth < 0 || depth >= kDepthCount) return 0.0f;
+  return st.recorded[depth] != 0 ? blendAlpha(st.blend[depth]) : st.lod.alpha[depth];
+}
+
+TreeAnimationResult animateTree(const TreeAnimationInput& in, TreeAnimation& st, PhysicalStore& store,
+                                AnimationScratch& sc, Pose& out) {
+  const Skeleton& s = *in.skeleton;
+  const ProceduralRest& rest = *in.rest;
+  const AnimationParams& p = *in.params;
+  const size_t n = s.branches.size();
+  const int depths = depthCountOf(s);
+  TreeAnimationResult result;
+
+  // Which primitives reach the crown, and how much (§4.4).
+  sc.active.clear();
+  float coverage = 0;
+  if (in.field != nullptr) {
+    for (uint32_t k = 0; k < in.field->primitives.size(); ++k) {
+      const float c = windCoverage(in.field->primitives[k], in.centers[k], rest.root, rest.crownRadius);
+      if (c > 0.0f) {
+        sc.active.push_back(k);
+        coverage += c;
+      }
+    }
+    if (in.field->global != nullptr && in.field->global->enabled) coverage += 1.0f;
+  }
+
+  // Physical depth: the base setting, raised to the grabbed depth while held or settling (§6.5).
+  int physicalDepth = std::clamp(in.basePhysicalDepth, 0, depths);
+  if ((st.grab == GrabPhase::Held || st.grab == GrabPhase::Settling) && st.pull.branch < n) {
+    physicalDepth = std::max(physicalDepth, std::min(depths, s.branches[st.pull.branch].depth + 1));
+  }
+  st.physicalDepth = physicalDepth;
+
+  // Animation LOD (§4.4-4.5); physical depths are always mobile.
+  const int lodTarget = animationDepthTarget(coverage, in.eyeDistance, depths, p);
+  if (!st.started && in.snapLodOnStart) {
+    snapAnimationLod(st.lod, std::max(lodTarget, physicalDepth));
+  } else {
+    updateAnimationLod(st.lod, lodTarget, physicalDepth, in.dt, p);
+  }
+  st.started = true;
+
+  bool anyRecord = false, anyMobile = false;
+  for (int d = 0; d < kDepthCount; ++d) {
+    anyRecord = anyRecord || st.recorded[d] != 0;
+    anyMobile = anyMobile || st.lod.alpha[d] > 0.0f;
+  }
+  if (!anyRecord && physicalDepth == 0 && (!anyMobile || coverage <= 0.0f)) {
+    restPose(s, out);
+    result.atRest = true;
+    st.grab = st.grab == GrabPhase::Releasing ? GrabPhase::None : st.grab;
+    return result;
+  }
+
+  // Procedural motion at the frame time (display, and the start of new physical records).
+  sc.motion.resize(n);
+  result.evaluatedJoints += evaluateProcedural(s, rest, proceduralInput(in, st, in.centers, sc.active, in.time), sc.motion);
+
+  // Procedural→physical: instantaneous, same angle and velocity (§6.3). A fresh tree clock starts now.
+  if (!anyRecord && physicalDepth > 0) st.physicsTime = in.time;
+  for (int d = 0; d < physicalDepth; ++d) {
+    if (st.recorded[d] != 0) continue;
+    for (size_t i = 0; i < n; ++i) {
+      const Branch& b = s.branches[i];
+      if (b.depth != d) continue;
+      const JointMotion& m = sc.motion[i];
+      store.set(PhysicalKey{in.treeIndex, b.id},
+                PhysicalRecord{restTheta(b) + m.dev[0], b.phi0 + m.dev[1], m.rate[0], m.rate[1]});
+    }
+    st.recorded[d] = 1;
+    st.blend[d] = 0.0f;
+  }
+
+  // Gather the records into dense arrays, then run the fixed steps due by now.
+  sc.state.resize(n);
+  sc.physical.assign(n, 0);
+  bool physics = false;
+  for (size_t i = 0; i < n; ++i) {
+    const Branch& b = s.branches[i];
+    if (b.depth >= kDepthCount || st.recorded[b.depth] == 0) continue;
+    const PhysicalRecord* r = store.find(PhysicalKey{in.treeIndex, b.id});
+    if (r == nullptr) continue;
+    sc.state[i] = JointState{{r->first, r->second}, {r->firstRate, r->secondRate}};
+    sc.physical[i] = 1;
+    physics = true;
+  }
+  if (physics) {
+    const double h = p.physicsStep;
+    PhysicsInput pin;
+    pin.skeleton = &s;
+    pin.rest = &rest;
+    pin.root = in.root;
+    pin.scale = in.scale;
+    pin.params = &p;
+    pin.mode = in.field != nullptr ? in.field->mode : AnimationMode::Default;
+    pin.field = in.field;
+    pin.active = sc.active;
+    pin.dt = static_cast<float>(h);
+    pin.physical = sc.physical;
+    if (st.grab == GrabPhase::Held) pin.pull = st.pull;
+    sc.stepMotion.resize(n);
+    if (in.field != nullptr) sc.stepCenters.resize(in.field->primitives.size());
+    while (st.physicsTime + h <= in.time + 1e-9) {
+      if (result.physicsSteps == kMaxStepsPerFrame) {
+        st.physicsTime = in.time;
+        break;
+      }
+      const double t = st.physicsTime;
+      if (in.field != nullptr) windCenters(*in.field, t, sc.stepCenters);
+      result.evaluatedJoints +=
+          evaluateProcedural(s, rest, proceduralInput(in, st, sc.stepCenters, sc.active, t), sc.stepMotion);
+      pin.time = t;
+      pin.centers = sc.stepCenters;
+      pin.procedural = sc.stepMotion;
+      stepPhysics(pin, sc.state, sc.physics);
+      ++result.physicsSteps;
+      st.physicsTime = t + h;
+    }
+    for (size_t i = 0; i < n; ++i) {
+      if (sc.physical[i] == 0) continue;
+      const JointState& js = sc.state[i];
+      store.set(PhysicalKey{in.treeIndex, s.branches[i].id},
+                PhysicalRecord{js.angle[0], js.angle[1], js.rate[0], js.rate[1]});
+    }
+  }
+
+  // Release policy (§6.5): settle, then blend.
+  if (st.grab == GrabPhase::Settling) {
+    bool settled = in.time - st.releaseTime >= p.settleTime;
+    if (in.field != nullptr && in.field->mode == AnimationMode::Default) {
+      float angle = 0, rate = 0;
+      for (size_t i = 0; i < n; ++i) {
+        if (sc.physical[i] == 0) continue;
+        const Branch& b = s.branches[i];
+        const float rest2[2] = {restTheta(b), b.phi0};
+        for (int a = 0; a < 2; ++a) {
+          angle = std::max(angle, std::fabs(sc.state[i].angle[a] - rest2[a] - sc.motion[i].dev[a]));
+          rate = std::max(rate, std::fabs(sc.state[i].rate[a] - sc.motion[i].rate[a]));
+        }
+      }
+      settled = angle < p.settleAngle && rate < p.settleRate;
+    }
+    if (settled) st.grab = GrabPhase::Releasing;
+  }
+
+  // Displayed pose: procedural, or blended with the physical state (§6.4).
+  out.theta.resize(n);
+  out.phi.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    const Branch& b = s.branches[i];
+    const float procFirst = restTheta(b) + sc.motion[i].dev[0];
+    const float procSecond = b.phi0 + sc.motion[i].dev[1];
+    if (sc.physical[i] != 0) {
+      const float a = blendAlpha(st.blend[b.depth]);
+      out.theta[i] = (1.0f - a) * sc.state[i].angle[0] + a * procFirst;
+      out.phi[i] = (1.0f - a) * sc.state[i].angle[1] + a * procSecond;
+    } else {
+      out.theta[i] = procFirst;
+      out.phi[i] = procSecond;
+    }
+  }
+
+  // Blend directions for the next frame; free the records of depths that reached u = 1, deepest first
+  // so the physical set stays ancestor-closed.
+  const int nowPhysical = (st.grab == GrabPhase::Held || st.grab == GrabPhase::Settling) ? physicalDepth
+                                                                                         : std::clamp(in.basePhysicalDepth, 0, depths);
+  st.physicalDepth = nowPhysical;
+  const float du = p.blendTime > 0.0f ? in.dt / p.blendTime : 1.0f;
+  for (int d = kDepthCount - 1; d >= 0; --d) {
+    if (st.recorded[d] == 0) continue;
+    const float dir = d < nowPhysical ? -1.0f : 1.0f;
+    st.blend[d] = std::clamp(st.blend[d] + dir * du, 0.0f, 1.0f);
+    const bool deeper = d + 1 < kDepthCount && st.recorded[d + 1] != 0;
+    if (st.blend[d] >= 1.0f && !deeper) {
+      for (size_t i = 0; i < n; ++i) {
+        if (s.branches[i].depth == d) store.erase(PhysicalKey{in.treeIndex, s.branches[i].id});
+      }
+      st.recorded[d] = 0;
+      st.blend[d] = 0.0f;
+    }
+  }
+  if (st.grab == GrabPhase::Releasing) {
+    bool any = false;
+    for (int d = 0; d < kDepthCount; ++d) any = any || st.recorded[d] != 0;
+    if (!any) {
+      st.grab = GrabPhase::None;
+      st.pull = Pull{};
+    }
+  }
+  return result;
+}
+
+}  // namespace seedwood::core

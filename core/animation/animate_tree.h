@@ -1,0 +1,95 @@
+#pragma once
+/// The hybrid animation of one tree for one frame (Di Giacomo et al. 2001 §4.3; MODEL.md §6): per-depth
+/// partition physical / procedural / fixed (ancestor-closed), instantaneous procedural→physical switch,
+/// smooth reversible physical→procedural blend, grabbing with its release policy, fixed-step physics.
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "animation/animation_lod.h"
+#include "animation/animation_params.h"
+#include "animation/physical_store.h"
+#include "animation/physics_step.h"
+#include "animation/procedural_response.h"
+#include "skeleton/pose.h"
+
+namespace seedwood::core {
+
+/// How a branch is animated this frame (for display and tests).
+enum class BranchMode : uint8_t {
+  Fixed,       ///< at rest (§4.4)
+  Procedural,  ///< eq. (1)-(2), possibly in a fixed↔mobile transition
+  Physical,    ///< integrated (§5)
+  Blending,    ///< physical→procedural blend in progress (§6.4), still integrated
+};
+
+/// Where a tree's grab is in its life cycle (§6.5).
+enum class GrabPhase : uint8_t {
+  None,       ///< no grab
+  Held,       ///< the user holds a branch
+  Settling,   ///< released: physics continues until the motion has settled
+  Releasing,  ///< settled: physical levels blend back to procedural, then records are freed
+};
+
+/// Per-tree animation state kept between frames (the poses themselves are derived).
+struct TreeAnimation {
+  AnimationLod lod;
+  std::array<uint8_t, kDepthCount> recorded{};  ///< depth has physical records
+  std::array<float, kDepthCount> blend{};       ///< u of §6.4 per depth: 0 physical … 1 procedural
+  int physicalDepth = 0;                        ///< n_phys applied this frame
+  GrabPhase grab = GrabPhase::None;
+  Pull pull;                                    ///< the grab (branch = kNoBranch when none)
+  double releaseTime = 0;                       ///< s
+  double physicsTime = 0;                       ///< time of the physical state, s
+  bool started = false;                         ///< false until the first frame
+  bool operator==(const TreeAnimation&) const = default;
+};
+
+/// What animateTree reads for one tree.
+struct TreeAnimationInput {
+  const Skeleton* skeleton = nullptr;
+  const ProceduralRest* rest = nullptr;
+  BranchFrame root;
+  float scale = 1;
+  uint32_t treeIndex = 0;                 ///< key of the tree's physical records
+  const AnimationParams* params = nullptr;
+  const WindField* field = nullptr;
+  std::span<const glm::vec2> centers;     ///< windCenters at `time`
+  double time = 0;                        ///< s
+  float dt = 0;                           ///< frame step, s (drives the α and u ramps)
+  float eyeDistance = 0;                  ///< m, camera to tree
+  int basePhysicalDepth = 0;              ///< n_phys without a grab (0: physics only where grabbed)
+  bool snapLodOnStart = true;             ///< the first frame starts at its LOD without a ramp
+};
+
+/// Reused buffers of animateTree (no allocation once sized).
+struct AnimationScratch {
+  std::vector<uint32_t> active;
+  std::vector<glm::vec2> stepCenters;
+  std::vector<JointMotion> motion, stepMotion;
+  std::vector<JointState> state;
+  std::vector<uint8_t> physical;
+  PhysicsScratch physics;
+};
+
+/// Result of one tree's frame.
+struct TreeAnimationResult {
+  uint32_t evaluatedJoints = 0;  ///< joints where eq. (1)-(2) ran (0 for a tree without wind)
+  uint32_t physicsSteps = 0;
+  bool atRest = false;           ///< the pose is exactly the rest pose (no wind, no physics, no ramp)
+};
+
+/// Animates one tree for the frame at `in.time`: updates `st` and the tree's records in `store`,
+/// writes the displayed pose into `out` (resized). Deterministic; no allocation once warm.
+TreeAnimationResult animateTree(const TreeAnimationInput& in, TreeAnimation& st, PhysicalStore& store,
+                                AnimationScratch& scratch, Pose& out);
+
+/// Display mode of depth `depth` of a tree.
+[[nodiscard]] BranchMode depthMode(const TreeAnimation& st, int depth);
+/// Display blend parameter of depth `depth`: smoothstep(u) of §6.4 when it has records, else the LOD α of §4.5.
+[[nodiscard]] float depthBlend(const TreeAnimation& st, int depth);
+/// The smoothstep blend α = 3u² − 2u³ (§6.4). Pure.
+[[nodiscard]] inline float blendAlpha(float u) { return u * u * (3.0f - 2.0f * u); }
+
+}  // namespace seedwood::core

@@ -1,0 +1,36 @@
+#pragma once
+/// Tunable constants of the animation model (MODEL.md §9 defaults) and the physics integrator
+/// choice. Plain values; the Forest holds one copy and passes it to every animation function.
+#include <cstdint>
+
+namespace seedwood::core {
+
+/// Time integrator of the physical model (MODEL.md §5.8-5.9).
+enum class Integrator : uint8_t {
+  Paper,       ///< explicit Euler, as the paper (diverges without damping)
+  Symplectic,  ///< semi-implicit Euler: velocity first, then position
+  Implicit,    ///< per-joint implicit Euler on the joint's own spring (default, unconditionally stable)
+};
+
+/// Every constant of MODEL.md §9, SI units unless stated.
+struct AnimationParams {
+  float massCoeff = 550.0f;         ///< c_m in m = c_m l d̄², kg/m³
+  float stiffnessCoeff = 1.25e5f;   ///< c_k in k = c_k d̄²/l, N·m/rad
+  float dampingTime = 0.08f;        ///< β in ν = β k, s
+  float leafDrag = 0.25f;           ///< fraction of the leaf area added to a terminal branch's frontal area
+  float softClamp = 0.5f;           ///< Δmax of the tanh clamp on procedural deviations (default mode), rad
+  float lodTransition = 1.0f;       ///< T_L, fixed↔mobile ramp, s
+  float blendTime = 1.5f;           ///< T_B, physical→procedural blend, s
+  float lodHysteresis = 0.3f;       ///< a new animation depth applies after persisting this long, s
+  float nearDistance = 15.0f;       ///< D_near of the animation LOD criterion, m
+  float farDistance = 150.0f;       ///< D_far of the animation LOD criterion, m
+  double physicsStep = 1.0 / 120.0; ///< Δt_phys, fixed step, s
+  Integrator integrator = Integrator::Implicit;
+  float settleAngle = 0.01f;        ///< release: |q̄ − q̃| below this (default mode) ends the settle phase, rad
+  float settleRate = 0.05f;         ///< release: |q̄̇ − q̃̇| below this too, rad/s
+  float settleTime = 3.0f;          ///< release: faithful mode settles for this long, s
+  float grabForceLimit = 1.0f;      ///< |f_U| ≤ this · k_g · l of the grabbed branch (spring grabs)
+  bool operator==(const AnimationParams&) const = default;
+};
+
+}  // namespace seedwood::core

@@ -1,0 +1,196 @@
+// The runtime forest: per-tree skeleton cache (the paper regenerates from seeds; we regenerate only
+// when the desc changes), the hybrid animation of MODEL.md §4-6 per tree, grabbing (§6.5) and meshing.
+#include "forest/forest.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "skeleton/centerline.h"
+#include "skeleton/generate_skeleton.h"
+
+namespace seedwood::core {
+
+Forest::Forest(const ForestDesc& desc, const ForestSettings& settings) : settings_(settings) { setDesc(desc); }
+
+void Forest::setDesc(const ForestDesc& desc) {
+  const size_t old = trees_.size();
+  desc_ = desc;
+  trees_.resize(desc_.trees.size());
+  for (size_t i = 0; i < trees_.size(); ++i) {
+    const TreeInstance& inst = desc_.trees[i];
+    const SpeciesParams species = inst.species < desc_.species.size() ? desc_.species[inst.species].params
+                                                                      : SpeciesParams{};
+    TreeRuntime& tree = trees_[i];
+    if (i < old && tree.instance == inst && tree.species == species) continue;
+    tree.instance = inst;
+    tree.species = species;
+    rebuildTree(i);
+  }
+  for (size_t i = trees_.size(); i < old; ++i) store_.eraseTree(static_cast<uint32_t>(i));
+  if (grabbed_ && grabbed_->value >= trees_.size()) grabbed_.reset();
+}
+
+void Forest::rebuildTree(size_t i) {
+  TreeRuntime& tree = trees_[i];
+  if (tree.instance.species < desc_.species.size()) {
+    generateSkeleton(tree.species, tree.instance.seed, tree.skeleton);
+  } else {
+    tree.skeleton.clear();  // an invalid species index gives an empty tree
+  }
+  tree.root = instanceFrame(tree.instance.transform);
+  tree.scale = tree.instance.transform.scale;
+  buildProceduralRest(tree.skeleton, tree.root, tree.scale, settings_.params, tree.rest);
+  restPose(tree.skeleton, tree.pose);
+  updateFrames(tree);
+  tree.framesAtRest = true;
+  tree.animation = TreeAnimation{};
+  store_.eraseTree(static_cast<uint32_t>(i));
+  if (grabbed_ && grabbed_->value == i) grabbed_.reset();
+}
+
+void Forest::updateFrames(TreeRuntime& tree) {
+  forwardKinematics(tree.skeleton, tree.pose, tree.root, tree.scale, tree.frames);
+  glm::vec3 lo(tree.root.origin), hi(tree.root.origin);
+  for (size_t i = 0; i < tree.frames.size(); ++i) {
+    const Branch& b = tree.skeleton.branches[i];
+    const glm::vec3 tip = tree.frames[i].origin + tree.scale * (tree.frames[i].rotation * centerlinePoint(b, b.length));
+    lo = glm::min(lo, glm::min(tree.frames[i].origin, tip));
+    hi = glm::max(hi, glm::max(tree.frames[i].origin, tip));
+  }
+  tree.bounds.center = 0.5f * (lo + hi);
+  float radius = 0;
+  for (size_t i = 0; i < tree.frames.size(); ++i) {
+    const Branch& b = tree.skeleton.branches[i];
+    const glm::vec3 tip = tree.frames[i].origin + tree.scale * (tree.frames[i].rotation * centerlinePoint(b, b.length));
+    const float r = 0.5f * tree.scale * b.baseDiameter;
+    radius = std::max(radius, std::max(glm::length(tree.frames[i].origin - tree.bounds.center),
+                                       glm::length(tip - tree.bounds.center)) + r);
+  }
+  // Curved and wobbling centrelines bulge between base and tip: a small margin covers them.
+  tree.bounds.radius = radius * 1.05f;
+}
+
+void Forest::update(double time, double dt, const Camera& camera) {
+  const WindField field{desc_.winds, &desc_.globalWind, desc_.animationMode};
+  centers_.resize(desc_.winds.size());
+  windCenters(field, time, centers_);
+  const glm::vec3 eye = cameraEye(camera);
+  evaluatedJoints_ = 0;
+  physicsSteps_ = 0;
+  for (size_t i = 0; i < trees_.size(); ++i) {
+    TreeRuntime& tree = trees_[i];
+    TreeAnimationInput in;
+    in.skeleton = &tree.skeleton;
+    in.rest = &tree.rest;
+    in.root = tree.root;
+    in.scale = tree.scale;
+    in.treeIndex = static_cast<uint32_t>(i);
+    in.params = &settings_.params;
+    in.field = &field;
+    in.centers = centers_;
+    in.time = time;
+    in.dt = static_cast<float>(dt);
+    in.eyeDistance = glm::length(eye - tree.root.origin);
+    in.basePhysicalDepth = settings_.physicalDepth;
+    in.snapLodOnStart = settings_.snapLodOnStart;
+    const TreeAnimationResult r = animateTree(in, tree.animation, store_, scratch_, tree.pose);
+    evaluatedJoints_ += r.evaluatedJoints;
+    physicsSteps_ += r.physicsSteps;
+    if (r.atRest && tree.framesAtRest) continue;  // still tree: its frames are already the rest frames
+    updateFrames(tree);
+    tree.framesAtRest = r.atRest;
+  }
+  if (grabbed_ && trees_[grabbed_->value].animation.grab != GrabPhase::Held) grabbed_.reset();
+  lastTime_ = time;
+}
+
+BranchMode Forest::branchMode(TreeId t, BranchIndex b) const {
+  const TreeRuntime& tree = trees_[t.value];
+  return depthMode(tree.animation, tree.skeleton.branches[b].depth);
+}
+
+float Forest::branchBlend(TreeId t, BranchIndex b) const {
+  const TreeRuntime& tree = trees_[t.value];
+  return depthBlend(tree.animation, tree.skeleton.branches[b].depth);
+}
+
+bool Forest::grab(TreeId t, BranchIndex b, glm::vec3 target) {
+  if (t.value >= trees_.size() || b >= trees_[t.value].skeleton.branches.size()) return false;
+  if (grabbed_ && *grabbed_ != t) release();
+  TreeRuntime& tree = trees_[t.value];
+  const Branch& br = tree.skeleton.branches[b];
+  const BranchFrame& f = tree.frames[b];
+  // Grab point: the point of the (straightened) axis nearest the target.
+  const float along = glm::dot(target - f.origin, f.rotation[2]) / std::max(tree.scale, 1e-6f);
+  Pull pull;
+  pull.branch = b;
+  pull.along = std::clamp(along, 0.0f, br.length);
+  pull.target = target;
+  tree.animation.pull = pull;
+  tree.animation.grab = GrabPhase::Held;
+  grabbed_ = t;
+  return true;
+}
+
+bool Forest::pull(TreeId t, BranchIndex b, glm::vec3 force) {
+  if (t.value >= trees_.size() || b >= trees_[t.value].skeleton.branches.size()) return false;
+  if (grabbed_ && *grabbed_ != t) release();
+  TreeRuntime& tree = trees_[t.value];
+  Pull pull;
+  pull.branch = b;
+  pull.along = tree.skeleton.branches[b].length;
+  pull.constantForce = true;
+  pull.force = force;
+  tree.animation.pull = pull;
+  tree.animation.grab = GrabPhase::Held;
+  grabbed_ = t;
+  return true;
+}
+
+void Forest::moveGrab(glm::vec3 target) {
+  if (!grabbed_) return;
+  Pull& p = trees_[grabbed_->value].animation.pull;
+  if (p.constantForce) {
+    p.force = target;
+  } else {
+    p.target = target;
+  }
+}
+
+void Forest::release() {
+  if (!grabbed_) return;
+  TreeAnimation& a = trees_[grabbed_->value].animation;
+  a.grab = GrabPhase::Settling;
+  a.releaseTime = lastTime_;
+  grabbed_.reset();
+}
+
+ForestState Forest::saveState() const {
+  ForestState s;
+  s.trees.reserve(trees_.size());
+  for (const TreeRuntime& t : trees_) s.trees.push_back(t.animation);
+  s.records = store_.entries();
+  s.lastTime = lastTime_;
+  return s;
+}
+
+void Forest::restoreState(const ForestState& state) {
+  for (size_t i = 0; i < trees_.size() && i < state.trees.size(); ++i) {
+    trees_[i].animation = state.trees[i];
+    trees_[i].framesAtRest = false;
+  }
+  store_.restore(state.records);
+  lastTime_ = state.lastTime;
+  grabbed_.reset();
+  for (size_t i = 0; i < trees_.size(); ++i) {
+    if (trees_[i].animation.grab == GrabPhase::Held) grabbed_ = TreeId{static_cast<uint32_t>(i)};
+  }
+}
+
+void Forest::appendMesh(const MeshDetail& detail, Mesh& out) const {
+  for (const TreeRuntime& t : trees_) buildMesh(t.skeleton, t.frames, t.scale, detail, out);
+}
+
+}  // namespace seedwood::core

@@ -1,0 +1,145 @@
+#pragma once
+/// The runtime forest: skeletons generated from a ForestDesc (cached per tree, regenerated when the
+/// desc changes), animated every frame by the hybrid model (MODEL.md §4-6), with grabbing, per-branch
+/// display modes and meshing. Same inputs → same poses, bit for bit.
+#include <compare>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "animation/animate_tree.h"
+#include "animation/animation_params.h"
+#include "animation/physical_store.h"
+#include "forest/camera.h"
+#include "forest/forest_desc.h"
+#include "mesh/build_mesh.h"
+#include "mesh/mesh.h"
+#include "skeleton/forward_kinematics.h"
+#include "skeleton/pose.h"
+#include "skeleton/skeleton.h"
+
+namespace seedwood::core {
+
+/// Typed index of a tree of a Forest (its index in ForestDesc::trees).
+struct TreeId {
+  uint32_t value = 0;
+  auto operator<=>(const TreeId&) const = default;
+};
+
+/// A sphere enclosing a tree in its current pose (world, m).
+struct BoundingSphere {
+  glm::vec3 center{0.0f};
+  float radius = 0;
+};
+
+/// Runtime settings of a Forest (not saved in the desc).
+struct ForestSettings {
+  AnimationParams params;      ///< model constants and the integrator
+  int physicalDepth = 0;       ///< n_phys of every tree without a grab: 0 = physics only for grabbed trees
+  bool snapLodOnStart = true;  ///< the first update starts each tree at its LOD without a ramp
+  bool operator==(const ForestSettings&) const = default;
+};
+
+/// Everything a Forest changes while it runs, for save / restore (bitwise round trip).
+struct ForestState {
+  std::vector<TreeAnimation> trees;
+  std::vector<PhysicalEntry> records;
+  double lastTime = 0;
+};
+
+/// The animated forest. Owns skeletons, poses and frames per tree; update() writes them all.
+class Forest {
+ public:
+  Forest() = default;
+  /// Builds every tree of `desc`.
+  explicit Forest(const ForestDesc& desc, const ForestSettings& settings = {});
+
+  /// Applies a new desc: trees whose species, seed or transform changed are regenerated and their
+  /// animation state and physical records dropped; the others keep theirs.
+  void setDesc(const ForestDesc& desc);
+  [[nodiscard]] const ForestDesc& desc() const { return desc_; }
+  /// Settings may be changed between updates (e.g. the integrator).
+  [[nodiscard]] ForestSettings& settings() { return settings_; }
+  [[nodiscard]] const ForestSettings& settings() const { return settings_; }
+  /// The animation model (from the desc): paper-faithful or Seedwood's default.
+  [[nodiscard]] AnimationMode animationMode() const { return desc_.animationMode; }
+  void setAnimationMode(AnimationMode mode) { desc_.animationMode = mode; }
+  /// The physics integrator (a runtime setting).
+  void setIntegrator(Integrator integrator) { settings_.params.integrator = integrator; }
+
+  /// Animates every tree for the frame at absolute time `time` (s), `dt` (s) after the previous one.
+  void update(double time, double dt, const Camera& camera);
+
+  [[nodiscard]] size_t treeCount() const { return trees_.size(); }
+  [[nodiscard]] const Skeleton& skeleton(TreeId t) const { return trees_[t.value].skeleton; }
+  [[nodiscard]] const Pose& pose(TreeId t) const { return trees_[t.value].pose; }
+  [[nodiscard]] std::span<const BranchFrame> frames(TreeId t) const { return trees_[t.value].frames; }
+  [[nodiscard]] float scale(TreeId t) const { return trees_[t.value].scale; }
+  [[nodiscard]] BoundingSphere bounds(TreeId t) const { return trees_[t.value].bounds; }
+  [[nodiscard]] const TreeAnimation& animation(TreeId t) const { return trees_[t.value].animation; }
+  /// How a branch is animated now (fixed / procedural / physical / blending).
+  [[nodiscard]] BranchMode branchMode(TreeId t, BranchIndex b) const;
+  /// Display blend of a branch: smoothstep(u) of the physical→procedural blend when it has a record,
+  /// else the fixed↔mobile α.
+  [[nodiscard]] float branchBlend(TreeId t, BranchIndex b) const;
+
+  /// Grabs branch `b` of tree `t` at the point of its axis nearest `target`, pulling it towards `target`
+  /// with the grab spring (MODEL.md §5.4). Replaces (releases) any other grab. False if invalid.
+  bool grab(TreeId t, BranchIndex b, glm::vec3 target);
+  /// Grabs branch `b` at its tip with a constant world force instead of a cursor spring.
+  bool pull(TreeId t, BranchIndex b, glm::vec3 force);
+  /// Moves the cursor of the current grab (or the force of a constant pull).
+  void moveGrab(glm::vec3 target);
+  /// Releases the current grab: the tree settles, blends back and frees its records (§6.5).
+  void release();
+  /// The tree currently held, if any.
+  [[nodiscard]] std::optional<TreeId> grabbedTree() const { return grabbed_; }
+
+  /// The physical records of every tree.
+  [[nodiscard]] const PhysicalStore& physicalStore() const { return store_; }
+  /// Joints where eq. (1)-(2) ran during the last update (E2: 0 for trees without wind).
+  [[nodiscard]] uint64_t evaluatedJoints() const { return evaluatedJoints_; }
+  /// Physics steps taken during the last update, all trees.
+  [[nodiscard]] uint64_t physicsSteps() const { return physicsSteps_; }
+
+  /// Copies the running state (animation per tree, physical records).
+  [[nodiscard]] ForestState saveState() const;
+  /// Restores a saved state of the same desc.
+  void restoreState(const ForestState& state);
+
+  /// Appends the mesh of every tree in its current pose to `out`.
+  void appendMesh(const MeshDetail& detail, Mesh& out) const;
+
+ private:
+  struct TreeRuntime {
+    TreeInstance instance;
+    SpeciesParams species;
+    Skeleton skeleton;
+    ProceduralRest rest;
+    BranchFrame root;
+    float scale = 1;
+    Pose pose;
+    std::vector<BranchFrame> frames;
+    BoundingSphere bounds;
+    TreeAnimation animation;
+    bool framesAtRest = false;
+  };
+  void rebuildTree(size_t i);
+  void updateFrames(TreeRuntime& tree);
+
+  ForestDesc desc_;
+  ForestSettings settings_;
+  std::vector<TreeRuntime> trees_;
+  PhysicalStore store_;
+  AnimationScratch scratch_;
+  std::vector<glm::vec2> centers_;
+  std::optional<TreeId> grabbed_;
+  double lastTime_ = 0;
+  uint64_t evaluatedJoints_ = 0;
+  uint64_t physicsSteps_ = 0;
+};
+
+}  // namespace seedwood::core

@@ -1,0 +1,351 @@
+#include "io/forest_io.h"
+
+#include <algorithm>
+#include <array>
+#include <cassert>
+#include <filesystem>
+
+#include "io/atomic_file.h"
+#include "io/species_io.h"
+#include "species/validate_species.h"
+
+namespace seedwood::core {
+
+namespace {
+
+// JSON names of the enums, in enumerator order.
+constexpr std::array<std::string_view, 2> kAnimationNames = {"default", "faithful"};
+constexpr std::array<std::string_view, 3> kWindKindNames = {"disk", "whirlwind", "blast"};
+constexpr std::array<std::string_view, 2> kInterpolationNames = {"linear", "catmull-rom"};
+constexpr std::array<std::string_view, 2> kWrapNames = {"clamp", "loop"};
+
+/// An inclusive range, or (lo, hi] when `lowOpen`.
+struct Range {
+  double lo;
+  double hi;
+  bool lowOpen = false;
+};
+constexpr Range kCoordinate{-kMaxCoordinate, kMaxCoordinate};
+
+/// Reads forest values: a JsonReader plus range checks. Every read leaves `out` untouched on error.
+struct ForestReader {
+  JsonReader& r;
+
+  bool check(float v, const std::string& p, Range range) {
+    const bool ok = (range.lowOpen ? v > range.lo : v >= range.lo) && v <= range.hi;
+    if (!ok) {
+      r.error(p, "must be in " + std::string(range.lowOpen ? "(" : "[") + formatDouble(range.lo) + ", " +
+                     formatDouble(range.hi) + "], got " + formatFloat(v));
+    }
+    return ok;
+  }
+  void number(const Json& obj, const std::string& p, std::string_view key, float& out, Range range) {
+    float v = 0;
+    const Json* j = JsonReader::find(obj, key);
+    const std::string kp = jsonPointerChild(p, key);
+    if (j && r.readFloat(*j, kp, v) && check(v, kp, range)) out = v;
+  }
+  template <int N, class Vec>
+  void vector(const Json& obj, const std::string& p, std::string_view key, Vec& out, Range range) {
+    float v[N];
+    const Json* j = JsonReader::find(obj, key);
+    const std::string kp = jsonPointerChild(p, key);
+    if (!j || !r.readFloats(*j, kp, v, N)) return;
+    bool ok = true;
+    for (int i = 0; i < N; ++i) ok = check(v[i], jsonPointerIndex(kp, static_cast<std::size_t>(i)), range) && ok;
+    if (ok) {
+      for (int i = 0; i < N; ++i) out[i] = v[i];
+    }
+  }
+  void name(const Json& obj, const std::string& p, std::string_view key, std::string& out) {
+    std::string v;
+    const Json* j = JsonReader::find(obj, key);
+    const std::string kp = jsonPointerChild(p, key);
+    if (!j || !r.readString(*j, kp, v)) return;
+    if (utf8Length(v) > kMaxNameLength) {
+      r.error(kp, "must be at most " + std::to_string(kMaxNameLength) + " characters, got " + std::to_string(utf8Length(v)));
+      return;
+    }
+    out = std::move(v);
+  }
+  template <class E>
+  void enumeration(const Json& obj, const std::string& p, std::string_view key,
+                   std::span<const std::string_view> names, E& out) {
+    int v = 0;
+    if (const Json* j = JsonReader::find(obj, key); j && r.readEnum(*j, jsonPointerChild(p, key), names, v)) out = static_cast<E>(v);
+  }
+  /// The array at obj[key] if present, an array and at most `limit` long (checked before any element is read).
+  const Json* array(const Json& obj, const std::string& p, std::string_view key, std::size_t limit) {
+    const Json* j = JsonReader::find(obj, key);
+    const std::string kp = jsonPointerChild(p, key);
+    if (!j || !r.expectArray(*j, kp)) return nullptr;
+    if (j->size() > limit) {
+      r.error(kp, "must have at most " + std::to_string(limit) + " entries, got " + std::to_string(j->size()));
+      return nullptr;
+    }
+    return j;
+  }
+  /// obj[key] if present and an object.
+  const Json* object(const Json& obj, const std::string& p, std::string_view key) {
+    const Json* j = JsonReader::find(obj, key);
+    return j && r.expectObject(*j, jsonPointerChild(p, key)) ? j : nullptr;
+  }
+};
+
+void readCamera(ForestReader& fr, const Json& j, const std::string& p, Camera& c) {
+  fr.r.warnUnknown(j, p, {"target", "yaw", "pitch", "distance", "fovY"});
+  fr.vector<3>(j, p, "target", c.target, kCoordinate);
+  fr.number(j, p, "yaw", c.yaw, kCoordinate);
+  fr.number(j, p, "pitch", c.pitch, {-89, 89});
+  fr.number(j, p, "distance", c.distance, {0, kMaxCoordinate, true});
+  fr.number(j, p, "fovY", c.fovY, {5, 120});
+}
+
+void readSpeciesEntry(ForestReader& fr, const Json& j, const std::string& p, const std::string& baseDir,
+                      std::vector<LoadError>& warnings, SpeciesEntry& e) {
+  JsonReader& r = fr.r;
+  if (!r.expectObject(j, p)) return;
+  r.warnUnknown(j, p, {"id", "path", "params"});
+  if (!JsonReader::find(j, "id")) r.error(jsonPointerChild(p, "id"), "missing, expected a species id");
+  fr.name(j, p, "id", e.id);
+  if (JsonReader::find(j, "id") && e.id.empty()) r.error(jsonPointerChild(p, "id"), "must not be empty");
+
+  const Json* path = JsonReader::find(j, "path");
+  const Json* params = JsonReader::find(j, "params");
+  if (path && params) {
+    r.error(p, "has both \"path\" and \"params\", expected one of them");
+  } else if (!path && !params) {
+    r.error(p, "missing \"path\" or \"params\"");
+  } else if (params) {
+    (void)readSpeciesJson(r, *params, jsonPointerChild(p, "params"), false, e.params);
+  } else if (r.readString(*path, jsonPointerChild(p, "path"), e.path)) {
+    if (e.path.empty()) {
+      r.error(jsonPointerChild(p, "path"), "must not be empty");
+      return;
+    }
+    std::string resolved;
+    try {
+      resolved = (std::filesystem::path(baseDir) / e.path).lexically_normal().string();
+    } catch (const std::exception& ex) {
+      r.error(jsonPointerChild(p, "path"), std::string("invalid path: ") + ex.what());
+      return;
+    }
+    // The forest is where a missing file is fixed; what is wrong inside a file is reported there.
+    Expected<std::string> text = readTextFile(resolved, kMaxSpeciesFileBytes);
+    if (!text) {
+      r.error(jsonPointerChild(p, "path"), "cannot load \"" + e.path + "\" (" + resolved + "): " + text.errors()[0].message);
+      return;
+    }
+    Expected<SpeciesParams> species = parseSpecies(text.value(), resolved);
+    warnings.insert(warnings.end(), species.warnings.begin(), species.warnings.end());
+    if (!species) {
+      for (const LoadError& err : species.errors()) r.addError(err);
+      return;
+    }
+    e.params = std::move(species).value();
+  }
+}
+
+void readTree(ForestReader& fr, const Json& j, const std::string& p, const std::vector<SpeciesEntry>& species,
+              TreeInstance& t) {
+  JsonReader& r = fr.r;
+  if (!r.expectObject(j, p)) return;
+  r.warnUnknown(j, p, {"species", "seed", "position", "yaw", "scale"});
+  const std::string sp = jsonPointerChild(p, "species");
+  if (const Json* id = JsonReader::find(j, "species"); !id) {
+    r.error(sp, "missing, expected a species id");
+  } else if (std::string s; r.readString(*id, sp, s)) {
+    const auto it = std::find_if(species.begin(), species.end(), [&](const SpeciesEntry& e) { return e.id == s; });
+    if (it == species.end()) r.error(sp, "unknown species id \"" + s + "\"");
+    else t.species = static_cast<uint32_t>(it - species.begin());
+  }
+  if (const Json* seed = JsonReader::find(j, "seed")) (void)r.readUint32(*seed, jsonPointerChild(p, "seed"), t.seed);
+  fr.vector<3>(j, p, "position", t.transform.position, kCoordinate);
+  fr.number(j, p, "yaw", t.transform.yaw, kCoordinate);
+  fr.number(j, p, "scale", t.transform.scale, {0, kMaxTreeScale, true});
+}
+
+void readTrajectory(ForestReader& fr, const Json& j, const std::string& p, Trajectory& t) {
+  fr.r.warnUnknown(j, p, {"interpolation", "wrap", "speed", "keys"});
+  fr.enumeration(j, p, "interpolation", kInterpolationNames, t.interpolation);
+  fr.enumeration(j, p, "wrap", kWrapNames, t.wrap);
+  fr.number(j, p, "speed", t.speed, {0, kMaxTrajectorySpeed});
+  const Json* keys = fr.array(j, p, "keys", kMaxTrajectoryKeys);
+  if (!keys) return;
+  const std::string kp = jsonPointerChild(p, "keys");
+  t.keys.assign(keys->size(), TrajectoryKey{});
+  for (std::size_t i = 0; i < keys->size(); ++i) {
+    const Json& k = (*keys)[i];
+    const std::string ip = jsonPointerIndex(kp, i);
+    if (!fr.r.expectObject(k, ip)) continue;
+    fr.r.warnUnknown(k, ip, {"t", "center"});
+    TrajectoryKey& key = t.keys[i];
+    if (!JsonReader::find(k, "t")) fr.r.error(jsonPointerChild(ip, "t"), "missing, expected a time in s");
+    const std::size_t before = fr.r.errors().size();
+    fr.number(k, ip, "t", key.time, kCoordinate);
+    fr.vector<2>(k, ip, "center", key.center, kCoordinate);
+    if (i > 0 && fr.r.errors().size() == before && (*keys)[i - 1].is_object() && !(key.time > t.keys[i - 1].time)) {
+      fr.r.error(jsonPointerChild(ip, "t"), "keys must be sorted by time: expected more than " +
+                                                formatFloat(t.keys[i - 1].time) + ", got " + formatFloat(key.time));
+    }
+  }
+}
+
+void readWind(ForestReader& fr, const Json& j, const std::string& p, WindPrimitive& w) {
+  if (!fr.r.expectObject(j, p)) return;
+  fr.r.warnUnknown(j, p, {"name", "kind", "radius", "force", "pulsation", "phase", "edgeSoftness", "mean", "turbulence",
+                          "trajectory"});
+  fr.name(j, p, "name", w.name);
+  fr.enumeration(j, p, "kind", kWindKindNames, w.kind);
+  fr.number(j, p, "radius", w.radius, {0, kMaxWindRadius, true});
+  fr.vector<3>(j, p, "force", w.force, kCoordinate);
+  fr.number(j, p, "pulsation", w.pulsation, {0, kMaxPulsation});
+  fr.number(j, p, "phase", w.phase, kCoordinate);
+  fr.number(j, p, "edgeSoftness", w.edgeSoftness, {0, 1});
+  fr.number(j, p, "mean", w.mean, kCoordinate);
+  fr.number(j, p, "turbulence", w.turbulence, {0, kMaxTurbulence});
+  if (const Json* t = fr.object(j, p, "trajectory")) readTrajectory(fr, *t, jsonPointerChild(p, "trajectory"), w.trajectory);
+}
+
+void readGlobalWind(ForestReader& fr, const Json& j, const std::string& p, GlobalWind& g) {
+  fr.r.warnUnknown(j, p, {"enabled", "force", "gustAmplitude", "gustPulsation", "turbulence"});
+  if (const Json* e = JsonReader::find(j, "enabled")) (void)fr.r.readBool(*e, jsonPointerChild(p, "enabled"), g.enabled);
+  fr.vector<3>(j, p, "force", g.force, kCoordinate);
+  fr.number(j, p, "gustAmplitude", g.gustAmplitude, {0, kMaxTurbulence});
+  fr.number(j, p, "gustPulsation", g.gustPulsation, {0, kMaxPulsation});
+  fr.number(j, p, "turbulence", g.turbulence, {0, kMaxTurbulence});
+}
+
+Expected<ForestDesc> readForest(const Json& top, const std::string& fileName, const std::string& baseDir) {
+  JsonReader r(fileName);
+  ForestReader fr{r};
+  std::vector<LoadError> speciesWarnings;
+  ForestDesc f;
+  if (r.expectObject(top, "") && r.readHeader(top, kForestFormat, kForestVersion)) {
+    r.warnUnknown(top, "", {"format", "version", "name", "animation", "camera", "species", "trees", "winds", "globalWind"});
+    fr.name(top, "", "name", f.name);
+    fr.enumeration(top, "", "animation", kAnimationNames, f.animationMode);
+    if (const Json* c = fr.object(top, "", "camera")) readCamera(fr, *c, "/camera", f.camera);
+
+    if (const Json* species = fr.array(top, "", "species", kMaxForestSpecies)) {
+      f.species.assign(species->size(), SpeciesEntry{});
+      for (std::size_t i = 0; i < species->size(); ++i) {
+        const std::string p = jsonPointerIndex("/species", i);
+        readSpeciesEntry(fr, (*species)[i], p, baseDir, speciesWarnings, f.species[i]);
+        for (std::size_t k = 0; k < i && !f.species[i].id.empty(); ++k) {
+          if (f.species[k].id == f.species[i].id) {
+            r.error(jsonPointerChild(p, "id"), "duplicate species id \"" + f.species[i].id + "\" (also /species/" + std::to_string(k) + ")");
+            break;
+          }
+        }
+      }
+    }
+    if (const Json* trees = fr.array(top, "", "trees", kMaxTrees)) {
+      f.trees.assign(trees->size(), TreeInstance{});
+      for (std::size_t i = 0; i < trees->size(); ++i) readTree(fr, (*trees)[i], jsonPointerIndex("/trees", i), f.species, f.trees[i]);
+    }
+    if (const Json* winds = fr.array(top, "", "winds", kMaxWinds)) {
+      f.winds.assign(winds->size(), WindPrimitive{});
+      for (std::size_t i = 0; i < winds->size(); ++i) readWind(fr, (*winds)[i], jsonPointerIndex("/winds", i), f.winds[i]);
+    }
+    if (const Json* g = fr.object(top, "", "globalWind")) readGlobalWind(fr, *g, "/globalWind", f.globalWind);
+  }
+  std::vector<LoadError> warnings = r.takeWarnings();
+  warnings.insert(warnings.end(), speciesWarnings.begin(), speciesWarnings.end());
+  Expected<ForestDesc> result = r.errors().empty() ? Expected<ForestDesc>(std::move(f)) : Expected<ForestDesc>::failure(r.errors());
+  result.warnings = std::move(warnings);
+  return result;
+}
+
+Json vec3(const glm::vec3& v) { return Json::array({jsonFromFloat(v.x), jsonFromFloat(v.y), jsonFromFloat(v.z)}); }
+Json vec2(const glm::vec2& v) { return Json::array({jsonFromFloat(v.x), jsonFromFloat(v.y)}); }
+
+template <class E>
+std::string_view enumName(std::span<const std::string_view> names, E v) {
+  const auto i = static_cast<std::size_t>(v);
+  assert(i < names.size());
+  return i < names.size() ? names[i] : std::string_view{};
+}
+
+}  // namespace
+
+Expected<ForestDesc> parseForest(std::string_view text, std::string_view fileName, const std::string& baseDir) {
+  Expected<Json> doc = parseJsonText(text, fileName);
+  if (!doc) return Expected<ForestDesc>::failure(doc.errors());
+  try {
+    return readForest(doc.value(), std::string(fileName), baseDir);
+  } catch (const std::exception& e) {  // allocation failures only: every JSON access is checked
+    return Expected<ForestDesc>::failure({LoadError{std::string(fileName), "", std::string("cannot read: ") + e.what()}});
+  }
+}
+
+Expected<ForestDesc> loadForestFile(const std::string& path) {
+  Expected<std::string> text = readTextFile(path, kMaxForestFileBytes);
+  if (!text) return Expected<ForestDesc>::failure(text.errors());
+  std::string baseDir;
+  try {
+    baseDir = std::filesystem::path(path).parent_path().string();
+  } catch (const std::exception& e) {
+    return Expected<ForestDesc>::failure({LoadError{path, "", std::string("invalid path: ") + e.what()}});
+  }
+  return parseForest(text.value(), path, baseDir);
+}
+
+std::string writeForest(const ForestDesc& f) {
+  Json top = Json::object();
+  top["format"] = kForestFormat;
+  top["version"] = kForestVersion;
+  top["name"] = f.name;
+  top["animation"] = enumName(kAnimationNames, f.animationMode);
+  top["camera"] = Json::object({{"target", vec3(f.camera.target)},
+                                {"yaw", jsonFromFloat(f.camera.yaw)},
+                                {"pitch", jsonFromFloat(f.camera.pitch)},
+                                {"distance", jsonFromFloat(f.camera.distance)},
+                                {"fovY", jsonFromFloat(f.camera.fovY)}});
+  Json species = Json::array();
+  for (const SpeciesEntry& e : f.species) {
+    Json entry = Json::object({{"id", e.id}});
+    if (!e.path.empty()) entry["path"] = e.path;
+    else entry["params"] = speciesToJson(e.params, true);
+    species.push_back(std::move(entry));
+  }
+  top["species"] = std::move(species);
+  Json trees = Json::array();
+  for (const TreeInstance& t : f.trees) {
+    assert(t.species < f.species.size());
+    trees.push_back(Json::object({{"species", t.species < f.species.size() ? f.species[t.species].id : std::string()},
+                                  {"seed", t.seed},
+                                  {"position", vec3(t.transform.position)},
+                                  {"yaw", jsonFromFloat(t.transform.yaw)},
+                                  {"scale", jsonFromFloat(t.transform.scale)}}));
+  }
+  top["trees"] = std::move(trees);
+  Json winds = Json::array();
+  for (const WindPrimitive& w : f.winds) {
+    Json keys = Json::array();
+    for (const TrajectoryKey& k : w.trajectory.keys) keys.push_back(Json::object({{"t", jsonFromFloat(k.time)}, {"center", vec2(k.center)}}));
+    winds.push_back(Json::object({{"name", w.name},
+                                  {"kind", enumName(kWindKindNames, w.kind)},
+                                  {"radius", jsonFromFloat(w.radius)},
+                                  {"force", vec3(w.force)},
+                                  {"pulsation", jsonFromFloat(w.pulsation)},
+                                  {"phase", jsonFromFloat(w.phase)},
+                                  {"edgeSoftness", jsonFromFloat(w.edgeSoftness)},
+                                  {"mean", jsonFromFloat(w.mean)},
+                                  {"turbulence", jsonFromFloat(w.turbulence)},
+                                  {"trajectory", Json::object({{"interpolation", enumName(kInterpolationNames, w.trajectory.interpolation)},
+                                                               {"wrap", enumName(kWrapNames, w.trajectory.wrap)},
+                                                               {"speed", jsonFromFloat(w.trajectory.speed)},
+                                                               {"keys", std::move(keys)}})}}));
+  }
+  top["winds"] = std::move(winds);
+  const GlobalWind& g = f.globalWind;
+  top["globalWind"] = Json::object({{"enabled", g.enabled},
+                                    {"force", vec3(g.force)},
+                                    {"gustAmplitude", jsonFromFloat(g.gustAmplitude)},
+                                    {"gustPulsation", jsonFromFloat(g.gustPulsation)},
+                                    {"turbulence", jsonFromFloat(g.turbulence)}});
+  return dumpCanonicalJson(top);
+}
+
+}  // namespace seedwood::core

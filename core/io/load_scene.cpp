@@ -1,0 +1,76 @@
+#include "io/load_scene.h"
+
+#include <algorithm>
+
+#include <nlohmann/json.hpp>
+
+#include "io/atomic_file.h"
+#include "io/forest_io.h"
+#include "io/species_io.h"
+#include "skeleton/centerline.h"
+#include "skeleton/forward_kinematics.h"
+#include "skeleton/generate_skeleton.h"
+
+namespace seedwood::core {
+namespace {
+
+constexpr std::uintmax_t kMaxSceneBytes = 64u << 20;
+
+std::string stem(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  const size_t dot = name.find_last_of('.');
+  return dot == std::string::npos ? name : name.substr(0, dot);
+}
+
+}  // namespace
+
+ForestDesc singleTreeForest(const SpeciesEntry& species, uint32_t seed) {
+  ForestDesc f;
+  f.name = species.params.name;
+  f.species.push_back(species);
+  TreeInstance t;
+  t.seed = seed;
+  f.trees.push_back(t);
+
+  // Frame the tree from its rest skeleton: every branch base and tip, and the ground at its foot.
+  const Skeleton s = generateSkeleton(species.params, seed);
+  Pose pose;
+  restPose(s, pose);
+  std::vector<BranchFrame> frames;
+  forwardKinematics(s, pose, BranchFrame{}, 1.0f, frames);
+  glm::vec3 lo(0.0f), hi(0.0f);
+  for (size_t i = 0; i < s.branches.size(); ++i) {
+    const glm::vec3 tip = frames[i].origin + frames[i].rotation * centerlinePoint(s.branches[i], s.branches[i].length);
+    lo = glm::min(lo, glm::min(frames[i].origin, tip));
+    hi = glm::max(hi, glm::max(frames[i].origin, tip));
+  }
+  Camera c;
+  c.pitch = 8.0f;
+  c.yaw = 25.0f;
+  f.camera = frameBox(c, lo, hi);
+  return f;
+}
+
+Expected<Scene> loadSceneFile(const std::string& path, uint32_t seed) {
+  Expected<std::string> text = readTextFile(path, kMaxSceneBytes);
+  if (!text) return Expected<Scene>::failure(text.errors());
+  const nlohmann::json j = nlohmann::json::parse(text.value(), nullptr, /*allow_exceptions=*/false);
+  const bool isSpecies = j.is_object() && j.contains("format") && j["format"] == "seedwood.species";
+  if (isSpecies) {
+    Expected<SpeciesParams> sp = parseSpecies(text.value(), path);
+    if (!sp) return Expected<Scene>::failure(sp.errors());
+    SpeciesEntry entry{stem(path), path, std::move(sp).value()};
+    Expected<Scene> out(Scene{singleTreeForest(entry, seed), DocumentKind::Species});
+    out.warnings = sp.warnings;
+    return out;
+  }
+  // Anything else is read as a forest, whose loader reports a wrong or missing format precisely.
+  Expected<ForestDesc> forest = loadForestFile(path);
+  if (!forest) return Expected<Scene>::failure(forest.errors());
+  Expected<Scene> out(Scene{std::move(forest).value(), DocumentKind::Forest});
+  out.warnings = forest.warnings;
+  return out;
+}
+
+}  // namespace seedwood::core

@@ -1,0 +1,27 @@
+#pragma once
+/// Loads what a user points a command at: a forest file as is, or a species file as a one-tree
+/// forest (seed given, camera framing the tree). Decided by the file's "format" field.
+#include <cstdint>
+#include <string>
+
+#include "forest/forest_desc.h"
+#include "io/load_result.h"
+
+namespace seedwood::core {
+
+/// What kind of Seedwood document a file holds.
+enum class DocumentKind { Species, Forest };
+
+/// A loaded scene: the forest, and whether it came from a species file.
+struct Scene {
+  ForestDesc forest;
+  DocumentKind kind = DocumentKind::Forest;
+};
+
+/// Loads a species or forest file. A species becomes a forest of one tree with `seed`, framed.
+[[nodiscard]] Expected<Scene> loadSceneFile(const std::string& path, uint32_t seed = 1);
+
+/// The one-tree forest showing `species` with `seed`, the camera framing the tree. Pure.
+[[nodiscard]] ForestDesc singleTreeForest(const SpeciesEntry& species, uint32_t seed);
+
+}  // namespace seedwood::core

@@ -1,0 +1,32 @@
+// Frustum planes extracted from the view-projection matrix (Gribb & Hartmann 2001) and the
+// pixels-per-metre factor κ of MODEL.md §2.7.
+#include "lod/lod_view.h"
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+
+namespace seedwood::core {
+
+LodView makeLodView(const Camera& c, float widthPx, float heightPx) {
+  LodView v;
+  v.eye = cameraEye(c);
+  v.viewProjection = cameraProjection(c, widthPx / heightPx) * cameraView(c);
+  v.viewportHeightPx = heightPx;
+  v.kappa = heightPx / (2.0f * std::tan(0.5f * glm::radians(c.fovY)));
+  const glm::mat4& m = v.viewProjection;
+  auto row = [&m](int r) { return glm::vec4(m[0][r], m[1][r], m[2][r], m[3][r]); };
+  const glm::vec4 r0 = row(0), r1 = row(1), r2 = row(2), r3 = row(3);
+  const glm::vec4 raw[6] = {r3 + r0, r3 - r0, r3 + r1, r3 - r1, r3 + r2, r3 - r2};
+  for (int i = 0; i < 6; ++i) v.planes[i] = raw[i] / glm::length(glm::vec3(raw[i]));
+  return v;
+}
+
+bool sphereVisible(const LodView& v, const glm::vec3& center, float radius) {
+  bool inside = true;
+  for (const glm::vec4& p : v.planes) inside &= glm::dot(glm::vec3(p), center) + p.w >= -radius;
+  return inside;
+}
+
+}  // namespace seedwood::core

@@ -1,0 +1,100 @@
+// Geometric LOD after Di Giacomo et al. 2001 §3 ("LODs according to the size of the elements
+// projected to the screen, modulated by a global factor"), with the rules of MODEL.md §2.7:
+// projected length and diameter, smoothstep fade before a subtree is dropped, segment counts from
+// projected size and bend, and foliage thinned with its area kept. Pinning follows MODEL.md §2.6.
+#include "lod/select_lod.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+namespace seedwood::core {
+namespace {
+
+float smoothstep(float e0, float e1, float x) {
+  const float t = std::clamp((x - e0) / (e1 - e0), 0.0f, 1.0f);
+  return t * t * (3.0f - 2.0f * t);
+}
+
+// ceil(x) clamped to [lo, hi], for x ≥ 0, through an integer conversion the vectorizer handles.
+float ceilCount(float x, float lo, float hi) {
+  const float c = std::clamp(x, lo, hi);
+  const float t = static_cast<float>(static_cast<int>(c));
+  return t < c ? t + 1.0f : t;
+}
+
+}  // namespace
+
+void selectLod(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const LodView& view,
+               float factor, const LodSettings& settings, std::span<const uint8_t> mustKeep,
+               std::vector<BranchLod>& out) {
+  const size_t n = s.branches.size();
+  assert(frames.size() >= n);
+  assert(mustKeep.empty() || mustKeep.size() >= n);
+  out.resize(n);
+  const float pxPerMetre = factor * view.kappa * scale;  // G κ, with the instance scale folded in
+  const float minRadial = static_cast<float>(settings.minRadial);
+  const float maxRadial = static_cast<float>(settings.maxRadial);
+  const float maxRings = static_cast<float>(settings.maxRings);
+  const float fullPx = std::max(settings.fullPx, settings.keepPx + 1e-3f);
+
+  // Pass 1, independent per branch and branch-free: the local rules of MODEL.md §2.7. smoothstep is
+  // exactly 0 below τ_keep, so "keep iff s_l ≥ τ_keep" needs no test here.
+  for (size_t i = 0; i < n; ++i) {
+    const Branch& b = s.branches[i];
+    const BranchFrame& f = frames[i];
+    const glm::vec3 mid = f.origin + (0.5f * scale * b.length) * f.rotation[2];
+    const float invDist = 1.0f / std::max(glm::length(mid - view.eye), 1e-3f);
+    const float sl = pxPerMetre * b.length * invDist;                                   // s_l,i
+    const float sd = pxPerMetre * 0.5f * (b.baseDiameter + b.tipDiameter) * invDist;    // s_i
+    const float bend = std::fabs(b.curvature) * b.length + 4.0f * b.wobble / b.length;  // rad, arc + wobble
+    BranchLod& o = out[i];
+    o.scale = smoothstep(settings.keepPx, fullPx, sl);
+    o.radial = static_cast<uint8_t>(ceilCount(sd / settings.radialPx, minRadial, maxRadial));
+    o.rings = static_cast<uint8_t>(ceilCount(sl * bend / settings.axialPx, 1.0f, maxRings));
+    o.pinned = 0;
+    // Leaf size is read per branch below; keep the projected-size factor for it in the density slot.
+    o.leafDensity = pxPerMetre * invDist;
+  }
+  // Foliage thinning on the leaf-bearing branches, as a continuous function of the leaves' projected size.
+  for (size_t i = 0; i < n; ++i) {
+    const Branch& b = s.branches[i];
+    BranchLod& o = out[i];
+    if (b.leafCount == 0) {
+      o.leafDensity = 1.0f;
+      continue;
+    }
+    const float rel = o.leafDensity * s.leaves[b.firstLeaf].size / settings.leafFullPx;
+    o.leafDensity = std::clamp(rel * rel, settings.minLeafDensity, 1.0f);
+  }
+
+  // Pass 2, children before parents: a kept branch keeps its mother (the pinned set is ancestor-closed).
+  if (!mustKeep.empty()) {
+    for (size_t i = 0; i < n; ++i) out[i].pinned = static_cast<uint8_t>(mustKeep[i] != 0);
+    for (size_t i = n; i-- > 1;) {
+      const BranchIndex p = s.branches[i].parent;
+      if (out[i].pinned && p != kNoBranch) out[p].pinned = 1;
+    }
+  }
+
+  // Pass 3, parents first: a subtree shrinks with its root (σ_i ≤ σ_p), towards the mother's
+  // shrunken centreline, so a fading branch carries its children with it and nothing pops.
+  for (size_t i = 0; i < n; ++i) {
+    const BranchIndex p = s.branches[i].parent;
+    BranchLod& o = out[i];
+    if (p == kNoBranch) {
+      o.base = frames[i].origin;
+      if (o.pinned) o.scale = 1.0f;
+      continue;
+    }
+    const BranchLod& m = out[p];
+    o.scale = o.pinned ? 1.0f : std::min(o.scale, m.scale);
+    // Written so that a mother at full size in place gives exactly frames[i].origin (bit for bit).
+    const glm::vec3 offset = frames[i].origin - frames[p].origin;
+    o.base = frames[i].origin + (m.base - frames[p].origin) + (m.scale - 1.0f) * offset;
+  }
+}
+
+}  // namespace seedwood::core

@@ -1,0 +1,37 @@
+#pragma once
+/// Per-branch geometric LOD by projected size, modulated by the global factor G (MODEL.md §2.7).
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "lod/branch_lod.h"
+#include "lod/lod_view.h"
+#include "skeleton/forward_kinematics.h"
+#include "skeleton/skeleton.h"
+
+namespace seedwood::core {
+
+/// Thresholds of the LOD rules, in projected pixels (MODEL.md §2.7, §9 defaults).
+struct LodSettings {
+  float keepPx = 1.5f;          ///< τ_keep: a subtree is dropped when its root's projected length is below
+  float fullPx = 4.0f;          ///< τ_full: full size (σ = 1) from this projected length up
+  float radialPx = 4.0f;        ///< τ_r: projected diameter per radial segment
+  float axialPx = 2.0f;         ///< τ_a: projected length × bend (px · rad) per axial segment
+  int minRadial = 3;            ///< 3..32
+  int maxRadial = 16;           ///< minRadial..32
+  int maxRings = 8;             ///< 1..16
+  float leafFullPx = 6.0f;      ///< leaves projected at least this long keep every leaf; below, density ∝ (s/τ)²
+  float minLeafDensity = 0.02f; ///< (0, 1]: the thinnest foliage kept (its leaves grow to keep the area)
+  bool operator==(const LodSettings&) const = default;
+};
+
+/// Chooses the LOD of every branch of one posed tree into `out` (resized, capacity reused; no other
+/// allocation). `frames` come from forwardKinematics with the same `scale`; `factor` is G (> 0).
+/// `mustKeep` is empty or one flag per branch (non-zero: physical or in transition); a flagged branch
+/// and its ancestors are never dropped and keep σ = 1. Invariant: out[i].scale ≤ out[parent].scale
+/// unless i is pinned. Pure and deterministic.
+void selectLod(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const LodView& view,
+               float factor, const LodSettings& settings, std::span<const uint8_t> mustKeep,
+               std::vector<BranchLod>& out);
+
+}  // namespace seedwood::core

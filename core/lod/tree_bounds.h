@@ -1,0 +1,24 @@
+#pragma once
+/// A conservative bounding sphere of one posed tree, from its branch frames, for frustum culling.
+#include <span>
+
+#include <glm/vec3.hpp>
+
+#include "skeleton/forward_kinematics.h"
+#include "skeleton/skeleton.h"
+
+namespace seedwood::core {
+
+/// A sphere in world space.
+struct BoundingSphere {
+  glm::vec3 center{0.0f};  ///< m
+  float radius = 0;        ///< m, ≥ 0
+  bool operator==(const BoundingSphere&) const = default;
+};
+
+/// A sphere holding every branch (bark and tip cap) and leaf of the posed tree. `frames` come from
+/// forwardKinematics with the same `scale`. Pure, no trigonometry: each branch is bounded by the
+/// ball of radius (length + wobble + diameter + largest leaf) around its base point.
+[[nodiscard]] BoundingSphere treeBounds(const Skeleton& s, std::span<const BranchFrame> frames, float scale);
+
+}  // namespace seedwood::core

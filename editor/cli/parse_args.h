@@ -1,0 +1,26 @@
+#pragma once
+/// Shared CLI11 glue for the subcommands: parse, print help or the usage error, map to exit codes.
+#include <optional>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/command_line.h"
+
+namespace seedwood::editor {
+
+/// Parses argv (argv[0] = subcommand) into `app`. Returns an exit code when the command should stop
+/// here (help printed: 0; usage error printed: 2), or nothing to go on.
+[[nodiscard]] inline std::optional<int> parseArgs(CLI::App& app, int argc, char** argv) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    app.exit(e);
+    return kExitOk;
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kExitUsage;
+  }
+  return std::nullopt;
+}
+
+}  // namespace seedwood::editor

@@ -1,0 +1,82 @@
+// seedwood render FILE -o OUT.png: a species (one tree, framed) or a forest, rendered offscreen
+// through OSMesa by the same renderer the editor draws with.
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "cli/commands.h"
+#include "cli/parse_args.h"
+#include "io/load_scene.h"
+#include "mesh/build_mesh.h"
+#include "render/render_to_png.h"
+#include "skeleton/forward_kinematics.h"
+#include "skeleton/generate_skeleton.h"
+
+namespace seedwood::editor {
+namespace {
+
+/// Every tree of the forest in its rest pose, at full detail.
+void buildRestMesh(const core::ForestDesc& forest, core::Mesh& out) {
+  core::Skeleton skeleton;
+  core::Pose pose;
+  std::vector<core::BranchFrame> frames;
+  for (const core::TreeInstance& t : forest.trees) {
+    core::generateSkeleton(forest.species[t.species].params, t.seed, skeleton);
+    core::restPose(skeleton, pose);
+    core::forwardKinematics(skeleton, pose, core::instanceFrame(t.transform), t.transform.scale, frames);
+    core::buildMesh(skeleton, frames, t.transform.scale, core::MeshDetail{}, out);
+  }
+}
+
+}  // namespace
+
+int runRenderCommand(int argc, char** argv) {
+  CLI::App app("Render a species (one tree, framed) or a forest to a PNG, headless (OSMesa).", "seedwood render");
+  std::string file, output;
+  int width = 1280, height = 720;
+  uint32_t seed = 1;
+  std::vector<float> orbit, target;
+  float fov = 0;
+  bool noShadows = false;
+  app.add_option("FILE", file, "species or forest JSON file")->required();
+  app.add_option("-o,--output", output, "PNG file to write")->required();
+  app.add_option("--width", width, "image width in pixels")->check(CLI::Range(16, 8192))->capture_default_str();
+  app.add_option("--height", height, "image height in pixels")->check(CLI::Range(16, 8192))->capture_default_str();
+  app.add_option("--seed", seed, "seed of the tree when FILE is a species")->capture_default_str();
+  app.add_option("--camera", orbit, "orbit camera: YAW,PITCH,DISTANCE (degrees, degrees, metres)")
+      ->delimiter(',')->expected(3);
+  app.add_option("--target", target, "point looked at: X,Y,Z (metres)")->delimiter(',')->expected(3);
+  app.add_option("--fov", fov, "vertical field of view, degrees")->check(CLI::Range(5.0f, 120.0f));
+  app.add_flag("--no-shadows", noShadows, "disable sun shadows");
+  if (auto code = parseArgs(app, argc, argv)) return *code;
+
+  const auto scene = core::loadSceneFile(file, seed);
+  if (!scene) {
+    std::fputs(core::formatErrors(scene.errors()).c_str(), stderr);
+    return kExitInvalidInput;
+  }
+  const core::ForestDesc& forest = scene.value().forest;
+  core::Camera cam = forest.camera;
+  if (orbit.size() == 3) {
+    cam.yaw = orbit[0];
+    cam.pitch = orbit[1];
+    cam.distance = orbit[2];
+  }
+  if (target.size() == 3) cam.target = {target[0], target[1], target[2]};
+  if (fov > 0) cam.fovY = fov;
+
+  core::Mesh mesh;
+  buildRestMesh(forest, mesh);
+  RenderSettings settings;
+  settings.shadows = !noShadows;
+  std::string error;
+  if (!renderToPng(mesh, cam, settings, width, height, output, &error)) {
+    std::fprintf(stderr, "seedwood render: %s\n", error.c_str());
+    return kExitInvalidInput;
+  }
+  std::printf("%s: %zu trees, %zu triangles -> %s\n", file.c_str(), forest.trees.size(), mesh.triangleCount(),
+              output.c_str());
+  return kExitOk;
+}
+
+}  // namespace seedwood::editor

@@ -1,0 +1,78 @@
+#pragma once
+#include <cstddef>
+#include <span>
+#include <string>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include "forest/camera.h"
+#include "mesh/mesh.h"
+#include "render/gl.h"
+#include "render/line_vertex.h"
+#include "render/render_settings.h"
+
+namespace seedwood::editor {
+
+/// What the last draw() did, for overlays and tests.
+struct RenderStats {
+  size_t triangles = 0;          ///< bark + leaf triangles drawn
+  size_t vertices = 0;           ///< bark + leaf vertices uploaded
+  size_t uploadedBytes = 0;      ///< vertex + index bytes sent this frame
+  float shadowRadius = 0.0f;     ///< m, radius the shadow map covered (0 when shadows were off)
+};
+
+/// Draws tree meshes with sky, ground, sun shadows and debug lines into the currently bound framebuffer.
+/// Owns its GL objects; needs one context, current for every call. Not copyable.
+class Renderer {
+ public:
+  Renderer() = default;
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+  ~Renderer();  ///< calls shutdown(); the context must still be current if init() succeeded
+
+  /// Compiles the shaders and creates buffers. Precondition: a GL 3.3 core context is current and glad is
+  /// loaded. Returns false with `*error` set (shader log) on failure; then nothing is left allocated.
+  [[nodiscard]] bool init(std::string* error);
+  /// Uploads `mesh` (rebuilt every frame by design: buffers are orphaned by an invalidating map and only ever grow) and draws the
+  /// frame into the bound draw framebuffer, viewport width x height pixels. `lines` are pairs of segment ends.
+  /// GL state afterwards: depth test, culling and blending off, the same framebuffer bound.
+  void draw(const core::Mesh& mesh, const core::Camera& cam, int width, int height, const RenderSettings& s,
+            std::span<const LineVertex> lines = {});
+  /// Frees every GL object. Safe to call twice or without init().
+  void shutdown();
+
+  /// Statistics of the last draw().
+  [[nodiscard]] const RenderStats& stats() const { return stats_; }
+
+ private:
+  /// A vertex + index buffer pair with its VAO; capacities only grow.
+  struct GpuMesh {
+    GLuint vao = 0, vbo = 0, ibo = 0;
+    size_t vboCapacity = 0, iboCapacity = 0;  ///< bytes
+    GLsizei indexCount = 0;
+  };
+
+  void uploadPart(GpuMesh& gpu, const core::MeshPart& part);
+  void uploadLines(std::span<const LineVertex> lines);
+  bool ensureShadowMap(int size);
+  /// Light view-projection covering the shadow casters; returns the covered radius in m.
+  float fitShadow(const core::Mesh& mesh, const core::Camera& cam, const RenderSettings& s, glm::mat4& lightViewProj);
+  void drawShadowPass(const glm::mat4& lightViewProj);
+  void setSceneUniforms(GLuint program, const glm::mat4& viewProj, const glm::vec3& eye, const RenderSettings& s,
+                        const glm::mat4& lightViewProj, bool shadowsOn, float shadowTexelWorld);
+
+  bool initialized_ = false;
+  GLuint skyProgram_ = 0, groundProgram_ = 0, barkProgram_ = 0, leafProgram_ = 0;
+  GLuint shadowBarkProgram_ = 0, shadowLeafProgram_ = 0, lineProgram_ = 0;
+  GpuMesh bark_, leaves_;
+  GLuint lineVao_ = 0, lineVbo_ = 0;
+  size_t lineCapacity_ = 0;  ///< bytes
+  GLsizei lineVertexCount_ = 0;
+  GLuint emptyVao_ = 0;      ///< core profile needs a VAO bound even for attribute-less draws
+  GLuint shadowFbo_ = 0, shadowTexture_ = 0;
+  int shadowSize_ = 0;
+  RenderStats stats_;
+};
+
+}  // namespace seedwood::editor

@@ -1,0 +1,250 @@
+// MODEL.md §7 E4 (hybrid tree: continuity of both switches, consistent forcing) and E5 (grab with wind).
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include <glm/glm.hpp>
+#include <gtest/gtest.h>
+
+#include "forest/forest.h"
+#include "skeleton/centerline.h"
+
+namespace seedwood::core {
+namespace {
+
+/// The 53-branch test tree of MODEL.md checks/sim.py: no noise, no taper, no leaves.
+SpeciesParams modelTree() {
+  SpeciesParams s;
+  s.name = "model-test";
+  s.levels = 3;
+  s.trunkLength = 6;
+  s.trunkDiameter = 0.30f;
+  s.taper = 1;
+  s.noiseAmplitude = 0;
+  s.wobble = 0;
+  s.leavesPerBranch = 0;
+  const float children[] = {4, 3, 3}, length[] = {0.5f, 0.4f, 0.4167f}, radius[] = {0.3333f, 0.35f, 0.343f},
+              angle[] = {50, 40, 35};
+  for (int l = 0; l < 3; ++l) {
+    LevelParams& p = s.level[l];
+    p.children = children[l];
+    p.childrenVar = 0;
+    p.lengthRatio = length[l];
+    p.radiusRatio = radius[l];
+    p.angle = angle[l];
+    p.angleVar = 0;
+    p.rollVar = 0;
+    p.insertMin = 0.55f;
+    p.insertMax = 0.95f;
+  }
+  return s;
+}
+
+ForestDesc windyTree(AnimationMode mode, glm::vec3 force) {
+  ForestDesc d;
+  d.species.push_back(SpeciesEntry{"t", "", modelTree()});
+  d.trees.push_back(TreeInstance{0, 1, Transform{}});
+  WindPrimitive w;
+  w.radius = 40;
+  w.force = force;
+  w.pulsation = std::numbers::pi_v<float>;
+  d.winds.push_back(w);
+  d.animationMode = mode;
+  d.camera.distance = 10;
+  return d;
+}
+
+constexpr TreeId kTree{0};
+
+float maxAbsDiff(const Pose& a, const Pose& b) {
+  float m = 0;
+  for (size_t i = 0; i < a.theta.size(); ++i) {
+    m = std::max(m, std::max(std::fabs(a.theta[i] - b.theta[i]), std::fabs(a.phi[i] - b.phi[i])));
+  }
+  return m;
+}
+
+}  // namespace
+
+// E4: with the consistent forcing (§6.6) a physical tree follows the procedural one.
+TEST(Hybrid, DefaultModePhysicalFollowsProceduralWithin2e3) {
+  for (Integrator integ : {Integrator::Implicit, Integrator::Symplectic}) {
+    ForestSettings phys;
+    phys.physicalDepth = kDepthCount;
+    phys.params.integrator = integ;
+    Forest a(windyTree(AnimationMode::Default, {0.825f, 0.3f, 0}), phys);
+    Forest b(windyTree(AnimationMode::Default, {0.825f, 0.3f, 0}));
+    float worst = 0, amplitude = 0;
+    const double dt = 1.0 / 60.0;
+    for (int k = 0; k <= 600; ++k) {
+      a.update(k * dt, k ? dt : 0.0, a.desc().camera);
+      b.update(k * dt, k ? dt : 0.0, b.desc().camera);
+      worst = std::max(worst, maxAbsDiff(a.pose(kTree), b.pose(kTree)));
+      Pose rest;
+      restPose(b.skeleton(kTree), rest);
+      amplitude = std::max(amplitude, maxAbsDiff(b.pose(kTree), rest));
+    }
+    std::printf("integrator %d: max |q_phys - q_proc| over 10 s = %.3g rad (procedural amplitude %.3g)\n",
+                static_cast<int>(integ), worst, amplitude);
+    EXPECT_LT(worst, 2e-3f);
+    EXPECT_EQ(a.physicalStore().size(), a.skeleton(kTree).branches.size());
+  }
+}
+
+// E4: procedural→physical is instantaneous with the same angle and velocity; physical→procedural
+// blends with smoothstep within the §6.4 bound, reversibly, and frees the records at the end.
+TEST(Hybrid, SwitchesAreContinuousAndReversible) {
+  for (AnimationMode mode : {AnimationMode::Faithful, AnimationMode::Default}) {
+    const glm::vec3 force = mode == AnimationMode::Faithful ? glm::vec3(0.05f, 0.02f, 0) : glm::vec3(0.825f, 0.3f, 0);
+    Forest f(windyTree(mode, force));
+    Forest twin(windyTree(mode, force));  // always procedural
+    const double dt = 1.0 / 60.0;
+    const float T_B = f.settings().params.blendTime;
+    const Skeleton& s = f.skeleton(kTree);
+    const size_t n = s.branches.size();
+    Pose prev, twinPrev;
+    float maxSwitchJump = 0, maxBlendRatio = 0;
+    int frame = 0;
+    auto step = [&](int physicalDepth) {
+      f.settings().physicalDepth = physicalDepth;
+      f.update(frame * dt, frame ? dt : 0.0, f.desc().camera);
+      twin.update(frame * dt, frame ? dt : 0.0, twin.desc().camera);
+      ++frame;
+    };
+    for (int k = 0; k < 90; ++k) step(0);
+    prev = f.pose(kTree);
+    twinPrev = twin.pose(kTree);
+    // Procedural → physical.
+    step(kDepthCount);
+    EXPECT_EQ(f.pose(kTree), twin.pose(kTree)) << "θ̄ = θ̃ exactly at the switch";
+    EXPECT_EQ(f.physicalStore().size(), n);
+    float procRate = 0;
+    for (size_t i = 0; i < n; ++i) {
+      procRate = std::max(procRate, std::fabs(twin.pose(kTree).theta[i] - twinPrev.theta[i]));
+      procRate = std::max(procRate, std::fabs(twin.pose(kTree).phi[i] - twinPrev.phi[i]));
+    }
+    prev = f.pose(kTree);
+    twinPrev = twin.pose(kTree);
+    step(kDepthCount);
+    // The first physical frame moves within 2 max|θ̃̇| Δt. In faithful mode the acceleration jump of stiff
+    // twigs (spring against a large uniform-force deviation, MODEL.md W10) exceeds it: checked up to depth 1.
+    const int checkedDepth = mode == AnimationMode::Faithful ? 1 : kDepthCount;
+    float first = 0, firstAll = 0;
+    for (size_t i = 0; i < n; ++i) {
+      const float c = std::max(std::fabs(f.pose(kTree).theta[i] - prev.theta[i]), std::fabs(f.pose(kTree).phi[i] - prev.phi[i]));
+      firstAll = std::max(firstAll, c);
+      if (s.branches[i].depth <= checkedDepth) first = std::max(first, c);
+    }
+    EXPECT_LE(first, 2.0f * procRate * 1.05f + 1e-6f) << "first physical frame within 2 max|θ̃̇| Δt";
+    maxSwitchJump = firstAll;
+    for (int k = 0; k < 120; ++k) step(kDepthCount);
+
+    // Physical → procedural, reversed at u ≈ 0.5, then completed.
+    for (int k = 0; k < 400; ++k) {
+      const int depth = (k >= 45 && k < 70) ? kDepthCount : 0;
+      const Pose before = f.pose(kTree);
+      const Pose twinBefore = twin.pose(kTree);
+      std::vector<PhysicalRecord> records(n);
+      for (size_t i = 0; i < n; ++i) {
+        const PhysicalRecord* r = f.physicalStore().find(PhysicalKey{0, s.branches[i].id});
+        if (r != nullptr) records[i] = *r;
+      }
+      const bool hadRecords = f.physicalStore().size() == n;
+      step(depth);
+      if (!hadRecords) continue;
+      for (size_t i = 0; i < n; ++i) {
+        const Branch& b = s.branches[i];
+        const float rest[2] = {restTheta(b), b.phi0};
+        (void)rest;
+        const float bar[2] = {records[i].first, records[i].second};
+        const float barRate[2] = {records[i].firstRate, records[i].secondRate};
+        const float tilde[2] = {twinBefore.theta[i], twinBefore.phi[i]};
+        const float tildeNow[2] = {twin.pose(kTree).theta[i], twin.pose(kTree).phi[i]};
+        const float shown[2] = {before.theta[i], before.phi[i]};
+        const float now[2] = {f.pose(kTree).theta[i], f.pose(kTree).phi[i]};
+        for (int a = 0; a < 2; ++a) {
+          const float bound = std::fabs(barRate[a]) * static_cast<float>(dt) + std::fabs(tildeNow[a] - tilde[a]) +
+                              std::fabs(bar[a] - tilde[a]) * 1.5f * static_cast<float>(dt) / T_B;
+          const float change = std::fabs(now[a] - shown[a]);
+          ASSERT_LE(change, 1.1f * bound + 1e-5f) << "frame " << k << " branch " << i;
+          if (bound > 1e-5f) maxBlendRatio = std::max(maxBlendRatio, change / bound);
+        }
+      }
+    }
+    EXPECT_EQ(f.physicalStore().size(), 0u) << "records freed after the blend";
+    EXPECT_EQ(f.pose(kTree), twin.pose(kTree)) << "back to procedural exactly";
+    std::printf("mode %d: first physical frame change %.3g rad (all depths) (2 max|q~'| dt = %.3g); blend change / bound max %.3f\n",
+                static_cast<int>(mode), maxSwitchJump, 2 * procRate, maxBlendRatio);
+  }
+}
+
+// E5: the user pulls a branch while the wind blows; the physical LOD covers its depth; after release the
+// tree settles, blends back and the records are freed.
+TEST(Hybrid, GrabbedBranchFollowsThePullAndReleaseFreesRecords) {
+  for (AnimationMode mode : {AnimationMode::Default, AnimationMode::Faithful}) {
+    const glm::vec3 force = mode == AnimationMode::Faithful ? glm::vec3(0.05f, 0, 0) : glm::vec3(0.825f, 0, 0);
+    Forest f(windyTree(mode, force));
+    const Skeleton& s = f.skeleton(kTree);
+    const double dt = 1.0 / 60.0;
+    int frame = 0;
+    auto update = [&] {
+      f.update(frame * dt, frame ? dt : 0.0, f.desc().camera);
+      ++frame;
+    };
+    for (int k = 0; k < 30; ++k) update();
+    BranchIndex g = kNoBranch;  // a depth-2 branch
+    for (BranchIndex i = 0; i < s.branches.size(); ++i) {
+      if (s.branches[i].depth == 2) {
+        g = i;
+        break;
+      }
+    }
+    ASSERT_NE(g, kNoBranch);
+    const Branch& gb = s.branches[g];
+    auto tipOf = [&](BranchIndex i) {
+      const BranchFrame& fr = f.frames(kTree)[i];
+      return fr.origin + fr.rotation * centerlinePoint(s.branches[i], s.branches[i].length);
+    };
+    const glm::vec3 tip0 = tipOf(g);
+    const glm::vec3 target = tip0 + glm::vec3(0, 1.0f, 0);  // pull 1 m to the right (+y)
+    ASSERT_TRUE(f.grab(kTree, g, target));
+    float startDistance = glm::length(tipOf(g) - target);
+    Pose prevPose = f.pose(kTree);
+    float procMotion = 0;
+    for (int k = 0; k < 180; ++k) {
+      update();
+      for (size_t i = 0; i < s.branches.size(); ++i) {
+        const BranchMode m = f.branchMode(kTree, static_cast<BranchIndex>(i));
+        if (s.branches[i].depth <= gb.depth) ASSERT_EQ(m, BranchMode::Physical);
+        else ASSERT_EQ(m, BranchMode::Procedural);
+        if (s.branches[i].depth > gb.depth) {
+          procMotion = std::max(procMotion, std::fabs(f.pose(kTree).phi[i] - prevPose.phi[i]));
+        }
+      }
+      prevPose = f.pose(kTree);
+    }
+    const float endDistance = glm::length(tipOf(g) - target);
+    const float moved = glm::dot(tipOf(g) - tip0, glm::vec3(0, 1, 0));
+    std::printf("mode %d: grabbed tip distance to target %.3f -> %.3f m, moved %.3f m towards the pull; records %zu\n",
+                static_cast<int>(mode), startDistance, endDistance, moved, f.physicalStore().size());
+    EXPECT_LT(endDistance, 0.8f * startDistance);
+    EXPECT_GT(moved, 0.2f);
+    EXPECT_GT(procMotion, 0.0f) << "the wind still moves the procedural levels";
+    size_t expected = 0;
+    for (const Branch& b : s.branches) expected += b.depth <= gb.depth ? 1 : 0;
+    EXPECT_EQ(f.physicalStore().size(), expected);
+
+    f.release();
+    int frames = 0;
+    while (f.physicalStore().size() > 0 && frames < 60 * 60) {
+      update();
+      ++frames;
+    }
+    std::printf("mode %d: records freed %.2f s after release\n", static_cast<int>(mode), frames * dt);
+    EXPECT_EQ(f.physicalStore().size(), 0u);
+    EXPECT_EQ(f.animation(kTree).grab, GrabPhase::None);
+    EXPECT_FALSE(f.grabbedTree().has_value());
+  }
+}
+
+}  // namespace seedwood::core

@@ -1,0 +1,363 @@
+// Tests for core/lod: the paper's claims for geometric LOD (Di Giacomo et al. 2001 §3, MODEL.md §2.7):
+// complexity held near a target by the global factor, continuous geometry, culling, pinning, and
+// no heap allocation per frame once the buffers are warm.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <new>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <gtest/gtest.h>
+
+#include "forest/forest_desc.h"
+#include "lod/lod_budget.h"
+#include "lod/lod_view.h"
+#include "lod/select_lod.h"
+#include "lod/tree_bounds.h"
+#include "mesh/build_mesh.h"
+#include "skeleton/generate_skeleton.h"
+#include "test_species.h"
+
+// Counting allocator for the whole test binary: forwards to malloc/free and counts only while enabled.
+namespace {
+bool gCountAllocations = false;
+size_t gAllocations = 0;
+void* countedAlloc(std::size_t n) {
+  if (gCountAllocations) ++gAllocations;
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+}  // namespace
+void* operator new(std::size_t n) { return countedAlloc(n); }
+void* operator new[](std::size_t n) { return countedAlloc(n); }
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
+  if (gCountAllocations) ++gAllocations;
+  return std::malloc(n == 0 ? 1 : n);
+}
+void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
+  if (gCountAllocations) ++gAllocations;
+  return std::malloc(n == 0 ? 1 : n);
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
+
+namespace seedwood::core {
+namespace {
+
+constexpr float kWidth = 1280, kHeight = 720;
+
+/// A test forest: 6 × 6 trees of two species on a 10 m grid, rebuilt from seeds every frame, with
+/// every per-frame buffer owned here and reused.
+struct Forest {
+  std::vector<SpeciesParams> species{test::naturalSpecies(), test::regularSpecies()};
+  std::vector<TreeInstance> trees;
+  std::vector<Skeleton> skeletons;
+  std::vector<Pose> poses;
+  std::vector<std::vector<BranchFrame>> frames;
+  std::vector<std::vector<BranchLod>> lods;
+  std::vector<uint8_t> visible;
+  Mesh mesh;
+  LodSettings settings;
+
+  Forest() {
+    for (int y = 0; y < 6; ++y) {
+      for (int x = 0; x < 6; ++x) {
+        TreeInstance t;
+        t.species = static_cast<uint32_t>((x + y) % 2);
+        t.seed = static_cast<uint32_t>(1 + x + 6 * y);
+        t.transform.position = glm::vec3(10.0f * static_cast<float>(x), 10.0f * static_cast<float>(y), 0.0f);
+        t.transform.yaw = 37.0f * static_cast<float>(x + 6 * y);
+        trees.push_back(t);
+      }
+    }
+    skeletons.resize(trees.size());
+    poses.resize(trees.size());
+    frames.resize(trees.size());
+    lods.resize(trees.size());
+    visible.resize(trees.size());
+  }
+
+  /// One frame of the runtime: seeds → skeleton → rest pose → frames → cull → LOD → mesh.
+  /// Returns the triangle count.
+  size_t draw(const Camera& cam, float factor, std::span<const uint8_t> mustKeepTree0 = {}) {
+    const LodView view = makeLodView(cam, kWidth, kHeight);
+    mesh.clear();
+    for (size_t i = 0; i < trees.size(); ++i) {
+      const TreeInstance& t = trees[i];
+      generateSkeleton(species[t.species], t.seed, skeletons[i]);
+      restPose(skeletons[i], poses[i]);
+      forwardKinematics(skeletons[i], poses[i], instanceFrame(t.transform), t.transform.scale, frames[i]);
+      const BoundingSphere bounds = treeBounds(skeletons[i], frames[i], t.transform.scale);
+      visible[i] = sphereVisible(view, bounds.center, bounds.radius);
+      if (!visible[i]) continue;
+      selectLod(skeletons[i], frames[i], t.transform.scale, view, factor, settings,
+                i == 0 ? mustKeepTree0 : std::span<const uint8_t>{}, lods[i]);
+      buildMesh(skeletons[i], frames[i], t.transform.scale, lods[i], mesh);
+    }
+    return mesh.triangleCount();
+  }
+};
+
+/// Frame k of a scripted walk: the orbit target crosses the forest diagonally at 0.5 m per frame,
+/// looking along the walk, 18 m behind the target.
+Camera walkCamera(int k) {
+  Camera c;
+  const float u = 0.5f * static_cast<float>(k);
+  c.target = glm::vec3(-5.0f + 0.7071f * u, -5.0f + 0.7071f * u, 3.0f);
+  c.yaw = 45.0f;
+  c.pitch = 10.0f;
+  c.distance = 18.0f;
+  return c;
+}
+
+double relativeError(size_t c, size_t target) {
+  return std::fabs(static_cast<double>(c) / static_cast<double>(target) - 1.0);
+}
+
+}  // namespace
+
+TEST(LodBudget, ConvergesWithinFiveFramesOnAStaticViewAndHoldsDuringAWalk) {
+  Forest forest;
+  // The target is a third of what G = 1 draws, so the loop has real work to do from G_0 = 1.
+  const size_t atOne = forest.draw(walkCamera(0), 1.0f);
+  LodBudget budget;
+  budget.targetTriangles = atOne / 3;
+  size_t c = atOne;
+  for (int frame = 1; frame <= 5; ++frame) c = forest.draw(walkCamera(0), budget.update(c));
+  EXPECT_LT(relativeError(c, budget.targetTriangles), 0.10) << "G " << budget.factor << " C " << c;
+  double worst = 0;
+  for (int k = 1; k <= 80; ++k) {
+    c = forest.draw(walkCamera(k), budget.update(c));
+    worst = std::max(worst, relativeError(c, budget.targetTriangles));
+  }
+  EXPECT_LT(worst, 0.10);
+}
+
+TEST(LodBudget, FactorStaysInItsRangeAndTheDeadBandHolds) {
+  LodBudget b;
+  b.targetTriangles = 1000;
+  EXPECT_EQ(b.update(1010), 1.0f);  // inside the 2 % dead band
+  for (int i = 0; i < 50; ++i) b.update(1);
+  EXPECT_EQ(b.factor, b.maxFactor);
+  for (int i = 0; i < 50; ++i) b.update(1000000000);
+  EXPECT_EQ(b.factor, b.minFactor);
+  // Nothing drawn: open up, by at most maxStep per frame.
+  EXPECT_FLOAT_EQ(b.update(0), b.maxStep * b.minFactor);
+}
+
+TEST(LodBudget, FaithfulConstantGammaApproachesTheTargetWithoutOvershoot) {
+  Forest forest;
+  LodBudget budget;
+  budget.adaptiveGamma = false;
+  const size_t atOne = forest.draw(walkCamera(0), 1.0f);
+  budget.targetTriangles = atOne / 2;
+  size_t c = atOne;
+  double last = static_cast<double>(c) / static_cast<double>(budget.targetTriangles);
+  for (int frame = 1; frame <= 60; ++frame) {
+    c = forest.draw(walkCamera(0), budget.update(c));
+    const double r = static_cast<double>(c) / static_cast<double>(budget.targetTriangles);
+    EXPECT_LE(r, last + 1e-9) << frame;
+    EXPECT_GT(r, 0.9) << frame;
+    last = r;
+  }
+  EXPECT_LT(relativeError(c, budget.targetTriangles), 0.10);
+}
+
+TEST(Lod, SmallCameraStepChangesEveryBranchContinuously) {
+  Forest a, b;
+  const Camera c0 = walkCamera(20);
+  for (float step : {0.01f, 0.001f}) {
+    Camera c1 = c0;
+    c1.target.x += step;
+    const size_t t0 = a.draw(c0, 0.2f), t1 = b.draw(c1, 0.2f);  // a G at which many branches fade
+    ASSERT_EQ(a.visible, b.visible) << "the step must not move a tree across the frustum edge";
+    float maxScaleJump = 0, maxBaseJump = 0;
+    size_t fading = 0;
+    for (size_t i = 0; i < a.trees.size(); ++i) {
+      if (!a.visible[i]) continue;
+      for (size_t j = 0; j < a.lods[i].size(); ++j) {
+        const BranchLod& p = a.lods[i][j];
+        const BranchLod& q = b.lods[i][j];
+        maxScaleJump = std::max(maxScaleJump, std::fabs(p.scale - q.scale));
+        maxBaseJump = std::max(maxBaseJump, glm::length(p.base - q.base));
+        fading += (p.scale > 0.0f && p.scale < 1.0f) ? 1 : 0;
+      }
+    }
+    EXPECT_GT(fading, 10u) << "the view should hold branches in their fade band";
+    // σ is Lipschitz in the camera position: a jump would not shrink with the step.
+    EXPECT_LT(maxScaleJump, 2.0f * step) << "step " << step;
+    EXPECT_LT(maxBaseJump, 2.0f * step) << "step " << step;
+    EXPECT_LT(relativeError(t1, t0), 0.01) << "step " << step;
+  }
+}
+
+TEST(Lod, GlobalFactorChangesScalesContinuously) {
+  Forest a, b;
+  a.draw(walkCamera(10), 0.2f);
+  b.draw(walkCamera(10), 0.2002f);
+  float maxScaleJump = 0;
+  for (size_t i = 0; i < a.trees.size(); ++i) {
+    for (size_t j = 0; a.visible[i] && j < a.lods[i].size(); ++j) {
+      maxScaleJump = std::max(maxScaleJump, std::fabs(a.lods[i][j].scale - b.lods[i][j].scale));
+    }
+  }
+  EXPECT_LT(maxScaleJump, 0.01f);
+}
+
+TEST(Lod, FarTreeGetsFarFewerTrianglesThanNearOne) {
+  const Skeleton s = generateSkeleton(test::naturalSpecies(), 3);
+  Pose pose;
+  restPose(s, pose);
+  auto trianglesAt = [&](float distance) {
+    Camera c;
+    c.target = glm::vec3(0, 0, 4);
+    c.distance = distance;
+    c.farPlane = 5000;
+    std::vector<BranchFrame> frames;
+    forwardKinematics(s, pose, BranchFrame{}, 1.0f, frames);
+    std::vector<BranchLod> lod;
+    selectLod(s, frames, 1.0f, makeLodView(c, kWidth, kHeight), 1.0f, LodSettings{}, {}, lod);
+    Mesh m;
+    buildMesh(s, frames, 1.0f, lod, m);
+    return m.triangleCount();
+  };
+  const size_t near = trianglesAt(15), far = trianglesAt(150), farther = trianglesAt(800);
+  const size_t veryFar = trianglesAt(10000);
+  // At 150 m most branches sit at their 3-segment floor; from about 300 m the twigs fade, then go.
+  EXPECT_LT(far * 3, near) << near << " " << far;
+  EXPECT_LT(farther * 10, near) << near << " " << farther;
+  EXPECT_EQ(veryFar, 0u);
+}
+
+TEST(Lod, FrustumCullingDropsTreesBehindTheCameraAndKeepsTreesInFront) {
+  Camera c;  // yaw 30: looks along (sin 30°, cos 30°) on the ground
+  c.target = glm::vec3(0, 0, 2);
+  c.pitch = 0;
+  const LodView v = makeLodView(c, kWidth, kHeight);
+  const glm::vec3 forward(std::sin(glm::radians(30.0f)), std::cos(glm::radians(30.0f)), 0.0f);
+  EXPECT_TRUE(sphereVisible(v, c.target, 1.0f));
+  EXPECT_TRUE(sphereVisible(v, v.eye + 50.0f * forward, 5.0f));
+  EXPECT_FALSE(sphereVisible(v, v.eye - 10.0f * forward, 5.0f));
+  EXPECT_FALSE(sphereVisible(v, v.eye - 200.0f * forward, 50.0f));
+  EXPECT_TRUE(sphereVisible(v, v.eye - 3.0f * forward, 5.0f));  // the eye is inside the sphere
+  EXPECT_FALSE(sphereVisible(v, v.eye + 3000.0f * forward, 5.0f));  // beyond the far plane
+  EXPECT_NEAR(v.kappa, kHeight / (2.0f * std::tan(glm::radians(22.5f))), 1e-3f);
+
+  // Trees behind the camera of the walk are culled, and they draw nothing.
+  Forest forest;
+  Camera walk = walkCamera(100);  // eye at about (18, 18): the first row is behind it
+  forest.draw(walk, 1.0f);
+  EXPECT_FALSE(forest.visible[0]);
+  EXPECT_TRUE(forest.visible[35]);
+}
+
+TEST(Lod, BoundsHoldEveryVertexOfTheTree) {
+  const Skeleton s = generateSkeleton(test::naturalSpecies(), 5);
+  Pose pose;
+  restPose(s, pose);
+  std::vector<BranchFrame> frames;
+  Transform t;
+  t.position = glm::vec3(3, -2, 0);
+  t.yaw = 40;
+  t.scale = 1.7f;
+  forwardKinematics(s, pose, instanceFrame(t), t.scale, frames);
+  Mesh m;
+  buildMesh(s, frames, t.scale, MeshDetail{}, m);
+  const BoundingSphere b = treeBounds(s, frames, t.scale);
+  for (const MeshPart* part : {&m.bark, &m.leaves}) {
+    for (const MeshVertex& v : part->vertices) ASSERT_LE(glm::length(v.position - b.center), b.radius);
+  }
+}
+
+TEST(Lod, MustKeepBranchesAndTheirAncestorsAreNeverDropped) {
+  const Skeleton s = generateSkeleton(test::naturalSpecies(), 2);
+  Pose pose;
+  restPose(s, pose);
+  std::vector<BranchFrame> frames;
+  forwardKinematics(s, pose, BranchFrame{}, 1.0f, frames);
+  Camera far;
+  far.distance = 1500;
+  far.farPlane = 5000;
+  std::vector<uint8_t> keep(s.branches.size(), 0);
+  const BranchIndex twig = static_cast<BranchIndex>(s.branches.size() - 1);  // a deepest branch
+  keep[twig] = 1;
+  std::vector<BranchLod> lod;
+  selectLod(s, frames, 1.0f, makeLodView(far, kWidth, kHeight), 0.01f, LodSettings{}, keep, lod);
+  std::vector<uint8_t> chain(s.branches.size(), 0);
+  for (BranchIndex i = twig; i != kNoBranch; i = s.branches[i].parent) chain[i] = 1;
+  for (size_t i = 0; i < s.branches.size(); ++i) {
+    if (chain[i]) {
+      EXPECT_EQ(lod[i].scale, 1.0f) << i;
+      EXPECT_EQ(lod[i].pinned, 1) << i;
+    } else {
+      EXPECT_EQ(lod[i].scale, 0.0f) << i;  // that far, everything else goes
+    }
+  }
+  Mesh m;
+  buildMesh(s, frames, 1.0f, lod, m);
+  EXPECT_GT(m.bark.indices.size(), 0u);
+}
+
+TEST(Lod, LargeFactorKeepsEverythingAtFullDetail) {
+  Forest forest;
+  forest.draw(walkCamera(0), 1e4f);
+  for (size_t i = 0; i < forest.trees.size(); ++i) {
+    if (!forest.visible[i]) continue;
+    const Skeleton& s = forest.skeletons[i];
+    for (size_t j = 0; j < s.branches.size(); ++j) {
+      const BranchLod& l = forest.lods[i][j];
+      ASSERT_EQ(l.scale, 1.0f);
+      ASSERT_EQ(l.leafDensity, 1.0f);
+      ASSERT_EQ(l.radial, forest.settings.maxRadial);
+      ASSERT_EQ(l.base, forest.frames[i][j].origin);  // bit for bit: nothing moved
+    }
+  }
+}
+
+TEST(Lod, ChildrenOfAFadingBranchShrinkWithItAndStayAttached) {
+  Forest forest;
+  forest.draw(walkCamera(30), 0.1f);
+  size_t checked = 0;
+  for (size_t i = 0; i < forest.trees.size(); ++i) {
+    if (!forest.visible[i]) continue;
+    const Skeleton& s = forest.skeletons[i];
+    const auto& f = forest.frames[i];
+    const auto& lod = forest.lods[i];
+    for (size_t j = 1; j < s.branches.size(); ++j) {
+      const BranchIndex p = s.branches[j].parent;
+      EXPECT_LE(lod[j].scale, lod[p].scale);
+      // The base sits on the mother's centreline scaled by σ_p about her own (moved) base.
+      const glm::vec3 want = lod[p].base + lod[p].scale * (f[j].origin - f[p].origin);
+      EXPECT_LT(glm::length(lod[j].base - want), 1e-4f);
+      checked += lod[p].scale > 0.0f && lod[p].scale < 1.0f;
+    }
+  }
+  EXPECT_GT(checked, 0u);
+}
+
+TEST(Lod, NoHeapAllocationPerFrameAfterWarmUp) {
+  Forest forest;
+  LodBudget budget;
+  budget.targetTriangles = 60000;
+  size_t c = 0;
+  for (int k = 0; k < 20; ++k) c = forest.draw(walkCamera(k), budget.update(c));
+  // A runtime reserves head-room once; the measured frames then fit the warm buffers.
+  forest.mesh.bark.vertices.reserve(2 * forest.mesh.bark.vertices.capacity());
+  forest.mesh.bark.indices.reserve(2 * forest.mesh.bark.indices.capacity());
+  forest.mesh.leaves.vertices.reserve(2 * forest.mesh.leaves.vertices.capacity());
+  forest.mesh.leaves.indices.reserve(2 * forest.mesh.leaves.indices.capacity());
+  gAllocations = 0;
+  gCountAllocations = true;
+  for (int k = 20; k < 25; ++k) c = forest.draw(walkCamera(k), budget.update(c));
+  gCountAllocations = false;
+  EXPECT_EQ(gAllocations, 0u);
+  EXPECT_GT(c, 0u);
+}
+
+}  // namespace seedwood::core
