@@ -24,7 +24,6 @@ endif()
 
 add_library(seedwood_glad STATIC ${SEEDWOOD_GLAD_DIR}/src/gl.c)
 target_include_directories(seedwood_glad SYSTEM PUBLIC ${SEEDWOOD_GLAD_DIR}/include)
-target_link_libraries(seedwood_glad PUBLIC ${CMAKE_DL_LIBS})
 
 # --- Our own build of ImGui's OpenGL3 backend, loading GL through glad (the archive's copy goes through GLX).
 set(SEEDWOOD_IMGUI_GL3_SOURCE /usr/share/doc/libimgui-dev/examples/backends/imgui_impl_opengl3.cpp)

@@ -15,9 +15,34 @@ add_executable(seedwood_core_tests
   core/lod_test.cpp
   core/validate_test.cpp
   core/io_test.cpp
+  core/preset_test.cpp
 )
 target_link_libraries(seedwood_core_tests PRIVATE seedwood_core GTest::gtest_main seedwood_warnings)
 target_compile_definitions(seedwood_core_tests PRIVATE
   SEEDWOOD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SEEDWOOD_PRESETS_DIR="${PROJECT_SOURCE_DIR}/presets")
 gtest_discover_tests(seedwood_core_tests DISCOVERY_TIMEOUT 60)
+
+# Micro-benchmarks (Google Benchmark): built by default, never run by ctest (timings are not tests).
+# Run: <build>/tests/seedwood_microbench
+find_package(benchmark REQUIRED)
+add_executable(seedwood_microbench
+  bench/pipeline_bench.cpp
+  bench/memcpy_bench.cpp
+)
+target_link_libraries(seedwood_microbench PRIVATE seedwood_core benchmark::benchmark_main seedwood_warnings)
+
+# Render and command-line tests need the editor library (OSMesa); skipped in core-only builds.
+if(TARGET seedwood_editor_lib)
+  add_executable(seedwood_editor_tests
+    editor/render_test.cpp
+    editor/cli_test.cpp
+  )
+  target_link_libraries(seedwood_editor_tests PRIVATE seedwood_editor_lib GTest::gtest_main seedwood_warnings)
+  target_compile_definitions(seedwood_editor_tests PRIVATE
+    SEEDWOOD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SEEDWOOD_PRESETS_DIR="${PROJECT_SOURCE_DIR}/presets"
+    SEEDWOOD_EXE="$<TARGET_FILE:seedwood>")
+  add_dependencies(seedwood_editor_tests seedwood)
+  gtest_discover_tests(seedwood_editor_tests DISCOVERY_TIMEOUT 60)
+endif()

@@ -90,11 +90,14 @@ TreeAnimationResult animateTree(const TreeAnimationInput& in, TreeAnimation& st,
     anyMobile = anyMobile || st.lod.alpha[d] > 0.0f;
   }
   if (!anyRecord && physicalDepth == 0 && (!anyMobile || coverage <= 0.0f)) {
-    restPose(s, out);
+    if (!st.poseAtRest || out.theta.size() != n) restPose(s, out);  // a still tree costs nothing per frame
+    st.poseAtRest = true;
     result.atRest = true;
     st.grab = st.grab == GrabPhase::Releasing ? GrabPhase::None : st.grab;
     return result;
   }
+
+  st.poseAtRest = false;
 
   // Procedural motion at the frame time (display, and the start of new physical records).
   sc.motion.resize(n);

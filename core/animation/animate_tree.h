@@ -43,6 +43,7 @@ struct TreeAnimation {
   double releaseTime = 0;                       ///< s
   double physicsTime = 0;                       ///< time of the physical state, s
   bool started = false;                         ///< false until the first frame
+  bool poseAtRest = false;                      ///< the last pose written was the rest pose
   bool operator==(const TreeAnimation&) const = default;
 };
 

@@ -170,7 +170,11 @@ void Forest::release() {
 ForestState Forest::saveState() const {
   ForestState s;
   s.trees.reserve(trees_.size());
-  for (const TreeRuntime& t : trees_) s.trees.push_back(t.animation);
+  s.poses.reserve(trees_.size());
+  for (const TreeRuntime& t : trees_) {
+    s.trees.push_back(t.animation);
+    s.poses.push_back(t.pose);
+  }
   s.records = store_.entries();
   s.lastTime = lastTime_;
   return s;
@@ -179,6 +183,12 @@ ForestState Forest::saveState() const {
 void Forest::restoreState(const ForestState& state) {
   for (size_t i = 0; i < trees_.size() && i < state.trees.size(); ++i) {
     trees_[i].animation = state.trees[i];
+    if (i < state.poses.size() && state.poses[i].theta.size() == trees_[i].skeleton.branches.size()) {
+      trees_[i].pose = state.poses[i];
+    } else {
+      trees_[i].animation.poseAtRest = false;  // the next update rewrites the pose
+    }
+    updateFrames(trees_[i]);
     trees_[i].framesAtRest = false;
   }
   store_.restore(state.records);

@@ -46,6 +46,7 @@ struct ForestSettings {
 /// Everything a Forest changes while it runs, for save / restore (bitwise round trip).
 struct ForestState {
   std::vector<TreeAnimation> trees;
+  std::vector<Pose> poses;
   std::vector<PhysicalEntry> records;
   double lastTime = 0;
 };

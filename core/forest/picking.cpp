@@ -1,5 +1,5 @@
-// Ray picking against straight capsules from each branch's base to its tip (the curved centreline is
-// approximated by its chord; the minimum radius absorbs the difference for thin branches).
+// Ray picking against capsules along each branch's centreline: one from base to tip for a straight
+// branch, a few chained ones for a curved or wobbling branch.
 #include "forest/picking.h"
 
 #include <algorithm>
@@ -12,6 +12,8 @@
 
 namespace seedwood::core {
 namespace {
+
+constexpr int kCurvedPieces = 4;  // capsules per curved branch
 
 /// Closest approach between the ray o + t d (t ≥ 0, |d| = 1) and the segment [a, b]: ray parameter,
 /// segment point and distance.
@@ -52,12 +54,18 @@ std::optional<PickHit> pickBranch(const Forest& forest, const Ray& ray, float mi
     const float scale = forest.scale(id);
     for (BranchIndex i = 0; i < s.branches.size(); ++i) {
       const Branch& b = s.branches[i];
-      const glm::vec3 tip = frames[i].origin + scale * (frames[i].rotation * centerlinePoint(b, b.length));
-      const Approach ap = closestApproach(ray, frames[i].origin, tip);
       const float radius = std::max(minRadius, 0.5f * scale * b.baseDiameter);
-      if (ap.distance > radius || ap.t >= bestT) continue;
-      bestT = ap.t;
-      best = PickHit{id, i, ap.point, ap.t};
+      const int pieces = (b.curvature == 0.0f && b.wobble == 0.0f) ? 1 : kCurvedPieces;
+      glm::vec3 a = frames[i].origin;
+      for (int k = 1; k <= pieces; ++k) {
+        const float along = b.length * static_cast<float>(k) / static_cast<float>(pieces);
+        const glm::vec3 next = frames[i].origin + scale * (frames[i].rotation * centerlinePoint(b, along));
+        const Approach ap = closestApproach(ray, a, next);
+        a = next;
+        if (ap.distance > radius || ap.t >= bestT) continue;
+        bestT = ap.t;
+        best = PickHit{id, i, ap.point, ap.t};
+      }
     }
   }
   return best;

@@ -18,13 +18,6 @@ float smoothstep(float e0, float e1, float x) {
   return t * t * (3.0f - 2.0f * t);
 }
 
-// ceil(x) clamped to [lo, hi], for x ≥ 0, through an integer conversion the vectorizer handles.
-float ceilCount(float x, float lo, float hi) {
-  const float c = std::clamp(x, lo, hi);
-  const float t = static_cast<float>(static_cast<int>(c));
-  return t < c ? t + 1.0f : t;
-}
-
 }  // namespace
 
 void selectLod(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const LodView& view,
@@ -40,39 +33,31 @@ void selectLod(const Skeleton& s, std::span<const BranchFrame> frames, float sca
   const float maxRings = static_cast<float>(settings.maxRings);
   const float fullPx = std::max(settings.fullPx, settings.keepPx + 1e-3f);
 
-  // Pass 1, independent per branch and branch-free: the local rules of MODEL.md §2.7. smoothstep is
-  // exactly 0 below τ_keep, so "keep iff s_l ≥ τ_keep" needs no test here.
+  // Pass 1, independent per branch: the local rules of MODEL.md §2.7. smoothstep is exactly 0 at and
+  // below τ_keep, so "keep iff s_l ≥ τ_keep" and "fade before dropping" are one expression.
   for (size_t i = 0; i < n; ++i) {
     const Branch& b = s.branches[i];
     const BranchFrame& f = frames[i];
     const glm::vec3 mid = f.origin + (0.5f * scale * b.length) * f.rotation[2];
-    const float invDist = 1.0f / std::max(glm::length(mid - view.eye), 1e-3f);
-    const float sl = pxPerMetre * b.length * invDist;                                   // s_l,i
-    const float sd = pxPerMetre * 0.5f * (b.baseDiameter + b.tipDiameter) * invDist;    // s_i
+    const float pxAtBranch = pxPerMetre / std::max(glm::length(mid - view.eye), 1e-3f);
+    const float sl = pxAtBranch * b.length;                                             // s_l,i
+    const float sd = pxAtBranch * 0.5f * (b.baseDiameter + b.tipDiameter);              // s_i
     const float bend = std::fabs(b.curvature) * b.length + 4.0f * b.wobble / b.length;  // rad, arc + wobble
     BranchLod& o = out[i];
     o.scale = smoothstep(settings.keepPx, fullPx, sl);
-    o.radial = static_cast<uint8_t>(ceilCount(sd / settings.radialPx, minRadial, maxRadial));
-    o.rings = static_cast<uint8_t>(ceilCount(sl * bend / settings.axialPx, 1.0f, maxRings));
-    o.pinned = 0;
-    // Leaf size is read per branch below; keep the projected-size factor for it in the density slot.
-    o.leafDensity = pxPerMetre * invDist;
-  }
-  // Foliage thinning on the leaf-bearing branches, as a continuous function of the leaves' projected size.
-  for (size_t i = 0; i < n; ++i) {
-    const Branch& b = s.branches[i];
-    BranchLod& o = out[i];
-    if (b.leafCount == 0) {
-      o.leafDensity = 1.0f;
-      continue;
+    o.radial = static_cast<uint8_t>(std::clamp(std::ceil(sd / settings.radialPx), minRadial, maxRadial));
+    o.rings = static_cast<uint8_t>(std::clamp(std::ceil(sl * bend / settings.axialPx), 1.0f, maxRings));
+    o.leafDensity = 1.0f;
+    if (b.leafCount > 0) {
+      // Density ∝ (projected leaf size)²: kept leaves then grow to about leafFullPx on screen.
+      const float rel = pxAtBranch * s.leaves[b.firstLeaf].size / settings.leafFullPx;
+      o.leafDensity = std::clamp(rel * rel, settings.minLeafDensity, 1.0f);
     }
-    const float rel = o.leafDensity * s.leaves[b.firstLeaf].size / settings.leafFullPx;
-    o.leafDensity = std::clamp(rel * rel, settings.minLeafDensity, 1.0f);
+    o.pinned = mustKeep.empty() ? 0 : static_cast<uint8_t>(mustKeep[i] != 0);
   }
 
   // Pass 2, children before parents: a kept branch keeps its mother (the pinned set is ancestor-closed).
   if (!mustKeep.empty()) {
-    for (size_t i = 0; i < n; ++i) out[i].pinned = static_cast<uint8_t>(mustKeep[i] != 0);
     for (size_t i = n; i-- > 1;) {
       const BranchIndex p = s.branches[i].parent;
       if (out[i].pinned && p != kNoBranch) out[p].pinned = 1;

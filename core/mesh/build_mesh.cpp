@@ -102,14 +102,15 @@ void appendBranch(const Branch& b, const BranchFrame& f, float scale, int radial
   }
 }
 
-void appendLeaf(const Leaf& leaf, const Branch& b, const BranchFrame& f, float scale, float droop, float grow,
+// `droop` is (cos, sin) of the tree's leaf droop, computed once per tree.
+void appendLeaf(const Leaf& leaf, const Branch& b, const BranchFrame& f, float scale, glm::vec2 droop, float grow,
                 MeshPart& out) {
   const glm::vec3 p = f.origin + scale * (f.rotation * centerlinePoint(b, leaf.along));
   const glm::mat3 frame = f.rotation * centerlineRotation(b, leaf.along);
   const glm::vec3 t = frame[2];
   const glm::vec3 radial = frame[0] * std::cos(leaf.azimuth) + frame[1] * std::sin(leaf.azimuth);
   glm::vec3 dir = std::cos(leaf.pitch) * t + std::sin(leaf.pitch) * radial;
-  dir = glm::normalize(std::cos(droop) * dir + std::sin(droop) * glm::vec3(0.0f, 0.0f, -1.0f) + 1e-6f * radial);
+  dir = glm::normalize(droop.x * dir + droop.y * glm::vec3(0.0f, 0.0f, -1.0f) + 1e-6f * radial);
   glm::vec3 side = glm::cross(dir, t);
   const float sideLen = glm::length(side);
   side = sideLen > 1e-4f ? side / sideLen : frame[0];
@@ -130,6 +131,7 @@ void appendLeaf(const Leaf& leaf, const Branch& b, const BranchFrame& f, float s
 
 void buildMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, std::span<const BranchLod> lod,
                Mesh& out) {
+  const glm::vec2 droop(std::cos(s.leafDroop), std::sin(s.leafDroop));
   for (size_t i = 0; i < s.branches.size(); ++i) {
     const BranchLod& l = lod[i];
     if (l.scale <= 0.0f) continue;
@@ -147,7 +149,7 @@ void buildMesh(const Skeleton& s, std::span<const BranchFrame> frames, float sca
     for (uint32_t j = b.firstLeaf; j < b.firstLeaf + b.leafCount; ++j) {
       const float w = std::min((t - leafKey(j)) / kLeafFade, 1.0f);
       if (w <= 0.0f) continue;
-      appendLeaf(s.leaves[j], b, f, sc, s.leafDroop, grow * w, out.leaves);
+      appendLeaf(s.leaves[j], b, f, sc, droop, grow * w, out.leaves);
     }
   }
 }
@@ -167,11 +169,12 @@ void buildMesh(const Skeleton& s, std::span<const BranchFrame> frames, float sca
   }
   const float density = std::clamp(detail.leafDensity, 1e-3f, 1.0f);
   const float grow = 1.0f / std::sqrt(density);  // keep the total leaf area
+  const glm::vec2 droop(std::cos(s.leafDroop), std::sin(s.leafDroop));
   for (size_t j = 0; j < s.leaves.size(); ++j) {
     // Low-discrepancy thinning: the kept set only grows as density rises, so leaves never swap.
     if (leafKey(j) >= density) continue;
     const Leaf& leaf = s.leaves[j];
-    appendLeaf(leaf, s.branches[leaf.branch], frames[leaf.branch], scale, s.leafDroop, grow, out.leaves);
+    appendLeaf(leaf, s.branches[leaf.branch], frames[leaf.branch], scale, droop, grow, out.leaves);
   }
 }
 

@@ -12,11 +12,11 @@ struct RenderSettings {
   float exposure = 1.0f;                      ///< multiplier before tone mapping
   bool shadows = true;                        ///< directional sun shadow map
   int shadowMapSize = 2048;                   ///< texels per side, in [256, 8192]
-  float shadowRadius = 0.0f;                  ///< m; 0 fits the shadow to the mesh bounds, > 0 covers this radius around the camera target
+  float shadowRadius = 0.0f;                  ///< m; 0 fits the mesh bounds, > 0: this radius around cam.target
   glm::vec3 skyZenith{0.06f, 0.18f, 0.56f};   ///< sky colour straight up
   glm::vec3 skyHorizon{0.56f, 0.64f, 0.76f};  ///< sky colour at the horizon; also the fog colour
   glm::vec3 groundColor{0.075f, 0.12f, 0.03f}; ///< albedo of the grass
-  float fogDistance = 600.0f;                 ///< m, distance at which fog reaches 63 %; the ground disk ends at 2.5x this
+  float fogDistance = 600.0f;                 ///< m, fog reaches 63 % here; the ground disk ends at 2.5x this
   float leafTranslucency = 0.55f;             ///< share of sunlight passing through a leaf lit from behind, in [0, 1]
   bool drawGround = true;                     ///< ground disk at z = 0
   bool drawSky = true;                        ///< sky gradient behind everything (else clears to skyHorizon)

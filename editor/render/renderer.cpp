@@ -20,14 +20,15 @@ namespace {
 /// Points the VAO's attributes 0..3 at a MeshVertex buffer bound to GL_ARRAY_BUFFER.
 void setMeshVertexLayout() {
   constexpr GLsizei kStride = sizeof(core::MeshVertex);
+  const auto offset = [](size_t bytes) { return reinterpret_cast<const void*>(bytes); };
   glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, kStride, reinterpret_cast<const void*>(offsetof(core::MeshVertex, position)));
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, kStride, offset(offsetof(core::MeshVertex, position)));
   glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, kStride, reinterpret_cast<const void*>(offsetof(core::MeshVertex, normal)));
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, kStride, offset(offsetof(core::MeshVertex, normal)));
   glEnableVertexAttribArray(2);
-  glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, kStride, reinterpret_cast<const void*>(offsetof(core::MeshVertex, uv)));
+  glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, kStride, offset(offsetof(core::MeshVertex, uv)));
   glEnableVertexAttribArray(3);
-  glVertexAttribPointer(3, 4, GL_UNSIGNED_BYTE, GL_TRUE, kStride, reinterpret_cast<const void*>(offsetof(core::MeshVertex, color)));
+  glVertexAttribPointer(3, 4, GL_UNSIGNED_BYTE, GL_TRUE, kStride, offset(offsetof(core::MeshVertex, color)));
 }
 
 /// Refills the buffer bound to `target` with `bytes` from `data`, orphaning its old contents: the mapping
@@ -40,7 +41,8 @@ void streamBuffer(GLenum target, size_t bytes, const void* data, size_t& capacit
     capacity = std::max(bytes, capacity + capacity / 2);
     glBufferData(target, static_cast<GLsizeiptr>(capacity), nullptr, GL_DYNAMIC_DRAW);
   }
-  void* mapped = glMapBufferRange(target, 0, static_cast<GLsizeiptr>(bytes), GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT);
+  void* mapped =
+      glMapBufferRange(target, 0, static_cast<GLsizeiptr>(bytes), GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT);
   if (mapped != nullptr) {
     std::memcpy(mapped, data, bytes);
     if (glUnmapBuffer(target) == GL_TRUE) return;
@@ -131,9 +133,11 @@ bool Renderer::init(std::string* error) {
   glBindVertexArray(lineVao_);
   glBindBuffer(GL_ARRAY_BUFFER, lineVbo_);
   glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(LineVertex), reinterpret_cast<const void*>(offsetof(LineVertex, position)));
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(LineVertex),
+                        reinterpret_cast<const void*>(offsetof(LineVertex, position)));
   glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(LineVertex), reinterpret_cast<const void*>(offsetof(LineVertex, color)));
+  glVertexAttribPointer(1, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(LineVertex),
+                        reinterpret_cast<const void*>(offsetof(LineVertex, color)));
   glGenVertexArrays(1, &emptyVao_);
   glBindVertexArray(0);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
@@ -244,7 +248,8 @@ float Renderer::fitShadow(const core::Mesh& mesh, const core::Camera& cam, const
   const float groundReach = (std::max(center.z, 0.0f) + radius) / std::max(toSun.z, 0.1f);
   const float nearDistance = -c.z - radius;
   const float farDistance = -c.z + radius + groundReach;
-  lightViewProj = glm::ortho(c.x - radius, c.x + radius, c.y - radius, c.y + radius, nearDistance, farDistance) * rotation;
+  lightViewProj =
+      glm::ortho(c.x - radius, c.x + radius, c.y - radius, c.y + radius, nearDistance, farDistance) * rotation;
   return radius;
 }
 

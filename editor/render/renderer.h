@@ -34,8 +34,9 @@ class Renderer {
   /// Compiles the shaders and creates buffers. Precondition: a GL 3.3 core context is current and glad is
   /// loaded. Returns false with `*error` set (shader log) on failure; then nothing is left allocated.
   [[nodiscard]] bool init(std::string* error);
-  /// Uploads `mesh` (rebuilt every frame by design: buffers are orphaned by an invalidating map and only ever grow) and draws the
-  /// frame into the bound draw framebuffer, viewport width x height pixels. `lines` are pairs of segment ends.
+  /// Uploads `mesh` (rebuilt every frame by design: buffers are orphaned by an invalidating map and only ever
+  /// grow) and draws the frame into the bound draw framebuffer, viewport width x height pixels. `lines` are
+  /// pairs of segment ends.
   /// GL state afterwards: depth test, culling and blending off, the same framebuffer bound.
   void draw(const core::Mesh& mesh, const core::Camera& cam, int width, int height, const RenderSettings& s,
             std::span<const LineVertex> lines = {});

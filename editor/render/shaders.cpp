@@ -73,7 +73,8 @@ vec3 skyRadiance(vec3 dir) {
 // Hemispheric ambient: sky light from above, light bounced off the ground from below.
 vec3 ambientLight(vec3 n) {
   vec3 skyLight = 1.4 * mix(uSkyHorizon, uSkyZenith, 0.4);
-  vec3 groundLight = 1.5 * uGroundColor * (uSunRadiance * max(uSunDir.z, 0.0) + skyLight);
+  vec3 bounce = mix(uGroundColor, vec3(dot(uGroundColor, vec3(1.0 / 3.0))), 0.5);   // half desaturated
+  vec3 groundLight = 1.5 * bounce * (uSunRadiance * max(uSunDir.z, 0.0) + skyLight);
   return mix(groundLight, skyLight, 0.5 + 0.5 * n.z);
 }
 )glsl";
@@ -258,7 +259,8 @@ void main() {
   vec3 diffuse = uSunRadiance * max(ndl, 0.0);
   // Light through the leaf: yellower, strongest when looking towards the sun.
   float forward = pow(max(dot(-v, uSunDir), 0.0), 3.0);
-  vec3 transmitted = uSunRadiance * max(-ndl, 0.0) * uTranslucency * (0.45 + 1.2 * forward) * vec3(1.0, 1.1, 0.55);
+  vec3 transmitted = uSunRadiance * max(-ndl, 0.0) * uTranslucency * (0.45 + 1.2 * forward)
+                   * vec3(1.0, 1.1, 0.55);
   vec3 h = normalize(uSunDir + v);
   float sheen = 0.04 * pow(max(dot(n, h), 0.0), 24.0) * step(0.0, ndl);
   vec3 radiance = albedo * ((diffuse + transmitted) * shadow + ambientLight(n) * 0.85)
@@ -311,7 +313,7 @@ void main() {
   vec3 dir = normalize(far.xyz / far.w - uCameraPos);
   vec3 radiance = skyRadiance(dir);
   float mu = dot(dir, uSunDir);
-  radiance += uSunRadiance * 6.0 * smoothstep(0.99984, 0.99992, mu);  // the disk, ~1.5 degrees wide: larger than life, readable
+  radiance += uSunRadiance * 6.0 * smoothstep(0.99984, 0.99992, mu);  // disk ~1.5 degrees wide (3x real)
   // A little dither against banding in the smooth gradient.
   radiance *= 1.0 + (hash12(gl_FragCoord.xy) - 0.5) / 255.0;
   fragColor = displayColor(radiance, 1.0);

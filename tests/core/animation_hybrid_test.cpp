@@ -215,8 +215,11 @@ TEST(Hybrid, GrabbedBranchFollowsThePullAndReleaseFreesRecords) {
       update();
       for (size_t i = 0; i < s.branches.size(); ++i) {
         const BranchMode m = f.branchMode(kTree, static_cast<BranchIndex>(i));
-        if (s.branches[i].depth <= gb.depth) ASSERT_EQ(m, BranchMode::Physical);
-        else ASSERT_EQ(m, BranchMode::Procedural);
+        if (s.branches[i].depth <= gb.depth) {
+          ASSERT_EQ(m, BranchMode::Physical);
+        } else {
+          ASSERT_EQ(m, BranchMode::Procedural);
+        }
         if (s.branches[i].depth > gb.depth) {
           procMotion = std::max(procMotion, std::fabs(f.pose(kTree).phi[i] - prevPose.phi[i]));
         }

@@ -124,7 +124,9 @@ TEST(Physics, FullyPhysicalTreeReturnsToRestAfterAGust) {
     ASSERT_TRUE(std::isfinite(d.peak));
     ASSERT_GE(d.windowPeaks.size(), 8u);
     for (size_t k = 1; k < d.windowPeaks.size(); ++k) {
-      if (d.windowPeaks[k - 1] > 1e-5f) EXPECT_LT(d.windowPeaks[k], d.windowPeaks[k - 1]) << "window " << k;
+      if (d.windowPeaks[k - 1] > 1e-5f) {
+        EXPECT_LT(d.windowPeaks[k], d.windowPeaks[k - 1]) << "window " << k;
+      }
     }
     ASSERT_GT(d.belowFrom, 0.0);
     EXPECT_LT(d.belowFrom - 5.0, 30.0);

@@ -85,7 +85,7 @@ struct Forest {
 
   /// One frame of the runtime: seeds → skeleton → rest pose → frames → cull → LOD → mesh.
   /// Returns the triangle count.
-  size_t draw(const Camera& cam, float factor, std::span<const uint8_t> mustKeepTree0 = {}) {
+  size_t draw(const Camera& cam, float factor) {
     const LodView view = makeLodView(cam, kWidth, kHeight);
     mesh.clear();
     for (size_t i = 0; i < trees.size(); ++i) {
@@ -96,8 +96,7 @@ struct Forest {
       const BoundingSphere bounds = treeBounds(skeletons[i], frames[i], t.transform.scale);
       visible[i] = sphereVisible(view, bounds.center, bounds.radius);
       if (!visible[i]) continue;
-      selectLod(skeletons[i], frames[i], t.transform.scale, view, factor, settings,
-                i == 0 ? mustKeepTree0 : std::span<const uint8_t>{}, lods[i]);
+      selectLod(skeletons[i], frames[i], t.transform.scale, view, factor, settings, {}, lods[i]);
       buildMesh(skeletons[i], frames[i], t.transform.scale, lods[i], mesh);
     }
     return mesh.triangleCount();

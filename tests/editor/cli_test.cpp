@@ -1,0 +1,107 @@
+// The `seedwood` executable as a user runs it: exit codes, messages, files written.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+struct Outcome {
+  int code = -1;
+  std::string out;
+};
+
+/// Runs seedwood with `args` (shell-quoted by the caller), stdout and stderr together.
+Outcome seedwood(const std::string& args) {
+  Outcome r;
+  const std::string cmd = std::string("'") + SEEDWOOD_EXE + "' " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string preset(const std::string& rel) { return std::string(SEEDWOOD_PRESETS_DIR) + "/" + rel; }
+
+std::filesystem::path tempDir() {
+  auto dir = std::filesystem::temp_directory_path() / ("seedwood_cli_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+}  // namespace
+
+TEST(Cli, UnknownCommandIsAUsageError) {
+  const Outcome r = seedwood("frobnicate");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("unknown command"), std::string::npos);
+}
+
+TEST(Cli, MissingArgumentIsAUsageError) { EXPECT_EQ(seedwood("render").code, 2); }
+
+TEST(Cli, ValidateAcceptsEveryPreset) {
+  std::string args = "validate";
+  for (const auto& e : std::filesystem::recursive_directory_iterator(SEEDWOOD_PRESETS_DIR))
+    if (e.path().extension() == ".json") args += " '" + e.path().string() + "'";
+  const Outcome r = seedwood(args);
+  EXPECT_EQ(r.code, 0) << r.out;
+}
+
+TEST(Cli, ValidatePrintsFilePointerAndMessageAndExitsOne) {
+  const auto dir = tempDir();
+  const auto bad = dir / "bad.json";
+  std::ofstream(bad) << R"({"format": "seedwood.species", "version": 1, "trunk": {"length": -3}})";
+  const Outcome r = seedwood("validate '" + bad.string() + "'");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.out.find(bad.string() + ": /trunk/length: "), std::string::npos) << r.out;
+}
+
+TEST(Cli, InfoJsonReportsCountsSizesAndHashes) {
+  const Outcome r = seedwood("info '" + preset("species/oak.json") + "' --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["kind"], "species");
+  EXPECT_LE(j["species"][0]["binaryBytes"].get<int>(), 1024);
+  EXPECT_GT(j["trees"][0]["branches"].get<int>(), 50);
+  EXPECT_EQ(j["trees"][0]["skeletonHash"].get<std::string>().size(), 16u);
+  // Same seed, same hash: a second run agrees bit for bit.
+  const auto again = nlohmann::json::parse(seedwood("info '" + preset("species/oak.json") + "' --json").out);
+  EXPECT_EQ(again["trees"][0]["skeletonHash"], j["trees"][0]["skeletonHash"]);
+  const auto other = nlohmann::json::parse(seedwood("info '" + preset("species/oak.json") + "' --json --seed 2").out);
+  EXPECT_NE(other["trees"][0]["skeletonHash"], j["trees"][0]["skeletonHash"]);
+}
+
+TEST(Cli, RenderWritesAPng) {
+  const auto out = tempDir() / "oak.png";
+  const Outcome r = seedwood("render '" + preset("species/oak.json") + "' -o '" + out.string() + "' --width 160 --height 120");
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::ifstream f(out, std::ios::binary);
+  char sig[8] = {};
+  f.read(sig, 8);
+  EXPECT_EQ(std::string(sig + 1, 3), "PNG");
+}
+
+TEST(Cli, RenderOfABadFileFailsWithoutWriting) {
+  const auto dir = tempDir();
+  const auto bad = dir / "truncated.json";
+  std::ofstream(bad) << R"({"format": "seedwood.species", "vers)";
+  const auto out = dir / "never.png";
+  const Outcome r = seedwood("render '" + bad.string() + "' -o '" + out.string() + "'");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.out.find(bad.string()), std::string::npos) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(Cli, FormatCheckPassesOnShippedPresets) {
+  const Outcome r = seedwood("fmt --check '" + preset("species/oak.json") + "' '" + preset("forests/grove.json") + "'");
+  EXPECT_EQ(r.code, 0) << r.out;
+}
