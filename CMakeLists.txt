@@ -15,6 +15,11 @@ option(SEEDWOOD_BUILD_TESTS "Build the GoogleTest suites and benchmarks" ON)
 # Every target of ours gets the same warnings.
 add_library(seedwood_warnings INTERFACE)
 target_compile_options(seedwood_warnings INTERFACE -Wall -Wextra -Wpedantic)
+# GCC 12 reports false -Wrestrict positives inside libstdc++'s std::string concatenation at -O2
+# (GCC bug 105329); they point at <bits/char_traits.h>, not at our code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(seedwood_warnings INTERFACE -Wno-restrict)
+endif()
 
 find_package(glm REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)

@@ -5,6 +5,9 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 add_library(seedwood_widgets STATIC
   edit_result.cpp
   species_panel.cpp
+  tree_editor.cpp
+  wind_editor.cpp
+  map_view.cpp
 )
 add_library(seedwood::widgets ALIAS seedwood_widgets)
 target_include_directories(seedwood_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -13,12 +13,25 @@
 namespace seedwood::widgets {
 namespace {
 
-void helpTooltip(const core::FieldInfo& info) {
+const ImVec4 kErrorColor{0.95f, 0.42f, 0.36f, 1.0f};
+
+void helpTooltip(const core::FieldInfo& info, const core::Problem* problem) {
   if (!ImGui::IsItemHovered()) return;
   ImGui::BeginTooltip();
+  ImGui::PushTextWrapPos(ImGui::GetFontSize() * 24.0f);
   ImGui::TextUnformatted(info.help.data(), info.help.data() + info.help.size());
-  ImGui::TextDisabled("%s  [%g, %g]", std::string(info.unit).c_str(), info.min, info.max);
+  ImGui::PopTextWrapPos();
+  ImGui::TextDisabled("%s  [%g, %g]  key \"%s\"", std::string(info.unit).c_str(), info.min, info.max,
+                      std::string(info.key).c_str());
+  if (problem != nullptr) ImGui::TextColored(kErrorColor, "%s", problem->message.c_str());
   ImGui::EndTooltip();
+}
+
+/// The JSON pointer of a field in the species file layout (as validateSpecies names them).
+std::string pointerOf(const core::FieldInfo& info, int level) {
+  if (info.group.empty()) return "/" + std::string(info.key);
+  if (info.group == "level") return "/levels/" + std::to_string(level) + "/" + std::string(info.key);
+  return "/" + std::string(info.group) + "/" + std::string(info.key);
 }
 
 std::string labelOf(const core::FieldInfo& info) {
@@ -31,21 +44,37 @@ std::string labelOf(const core::FieldInfo& info) {
 struct FieldEditor {
   EditResult result;
   std::string_view group;  // draw only this group's fields ("" = top level)
+  int level = 0;           // index of the level drawn, for "level" fields
+  std::span<const core::Problem> problems;
+  const core::Problem* problem = nullptr;  // of the field being drawn
 
-  bool skip(const core::FieldInfo& info) const { return info.group != group; }
+  bool skip(const core::FieldInfo& info) {
+    if (info.group != group) return true;
+    problem = nullptr;
+    const std::string pointer = pointerOf(info, level);
+    for (const core::Problem& p : problems) {
+      if (p.pointer == pointer) problem = &p;
+    }
+    if (problem != nullptr) ImGui::PushStyleColor(ImGuiCol_FrameBg, ImVec4(0.45f, 0.12f, 0.10f, 1.0f));
+    return false;
+  }
+  void done(const core::FieldInfo& info) {
+    if (problem != nullptr) ImGui::PopStyleColor();
+    helpTooltip(info, problem);
+  }
 
   void operator()(float& v, const core::FieldInfo& info) {
     if (skip(info)) return;
     const bool c = ImGui::SliderFloat(labelOf(info).c_str(), &v, static_cast<float>(info.min),
                                       static_cast<float>(info.max), "%.3g", ImGuiSliderFlags_AlwaysClamp);
     result |= lastItemResult(c);
-    helpTooltip(info);
+    done(info);
   }
   void operator()(bool& v, const core::FieldInfo& info) {
     if (skip(info)) return;
     const bool c = ImGui::Checkbox(labelOf(info).c_str(), &v);
     result |= EditResult{c, c};
-    helpTooltip(info);
+    done(info);
   }
   void operator()(core::Color& v, const core::FieldInfo& info) {
     if (skip(info)) return;
@@ -53,27 +82,33 @@ struct FieldEditor {
     const bool c = ImGui::ColorEdit3(labelOf(info).c_str(), rgb, ImGuiColorEditFlags_Float);
     if (c) v = {rgb[0], rgb[1], rgb[2]};
     result |= lastItemResult(c);
-    helpTooltip(info);
+    done(info);
   }
   void operator()(std::string& v, const core::FieldInfo& info) {
     if (skip(info)) return;
     const bool c = ImGui::InputText(labelOf(info).c_str(), &v);
     if (c && v.size() > static_cast<size_t>(info.max)) v.resize(static_cast<size_t>(info.max));
     result |= lastItemResult(c);
-    helpTooltip(info);
+    done(info);
   }
 };
 
 }  // namespace
 
-EditResult drawSpeciesPanel(core::SpeciesParams& species) {
+EditResult drawSpeciesPanel(core::SpeciesParams& species, std::span<const core::Problem> problems) {
   EditResult result;
-  ImGui::PushItemWidth(-150.0f);
+  for (const core::Problem& p : problems) {
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextColored(kErrorColor, "%s: %s", p.pointer.c_str(), p.message.c_str());
+    ImGui::PopTextWrapPos();
+  }
+  if (!problems.empty()) ImGui::Separator();
+  ImGui::PushItemWidth(-ImGui::GetFontSize() * 9.0f);
   const std::pair<const char*, std::string_view> groups[] = {
       {nullptr, ""}, {"Trunk", "trunk"}, {"Noise", "noise"}, {"Leaves", "leaves"}, {"Bark", "bark"}};
   for (const auto& [title, group] : groups) {
     if (title != nullptr && !ImGui::CollapsingHeader(title, ImGuiTreeNodeFlags_DefaultOpen)) continue;
-    FieldEditor editor{{}, group};
+    FieldEditor editor{{}, group, 0, problems};
     core::visitSpeciesFields(species, editor);
     result |= editor.result;
     if (group == "trunk") {
@@ -87,9 +122,9 @@ EditResult drawSpeciesPanel(core::SpeciesParams& species) {
   for (int l = 0; l < species.levels; ++l) {
     char title[32];
     std::snprintf(title, sizeof title, "Level %d", l + 1);
-    if (!ImGui::CollapsingHeader(title)) continue;
+    if (!ImGui::CollapsingHeader(title, l == 0 ? ImGuiTreeNodeFlags_DefaultOpen : 0)) continue;
     ImGui::PushID(l);
-    FieldEditor editor{{}, "level"};
+    FieldEditor editor{{}, "level", l, problems};
     core::visitLevelFields(species.level[l], editor);
     result |= editor.result;
     ImGui::PopID();

@@ -39,9 +39,11 @@ namespace seedwood::core {
 Camera frameBox(const Camera& c, const glm::vec3& lo, const glm::vec3& hi) {
   Camera out = c;
   out.target = 0.5f * (lo + hi);
-  const float radius = 0.5f * glm::length(hi - lo);
-  // Distance at which a sphere of that radius fits the vertical field of view, with a small margin.
-  out.distance = std::max(0.5f, 1.08f * radius / std::sin(glm::radians(0.5f * c.fovY)));
+  const glm::vec3 half = 0.5f * (hi - lo);
+  const float across = std::sqrt(half.x * half.x + half.y * half.y);
+  // Fit the taller of height and width in the vertical field of view, from in front of the box.
+  const float fit = std::max(half.z, 0.8f * across) * 1.1f / std::tan(glm::radians(0.5f * c.fovY));
+  out.distance = std::max(0.5f, fit + 0.5f * across);
   out.farPlane = std::max(c.farPlane, out.distance * 4.0f);
   out.nearPlane = std::max(0.01f, out.distance * 0.005f);
   return out;

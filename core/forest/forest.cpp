@@ -11,6 +11,31 @@
 #include "skeleton/generate_skeleton.h"
 
 namespace seedwood::core {
+namespace {
+
+/// forwardKinematics with the mothers' centreline points and rotations at the insertion offsets taken
+/// from a cache (they do not depend on the pose): the same operations in the same order, so the frames are
+/// bit-identical, without evaluating the centreline noise every frame.
+void posedFrames(const Skeleton& s, const Pose& pose, const BranchFrame& root, float scale,
+                 std::span<const glm::vec3> insertPoint, std::span<const glm::mat3> insertRotation,
+                 std::vector<BranchFrame>& out) {
+  const size_t n = s.branches.size();
+  out.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    const Branch& b = s.branches[i];
+    const glm::mat3 joint = jointRotation(b, pose.theta[i], pose.phi[i]);
+    if (b.parent == kNoBranch) {
+      out[i].origin = root.origin;
+      out[i].rotation = root.rotation * joint;
+      continue;
+    }
+    const BranchFrame& mf = out[b.parent];
+    out[i].origin = mf.origin + scale * (mf.rotation * insertPoint[i]);
+    out[i].rotation = mf.rotation * insertRotation[i] * joint;
+  }
+}
+
+}  // namespace
 
 Forest::Forest(const ForestDesc& desc, const ForestSettings& settings) : settings_(settings) { setDesc(desc); }
 
@@ -42,6 +67,15 @@ void Forest::rebuildTree(size_t i) {
   tree.root = instanceFrame(tree.instance.transform);
   tree.scale = tree.instance.transform.scale;
   buildProceduralRest(tree.skeleton, tree.root, tree.scale, settings_.params, tree.rest);
+  const size_t n = tree.skeleton.branches.size();
+  tree.insertPoint.assign(n, glm::vec3(0.0f));
+  tree.insertRotation.assign(n, glm::mat3(1.0f));
+  for (size_t b = 0; b < n; ++b) {
+    const Branch& br = tree.skeleton.branches[b];
+    if (br.parent == kNoBranch) continue;
+    tree.insertPoint[b] = centerlinePoint(tree.skeleton.branches[br.parent], br.offset);
+    tree.insertRotation[b] = centerlineRotation(tree.skeleton.branches[br.parent], br.offset);
+  }
   restPose(tree.skeleton, tree.pose);
   updateFrames(tree);
   tree.framesAtRest = true;
@@ -51,25 +85,21 @@ void Forest::rebuildTree(size_t i) {
 }
 
 void Forest::updateFrames(TreeRuntime& tree) {
-  forwardKinematics(tree.skeleton, tree.pose, tree.root, tree.scale, tree.frames);
+  posedFrames(tree.skeleton, tree.pose, tree.root, tree.scale, tree.insertPoint, tree.insertRotation, tree.frames);
+  // Bounds from the branch bases only, grown by the longest branch: every tip lies within its length
+  // of its base, and this costs no centreline evaluation per frame.
   glm::vec3 lo(tree.root.origin), hi(tree.root.origin);
+  float reach = 0;
   for (size_t i = 0; i < tree.frames.size(); ++i) {
+    lo = glm::min(lo, tree.frames[i].origin);
+    hi = glm::max(hi, tree.frames[i].origin);
     const Branch& b = tree.skeleton.branches[i];
-    const glm::vec3 tip = tree.frames[i].origin + tree.scale * (tree.frames[i].rotation * centerlinePoint(b, b.length));
-    lo = glm::min(lo, glm::min(tree.frames[i].origin, tip));
-    hi = glm::max(hi, glm::max(tree.frames[i].origin, tip));
+    reach = std::max(reach, tree.scale * (b.length + 0.5f * b.baseDiameter));
   }
   tree.bounds.center = 0.5f * (lo + hi);
   float radius = 0;
-  for (size_t i = 0; i < tree.frames.size(); ++i) {
-    const Branch& b = tree.skeleton.branches[i];
-    const glm::vec3 tip = tree.frames[i].origin + tree.scale * (tree.frames[i].rotation * centerlinePoint(b, b.length));
-    const float r = 0.5f * tree.scale * b.baseDiameter;
-    radius = std::max(radius, std::max(glm::length(tree.frames[i].origin - tree.bounds.center),
-                                       glm::length(tip - tree.bounds.center)) + r);
-  }
-  // Curved and wobbling centrelines bulge between base and tip: a small margin covers them.
-  tree.bounds.radius = radius * 1.05f;
+  for (const BranchFrame& f : tree.frames) radius = std::max(radius, glm::length(f.origin - tree.bounds.center));
+  tree.bounds.radius = radius + reach;
 }
 
 void Forest::update(double time, double dt, const Camera& camera) {

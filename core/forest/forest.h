@@ -124,6 +124,8 @@ class Forest {
     float scale = 1;
     Pose pose;
     std::vector<BranchFrame> frames;
+    std::vector<glm::vec3> insertPoint;     // centreline point of the mother at each branch's offset (cached)
+    std::vector<glm::mat3> insertRotation;  // centreline rotation of the mother there (cached)
     BoundingSphere bounds;
     TreeAnimation animation;
     bool framesAtRest = false;

@@ -144,6 +144,21 @@ TEST(Forest, SetDescRegeneratesOnlyChangedTrees) {
   EXPECT_FALSE(f.grabbedTree().has_value());
 }
 
+TEST(Forest, FramesAreExactlyForwardKinematicsOfThePose) {
+  Forest f(gridForest(3, 8.0f));
+  for (int k = 0; k < 40; ++k) f.update(k / 30.0, 1 / 30.0, f.desc().camera);
+  std::vector<BranchFrame> fk;
+  for (uint32_t t = 0; t < f.treeCount(); ++t) {
+    const TreeId id{t};
+    forwardKinematics(f.skeleton(id), f.pose(id), instanceFrame(f.desc().trees[t].transform), f.scale(id), fk);
+    ASSERT_EQ(fk.size(), f.frames(id).size());
+    for (size_t i = 0; i < fk.size(); ++i) {
+      ASSERT_EQ(fk[i].origin, f.frames(id)[i].origin);
+      ASSERT_EQ(fk[i].rotation, f.frames(id)[i].rotation);
+    }
+  }
+}
+
 TEST(Forest, MeshesEveryTreeInItsCurrentPose) {
   Forest f(gridForest(2, 8.0f));
   f.update(1.0, 1.0, f.desc().camera);

@@ -1,6 +1,8 @@
 // Every shipped species preset: loads, validates, stays under 1 KB as a binary seed, keeps the
 // skeleton invariants, and generates exactly the golden skeleton (determinism across runs and builds).
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <map>
 #include <string>
 
@@ -73,6 +75,19 @@ TEST(Presets, SkeletonInvariantsHoldForManySeeds) {
         ASSERT_LE(b.phi0, maxBranchAngle(b.baseDiameter / dm) + 1e-4f) << name;  // dm rounds differently here
       }
     }
+  }
+}
+
+TEST(Presets, SeedFormatDocListsTheTrueSizes) {
+  std::ifstream f(std::string(SEEDWOOD_SOURCE_DIR) + "/docs/seed-format.md");
+  std::stringstream text;
+  text << f.rdbuf();
+  const std::string doc = text.str();
+  for (const auto& [name, sp] : loadPresets()) {
+    const std::string path = std::string(SEEDWOOD_PRESETS_DIR) + "/species/" + name + ".json";
+    const std::string row = "| " + name + " | " + std::to_string(std::filesystem::file_size(path)) + " | " +
+                            std::to_string(encodeSpeciesBinary(sp).size()) + " |";
+    EXPECT_NE(doc.find(row), std::string::npos) << "docs/seed-format.md should have the row: " << row;
   }
 }
 

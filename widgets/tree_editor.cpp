@@ -1,0 +1,52 @@
+#include "widgets/tree_editor.h"
+
+#include <algorithm>
+
+#include <imgui.h>
+
+#include "math/rng.h"
+
+namespace seedwood::widgets {
+
+EditResult drawTreeEditor(core::TreeInstance& tree, std::span<const core::SpeciesEntry> species) {
+  EditResult result;
+  ImGui::PushItemWidth(-ImGui::GetFontSize() * 5.0f);
+
+  const char* current = tree.species < species.size() ? species[tree.species].id.c_str() : "?";
+  if (ImGui::BeginCombo("Species", current)) {
+    for (size_t i = 0; i < species.size(); ++i) {
+      const bool selected = i == tree.species;
+      if (ImGui::Selectable(species[i].id.c_str(), selected) && !selected) {
+        tree.species = static_cast<uint32_t>(i);
+        result |= EditResult{true, true};
+      }
+    }
+    ImGui::EndCombo();
+  }
+
+  const float diceWidth = ImGui::GetFrameHeight() * 2.2f;
+  ImGui::SetNextItemWidth(ImGui::CalcItemWidth() - diceWidth - ImGui::GetStyle().ItemInnerSpacing.x);
+  bool c = ImGui::InputScalar("##seed", ImGuiDataType_U32, &tree.seed, nullptr, nullptr, "%u");
+  result |= lastItemResult(c);
+  ImGui::SameLine(0.0f, ImGui::GetStyle().ItemInnerSpacing.x);
+  if (ImGui::Button("Dice", ImVec2(diceWidth, 0.0f))) {
+    tree.seed = static_cast<uint32_t>(core::mix64(tree.seed) >> 32);
+    result |= EditResult{true, true};
+  }
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("A new seed: same species, another individual.");
+  ImGui::SameLine(0.0f, ImGui::GetStyle().ItemInnerSpacing.x);
+  ImGui::TextUnformatted("Seed");
+
+  c = ImGui::DragFloat2("Position (m)", &tree.transform.position.x, 0.05f, -1e5f, 1e5f, "%.2f");
+  result |= lastItemResult(c);
+  c = ImGui::SliderFloat("Yaw (deg)", &tree.transform.yaw, 0.0f, 360.0f, "%.1f");
+  result |= lastItemResult(c);
+  c = ImGui::DragFloat("Scale", &tree.transform.scale, 0.005f, 0.05f, 100.0f, "%.3f", ImGuiSliderFlags_AlwaysClamp);
+  if (c) tree.transform.scale = std::clamp(tree.transform.scale, 0.05f, 100.0f);
+  result |= lastItemResult(c);
+
+  ImGui::PopItemWidth();
+  return result;
+}
+
+}  // namespace seedwood::widgets
