@@ -11,6 +11,7 @@ add_library(seedwood_core STATIC
   lod/tree_bounds.cpp
   lod/select_lod.cpp
   lod/lod_budget.cpp
+  lod/lod_triangle_count.cpp
   mesh/build_mesh.cpp
   forest/camera.cpp
   wind/trajectory.cpp

@@ -45,7 +45,27 @@ add_library(seedwood_editor_lib STATIC
   render/image_io.cpp
   render/render_to_png.cpp
   app/camera_controls.cpp
+  app/document.cpp
+  app/history.cpp
+  app/clock.cpp
+  app/scene_cache.cpp
+  app/scene_lines.cpp
+  app/viewport_target.cpp
+  app/theme.cpp
+  app/app.cpp
+  app/layout.cpp
+  app/main_menu.cpp
+  app/outliner_panel.cpp
+  app/species_window.cpp
+  app/inspector_panel.cpp
+  app/viewport_panel.cpp
+  app/map_panel.cpp
+  app/timeline_panel.cpp
+  app/render_settings_panel.cpp
+  app/status_bar.cpp
+  app/message_modal.cpp
   app/window.cpp
+  app/headless_host.cpp
   ${SEEDWOOD_IMGUI_GL3_SOURCE}
 )
 add_library(seedwood::editor ALIAS seedwood_editor_lib)
@@ -67,10 +87,8 @@ add_executable(seedwood
   cli/validate_command.cpp
   cli/format_command.cpp
   cli/docs_command.cpp
+  cli/simulate_command.cpp
 )
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/simulate_command.cpp)  # TEMP until it lands
-  target_sources(seedwood PRIVATE cli/simulate_command.cpp)
-endif()
 find_package(CLI11 REQUIRED)
 target_link_libraries(seedwood PRIVATE seedwood_editor_lib CLI11::CLI11 seedwood_warnings)
 target_compile_definitions(seedwood PRIVATE SEEDWOOD_PRESETS_DIR="${PROJECT_SOURCE_DIR}/presets")

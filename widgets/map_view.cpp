@@ -52,8 +52,8 @@ void fit(MapView& view, const core::ForestDesc& f, ImVec2 size) {
   }
   for (const core::WindPrimitive& w : f.winds) {
     for (const core::TrajectoryKey& k : w.trajectory.keys) {
-      lo = glm::min(lo, k.center);
-      hi = glm::max(hi, k.center);
+      lo = glm::min(lo, k.center - glm::vec2(w.radius));
+      hi = glm::max(hi, k.center + glm::vec2(w.radius));
     }
   }
   view.center = 0.5f * (lo + hi);
@@ -117,7 +117,7 @@ void drawWind(ImDrawList& dl, const MapFrame& m, const core::WindPrimitive& w, d
     if (selected) {
       char label[16];
       std::snprintf(label, sizeof label, "%gs", static_cast<double>(path.keys[k].time));
-      dl.AddText({p.x + 6.0f, p.y - 6.0f}, withAlpha(kSelected, 200), label);
+      dl.AddText({p.x + 6.0f, p.y + 3.0f}, withAlpha(kSelected, 200), label);
     }
   }
   const ImVec2 c = m.toScreen(windCenter(w, time));
@@ -144,7 +144,7 @@ void drawWind(ImDrawList& dl, const MapFrame& m, const core::WindPrimitive& w, d
     }
   }
   dl.AddCircleFilled(c, 4.0f, arrow);
-  dl.AddText({c.x + 7.0f, c.y + 4.0f}, withAlpha(arrow, 220), w.name.c_str());
+  dl.AddText({c.x + 7.0f, c.y - ImGui::GetFontSize() - 5.0f}, withAlpha(arrow, 220), w.name.c_str());
 }
 
 void drawCamera(ImDrawList& dl, const MapFrame& m, const core::Camera& cam) {
@@ -224,12 +224,20 @@ void moveItem(core::ForestDesc& f, MapView& view, glm::vec2 to) {
 
 }  // namespace
 
+glm::vec2 mapToScreen(const MapView& view, glm::vec2 w) {
+  const MapFrame m{ImVec2(view.canvasOrigin.x, view.canvasOrigin.y), ImVec2(view.canvasSize.x, view.canvasSize.y),
+                   view.center, view.pixelsPerMetre};
+  const ImVec2 p = m.toScreen(w);
+  return {p.x, p.y};
+}
+
 ImU32 speciesColor(size_t index) {
-  // Hues spread by the golden angle, muted so the accent colour stays the loudest thing on screen.
-  const float h = std::fmod(0.33f + 0.618034f * static_cast<float>(index), 1.0f);
-  float r = 0, g = 0, b = 0;
-  ImGui::ColorConvertHSVtoRGB(h, 0.55f, 0.85f, r, g, b);
-  return ImGui::ColorConvertFloat4ToU32(ImVec4(r, g, b, 1.0f));
+  // Warm and green tones only: blue belongs to the wind, gold to the selection.
+  constexpr ImU32 kPalette[] = {IM_COL32(126, 196, 96, 255),  IM_COL32(232, 150, 84, 255),
+                                IM_COL32(222, 112, 128, 255), IM_COL32(176, 136, 224, 255),
+                                IM_COL32(196, 214, 96, 255),  IM_COL32(120, 206, 176, 255),
+                                IM_COL32(214, 186, 140, 255), IM_COL32(236, 120, 196, 255)};
+  return kPalette[index % (sizeof kPalette / sizeof kPalette[0])];
 }
 
 MapResult drawMapView(core::ForestDesc& forest, MapView& view, double time, MapItem& selected, ImVec2 size,
@@ -239,6 +247,8 @@ MapResult drawMapView(core::ForestDesc& forest, MapView& view, double time, MapI
   size.y = std::max(size.y, 32.0f);
   if (!view.fitted) fit(view, forest, size);
   const ImVec2 origin = ImGui::GetCursorScreenPos();
+  view.canvasOrigin = {origin.x, origin.y};
+  view.canvasSize = {size.x, size.y};
   ImGui::InvisibleButton("##map", size,
                          ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
                              ImGuiButtonFlags_MouseButtonMiddle);

@@ -30,7 +30,12 @@ struct MapView {
   glm::vec2 dragOffset{0.0f};    ///< m, item position minus the cursor at the press
   glm::vec2 dragLast{0.0f};      ///< m, last applied item position (wind drags translate every key)
   bool dragMoved = false;        ///< the current drag changed the document
+  glm::vec2 canvasOrigin{0.0f};  ///< screen px of the canvas's top-left at the last draw
+  glm::vec2 canvasSize{1.0f};    ///< px, canvas size at the last draw
 };
+
+/// Screen pixel of the world ground point `w` (m) in the map as last drawn. Pure.
+[[nodiscard]] glm::vec2 mapToScreen(const MapView& view, glm::vec2 w);
 
 /// What the map did: document edits (one committed step per finished drag) and selection changes.
 struct MapResult {

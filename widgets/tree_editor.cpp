@@ -10,7 +10,7 @@ namespace seedwood::widgets {
 
 EditResult drawTreeEditor(core::TreeInstance& tree, std::span<const core::SpeciesEntry> species) {
   EditResult result;
-  ImGui::PushItemWidth(-ImGui::GetFontSize() * 5.0f);
+  ImGui::PushItemWidth(-ImGui::GetFontSize() * 6.5f);
 
   const char* current = tree.species < species.size() ? species[tree.species].id.c_str() : "?";
   if (ImGui::BeginCombo("Species", current)) {

@@ -60,10 +60,8 @@ TreeAnimationResult animateTree(const TreeAnimationInput& in, TreeAnimation& st,
   if (in.field != nullptr) {
     for (uint32_t k = 0; k < in.field->primitives.size(); ++k) {
       const float c = windCoverage(in.field->primitives[k], in.centers[k], rest.root, rest.crownRadius);
-      if (c > 0.0f) {
-        sc.active.push_back(k);
-        coverage += c;
-      }
+      if (c > 0.0f || !in.animationLod) sc.active.push_back(k);  // without LOD every primitive is sampled
+      coverage += c;
     }
     if (in.field->global != nullptr && in.field->global->enabled) coverage += 1.0f;
   }
@@ -76,7 +74,7 @@ TreeAnimationResult animateTree(const TreeAnimationInput& in, TreeAnimation& st,
   st.physicalDepth = physicalDepth;
 
   // Animation LOD (§4.4-4.5); physical depths are always mobile.
-  const int lodTarget = animationDepthTarget(coverage, in.eyeDistance, depths, p);
+  const int lodTarget = in.animationLod ? animationDepthTarget(coverage, in.eyeDistance, depths, p) : depths;
   if (!st.started && in.snapLodOnStart) {
     snapAnimationLod(st.lod, std::max(lodTarget, physicalDepth));
   } else {
@@ -89,7 +87,7 @@ TreeAnimationResult animateTree(const TreeAnimationInput& in, TreeAnimation& st,
     anyRecord = anyRecord || st.recorded[d] != 0;
     anyMobile = anyMobile || st.lod.alpha[d] > 0.0f;
   }
-  if (!anyRecord && physicalDepth == 0 && (!anyMobile || coverage <= 0.0f)) {
+  if (!anyRecord && physicalDepth == 0 && (!anyMobile || (coverage <= 0.0f && in.animationLod))) {
     if (!st.poseAtRest || out.theta.size() != n) restPose(s, out);  // a still tree costs nothing per frame
     st.poseAtRest = true;
     result.atRest = true;
@@ -190,7 +188,19 @@ TreeAnimationResult animateTree(const TreeAnimationInput& in, TreeAnimation& st,
     if (settled) st.grab = GrabPhase::Releasing;
   }
 
-  // Displayed pose: procedural, or blended with the physical state (§6.4).
+  // Blend parameters of this frame (§6.4): towards procedural above n_phys, back to physical below it.
+  const int nowPhysical = (st.grab == GrabPhase::Held || st.grab == GrabPhase::Settling)
+                              ? physicalDepth
+                              : std::clamp(in.basePhysicalDepth, 0, depths);
+  st.physicalDepth = nowPhysical;
+  const float du = p.blendTime > 0.0f ? in.dt / p.blendTime : 1.0f;
+  for (int d = 0; d < kDepthCount; ++d) {
+    if (st.recorded[d] == 0) continue;
+    const float dir = d < nowPhysical ? -1.0f : 1.0f;
+    st.blend[d] = std::clamp(st.blend[d] + dir * du, 0.0f, 1.0f);
+  }
+
+  // Displayed pose: procedural, or blended with the physical state.
   out.theta.resize(n);
   out.phi.resize(n);
   for (size_t i = 0; i < n; ++i) {
@@ -207,24 +217,16 @@ TreeAnimationResult animateTree(const TreeAnimationInput& in, TreeAnimation& st,
     }
   }
 
-  // Blend directions for the next frame; free the records of depths that reached u = 1, deepest first
-  // so the physical set stays ancestor-closed.
-  const int nowPhysical = (st.grab == GrabPhase::Held || st.grab == GrabPhase::Settling) ? physicalDepth
-                                                                                         : std::clamp(in.basePhysicalDepth, 0, depths);
-  st.physicalDepth = nowPhysical;
-  const float du = p.blendTime > 0.0f ? in.dt / p.blendTime : 1.0f;
+  // Free the records of depths that reached u = 1 (this frame was already fully procedural), deepest
+  // first so the physical set stays ancestor-closed.
   for (int d = kDepthCount - 1; d >= 0; --d) {
-    if (st.recorded[d] == 0) continue;
-    const float dir = d < nowPhysical ? -1.0f : 1.0f;
-    st.blend[d] = std::clamp(st.blend[d] + dir * du, 0.0f, 1.0f);
-    const bool deeper = d + 1 < kDepthCount && st.recorded[d + 1] != 0;
-    if (st.blend[d] >= 1.0f && !deeper) {
-      for (size_t i = 0; i < n; ++i) {
-        if (s.branches[i].depth == d) store.erase(PhysicalKey{in.treeIndex, s.branches[i].id});
-      }
-      st.recorded[d] = 0;
-      st.blend[d] = 0.0f;
+    if (st.recorded[d] == 0 || st.blend[d] < 1.0f) continue;
+    if (d + 1 < kDepthCount && st.recorded[d + 1] != 0) continue;
+    for (size_t i = 0; i < n; ++i) {
+      if (s.branches[i].depth == d) store.erase(PhysicalKey{in.treeIndex, s.branches[i].id});
     }
+    st.recorded[d] = 0;
+    st.blend[d] = 0.0f;
   }
   if (st.grab == GrabPhase::Releasing) {
     bool any = false;

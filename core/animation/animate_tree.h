@@ -62,6 +62,7 @@ struct TreeAnimationInput {
   float eyeDistance = 0;                  ///< m, camera to tree
   int basePhysicalDepth = 0;              ///< n_phys without a grab (0: physics only where grabbed)
   bool snapLodOnStart = true;             ///< the first frame starts at its LOD without a ramp
+  bool animationLod = true;               ///< false: every tree animated at full depth (E2 comparison)
 };
 
 /// Reused buffers of animateTree (no allocation once sized).

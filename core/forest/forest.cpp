@@ -67,6 +67,8 @@ void Forest::rebuildTree(size_t i) {
   tree.root = instanceFrame(tree.instance.transform);
   tree.scale = tree.instance.transform.scale;
   buildProceduralRest(tree.skeleton, tree.root, tree.scale, settings_.params, tree.rest);
+  restMassCoeff_ = settings_.params.massCoeff;
+  restLeafDrag_ = settings_.params.leafDrag;
   const size_t n = tree.skeleton.branches.size();
   tree.insertPoint.assign(n, glm::vec3(0.0f));
   tree.insertRotation.assign(n, glm::mat3(1.0f));
@@ -103,6 +105,14 @@ void Forest::updateFrames(TreeRuntime& tree) {
 }
 
 void Forest::update(double time, double dt, const Camera& camera) {
+  if (settings_.params.massCoeff != restMassCoeff_ || settings_.params.leafDrag != restLeafDrag_) {
+    // The procedural gains depend on m and the frontal area: rebuild them for the new constants.
+    for (TreeRuntime& tree : trees_) {
+      buildProceduralRest(tree.skeleton, tree.root, tree.scale, settings_.params, tree.rest);
+    }
+    restMassCoeff_ = settings_.params.massCoeff;
+    restLeafDrag_ = settings_.params.leafDrag;
+  }
   const WindField field{desc_.winds, &desc_.globalWind, desc_.animationMode};
   centers_.resize(desc_.winds.size());
   windCenters(field, time, centers_);
@@ -125,6 +135,7 @@ void Forest::update(double time, double dt, const Camera& camera) {
     in.eyeDistance = glm::length(eye - tree.root.origin);
     in.basePhysicalDepth = settings_.physicalDepth;
     in.snapLodOnStart = settings_.snapLodOnStart;
+    in.animationLod = settings_.animationLod;
     const TreeAnimationResult r = animateTree(in, tree.animation, store_, scratch_, tree.pose);
     evaluatedJoints_ += r.evaluatedJoints;
     physicsSteps_ += r.physicsSteps;

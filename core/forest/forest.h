@@ -40,6 +40,7 @@ struct ForestSettings {
   AnimationParams params;      ///< model constants and the integrator
   int physicalDepth = 0;       ///< n_phys of every tree without a grab: 0 = physics only for grabbed trees
   bool snapLodOnStart = true;  ///< the first update starts each tree at its LOD without a ramp
+  bool animationLod = true;    ///< false: every tree animated at full depth, wind or not (E2 comparison)
   bool operator==(const ForestSettings&) const = default;
 };
 
@@ -139,6 +140,7 @@ class Forest {
   PhysicalStore store_;
   AnimationScratch scratch_;
   std::vector<glm::vec2> centers_;
+  float restMassCoeff_ = 0, restLeafDrag_ = 0;  // the params the ProceduralRest caches were built with
   std::optional<TreeId> grabbed_;
   double lastTime_ = 0;
   uint64_t evaluatedJoints_ = 0;

@@ -5,8 +5,10 @@
 
 namespace seedwood::core {
 
-/// Settings and state of the budget loop. Call update() once per frame with the triangle count of the
-/// frame just drawn (with the current `factor`), then use the returned G for the next selectLod.
+/// Settings and state of the budget loop. Call update() once per frame with the triangle count drawn
+/// with the current `factor` (the paper: the previous frame's; or this frame's lodTriangleCount before
+/// meshing, which sees trees entering or leaving the view without a frame of lag), then use the
+/// returned G for selectLod.
 struct LodBudget {
   size_t targetTriangles = 200000;  ///< C*, > 0
   float gamma = 0.5f;               ///< γ of (C*/C)^γ; with adaptiveGamma, only until a slope is measured

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "lod/leaf_thinning.h"
 #include "skeleton/centerline.h"
 
 namespace seedwood::core {
@@ -13,18 +14,6 @@ namespace {
 
 constexpr float kTwoPi = 2.0f * std::numbers::pi_v<float>;
 constexpr int kMaxRadial = 32;
-// Leaves fade in over this width of the thinning key, so a change of density never pops a leaf.
-constexpr float kLeafFade = 0.1f;
-
-// Low-discrepancy thinning key of leaf j: the kept set only grows as density rises.
-float leafKey(size_t j) { return std::fmod(static_cast<float>(j) * 0.618034f, 1.0f); }
-
-// ∫_{-inf}^{x} clamp(u / kLeafFade, 0, 1)^2 du: the area a leaf at key offset u contributes.
-float leafAreaIntegral(float x) {
-  if (x <= 0.0f) return 0.0f;
-  if (x < kLeafFade) return x * x * x / (3.0f * kLeafFade * kLeafFade);
-  return kLeafFade / 3.0f + (x - kLeafFade);
-}
 
 // One ring of a sweep: a flat loop over k, field by field, that the compiler vectorizes across k.
 void writeRing(MeshVertex* __restrict ring, const float* __restrict cosA, const float* __restrict sinA,
@@ -141,13 +130,10 @@ void buildMesh(const Skeleton& s, std::span<const BranchFrame> frames, float sca
     appendBranch(b, f, sc, std::clamp<int>(l.radial, 3, kMaxRadial), std::clamp<int>(l.rings, 1, 16), s.barkColor,
                  out.bark);
     if (b.leafCount == 0) continue;
-    // Leaf j's size weight ramps from 0 to 1 as the threshold t passes its key; `grow` divides by the
-    // mean squared weight over uniform keys, so the expected foliage area does not depend on the density.
-    const float t = std::clamp(l.leafDensity, 1e-3f, 1.0f) * (1.0f + kLeafFade);
-    const float meanArea = leafAreaIntegral(t) - leafAreaIntegral(t - 1.0f);
-    const float grow = l.leafDensity >= 1.0f ? 1.0f : 1.0f / std::sqrt(meanArea);
+    const float t = leafThreshold(l.leafDensity);
+    const float grow = leafGrow(l.leafDensity);
     for (uint32_t j = b.firstLeaf; j < b.firstLeaf + b.leafCount; ++j) {
-      const float w = std::min((t - leafKey(j)) / kLeafFade, 1.0f);
+      const float w = leafWeight(t, j);
       if (w <= 0.0f) continue;
       appendLeaf(s.leaves[j], b, f, sc, droop, grow * w, out.leaves);
     }

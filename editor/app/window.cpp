@@ -1,6 +1,5 @@
 #include "app/window.h"
 
-#include <chrono>
 #include <cstdio>
 
 #include "render/gl.h"  // before GLFW: glad must be the only GL header
@@ -10,10 +9,10 @@
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
 
-#include "app/camera_controls.h"
+#include "app/app.h"
+#include "app/theme.h"
 #include "render/image_io.h"
 #include "render/read_framebuffer.h"
-#include "render/renderer.h"
 
 namespace seedwood::editor {
 namespace {
@@ -26,14 +25,14 @@ void reportGlfwError(const char* what) {
 
 /// Everything runWindow sets up, torn down in reverse order however the loop ends.
 struct WindowSession {
+  App* app = nullptr;
   bool glfwReady = false;
   GLFWwindow* window = nullptr;
   bool imguiContext = false, imguiGlfw = false, imguiOpenGl = false;
-  Renderer renderer;
 
   ~WindowSession() {
     if (window != nullptr) glfwMakeContextCurrent(window);
-    renderer.shutdown();
+    if (app != nullptr) shutdownApp(*app);
     if (imguiOpenGl) ImGui_ImplOpenGL3_Shutdown();
     if (imguiGlfw) ImGui_ImplGlfw_Shutdown();
     if (imguiContext) ImGui::DestroyContext();
@@ -42,42 +41,9 @@ struct WindowSession {
   }
 };
 
-/// Applies this frame's mouse input to the camera unless ImGui is using the mouse.
-void handleCameraInput(const ImGuiIO& io, core::Camera& cam) {
-  if (io.WantCaptureMouse) return;
-  const float dx = io.MouseDelta.x, dy = io.MouseDelta.y;
-  const bool moved = (dx != 0.0f || dy != 0.0f) && dx > -1e6f && dy > -1e6f;  // -FLT_MAX when the mouse is lost
-  if (moved && ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
-    orbitCamera(cam, dx, dy);
-  } else if (moved && (ImGui::IsMouseDown(ImGuiMouseButton_Right) || ImGui::IsMouseDown(ImGuiMouseButton_Middle))) {
-    panCamera(cam, dx, dy, io.DisplaySize.y);
-  }
-  if (io.MouseWheel != 0.0f) zoomCamera(cam, io.MouseWheel);
-}
-
-void drawStatsOverlay(const RenderStats& stats, double meshMs, double drawMs) {
-  const ImGuiIO& io = ImGui::GetIO();
-  ImGui::SetNextWindowPos(ImVec2(10.0f, 10.0f), ImGuiCond_Always);
-  ImGui::SetNextWindowBgAlpha(0.4f);
-  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
-                                 ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
-                                 ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoInputs;
-  if (ImGui::Begin("##frame stats", nullptr, flags)) {
-    ImGui::Text("%.0f fps  (%.2f ms)", static_cast<double>(io.Framerate),
-                io.Framerate > 0.0f ? 1000.0 / static_cast<double>(io.Framerate) : 0.0);
-    ImGui::Text("%zu triangles, %zu vertices", stats.triangles, stats.vertices);
-    ImGui::Text("mesh %.2f ms, render %.2f ms (CPU)", meshMs, drawMs);
-  }
-  ImGui::End();
-}
-
-double millisecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
-
 }  // namespace
 
-int runWindow(const WindowOptions& options, FrameCallback frame) {
+int runWindow(const WindowOptions& options, App& app, const std::string& file) {
   WindowSession session;
   if (glfwInit() != GLFW_TRUE) {
     reportGlfwError("no display: glfwInit failed");
@@ -88,7 +54,6 @@ int runWindow(const WindowOptions& options, FrameCallback frame) {
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-  glfwWindowHint(GLFW_SAMPLES, 4);
   session.window = glfwCreateWindow(options.width, options.height, options.title.c_str(), nullptr, nullptr);
   if (session.window == nullptr) {
     reportGlfwError("no display: cannot create a GL 3.3 core window");
@@ -105,41 +70,39 @@ int runWindow(const WindowOptions& options, FrameCallback frame) {
   ImGui::CreateContext();
   session.imguiContext = true;
   ImGui::GetIO().IniFilename = nullptr;  // layout lives in ViewState, not in a stray imgui.ini
-  ImGui::StyleColorsDark();
+  applyTheme(options.uiScale);
   session.imguiGlfw = ImGui_ImplGlfw_InitForOpenGL(session.window, true);
   session.imguiOpenGl = session.imguiGlfw && ImGui_ImplOpenGL3_Init("#version 330 core");
   if (!session.imguiOpenGl) {
     std::fprintf(stderr, "seedwood: cannot initialise the ImGui GLFW/OpenGL3 backends\n");
     return kWindowExitGlFailed;
   }
+
+  session.app = &app;
   std::string error;
-  if (!session.renderer.init(&error)) {
+  if (!initApp(app, &error)) {
     std::fprintf(stderr, "seedwood: %s\n", error.c_str());
     return kWindowExitGlFailed;
   }
+  if (!file.empty()) openInApp(app, file);  // a failure shows in the modal, over a new document
 
-  core::Camera camera = options.camera;
-  core::Mesh mesh;
-  double meshMs = 0.0, drawMs = 0.0;
-  for (int frameIndex = 0; !glfwWindowShouldClose(session.window); ++frameIndex) {
+  double last = glfwGetTime();
+  for (int frameIndex = 0; !glfwWindowShouldClose(session.window) && !app.quit; ++frameIndex) {
     glfwPollEvents();
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
-    handleCameraInput(ImGui::GetIO(), camera);
-
-    auto start = std::chrono::steady_clock::now();
-    if (frame) frame(glfwGetTime(), camera, mesh);
-    meshMs = millisecondsSince(start);
-    drawStatsOverlay(session.renderer.stats(), meshMs, drawMs);
+    const double now = glfwGetTime();
+    runAppFrame(app, now - last);
+    last = now;
     ImGui::Render();
 
     int width = 0, height = 0;
     glfwGetFramebufferSize(session.window, &width, &height);
-    start = std::chrono::steady_clock::now();
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    session.renderer.draw(mesh, camera, width, height, options.render);
-    drawMs = millisecondsSince(start);
+    glViewport(0, 0, width, height);
+    glClearColor(0.10f, 0.11f, 0.13f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
     const bool lastFrame = options.maxFrames > 0 && frameIndex + 1 >= options.maxFrames;

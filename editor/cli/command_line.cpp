@@ -4,10 +4,7 @@
 #include <string_view>
 
 #include "cli/commands.h"
-#if __has_include("cli/simulate_command.h")
 #include "cli/simulate_command.h"
-#define SEEDWOOD_HAVE_SIMULATE 1
-#endif
 
 namespace seedwood::editor {
 namespace {
@@ -41,9 +38,7 @@ int runCommandLine(int argc, char** argv) {
   if (cmd == "render") return runRenderCommand(subArgc, subArgv);
   if (cmd == "info") return runInfoCommand(subArgc, subArgv);
   if (cmd == "validate") return runValidateCommand(subArgc, subArgv);
-#ifdef SEEDWOOD_HAVE_SIMULATE
   if (cmd == "simulate") return runSimulateCommand(subArgc, subArgv);
-#endif
   if (cmd == "fmt") return runFormatCommand(subArgc, subArgv);
   if (cmd == "docs") return runDocsCommand(subArgc, subArgv);
   std::fprintf(stderr, "seedwood: unknown command '%s'\n\n%s", argv[1], kUsage);

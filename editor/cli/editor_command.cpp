@@ -1,15 +1,17 @@
-// seedwood [edit FILE]: the editor window on a species or forest (default: the grove preset).
+// seedwood [edit FILE]: the editor on a species or forest (default: the grove preset), in a window, or
+// headless (OSMesa) for screenshots.
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 
+#include "app/app.h"
+#include "app/headless_host.h"
 #include "app/window.h"
 #include "cli/commands.h"
 #include "cli/parse_args.h"
-#include "io/load_scene.h"
-#include "mesh/build_mesh.h"
-#include "skeleton/forward_kinematics.h"
-#include "skeleton/generate_skeleton.h"
+#include "forest/picking.h"
+#include "render/image_io.h"
 
 namespace seedwood::editor {
 namespace {
@@ -21,47 +23,124 @@ std::string defaultPreset() {
   return std::string(SEEDWOOD_PRESETS_DIR) + "/forests/grove.json";
 }
 
+/// What the command line asked for.
+struct EditorArgs {
+  std::string file;
+  int frames = 0;
+  std::string screenshot;
+  int width = 1600, height = 900;
+  bool headless = false;
+  bool demoGrab = false;
+  std::string select;  ///< "tree:N" or "wind:N"
+  float uiScale = 1.0f;
+};
+
+/// A screen point on a branch of depth 2 (else 1) nearest the middle of the viewport, for the grab demo.
+bool findGrabPoint(const App& app, glm::vec2& out) {
+  const glm::vec2 size = app.view.viewportSize;
+  float best = 1e30f;
+  for (int y = 1; y < 48; ++y) {
+    for (int x = 1; x < 64; ++x) {
+      const glm::vec2 px{size.x * static_cast<float>(x) / 64.0f, size.y * static_cast<float>(y) / 48.0f};
+      const core::Ray ray = core::cameraRay(app.view.camera, px.x, px.y, size.x, size.y);
+      const auto hit = core::pickBranch(app.scene.forest, ray);
+      if (!hit) continue;
+      const int depth = app.scene.forest.skeleton(hit->tree).branches[hit->branch].depth;
+      // Prefer depth-2 branches: supple enough to bend visibly under the grab spring.
+      const float d = glm::length(px - 0.5f * size) + (depth == 2 ? 0.0f : size.x);
+      if (depth >= 1 && depth <= 2 && d < best) {
+        best = d;
+        out = app.view.viewportOrigin + px;
+      }
+    }
+  }
+  return best < 1e30f;
+}
+
+int runHeadless(const EditorArgs& args) {
+  HeadlessHost host;
+  std::string error;
+  if (!host.create(args.width, args.height, &error, args.uiScale)) {
+    std::fprintf(stderr, "seedwood: %s\n", error.c_str());
+    return kExitInvalidInput;
+  }
+  App& app = host.app();
+  if (!openInApp(app, args.file)) {
+    std::fputs(app.messages.modalText.c_str(), stderr);
+    return kExitInvalidInput;
+  }
+  if (!args.select.empty()) {
+    const bool tree = args.select.rfind("tree:", 0) == 0, wind = args.select.rfind("wind:", 0) == 0;
+    const auto index = static_cast<uint32_t>(std::strtoul(args.select.c_str() + 5, nullptr, 10));
+    const core::ForestDesc& f = app.document.forest;
+    if (tree && index < f.trees.size()) app.selection = {Selection::Kind::Tree, index, f.trees[index].species};
+    if (wind && index < f.winds.size()) app.selection = {Selection::Kind::Wind, index, 0};
+  }
+  const int frames = std::max(args.frames, 1);
+  const int grabStart = frames / 2;
+  glm::vec2 press{0.0f};
+  bool grabbing = false;
+  for (int k = 0; k < frames; ++k) {
+    HeadlessInput input;
+    if (args.demoGrab && k == grabStart) grabbing = findGrabPoint(app, press);
+    if (grabbing && k >= grabStart) {
+      const float u = std::min(1.0f, static_cast<float>(k - grabStart) / std::max(1.0f, 0.6f * (frames - grabStart)));
+      input.mouse = press + u * glm::vec2(app.view.viewportSize.x * 0.16f, -app.view.viewportSize.y * 0.10f);
+      input.buttons[0] = k > grabStart;  // press on the frame after the cursor arrives
+      input.ctrl = true;
+    }
+    host.frame(input);
+  }
+  if (args.demoGrab && !app.view.grab.active) std::fprintf(stderr, "seedwood: --demo-grab found no branch to grab\n");
+  if (!args.screenshot.empty() && !writePng(args.screenshot, host.width(), host.height(), host.readRgba(), &error)) {
+    std::fprintf(stderr, "seedwood: screenshot failed: %s\n", error.c_str());
+    return kExitInvalidInput;
+  }
+  return kExitOk;
+}
+
 }  // namespace
 
 int runEditorCommand(int argc, char** argv) {
-  CLI::App app("Open the editor on a species or forest file.", "seedwood edit");
-  std::string file = defaultPreset();
-  int frames = 0;
-  std::string screenshot;
-  app.add_option("FILE", file, "species or forest JSON file")->capture_default_str();
-  app.add_option("--frames", frames, "close after this many frames (for tests)");
-  app.add_option("--screenshot", screenshot, "with --frames: save the last frame to this PNG");
+  CLI::App cli("Open the editor on a species or forest file.", "seedwood edit");
+  EditorArgs args;
+  args.file = defaultPreset();
+  cli.add_option("FILE", args.file, "species or forest JSON file")->capture_default_str();
+  cli.add_option("--frames", args.frames, "close after this many frames (tests, screenshots)")->check(CLI::Range(0, 1000000));
+  cli.add_option("--screenshot", args.screenshot, "with --frames: save the last frame to this PNG");
+  cli.add_option("--width", args.width, "window width in pixels")->check(CLI::Range(320, 8192));
+  cli.add_option("--height", args.height, "window height in pixels")->check(CLI::Range(240, 8192));
+  cli.add_option("--ui-scale", args.uiScale, "font and spacing scale")->check(CLI::Range(0.5f, 3.0f));
+  cli.add_flag("--headless", args.headless, "no window: run the frames offscreen (OSMesa); needs --frames");
+  cli.add_option("--select", args.select, "headless: select tree:N or wind:N first (screenshots)");
+  cli.add_flag("--demo-grab", args.demoGrab, "headless: grab a branch half-way and drag it (for screenshots)");
   if (argc > 0) {
-    if (auto code = parseArgs(app, argc, argv)) return *code;
+    if (auto code = parseArgs(cli, argc, argv)) return *code;
   }
-
-  const auto scene = core::loadSceneFile(file);
-  if (!scene) {
-    std::fputs(core::formatErrors(scene.errors()).c_str(), stderr);
+  if ((args.headless || args.demoGrab) && args.frames <= 0) {
+    std::fputs("seedwood edit: --headless and --demo-grab need --frames N\n", stderr);
+    return kExitUsage;
+  }
+  const auto probe = core::loadSceneFile(args.file);  // the command line reports a bad file and stops
+  if (!probe) {
+    std::fputs(core::formatErrors(probe.errors()).c_str(), stderr);
     return kExitInvalidInput;
   }
-  const core::ForestDesc forest = scene.value().forest;
+  if (args.headless || args.demoGrab) return runHeadless(args);
 
   WindowOptions options;
-  options.title = "Seedwood - " + file;
-  options.camera = forest.camera;
-  options.maxFrames = frames;
-  options.screenshotPath = screenshot;
-  core::Skeleton skeleton;
-  core::Pose pose;
-  std::vector<core::BranchFrame> branchFrames;
-  const int code = runWindow(options, [&](double, core::Camera&, core::Mesh& mesh) {
-    mesh.clear();
-    for (const core::TreeInstance& t : forest.trees) {
-      core::generateSkeleton(forest.species[t.species].params, t.seed, skeleton);
-      core::restPose(skeleton, pose);
-      core::forwardKinematics(skeleton, pose, core::instanceFrame(t.transform), t.transform.scale, branchFrames);
-      core::buildMesh(skeleton, branchFrames, t.transform.scale, core::MeshDetail{}, mesh);
-    }
-  });
+  options.title = "Seedwood - " + args.file;
+  options.width = args.width;
+  options.height = args.height;
+  options.maxFrames = args.frames;
+  options.screenshotPath = args.screenshot;
+  options.uiScale = args.uiScale;
+  App app;
+  const int code = runWindow(options, app, args.file);
+  if (code == kWindowExitNoDisplay && args.frames > 0) return runHeadless(args);
   if (code == kWindowExitNoDisplay) {
     std::fprintf(stderr, "seedwood: no display to open the editor on; try `seedwood render %s -o out.png`\n",
-                 file.c_str());
+                 args.file.c_str());
   }
   return code == kWindowExitOk ? kExitOk : kExitInvalidInput;
 }

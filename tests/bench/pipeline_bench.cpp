@@ -9,6 +9,7 @@
 #include "animation/procedural_response.h"
 #include "bench_scene.h"
 #include "lod/lod_budget.h"
+#include "lod/lod_triangle_count.h"
 #include "lod/tree_bounds.h"
 
 namespace seedwood::bench {
@@ -49,6 +50,15 @@ void BM_SelectLod(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(t.skeleton.branches.size()));
 }
 BENCHMARK(BM_SelectLod)->Arg(30);
+
+void BM_LodTriangleCount(benchmark::State& state) {
+  BenchTree t(denseSpecies(), 1, 30.0f);
+  std::vector<BranchLod> lod;
+  selectLod(t.skeleton, t.frames, 1.0f, t.view, 1.0f, LodSettings{}, {}, lod);
+  for (auto _ : state) benchmark::DoNotOptimize(lodTriangleCount(t.skeleton, lod));
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(t.skeleton.branches.size()));
+}
+BENCHMARK(BM_LodTriangleCount);
 
 void BM_TreeBounds(benchmark::State& state) {
   BenchTree t(denseSpecies(), 1, 30.0f);

@@ -250,4 +250,32 @@ TEST(Hybrid, GrabbedBranchFollowsThePullAndReleaseFreesRecords) {
   }
 }
 
+// The CLI's constant-force pull: the tip moves along the force, the grabbed depth is physical.
+TEST(Hybrid, ConstantForcePullMovesTheTipAlongTheForce) {
+  ForestDesc d = windyTree(AnimationMode::Default, {0.825f, 0, 0});
+  d.winds.clear();  // no wind: any motion is the pull's
+  Forest f(d);
+  const Skeleton& s = f.skeleton(kTree);
+  const BranchIndex g = s.branches[0].firstChild;  // a depth-1 limb
+  auto tip = [&] {
+    const BranchFrame& fr = f.frames(kTree)[g];
+    return fr.origin + fr.rotation * centerlinePoint(s.branches[g], s.branches[g].length);
+  };
+  f.update(0, 0, d.camera);
+  const glm::vec3 tip0 = tip();
+  const glm::vec3 force(0, 0, -40);  // pull the limb down
+  ASSERT_TRUE(f.pull(kTree, g, force));
+  for (int k = 1; k <= 120; ++k) f.update(k / 60.0, 1 / 60.0, d.camera);
+  EXPECT_LT(tip().z, tip0.z - 0.05f);
+  EXPECT_EQ(f.branchMode(kTree, 0), BranchMode::Physical);
+  EXPECT_EQ(f.branchMode(kTree, g), BranchMode::Physical);
+  EXPECT_EQ(f.physicalStore().size(), 1u + s.branches[0].childCount);
+  f.release();
+  for (int k = 121; k <= 900 && f.physicalStore().size() > 0; ++k) f.update(k / 60.0, 1 / 60.0, d.camera);
+  EXPECT_EQ(f.physicalStore().size(), 0u);
+  Pose rest;
+  restPose(s, rest);
+  EXPECT_EQ(f.pose(kTree), rest) << "no wind: back to the rest pose exactly once procedural";
+}
+
 }  // namespace seedwood::core

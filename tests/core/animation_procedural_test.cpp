@@ -1,5 +1,6 @@
 // MODEL.md §7 E1 (procedural animation with LOD) and E2 (no wind → no cost).
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include <glm/glm.hpp>
@@ -168,6 +169,29 @@ TEST(Procedural, TreesOutsideEveryWindEvaluateZeroJoints) {
   }
   EXPECT_EQ(f.animation(TreeId{1}).lod.depth, 0);
   EXPECT_EQ(f.animation(TreeId{0}).lod.depth, 4);
+}
+
+// MODEL.md §3.3(b) and §9: with drag scaling the amplitude is about P l / (c_m d̄) at every depth
+// (0.030, 0.034, 0.048, 0.061 rad for the test tree and P = 0.83), instead of growing as 1/d̄².
+TEST(Procedural, DragScalingGivesComparableAmplitudesAtEveryDepth) {
+  const float expected[] = {0.030f, 0.034f, 0.048f, 0.061f};
+  Forest f(oneTree(AnimationMode::Default, {0.825f, 0, 0}));
+  const TreeId t{0};
+  const Skeleton& s = f.skeleton(t);
+  const Pose rest = restOf(f, t);
+  float amplitude[4] = {0, 0, 0, 0};
+  for (int k = 0; k <= 400; ++k) {
+    f.update(k * 0.01, 0.01, f.desc().camera);
+    for (size_t i = 0; i < s.branches.size(); ++i) {
+      const int d = s.branches[i].depth;
+      amplitude[d] = std::max(amplitude[d], std::max(std::fabs(f.pose(t).theta[i] - rest.theta[i]),
+                                                      std::fabs(f.pose(t).phi[i] - rest.phi[i])));
+    }
+  }
+  for (int d = 0; d < 4; ++d) {
+    std::printf("depth %d: procedural amplitude %.4f rad (MODEL §9: %.3f)\n", d, amplitude[d], expected[d]);
+    EXPECT_NEAR(amplitude[d], expected[d], 0.25f * expected[d]);
+  }
 }
 
 TEST(AnimationLod, CriterionFollowsWindAndDistance) {

@@ -8,6 +8,7 @@
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
 
+#include "lod/leaf_thinning.h"
 #include "skeleton/generate_skeleton.h"
 #include "test_species.h"
 
@@ -161,6 +162,13 @@ TEST(Mesh, LodLeafThinningKeepsAreaAndOnlyAddsLeavesAsDensityRises) {
   }
   // Continuity: a tiny change of density changes the area by a tiny amount.
   EXPECT_NEAR(leafArea(0.3f, quads), leafArea(0.301f, quads), 0.01 * full);
+}
+
+TEST(Mesh, LeafKeyIsTheFmodOfTheGoldenSequenceBitForBit) {
+  for (size_t j = 0; j < 200000; j += 7) {
+    const float want = std::fmod(static_cast<float>(j) * 0.618034f, 1.0f);
+    ASSERT_EQ(leafKey(j), want) << j;
+  }
 }
 
 }  // namespace seedwood::core

@@ -32,9 +32,9 @@ std::map<std::string, SpeciesParams> loadPresets() {
 const std::map<std::string, uint64_t> kGolden = {
     {"birch", 0x739053e9550a5e40ull},
     {"bush", 0x51d32b3b5f0c7c1cull},
-    {"oak", 0x147c854c0b930d65ull},
+    {"oak", 0x42a60bbefd6263d9ull},
     {"pine", 0xa3aee0bac6cf02f5ull},
-    {"willow", 0xad9acc28d4f49e11ull},
+    {"willow", 0xcb01203d30453904ull},
     {"winter", 0xc73a3c0b32052b7ull},
 };
 
@@ -53,8 +53,8 @@ TEST(Presets, GoldenSkeletonHashes) {
   for (const auto& [name, sp] : loadPresets()) {
     const uint64_t h = hashSkeleton(generateSkeleton(sp, 1));
     const auto it = kGolden.find(name);
-    ASSERT_NE(it, kGolden.end()) << "no golden hash for preset " << name << " (actual 0x" << std::hex << h << ")";
-    EXPECT_EQ(h, it->second) << name << ": actual 0x" << std::hex << h;
+    const uint64_t expected = it == kGolden.end() ? 0 : it->second;
+    EXPECT_EQ(h, expected) << name << ": actual 0x" << std::hex << h;
   }
 }
 

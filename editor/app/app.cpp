@@ -1,0 +1,312 @@
+#include "app/app.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <imgui.h>
+#include <glm/geometric.hpp>
+#include <glm/mat4x4.hpp>
+
+#include "app/panels.h"
+#include "app/scene_lines.h"
+#include "forest/picking.h"
+#include "math/rng.h"
+#include "widgets/wind_editor.h"
+
+namespace seedwood::editor {
+namespace {
+
+/// Keeps the selection inside the document after removals, undo or open.
+void clampSelection(App& app) {
+  const core::ForestDesc& f = app.document.forest;
+  Selection& s = app.selection;
+  if (s.kind == Selection::Kind::Tree && s.index >= f.trees.size()) s = {};
+  if (s.kind == Selection::Kind::Wind && s.index >= f.winds.size()) s = {};
+  if (s.kind == Selection::Kind::Species && s.index >= f.species.size()) s = {};
+  if (s.species >= f.species.size()) s.species = 0;
+}
+
+/// Starts over on `doc`: history, selection, view, clock and scene.
+void adoptDocument(App& app, Document doc) {
+  if (app.view.grab.active) endGrab(app);
+  app.document = std::move(doc);
+  resetHistory(app.history, app.document.forest);
+  app.selection = {};
+  app.view.camera = app.document.forest.camera;
+  app.view.map.fitted = false;
+  app.clock.time = 0;
+  float end = 0;
+  for (const core::WindPrimitive& w : app.document.forest.winds) {
+    if (w.trajectory.keys.size() >= 2 && w.trajectory.speed > 0.0f) {
+      end = std::max(end, (w.trajectory.keys.back().time - w.trajectory.keys.front().time) / w.trajectory.speed);
+    }
+  }
+  app.clock.duration = end > 1.0f ? end : 20.0f;
+  rebuildScene(app.scene, app.document.forest);
+}
+
+uint32_t freshSeed(const core::ForestDesc& f) {
+  uint32_t seed = 1;
+  for (const core::TreeInstance& t : f.trees) seed = std::max(seed, t.seed + 1);
+  return seed;
+}
+
+void frameAll(App& app) {
+  const core::Forest& forest = app.scene.forest;
+  if (forest.treeCount() == 0) return;
+  glm::vec3 lo{1e30f}, hi{-1e30f};
+  for (size_t i = 0; i < forest.treeCount(); ++i) {
+    const core::BoundingSphere b = forest.bounds(core::TreeId{static_cast<uint32_t>(i)});
+    lo = glm::min(lo, b.center - glm::vec3(b.radius));
+    hi = glm::max(hi, b.center + glm::vec3(b.radius));
+  }
+  lo.z = std::max(lo.z, 0.0f);
+  app.view.camera = core::frameBox(app.view.camera, lo, hi);
+}
+
+void applyAction(App& app, const EditAction& a) {
+  core::ForestDesc& f = app.document.forest;
+  bool structural = true;  // edits the document: one undo step
+  switch (a.kind) {
+    case EditAction::Kind::AddTree: {
+      if (f.species.empty()) break;
+      core::TreeInstance t;
+      t.species = std::min<uint32_t>(a.index, static_cast<uint32_t>(f.species.size() - 1));
+      t.seed = freshSeed(f);
+      const float angle = static_cast<float>(core::mix64(t.seed) % 360u) * 0.0174533f;
+      t.transform.position = {app.view.camera.target.x + 4.0f * std::cos(angle),
+                              app.view.camera.target.y + 4.0f * std::sin(angle), 0.0f};
+      t.transform.yaw = static_cast<float>(core::mix64(t.seed + 7u) % 360u);
+      f.trees.push_back(t);
+      app.selection = {Selection::Kind::Tree, static_cast<uint32_t>(f.trees.size() - 1), t.species};
+      break;
+    }
+    case EditAction::Kind::DuplicateTree: {
+      if (a.index >= f.trees.size()) break;
+      core::TreeInstance t = f.trees[a.index];
+      t.seed = freshSeed(f);
+      t.transform.position.x += 3.0f;
+      f.trees.push_back(t);
+      app.selection = {Selection::Kind::Tree, static_cast<uint32_t>(f.trees.size() - 1), t.species};
+      break;
+    }
+    case EditAction::Kind::RemoveTree:
+      if (a.index >= f.trees.size()) break;
+      if (app.view.grab.active) endGrab(app);
+      f.trees.erase(f.trees.begin() + a.index);
+      app.selection = {};
+      break;
+    case EditAction::Kind::AddWind: {
+      core::WindPrimitive w;
+      w.name = "wind " + std::to_string(f.winds.size() + 1);
+      const glm::vec2 c{app.view.camera.target.x, app.view.camera.target.y};
+      w.trajectory.keys = {{0.0f, c - glm::vec2(15.0f, 0.0f)}, {10.0f, c + glm::vec2(15.0f, 0.0f)}};
+      f.winds.push_back(w);
+      app.selection = {Selection::Kind::Wind, static_cast<uint32_t>(f.winds.size() - 1), app.selection.species};
+      break;
+    }
+    case EditAction::Kind::RemoveWind:
+      if (a.index >= f.winds.size()) break;
+      f.winds.erase(f.winds.begin() + a.index);
+      app.selection = {};
+      break;
+    case EditAction::Kind::AddKey: {
+      if (a.index >= f.winds.size()) break;
+      core::Trajectory& path = f.winds[a.index].trajectory;
+      const glm::vec2 last = path.keys.empty() ? glm::vec2(0.0f) : path.keys.back().center;
+      widgets::appendTrajectoryKey(path, last + glm::vec2(10.0f, 0.0f));
+      break;
+    }
+    case EditAction::Kind::RemoveKey:
+      if (a.index >= f.winds.size() || a.key >= f.winds[a.index].trajectory.keys.size()) break;
+      f.winds[a.index].trajectory.keys.erase(f.winds[a.index].trajectory.keys.begin() + a.key);
+      break;
+    case EditAction::Kind::AddSpecies: {
+      core::SpeciesEntry s = a.index < f.species.size() ? f.species[a.index] : core::SpeciesEntry{};
+      s.id = (s.id.empty() ? std::string("species") : s.id) + "-" + std::to_string(f.species.size() + 1);
+      s.path.clear();  // embedded until saved to a file of its own
+      f.species.push_back(s);
+      app.selection = {Selection::Kind::Species, static_cast<uint32_t>(f.species.size() - 1),
+                       static_cast<uint32_t>(f.species.size() - 1)};
+      break;
+    }
+    case EditAction::Kind::StoreCamera: f.camera = app.view.camera; break;
+    case EditAction::Kind::FrameAll: frameAll(app); structural = false; break;
+    case EditAction::Kind::New: adoptDocument(app, newDocument()); structural = false; break;
+    case EditAction::Kind::Open: openInApp(app, a.path); structural = false; break;
+    case EditAction::Kind::Save: saveFromApp(app, ""); structural = false; break;
+    case EditAction::Kind::SaveAs: saveFromApp(app, a.path); structural = false; break;
+    case EditAction::Kind::Undo: undoEdit(app); structural = false; break;
+    case EditAction::Kind::Redo: redoEdit(app); structural = false; break;
+    case EditAction::Kind::Quit: app.quit = true; structural = false; break;
+  }
+  if (structural) app.pendingCommit = true;
+}
+
+/// Where the ray through viewport pixel `px` meets the grab plane (the anchor when parallel).
+glm::vec3 grabPlanePoint(const App& app, glm::vec2 px) {
+  const core::Ray ray = core::cameraRay(app.view.camera, px.x, px.y, app.view.viewportSize.x, app.view.viewportSize.y);
+  const GrabGesture& g = app.view.grab;
+  const float denom = glm::dot(ray.direction, g.planeNormal);
+  if (std::abs(denom) < 1e-5f) return g.anchor;
+  const float t = glm::dot(g.anchor - ray.origin, g.planeNormal) / denom;
+  return t > 0.0f ? ray.origin + t * ray.direction : g.anchor;
+}
+
+void renderViewport(App& app) {
+  const int w = static_cast<int>(app.view.viewportSize.x), h = static_cast<int>(app.view.viewportSize.y);
+  if (w <= 0 || h <= 0) return;
+  app.viewport.begin(w, h);
+  app.renderer.draw(app.scene.mesh, app.view.camera, w, h, app.view.render, app.scene.lines);
+  app.viewport.end();
+}
+
+}  // namespace
+
+bool initApp(App& app, std::string* error) {
+  adoptDocument(app, newDocument());
+  app.messages.status = "New forest";
+  return app.renderer.init(error);
+}
+
+void shutdownApp(App& app) {
+  app.viewport.shutdown();
+  app.renderer.shutdown();
+}
+
+bool openInApp(App& app, const std::string& path) {
+  core::Expected<Document> doc = openDocument(path);
+  if (!doc) {
+    app.messages.modalTitle = "Could not open " + path;
+    app.messages.modalText = core::formatErrors(doc.errors());
+    app.messages.status = "Open failed: the current document is unchanged";
+    return false;
+  }
+  adoptDocument(app, std::move(doc).value());
+  app.messages.status = "Opened " + path;
+  return true;
+}
+
+bool saveFromApp(App& app, const std::string& path) {
+  const std::string target = path.empty() ? app.document.path : path;
+  std::string error;
+  commitEdit(app);
+  if (!saveDocument(app.document, target, &error)) {
+    app.messages.modalTitle = "Could not save " + target;
+    app.messages.modalText = error;
+    app.messages.status = "Save failed";
+    return false;
+  }
+  // Saving may rebase species paths: that is not an undoable edit, so it becomes the committed state.
+  app.history.current = app.document.forest;
+  app.messages.status = "Saved " + target;
+  return true;
+}
+
+void commitEdit(App& app) { commitHistory(app.history, app.document.forest); }
+
+void undoEdit(App& app) {
+  if (app.view.grab.active) endGrab(app);
+  if (undoHistory(app.history, app.document.forest)) app.messages.status = "Undo";
+  clampSelection(app);
+}
+
+void redoEdit(App& app) {
+  if (app.view.grab.active) endGrab(app);
+  if (redoHistory(app.history, app.document.forest)) app.messages.status = "Redo";
+  clampSelection(app);
+}
+
+bool beginGrab(App& app, glm::vec2 px) {
+  const core::Ray ray = core::cameraRay(app.view.camera, px.x, px.y, app.view.viewportSize.x, app.view.viewportSize.y);
+  const std::optional<core::PickHit> hit = core::pickBranch(app.scene.forest, ray);
+  if (!hit) return false;
+  if (!app.scene.forest.grab(hit->tree, hit->branch, hit->point)) return false;
+  GrabGesture& g = app.view.grab;
+  g.active = true;
+  g.tree = hit->tree;
+  g.branch = hit->branch;
+  g.anchor = hit->point;
+  g.planeNormal = -ray.direction;
+  g.target = hit->point;
+  if (hit->tree.value < app.document.forest.trees.size()) {
+    app.selection = {Selection::Kind::Tree, hit->tree.value, app.document.forest.trees[hit->tree.value].species};
+  }
+  app.messages.status = "Grabbed branch " + std::to_string(hit->branch) + " of tree " + std::to_string(hit->tree.value);
+  return true;
+}
+
+void dragGrab(App& app, glm::vec2 px) {
+  if (!app.view.grab.active) return;
+  app.view.grab.target = grabPlanePoint(app, px);
+  app.scene.forest.moveGrab(app.view.grab.target);
+}
+
+bool projectToScreen(const App& app, glm::vec3 p, glm::vec2& out) {
+  const glm::vec2 size = app.view.viewportSize;
+  const glm::mat4 viewProj = core::cameraProjection(app.view.camera, size.x / size.y) * core::cameraView(app.view.camera);
+  const glm::vec4 clip = viewProj * glm::vec4(p, 1.0f);
+  if (clip.w <= 1e-6f) return false;
+  const glm::vec2 ndc{clip.x / clip.w, clip.y / clip.w};
+  out = app.view.viewportOrigin + glm::vec2((ndc.x * 0.5f + 0.5f) * size.x, (0.5f - ndc.y * 0.5f) * size.y);
+  return true;
+}
+
+void endGrab(App& app) {
+  if (!app.view.grab.active) return;
+  app.scene.forest.release();
+  app.view.grab.active = false;
+  app.messages.status = "Released: the tree settles back to its procedural motion";
+}
+
+void runAppFrame(App& app, double realDt) {
+  // 1. Panels draw and edit values in place; structural edits are queued.
+  const ImGuiIO& io = ImGui::GetIO();
+  const PanelLayout layout = computeLayout(io.DisplaySize, app.view.panels, ImGui::GetFontSize());
+  widgets::EditResult edits;
+  drawMainMenu(app);
+  if (app.view.panels.outliner) edits |= drawOutliner(app, layout);
+  if (app.view.panels.species) edits |= drawSpeciesWindow(app, layout);
+  if (app.view.panels.inspector) edits |= drawInspector(app, layout);
+  drawViewport(app, layout);
+  if (app.view.panels.map) edits |= drawMap(app, layout);
+  if (app.view.panels.timeline) drawTimeline(app, layout);
+  if (app.view.panels.renderSettings) drawRenderSettings(app);
+  drawStatusBar(app, layout);
+  drawMessageModal(app);
+
+  // 2. Structural edits, after every panel has drawn.
+  EditQueue queued;
+  queued.swap(app.actions);
+  for (const EditAction& a : queued) applyAction(app, a);
+  clampSelection(app);
+
+  // 3. One history step per finished gesture.
+  if (edits.committed || app.pendingCommit) commitEdit(app);
+  app.pendingCommit = false;
+
+  // 4. The scene cache updates what changed, then animates.
+  double dt = advanceClock(app.clock, realDt);
+  const bool physicsLive = app.view.grab.active || app.scene.forest.physicalStore().size() > 0;
+  if (dt == 0.0 && physicsLive) {  // paused: a held or settling tree still moves
+    dt = std::clamp(realDt, 0.0, 0.1);
+    app.clock.time += dt;
+  }
+  if (app.clock.time < app.scene.lastTime && physicsLive) {
+    // Time went back (loop, scrub): physics state only runs forwards, so start the forest afresh.
+    endGrab(app);
+    rebuildScene(app.scene, app.document.forest);
+    dt = 0.0;
+  }
+  syncScene(app.scene, app.document.forest);
+  if (app.view.grab.active && app.scene.forest.grabbedTree() != std::optional<core::TreeId>(app.view.grab.tree)) {
+    app.view.grab.active = false;  // the tree was regenerated by an edit: its grab is gone
+  }
+  animateScene(app.scene, app.clock.time, dt, app.view.camera, app.view.detail);
+  buildSceneLines(app.document.forest, app.scene.forest, app.selection, app.view, app.clock.time, app.scene.lines);
+
+  // 5. The viewport image for this frame's ImGui draw data.
+  renderViewport(app);
+}
+
+}  // namespace seedwood::editor

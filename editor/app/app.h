@@ -1,0 +1,78 @@
+#pragma once
+/// The editor application: a plain struct of single-purpose members and the free functions that run one
+/// frame of it. The frame is a fixed sequence (runAppFrame): panels edit values in place → queued
+/// structural edits are applied → history commits once per finished gesture → the scene cache updates
+/// what changed → the viewport is rendered. Hosts (app/window.h with GLFW, app/headless_host.h with
+/// OSMesa) own the GL context and ImGui backends and call runAppFrame between NewFrame and Render.
+#include <optional>
+#include <string>
+
+#include <glm/vec2.hpp>
+
+#include "app/clock.h"
+#include "app/document.h"
+#include "app/edit_action.h"
+#include "app/history.h"
+#include "app/scene_cache.h"
+#include "app/selection.h"
+#include "app/view_state.h"
+#include "app/viewport_target.h"
+#include "render/renderer.h"
+
+namespace seedwood::editor {
+
+/// Messages to the user: a modal (failed open/save) and a transient status line.
+struct Messages {
+  std::string modalTitle;  ///< non-empty: the modal is open
+  std::string modalText;
+  std::string status;      ///< shown in the status bar
+};
+
+/// The editor. Members are independent; functions below take the App and do one thing each.
+struct App {
+  Document document;
+  History history;
+  Selection selection;
+  ViewState view;
+  Clock clock;
+  SceneCache scene;
+  Renderer renderer;
+  ViewportTarget viewport;
+  EditQueue actions;   ///< structural edits of this frame, applied after the panels
+  Messages messages;
+  bool quit = false;   ///< File > Quit was chosen; the host closes
+  bool pendingCommit = false;  ///< some panel finished a gesture this frame
+};
+
+/// Initialises `app` on a new document and creates its GL objects. Needs a current GL 3.3 context and an
+/// ImGui context. Returns false with `*error` set when the renderer cannot be created.
+[[nodiscard]] bool initApp(App& app, std::string* error);
+/// Frees GL objects; the context must be current.
+void shutdownApp(App& app);
+
+/// Runs one frame: UI, actions, history, scene, viewport rendering. Between ImGui::NewFrame() and
+/// ImGui::Render(); `realDt` is the wall time since the last frame (s).
+void runAppFrame(App& app, double realDt);
+
+/// Replaces the document with `path`; on failure keeps the current one and opens the error modal.
+bool openInApp(App& app, const std::string& path);
+/// Saves to `path` ("" = the document's path); on failure opens the error modal.
+bool saveFromApp(App& app, const std::string& path);
+/// Records one undo step if the document changed since the last one (the frame does this itself).
+void commitEdit(App& app);
+/// Undo / redo the last step.
+void undoEdit(App& app);
+void redoEdit(App& app);
+
+/// Picks the branch under viewport pixel `px` (origin top-left of the viewport image) and grabs it.
+/// False if nothing is under the cursor.
+bool beginGrab(App& app, glm::vec2 px);
+/// Moves the held branch's target to where the cursor ray meets the grab plane.
+void dragGrab(App& app, glm::vec2 px);
+/// Screen pixel (window coordinates) of the world point `p` as seen in the viewport, or false when it is
+/// behind the camera. Pure.
+[[nodiscard]] bool projectToScreen(const App& app, glm::vec3 p, glm::vec2& out);
+/// Lets go: the tree settles and returns to procedural animation, freeing its physical records.
+void endGrab(App& app);
+
+}  // namespace seedwood::editor

@@ -1,0 +1,107 @@
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include "app/panels.h"
+#include "widgets/tree_editor.h"
+#include "widgets/wind_editor.h"
+
+namespace seedwood::editor {
+namespace {
+
+widgets::EditResult treeInspector(App& app, uint32_t index) {
+  core::ForestDesc& f = app.document.forest;
+  core::TreeInstance& tree = f.trees[index];
+  ImGui::Text("Tree %u", index);
+  widgets::EditResult r = widgets::drawTreeEditor(tree, f.species);
+  app.selection.species = tree.species;
+
+  const core::Forest& forest = app.scene.forest;
+  if (index < forest.treeCount()) {
+    const core::TreeId id{index};
+    ImGui::Separator();
+    ImGui::TextDisabled("%zu branches, %zu leaves", forest.skeleton(id).branches.size(),
+                        forest.skeleton(id).leaves.size());
+    ImGui::TextDisabled("%zu physical records%s", forest.physicalStore().countTree(index),
+                        forest.grabbedTree() == std::optional<core::TreeId>(id) ? " (held)" : "");
+  }
+  ImGui::Spacing();
+  if (ImGui::Button("Duplicate")) app.actions.push_back({EditAction::Kind::DuplicateTree, index, 0, {}});
+  ImGui::SameLine();
+  if (ImGui::Button("Delete")) app.actions.push_back({EditAction::Kind::RemoveTree, index, 0, {}});
+  return r;
+}
+
+widgets::EditResult windInspector(App& app, uint32_t index) {
+  core::WindPrimitive& wind = app.document.forest.winds[index];
+  const widgets::WindEditResult r = widgets::drawWindEditor(wind, app.clock.time);
+  if (r.addKey) app.actions.push_back({EditAction::Kind::AddKey, index, 0, {}});
+  if (r.removeKey >= 0) app.actions.push_back({EditAction::Kind::RemoveKey, index, static_cast<uint32_t>(r.removeKey), {}});
+  ImGui::Spacing();
+  if (ImGui::Button("Delete wind")) app.actions.push_back({EditAction::Kind::RemoveWind, index, 0, {}});
+  return r.edit;
+}
+
+constexpr const char* kShortcuts[][2] = {
+    {"Drag", "orbit"},           {"Right / middle drag", "pan"},  {"Wheel", "zoom"},
+    {"Click", "select a tree"},  {"Ctrl + drag", "grab a branch"}, {"G", "grab tool"},
+    {"F", "frame all"},          {"Space", "play / pause"},       {"Del", "delete selection"},
+    {"Ctrl+D", "duplicate tree"}, {"Ctrl+Z / Ctrl+Y", "undo / redo"}, {"Ctrl+S", "save"},
+};
+
+void drawShortcutSheet() {
+  if (!ImGui::CollapsingHeader("Mouse and keys", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  if (ImGui::BeginTable("shortcuts", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
+    for (const auto& row : kShortcuts) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(row[0]);
+      ImGui::TableNextColumn();
+      ImGui::TextDisabled("%s", row[1]);
+    }
+    ImGui::EndTable();
+  }
+}
+
+}  // namespace
+
+widgets::EditResult drawInspector(App& app, const PanelLayout& layout) {
+  widgets::EditResult result;
+  if (beginPanel("Inspector", layout.rightPos, layout.rightSize)) {
+    const Selection sel = app.selection;
+    core::ForestDesc& f = app.document.forest;
+    switch (sel.kind) {
+      case Selection::Kind::Tree: result = treeInspector(app, sel.index); break;
+      case Selection::Kind::Wind: result = windInspector(app, sel.index); break;
+      case Selection::Kind::GlobalWind:
+        ImGui::TextUnformatted("Global wind");
+        result = widgets::drawGlobalWindEditor(f.globalWind);
+        break;
+      case Selection::Kind::Species: {
+        core::SpeciesEntry& s = f.species[sel.index];
+        ImGui::Text("Species '%s'", s.id.c_str());
+        ImGui::TextDisabled("%s", s.path.empty() ? "embedded in the forest file" : s.path.c_str());
+        ImGui::TextWrapped("Its parameters are in the Species panel. Save writes them to its species file.");
+        if (ImGui::Button("Add a tree of this species")) app.actions.push_back({EditAction::Kind::AddTree, sel.index, 0, {}});
+        break;
+      }
+      case Selection::Kind::None: {
+        ImGui::TextUnformatted("Forest");
+        ImGui::SetNextItemWidth(-ImGui::GetFontSize() * 5.0f);
+        const bool c = ImGui::InputText("Name", &f.name);
+        result |= widgets::lastItemResult(c);
+        ImGui::TextDisabled("%zu species, %zu trees, %zu winds", f.species.size(), f.trees.size(), f.winds.size());
+        ImGui::Spacing();
+        if (ImGui::CollapsingHeader("Global wind")) result |= widgets::drawGlobalWindEditor(f.globalWind);
+        ImGui::Spacing();
+        ImGui::TextWrapped("Select a tree, a wind or a species in the Outliner, the Map or the viewport.");
+        ImGui::Spacing();
+        drawShortcutSheet();
+        break;
+      }
+    }
+  }
+  ImGui::End();
+  return result;
+}
+
+}  // namespace seedwood::editor

@@ -1,0 +1,176 @@
+#include <algorithm>
+#include <filesystem>
+#include <vector>
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include "app/panels.h"
+
+namespace seedwood::editor {
+namespace {
+
+/// Letter keys: the GLFW backend indexes io.KeysDown by GLFW key codes, which are ASCII for letters (the
+/// headless host maps them the same way).
+bool pressed(char key) { return ImGui::IsKeyPressed(static_cast<int>(key), false); }
+
+void queue(App& app, EditAction::Kind kind, uint32_t index = 0) { app.actions.push_back(EditAction{kind, index, 0, {}}); }
+
+void requestFileDialog(App& app, bool saving) {
+  FileDialog& d = app.view.fileDialog;
+  d.requested = true;
+  d.saving = saving;
+  d.path = app.document.path.empty() ? std::string("untitled.forest.json") : app.document.path;
+}
+
+void handleShortcuts(App& app) {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.WantTextInput || !io.KeyCtrl) {
+    if (!io.WantTextInput && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Delete), false)) {
+      if (app.selection.kind == Selection::Kind::Tree) queue(app, EditAction::Kind::RemoveTree, app.selection.index);
+      if (app.selection.kind == Selection::Kind::Wind) queue(app, EditAction::Kind::RemoveWind, app.selection.index);
+    }
+    if (!io.WantTextInput && !io.KeyCtrl && pressed('F')) queue(app, EditAction::Kind::FrameAll);
+    if (!io.WantTextInput && !io.KeyCtrl && pressed('G')) {
+      app.view.tool = app.view.tool == ViewportTool::Grab ? ViewportTool::Select : ViewportTool::Grab;
+    }
+    if (!io.WantTextInput && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space), false)) {
+      app.clock.playing = !app.clock.playing;
+    }
+    return;
+  }
+  if (pressed('Z')) queue(app, io.KeyShift ? EditAction::Kind::Redo : EditAction::Kind::Undo);
+  if (pressed('Y')) queue(app, EditAction::Kind::Redo);
+  if (pressed('N')) queue(app, EditAction::Kind::New);
+  if (pressed('O')) requestFileDialog(app, false);
+  if (pressed('S')) {
+    if (io.KeyShift || app.document.path.empty()) {
+      requestFileDialog(app, true);
+    } else {
+      queue(app, EditAction::Kind::Save);
+    }
+  }
+  if (pressed('D') && app.selection.kind == Selection::Kind::Tree) {
+    queue(app, EditAction::Kind::DuplicateTree, app.selection.index);
+  }
+  if (pressed('Q')) queue(app, EditAction::Kind::Quit);
+}
+
+/// JSON files next to the document and in the presets, for the file dialog.
+std::vector<std::string> nearbyFiles(const std::string& current) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> out;
+  std::vector<fs::path> dirs = {fs::path(current).parent_path(), "presets/forests", "presets/species"};
+#ifdef SEEDWOOD_PRESETS_DIR
+  dirs.push_back(fs::path(SEEDWOOD_PRESETS_DIR) / "forests");
+  dirs.push_back(fs::path(SEEDWOOD_PRESETS_DIR) / "species");
+#endif
+  for (const fs::path& dir : dirs) {
+    std::error_code ec;
+    if (dir.empty() || !fs::is_directory(dir, ec)) continue;
+    for (const auto& entry : fs::directory_iterator(dir, ec)) {
+      if (entry.path().extension() == ".json") out.push_back(entry.path().lexically_normal().string());
+    }
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+void drawFileDialog(App& app) {
+  FileDialog& d = app.view.fileDialog;
+  const char* title = d.saving ? "Save forest as###file" : "Open###file";
+  if (d.requested) {
+    ImGui::OpenPopup(title);
+    d.requested = false;
+  }
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.4f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+  ImGui::SetNextWindowSize(ImVec2(ImGui::GetFontSize() * 36.0f, 0.0f), ImGuiCond_Appearing);
+  if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_NoSavedSettings)) return;
+  ImGui::TextDisabled(d.saving ? "Species edits are written to their own species files."
+                               : "A species file opens as a one-tree forest.");
+  ImGui::SetNextItemWidth(-1.0f);
+  if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+  const bool enter = ImGui::InputText("##path", &d.path, ImGuiInputTextFlags_EnterReturnsTrue);
+  if (ImGui::BeginListBox("##files", ImVec2(-1.0f, ImGui::GetTextLineHeightWithSpacing() * 8.0f))) {
+    for (const std::string& f : nearbyFiles(d.path)) {
+      if (ImGui::Selectable(f.c_str(), f == d.path)) d.path = f;
+    }
+    ImGui::EndListBox();
+  }
+  const bool ok = ImGui::Button(d.saving ? "Save" : "Open", ImVec2(ImGui::GetFontSize() * 6.0f, 0.0f)) || enter;
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel", ImVec2(ImGui::GetFontSize() * 6.0f, 0.0f)) ||
+      ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+    ImGui::CloseCurrentPopup();
+  } else if (ok && !d.path.empty()) {
+    app.actions.push_back(EditAction{d.saving ? EditAction::Kind::SaveAs : EditAction::Kind::Open, 0, 0, d.path});
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
+}
+
+}  // namespace
+
+void drawMainMenu(App& app) {
+  handleShortcuts(app);
+  if (ImGui::BeginMainMenuBar()) {
+    if (ImGui::BeginMenu("File")) {
+      if (ImGui::MenuItem("New", "Ctrl+N")) queue(app, EditAction::Kind::New);
+      if (ImGui::MenuItem("Open...", "Ctrl+O")) requestFileDialog(app, false);
+      if (ImGui::MenuItem("Save", "Ctrl+S")) {
+        if (app.document.path.empty()) requestFileDialog(app, true); else queue(app, EditAction::Kind::Save);
+      }
+      if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) requestFileDialog(app, true);
+      ImGui::Separator();
+      if (ImGui::MenuItem("Quit", "Ctrl+Q")) queue(app, EditAction::Kind::Quit);
+      ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("Edit")) {
+      if (ImGui::MenuItem("Undo", "Ctrl+Z", false, !app.history.undo.empty())) queue(app, EditAction::Kind::Undo);
+      if (ImGui::MenuItem("Redo", "Ctrl+Y", false, !app.history.redo.empty())) queue(app, EditAction::Kind::Redo);
+      ImGui::Separator();
+      if (ImGui::MenuItem("Add tree")) queue(app, EditAction::Kind::AddTree, app.selection.species);
+      const bool tree = app.selection.kind == Selection::Kind::Tree;
+      if (ImGui::MenuItem("Duplicate tree", "Ctrl+D", false, tree)) queue(app, EditAction::Kind::DuplicateTree, app.selection.index);
+      if (ImGui::MenuItem("Add wind")) queue(app, EditAction::Kind::AddWind);
+      const bool removable = tree || app.selection.kind == Selection::Kind::Wind;
+      if (ImGui::MenuItem("Delete", "Del", false, removable)) {
+        queue(app, tree ? EditAction::Kind::RemoveTree : EditAction::Kind::RemoveWind, app.selection.index);
+      }
+      ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("View")) {
+      PanelVisibility& p = app.view.panels;
+      ImGui::MenuItem("Outliner", nullptr, &p.outliner);
+      ImGui::MenuItem("Species", nullptr, &p.species);
+      ImGui::MenuItem("Inspector", nullptr, &p.inspector);
+      ImGui::MenuItem("Map", nullptr, &p.map);
+      ImGui::MenuItem("Timeline", nullptr, &p.timeline);
+      ImGui::MenuItem("Render settings", nullptr, &p.renderSettings);
+      ImGui::Separator();
+      ImGui::MenuItem("Wind disks", nullptr, &app.view.showWinds);
+      ImGui::MenuItem("Trajectories", nullptr, &app.view.showTrajectories);
+      ImGui::MenuItem("Selection outline", nullptr, &app.view.showSelection);
+      ImGui::Separator();
+      core::AnimationMode& mode = app.document.forest.animationMode;
+      if (ImGui::MenuItem("Animation: Seedwood default", nullptr, mode == core::AnimationMode::Default)) {
+        mode = core::AnimationMode::Default;
+        app.pendingCommit = true;
+      }
+      if (ImGui::MenuItem("Animation: paper-faithful", nullptr, mode == core::AnimationMode::Faithful)) {
+        mode = core::AnimationMode::Faithful;
+        app.pendingCommit = true;
+      }
+      ImGui::Separator();
+      if (ImGui::MenuItem("Frame all", "F")) queue(app, EditAction::Kind::FrameAll);
+      if (ImGui::MenuItem("Store camera in document")) queue(app, EditAction::Kind::StoreCamera);
+      ImGui::EndMenu();
+    }
+    ImGui::EndMainMenuBar();
+  }
+  drawFileDialog(app);
+}
+
+}  // namespace seedwood::editor

@@ -1,0 +1,41 @@
+#include <imgui.h>
+
+#include "app/panels.h"
+
+namespace seedwood::editor {
+
+void drawRenderSettings(App& app) {
+  RenderSettings& s = app.view.render;
+  core::MeshDetail& d = app.view.detail;
+  ImGui::SetNextWindowSize(ImVec2(ImGui::GetFontSize() * 22.0f, 0), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowPos(ImVec2(app.view.viewportOrigin.x + 12.0f, app.view.viewportOrigin.y + 12.0f), ImGuiCond_FirstUseEver);
+  if (ImGui::Begin("Render settings", &app.view.panels.renderSettings, ImGuiWindowFlags_NoSavedSettings)) {
+    ImGui::PushItemWidth(-ImGui::GetFontSize() * 8.0f);
+    ImGui::SliderFloat("Exposure", &s.exposure, 0.1f, 4.0f, "%.2f");
+    ImGui::SliderFloat("Sun intensity", &s.sunIntensity, 0.0f, 8.0f, "%.2f");
+    if (ImGui::SliderFloat3("Sun direction", &s.sunDirection.x, -1.0f, 1.0f, "%.2f")) {
+      if (glm::length(s.sunDirection) < 1e-3f) s.sunDirection = {0, 0, 1};
+      s.sunDirection = glm::normalize(s.sunDirection);
+    }
+    ImGui::ColorEdit3("Sun colour", &s.sunColor.x, ImGuiColorEditFlags_Float);
+    ImGui::Checkbox("Shadows", &s.shadows);
+    ImGui::SameLine();
+    ImGui::Checkbox("Sky", &s.drawSky);
+    ImGui::SameLine();
+    ImGui::Checkbox("Ground", &s.drawGround);
+    ImGui::SliderFloat("Leaf translucency", &s.leafTranslucency, 0.0f, 1.0f, "%.2f");
+    ImGui::SliderFloat("Fog distance (m)", &s.fogDistance, 20.0f, 3000.0f, "%.0f", ImGuiSliderFlags_Logarithmic);
+    ImGui::Separator();
+    ImGui::SliderInt("Radial segments", &d.radialSegments, 3, 32);
+    ImGui::SliderInt("Length segments", &d.lengthSegments, 1, 16);
+    ImGui::SliderFloat("Leaf density", &d.leafDensity, 0.05f, 1.0f, "%.2f");
+    ImGui::PopItemWidth();
+    if (ImGui::Button("Defaults")) {
+      s = RenderSettings{};
+      d = core::MeshDetail{};
+    }
+  }
+  ImGui::End();
+}
+
+}  // namespace seedwood::editor

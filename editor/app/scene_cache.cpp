@@ -1,0 +1,61 @@
+#include "app/scene_cache.h"
+
+namespace seedwood::editor {
+namespace {
+
+/// `doc` with each invalid species replaced by what `previous` ran for it (or the defaults).
+core::ForestDesc applicableDesc(const core::ForestDesc& doc, const core::ForestDesc& previous,
+                                std::vector<std::vector<core::Problem>>& problems) {
+  core::ForestDesc out = doc;
+  problems.resize(doc.species.size());
+  for (size_t i = 0; i < doc.species.size(); ++i) {
+    problems[i] = core::validateSpecies(doc.species[i].params);
+    if (problems[i].empty()) continue;
+    out.species[i].params = i < previous.species.size() ? previous.species[i].params : core::SpeciesParams{};
+  }
+  // A tree pointing at a species that does not exist (mid-edit) is shown with the first species.
+  for (core::TreeInstance& t : out.trees) {
+    if (t.species >= out.species.size()) t.species = 0;
+  }
+  if (out.species.empty()) out.trees.clear();
+  return out;
+}
+
+}  // namespace
+
+bool syncScene(SceneCache& cache, const core::ForestDesc& doc) {
+  if (cache.built && doc == cache.source) return false;
+  cache.applied = applicableDesc(doc, cache.applied, cache.problems);
+  cache.source = doc;
+  if (cache.built) {
+    cache.forest.setDesc(cache.applied);
+  } else {
+    cache.forest = core::Forest(cache.applied);
+    cache.built = true;
+  }
+  return true;
+}
+
+void rebuildScene(SceneCache& cache, const core::ForestDesc& doc) {
+  cache.built = false;
+  cache.applied = {};
+  cache.lastTime = 0;
+  syncScene(cache, doc);
+}
+
+void animateScene(SceneCache& cache, double time, double dt, const core::Camera& camera,
+                  const core::MeshDetail& detail) {
+  cache.forest.update(time, dt, camera);
+  cache.lastTime = time;
+  cache.mesh.clear();
+  cache.forest.appendMesh(detail, cache.mesh);
+}
+
+bool sceneValid(const SceneCache& cache) {
+  for (const auto& p : cache.problems) {
+    if (!p.empty()) return false;
+  }
+  return true;
+}
+
+}  // namespace seedwood::editor

@@ -1,0 +1,42 @@
+#pragma once
+/// Everything derived from the document for display: the runtime Forest, validation problems per
+/// species, this frame's mesh and overlay lines. Never saved; rebuilt from the document at will.
+#include <vector>
+
+#include "forest/forest.h"
+#include "forest/forest_desc.h"
+#include "mesh/mesh.h"
+#include "render/line_vertex.h"
+#include "species/validate_species.h"
+
+namespace seedwood::editor {
+
+/// The derived scene of one document.
+struct SceneCache {
+  core::Forest forest;                               ///< built from `applied`
+  core::ForestDesc source;                           ///< document the cache was last synced with
+  core::ForestDesc applied;                          ///< what the Forest runs: `source` with invalid species
+                                                     ///< replaced by their last valid parameters
+  std::vector<std::vector<core::Problem>> problems;  ///< validateSpecies of each document species
+  core::Mesh mesh;                                   ///< this frame's forest mesh (capacity kept)
+  std::vector<LineVertex> lines;                     ///< this frame's overlay lines (capacity kept)
+  bool built = false;
+  double lastTime = 0;                               ///< s, time of the last animate
+};
+
+/// Brings the cache up to date with `doc`: validates species and calls Forest::setDesc only when the
+/// document changed since the last sync. A species with problems is not regenerated (the forest keeps
+/// its last valid parameters) and its problems are listed in `problems`. Returns whether setDesc ran.
+bool syncScene(SceneCache& cache, const core::ForestDesc& doc);
+
+/// Drops the Forest and rebuilds it from `doc` (after New / Open: no state survives).
+void rebuildScene(SceneCache& cache, const core::ForestDesc& doc);
+
+/// Animates the forest at `time` (s), `dt` (s) after the last frame, and rebuilds `cache.mesh`.
+void animateScene(SceneCache& cache, double time, double dt, const core::Camera& camera,
+                  const core::MeshDetail& detail);
+
+/// Whether every species of the document is valid (nothing is being held back).
+[[nodiscard]] bool sceneValid(const SceneCache& cache);
+
+}  // namespace seedwood::editor

@@ -1,0 +1,73 @@
+#pragma once
+/// How the user looks at the document: camera, panels, display toggles, viewport gestures. Not saved
+/// in the document and not undone.
+#include <cstdint>
+#include <string>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include "animation/animate_tree.h"
+#include "forest/camera.h"
+#include "forest/forest.h"
+#include "mesh/build_mesh.h"
+#include "render/render_settings.h"
+#include "widgets/map_view.h"
+
+namespace seedwood::editor {
+
+/// What a left press in the viewport does.
+enum class ViewportTool : uint8_t {
+  Select,  ///< click picks a tree, drag orbits (Ctrl+drag grabs a branch)
+  Grab,    ///< drag grabs the branch under the cursor
+};
+
+/// A branch held with the mouse: the cursor ray meets the plane through the grab point facing the camera.
+struct GrabGesture {
+  bool active = false;
+  core::TreeId tree;
+  core::BranchIndex branch = core::kNoBranch;
+  glm::vec3 anchor{0.0f};       ///< m, point grabbed (on the branch axis when pressed)
+  glm::vec3 planeNormal{0.0f};  ///< unit, towards the eye when pressed
+  glm::vec3 target{0.0f};       ///< m, current cursor point on the plane
+};
+
+/// Which windows are shown (View menu).
+struct PanelVisibility {
+  bool outliner = true;
+  bool species = true;
+  bool inspector = true;
+  bool map = true;
+  bool timeline = true;
+  bool renderSettings = false;
+};
+
+/// The Open / Save As dialog (a path field and the forest files nearby).
+struct FileDialog {
+  bool requested = false;  ///< open the popup next frame
+  bool saving = false;     ///< Save As, else Open
+  std::string path;        ///< edited path
+};
+
+/// Everything about the view, owned by the App.
+struct ViewState {
+  core::Camera camera;                 ///< live camera (the document's camera is only its initial value)
+  RenderSettings render;
+  core::MeshDetail detail;
+  PanelVisibility panels;
+  ViewportTool tool = ViewportTool::Select;
+  bool showWinds = true;               ///< wind disks and force arrows in the viewport
+  bool showTrajectories = true;
+  bool showSelection = true;           ///< bounding circle of the selected tree
+  float uiScale = 1.0f;                ///< font scale applied by the theme
+  widgets::MapView map;
+  glm::vec2 viewportOrigin{0.0f};      ///< screen px of the viewport image's top-left (last frame)
+  glm::vec2 viewportSize{1.0f};        ///< px, > 0
+  bool viewportHovered = false;
+  GrabGesture grab;
+  FileDialog fileDialog;
+  bool orbiting = false;               ///< a left drag in the viewport that is not a grab
+  float dragTravel = 0;                ///< px moved since the press: a click selects, a drag orbits
+};
+
+}  // namespace seedwood::editor

@@ -1,0 +1,155 @@
+#include <cmath>
+
+#include <imgui.h>
+
+#include "app/camera_controls.h"
+#include "app/panels.h"
+#include "app/scene_lines.h"
+#include "forest/picking.h"
+
+namespace seedwood::editor {
+namespace {
+
+constexpr float kClickTravel = 4.0f;  // px: a press that moves less than this is a click
+
+bool toolButton(const char* label, bool active, const char* tip) {
+  if (active) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyle().Colors[ImGuiCol_SliderGrab]);
+  const bool clicked = ImGui::Button(label);
+  if (active) ImGui::PopStyleColor();
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tip);
+  return clicked;
+}
+
+void toggleButton(const char* label, bool& value, const char* tip) {
+  if (toolButton(label, value, tip)) value = !value;
+}
+
+void drawToolbar(App& app) {
+  ViewState& v = app.view;
+  if (toolButton("Select", v.tool == ViewportTool::Select, "Click a tree to select it, drag to orbit (Ctrl+drag grabs)")) {
+    v.tool = ViewportTool::Select;
+  }
+  ImGui::SameLine(0.0f, 2.0f);
+  if (toolButton("Grab", v.tool == ViewportTool::Grab, "Drag a branch: physics takes over where you pull (G)")) {
+    v.tool = ViewportTool::Grab;
+  }
+  ImGui::SameLine(0.0f, 16.0f);
+  toggleButton("Winds", v.showWinds, "Show wind disks and force arrows");
+  ImGui::SameLine(0.0f, 2.0f);
+  toggleButton("Paths", v.showTrajectories, "Show wind trajectories and their keys");
+  ImGui::SameLine(0.0f, 16.0f);
+  if (ImGui::Button("Frame all")) app.actions.push_back({EditAction::Kind::FrameAll, 0, 0, {}});
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Fit the whole forest in the view (F)");
+  ImGui::SameLine();
+  const bool faithful = app.document.forest.animationMode == core::AnimationMode::Faithful;
+  const char* mode = faithful ? "paper-faithful animation" : "Seedwood default animation";
+  ImGui::SetCursorPosX(ImGui::GetWindowContentRegionMax().x - ImGui::CalcTextSize(mode).x - 10.0f);
+  ImGui::TextDisabled("%s", mode);
+}
+
+void selectUnder(App& app, glm::vec2 px) {
+  const core::Ray ray = core::cameraRay(app.view.camera, px.x, px.y, app.view.viewportSize.x, app.view.viewportSize.y);
+  const std::optional<core::PickHit> hit = core::pickBranch(app.scene.forest, ray);
+  if (hit && hit->tree.value < app.document.forest.trees.size()) {
+    app.selection = {Selection::Kind::Tree, hit->tree.value, app.document.forest.trees[hit->tree.value].species};
+  } else {
+    app.selection = {Selection::Kind::None, 0, app.selection.species};
+  }
+}
+
+void handleInput(App& app, glm::vec2 px, bool hovered, bool active) {
+  ViewState& v = app.view;
+  const ImGuiIO& io = ImGui::GetIO();
+  const bool valid = io.MouseDelta.x > -1e6f && io.MouseDelta.y > -1e6f;
+  const float dx = valid ? io.MouseDelta.x : 0.0f, dy = valid ? io.MouseDelta.y : 0.0f;
+
+  if (ImGui::IsItemActivated() && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+    const bool wantGrab = v.tool == ViewportTool::Grab || io.KeyCtrl;
+    v.dragTravel = 0.0f;
+    v.orbiting = !(wantGrab && beginGrab(app, px));
+  }
+  if (v.grab.active) {
+    if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+      dragGrab(app, px);
+    } else {
+      endGrab(app);
+    }
+  }
+  if (v.orbiting) {
+    if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+      v.dragTravel += std::abs(dx) + std::abs(dy);
+      if (v.dragTravel >= kClickTravel) orbitCamera(v.camera, dx, dy);
+    } else {
+      if (v.dragTravel < kClickTravel) selectUnder(app, px);
+      v.orbiting = false;
+    }
+  }
+  if (active && (ImGui::IsMouseDown(ImGuiMouseButton_Right) || ImGui::IsMouseDown(ImGuiMouseButton_Middle))) {
+    panCamera(v.camera, dx, dy, v.viewportSize.y);
+  }
+  if (hovered && io.MouseWheel != 0.0f) zoomCamera(v.camera, io.MouseWheel);
+}
+
+/// The grab spring drawn over the image too: a 1-pixel GL line is hard to see on foliage.
+void drawSpring(const App& app) {
+  glm::vec3 held;
+  glm::vec2 a, b;
+  if (!app.view.grab.active || !grabbedPoint(app.scene.forest, app.view.grab.tree, held)) return;
+  if (!projectToScreen(app, held, a) || !projectToScreen(app, app.view.grab.target, b)) return;
+  ImDrawList& dl = *ImGui::GetWindowDrawList();
+  const ImU32 spring = IM_COL32(255, 110, 80, 230);
+  dl.AddLine(ImVec2(a.x, a.y), ImVec2(b.x, b.y), IM_COL32(0, 0, 0, 90), 5.0f);
+  dl.AddLine(ImVec2(a.x, a.y), ImVec2(b.x, b.y), spring, 2.5f);
+  dl.AddCircleFilled(ImVec2(a.x, a.y), 4.5f, spring);
+  dl.AddCircle(ImVec2(b.x, b.y), 7.0f, spring, 24, 2.0f);
+  dl.AddCircleFilled(ImVec2(b.x, b.y), 2.5f, IM_COL32(255, 255, 255, 230));
+}
+
+void drawHint(App& app, ImVec2 origin, ImVec2 size) {
+  ImDrawList& dl = *ImGui::GetWindowDrawList();
+  const char* text = app.view.grab.active ? "Holding a branch: release the mouse to let it settle"
+                     : app.view.tool == ViewportTool::Grab ? "Grab tool: drag a branch"
+                     : "Drag: orbit   Right-drag: pan   Wheel: zoom   Ctrl+drag: grab a branch";
+  const ImVec2 ts = ImGui::CalcTextSize(text);
+  const ImVec2 p(origin.x + 10.0f, origin.y + size.y - ts.y - 10.0f);
+  dl.AddRectFilled(ImVec2(p.x - 6, p.y - 3), ImVec2(p.x + ts.x + 6, p.y + ts.y + 3), IM_COL32(20, 22, 26, 150), 4.0f);
+  dl.AddText(p, app.view.grab.active ? IM_COL32(255, 140, 110, 255) : IM_COL32(220, 224, 228, 200), text);
+}
+
+}  // namespace
+
+void drawViewport(App& app, const PanelLayout& layout) {
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+  const bool open = beginPanel("Viewport", layout.centrePos, layout.centreSize,
+                               ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse |
+                                   ImGuiWindowFlags_NoTitleBar);
+  ImGui::PopStyleVar();
+  if (open) {
+    ImGui::SetCursorPos(ImVec2(6.0f, 5.0f));
+    drawToolbar(app);
+    ImGui::SetCursorPosY(ImGui::GetCursorPosY() + 2.0f);
+    const ImVec2 origin = ImGui::GetCursorScreenPos();
+    ImVec2 size = ImGui::GetContentRegionAvail();
+    size.x = std::floor(std::max(size.x, 1.0f));
+    size.y = std::floor(std::max(size.y, 1.0f));
+    app.view.viewportOrigin = {origin.x, origin.y};
+    app.view.viewportSize = {size.x, size.y};
+    if (app.viewport.texture() != 0) {
+      ImGui::GetWindowDrawList()->AddImage(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(app.viewport.texture())),
+                                           origin, ImVec2(origin.x + size.x, origin.y + size.y), ImVec2(0, 1),
+                                           ImVec2(1, 0));
+    }
+    ImGui::InvisibleButton("##viewport", size,
+                           ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
+                               ImGuiButtonFlags_MouseButtonMiddle);
+    const bool hovered = ImGui::IsItemHovered(), active = ImGui::IsItemActive();
+    app.view.viewportHovered = hovered;
+    const ImVec2 mouse = ImGui::GetIO().MousePos;
+    handleInput(app, {mouse.x - origin.x, mouse.y - origin.y}, hovered, active);
+    drawSpring(app);
+    drawHint(app, origin, size);
+  }
+  ImGui::End();
+}
+
+}  // namespace seedwood::editor

@@ -1,0 +1,68 @@
+#include "app/viewport_target.h"
+
+#include <algorithm>
+
+namespace seedwood::editor {
+
+ViewportTarget::~ViewportTarget() { shutdown(); }
+
+void ViewportTarget::begin(int width, int height) {
+  width = std::max(width, 1);
+  height = std::max(height, 1);
+  GLint previous = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous);
+  previousFbo_ = static_cast<GLuint>(previous);
+  if (texture_ == 0) {
+    GLint maxSamples = 0;
+    glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
+    samples_ = std::min(4, static_cast<int>(maxSamples));
+    glGenTextures(1, &texture_);
+    glGenFramebuffers(1, &resolveFbo_);
+    glGenFramebuffers(1, &msFbo_);
+    glGenRenderbuffers(1, &msColor_);
+    glGenRenderbuffers(1, &msDepth_);
+  }
+  if (width != width_ || height != height_) {
+    width_ = width;
+    height_ = height;
+    glBindTexture(GL_TEXTURE_2D, texture_);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, resolveFbo_);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_, 0);
+
+    glBindRenderbuffer(GL_RENDERBUFFER, msColor_);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_RGBA8, width, height);
+    glBindRenderbuffer(GL_RENDERBUFFER, msDepth_);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH24_STENCIL8, width, height);
+    glBindRenderbuffer(GL_RENDERBUFFER, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, msFbo_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msColor_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, msDepth_);
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, msFbo_);
+}
+
+void ViewportTarget::end() {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, msFbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo_);
+  glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, previousFbo_);
+}
+
+void ViewportTarget::shutdown() {
+  if (texture_ == 0) return;
+  glDeleteFramebuffers(1, &msFbo_);
+  glDeleteFramebuffers(1, &resolveFbo_);
+  glDeleteRenderbuffers(1, &msColor_);
+  glDeleteRenderbuffers(1, &msDepth_);
+  glDeleteTextures(1, &texture_);
+  msFbo_ = resolveFbo_ = msColor_ = msDepth_ = texture_ = 0;
+  width_ = height_ = 0;
+}
+
+}  // namespace seedwood::editor
