@@ -10,6 +10,8 @@
 #include "app/window.h"
 #include "cli/commands.h"
 #include "cli/parse_args.h"
+#include <glm/common.hpp>
+
 #include "forest/picking.h"
 #include "render/image_io.h"
 
@@ -41,7 +43,10 @@ bool findGrabPoint(const App& app, glm::vec2& out) {
   float best = 1e30f;
   for (int y = 1; y < 48; ++y) {
     for (int x = 1; x < 64; ++x) {
-      const glm::vec2 px{size.x * static_cast<float>(x) / 64.0f, size.y * static_cast<float>(y) / 48.0f};
+      // Whole screen pixels, as ImGui floors the mouse position.
+      const glm::vec2 screen = glm::floor(app.view.viewportOrigin +
+                                          glm::vec2(size.x * static_cast<float>(x) / 64.0f, size.y * static_cast<float>(y) / 48.0f));
+      const glm::vec2 px = screen - app.view.viewportOrigin;
       const core::Ray ray = core::cameraRay(app.view.camera, px.x, px.y, size.x, size.y);
       const auto hit = core::pickBranch(app.scene.forest, ray);
       if (!hit) continue;
@@ -50,7 +55,7 @@ bool findGrabPoint(const App& app, glm::vec2& out) {
       const float d = glm::length(px - 0.5f * size) + (depth == 2 ? 0.0f : size.x);
       if (depth >= 1 && depth <= 2 && d < best) {
         best = d;
-        out = app.view.viewportOrigin + px;
+        out = screen;
       }
     }
   }

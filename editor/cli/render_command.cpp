@@ -6,29 +6,11 @@
 
 #include "cli/commands.h"
 #include "cli/parse_args.h"
+#include "forest/forest.h"
 #include "io/load_scene.h"
-#include "mesh/build_mesh.h"
 #include "render/render_to_png.h"
-#include "skeleton/forward_kinematics.h"
-#include "skeleton/generate_skeleton.h"
 
 namespace seedwood::editor {
-namespace {
-
-/// Every tree of the forest in its rest pose, at full detail.
-void buildRestMesh(const core::ForestDesc& forest, core::Mesh& out) {
-  core::Skeleton skeleton;
-  core::Pose pose;
-  std::vector<core::BranchFrame> frames;
-  for (const core::TreeInstance& t : forest.trees) {
-    core::generateSkeleton(forest.species[t.species].params, t.seed, skeleton);
-    core::restPose(skeleton, pose);
-    core::forwardKinematics(skeleton, pose, core::instanceFrame(t.transform), t.transform.scale, frames);
-    core::buildMesh(skeleton, frames, t.transform.scale, core::MeshDetail{}, out);
-  }
-}
-
-}  // namespace
 
 int runRenderCommand(int argc, char** argv) {
   CLI::App app("Render a species (one tree, framed) or a forest to a PNG, headless (OSMesa).", "seedwood render");
@@ -38,6 +20,7 @@ int runRenderCommand(int argc, char** argv) {
   std::vector<float> orbit, target;
   float fov = 0;
   bool noShadows = false;
+  double time = 0;
   app.add_option("FILE", file, "species or forest JSON file")->required();
   app.add_option("-o,--output", output, "PNG file to write")->required();
   app.add_option("--width", width, "image width in pixels")->check(CLI::Range(16, 8192))->capture_default_str();
@@ -48,6 +31,8 @@ int runRenderCommand(int argc, char** argv) {
   app.add_option("--target", target, "point looked at: X,Y,Z (metres)")->delimiter(',')->expected(3);
   app.add_option("--fov", fov, "vertical field of view, degrees")->check(CLI::Range(5.0f, 120.0f));
   app.add_flag("--no-shadows", noShadows, "disable sun shadows");
+  app.add_option("--time", time, "animate the forest's wind up to this time first, seconds (0: rest pose)")
+      ->check(CLI::Range(0.0, 3600.0));
   if (auto code = parseArgs(app, argc, argv)) return *code;
 
   const auto scene = core::loadSceneFile(file, seed);
@@ -65,8 +50,13 @@ int runRenderCommand(int argc, char** argv) {
   if (target.size() == 3) cam.target = {target[0], target[1], target[2]};
   if (fov > 0) cam.fovY = fov;
 
+  // The wind is a pure function of time, but physics and LOD transitions are not: play up to `time`.
+  core::Forest live(forest);
+  constexpr double kStep = 1.0 / 60.0;
+  const int steps = static_cast<int>(time / kStep + 0.5);
+  for (int i = 1; i <= steps; ++i) live.update(i * kStep, kStep, cam);
   core::Mesh mesh;
-  buildRestMesh(forest, mesh);
+  live.appendMesh(core::MeshDetail{}, mesh);
   RenderSettings settings;
   settings.shadows = !noShadows;
   std::string error;

@@ -9,43 +9,16 @@
 #include "animation/animation_lod.h"
 #include "animation/procedural_response.h"
 #include "forest/forest.h"
+#include "test_species.h"
 #include "skeleton/centerline.h"
 #include "skeleton/generate_skeleton.h"
 
 namespace seedwood::core {
 namespace {
 
-/// The 53-branch test tree of MODEL.md checks/sim.py: no noise, no taper, no leaves.
-SpeciesParams modelTree() {
-  SpeciesParams s;
-  s.name = "model-test";
-  s.levels = 3;
-  s.trunkLength = 6;
-  s.trunkDiameter = 0.30f;
-  s.taper = 1;
-  s.noiseAmplitude = 0;
-  s.wobble = 0;
-  s.leavesPerBranch = 0;
-  const float children[] = {4, 3, 3}, length[] = {0.5f, 0.4f, 0.4167f}, radius[] = {0.3333f, 0.35f, 0.343f},
-              angle[] = {50, 40, 35};
-  for (int l = 0; l < 3; ++l) {
-    LevelParams& p = s.level[l];
-    p.children = children[l];
-    p.childrenVar = 0;
-    p.lengthRatio = length[l];
-    p.radiusRatio = radius[l];
-    p.angle = angle[l];
-    p.angleVar = 0;
-    p.rollVar = 0;
-    p.insertMin = 0.55f;
-    p.insertMax = 0.95f;
-  }
-  return s;
-}
-
 ForestDesc oneTree(AnimationMode mode, glm::vec3 force, glm::vec2 windAt = {0, 0}) {
   ForestDesc d;
-  d.species.push_back(SpeciesEntry{"t", "", modelTree()});
+  d.species.push_back(SpeciesEntry{"t", "", test::modelTree()});
   d.trees.push_back(TreeInstance{0, 1, Transform{}});
   WindPrimitive w;
   w.radius = 30;
@@ -103,7 +76,7 @@ TEST(Procedural, ResponseIsLinearInTheForce) {
 }
 
 TEST(Procedural, WindAlongTheBranchAxisGivesNoMotion) {
-  const Skeleton s = generateSkeleton(modelTree(), 1);
+  const Skeleton s = generateSkeleton(test::modelTree(), 1);
   ProceduralRest rest;
   buildProceduralRest(s, BranchFrame{}, 1.0f, AnimationParams{}, rest);
   Pose pose;
@@ -232,7 +205,7 @@ TEST(AnimationLod, AlphaIsLinearReversibleAndHonoursHysteresis) {
 // E1(d): per-frame change of the applied angle obeys |Δθ| ≤ |θ̇_w| Δt + |θ_w − θ0| Δt/T_L (to second order),
 // also when the transition reverses; doubling T_L halves the ramp term.
 TEST(Procedural, FixedMobileTransitionObeysThePerFrameBound) {
-  const Skeleton s = generateSkeleton(modelTree(), 1);
+  const Skeleton s = generateSkeleton(test::modelTree(), 1);
   ProceduralRest rest;
   AnimationParams p;
   buildProceduralRest(s, BranchFrame{}, 1.0f, p, rest);

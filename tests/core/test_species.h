@@ -33,4 +33,32 @@ inline SpeciesParams naturalSpecies() {
   return s;
 }
 
+/// The 53-branch test tree of MODEL.md checks/sim.py: no noise, no taper, no leaves.
+inline SpeciesParams modelTree() {
+  SpeciesParams s;
+  s.name = "model-test";
+  s.levels = 3;
+  s.trunkLength = 6;
+  s.trunkDiameter = 0.30f;
+  s.taper = 1;
+  s.noiseAmplitude = 0;
+  s.wobble = 0;
+  s.leavesPerBranch = 0;
+  const float children[] = {4, 3, 3}, length[] = {0.5f, 0.4f, 0.4167f}, radius[] = {0.3333f, 0.35f, 0.343f},
+              angle[] = {50, 40, 35};
+  for (int l = 0; l < 3; ++l) {
+    LevelParams& p = s.level[l];
+    p.children = children[l];
+    p.childrenVar = 0;
+    p.lengthRatio = length[l];
+    p.radiusRatio = radius[l];
+    p.angle = angle[l];
+    p.angleVar = 0;
+    p.rollVar = 0;
+    p.insertMin = 0.55f;
+    p.insertMax = 0.95f;
+  }
+  return s;
+}
+
 }  // namespace seedwood::core::test

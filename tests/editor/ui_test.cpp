@@ -51,7 +51,8 @@ bool branchPixel(const App& app, glm::vec2& out) {
   for (int y = 0; y < 40; ++y) {
     for (int x = 0; x < 40; ++x) {
       // Whole pixels: ImGui floors the mouse position.
-      const glm::vec2 px{std::floor(size.x * (0.1f + 0.02f * x)), std::floor(size.y * (0.1f + 0.02f * y))};
+      const glm::vec2 o = app.view.viewportOrigin;
+      const glm::vec2 px = glm::vec2(std::floor(o.x + size.x * (0.1f + 0.02f * x)), std::floor(o.y + size.y * (0.1f + 0.02f * y))) - o;
       const auto hit = core::pickBranch(app.scene.forest, core::cameraRay(app.view.camera, px.x, px.y, size.x, size.y));
       if (hit && app.scene.forest.skeleton(hit->tree).branches[hit->branch].depth >= 1) {
         out = px;

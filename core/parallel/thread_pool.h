@@ -1,0 +1,58 @@
+#pragma once
+/// A small fixed thread pool for the frame loop: the threads are created once, and each parallelFor
+/// hands out indices [0, count) through one atomic counter, the calling thread working too. No
+/// allocation and no thread creation per call. Jobs must write by index so that the result does not
+/// depend on which thread ran which index (docs/performance.md).
+#include <atomic>
+#include <condition_variable>
+#include <cstddef>
+#include <cstdint>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace seedwood::core {
+
+/// Fixed set of worker threads running index-parallel loops. Not copyable or movable.
+class ThreadPool {
+ public:
+  /// `threads` threads in all, counting the caller of parallelFor (≥ 1; 1 = run inline, no worker).
+  explicit ThreadPool(unsigned threads);
+  ~ThreadPool();
+  ThreadPool(const ThreadPool&) = delete;
+  ThreadPool& operator=(const ThreadPool&) = delete;
+
+  /// Threads a loop runs on, the caller included.
+  [[nodiscard]] unsigned threadCount() const { return static_cast<unsigned>(workers_.size()) + 1; }
+
+  /// Calls job(index, thread) for every index in [0, count), in any order, on up to threadCount()
+  /// threads (`thread` in [0, threadCount()) names the thread, for per-thread scratch), and returns
+  /// when all have finished. Not reentrant: one loop at a time, from one thread.
+  template <class Job>
+  void parallelFor(size_t count, Job&& job) {
+    auto call = [](void* context, size_t index, unsigned thread) { (*static_cast<Job*>(context))(index, thread); };
+    run(count, call, &job);
+  }
+
+ private:
+  using Trampoline = void (*)(void*, size_t, unsigned);
+  void run(size_t count, Trampoline call, void* context);
+  void work(unsigned thread);
+  void drain(unsigned thread);
+
+  std::vector<std::thread> workers_;
+  std::mutex mutex_;
+  std::condition_variable start_, done_;
+  uint64_t generation_ = 0;  // guarded by mutex_: bumped once per loop
+  unsigned busy_ = 0;        // guarded by mutex_: workers still inside the current loop
+  bool stop_ = false;        // guarded by mutex_
+  Trampoline call_ = nullptr;
+  void* context_ = nullptr;
+  size_t count_ = 0;
+  std::atomic<size_t> next_{0};
+};
+
+/// The pool's thread count for a `threads` request: 0 means std::thread::hardware_concurrency() (at least 1).
+[[nodiscard]] unsigned resolveThreadCount(unsigned threads);
+
+}  // namespace seedwood::core
