@@ -22,6 +22,7 @@ add_library(seedwood_core STATIC
   animation/physical_store.cpp
   animation/physics_step.cpp
   animation/animate_tree.cpp
+  parallel/thread_pool.cpp
   forest/forest.cpp
   forest/picking.cpp
   io/atomic_file.cpp
@@ -35,9 +36,26 @@ add_library(seedwood::core ALIAS seedwood_core)
 target_include_directories(seedwood_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:include/seedwood>)
+find_package(Threads REQUIRED)
 target_link_libraries(seedwood_core
-  PUBLIC glm::glm nlohmann_json::nlohmann_json
-  PRIVATE seedwood_warnings)
+  PUBLIC glm::glm nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE $<BUILD_INTERFACE:seedwood_warnings>)
 # Determinism: results must not depend on whether the compiler fuses a*b+c into an FMA.
 target_compile_options(seedwood_core PRIVATE -ffp-contract=off)
-set_target_properties(seedwood_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(seedwood_core PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME core)
+
+# Installable SDK: `cmake --install` puts libseedwood_core.a, its headers under include/seedwood/
+# and a CMake package (find_package(seedwood) → seedwood::core) for game runtimes.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS seedwood_core EXPORT seedwoodTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/seedwood
+        FILES_MATCHING PATTERN "*.h")
+install(EXPORT seedwoodTargets NAMESPACE seedwood:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/seedwood)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/seedwoodConfig.cmake
+     "include(CMakeFindDependencyMacro)\nfind_dependency(glm)\nfind_dependency(nlohmann_json)\nfind_dependency(Threads)\n"
+     "include(\${CMAKE_CURRENT_LIST_DIR}/seedwoodTargets.cmake)\n")
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/seedwoodConfigVersion.cmake
+                                 VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/seedwoodConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/seedwoodConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/seedwood)

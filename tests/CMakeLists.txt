@@ -47,3 +47,9 @@ if(TARGET seedwood_editor_lib)
   add_dependencies(seedwood_editor_tests seedwood)
   gtest_discover_tests(seedwood_editor_tests DISCOVERY_TIMEOUT 60)
 endif()
+
+# The installed SDK builds a consumer that generates the golden oak (tests/core/preset_test.cpp).
+add_test(NAME Sdk.InstalledCoreGeneratesTheGoldenOak
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/sdk_check
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/sdk/check_sdk.cmake)

@@ -1,12 +1,19 @@
-// The runtime forest: per-tree skeleton cache (the paper regenerates from seeds; we regenerate only
-// when the desc changes), the hybrid animation of MODEL.md §4-6 per tree, grabbing (§6.5) and meshing.
+// The runtime forest: per-tree skeleton cache (the paper regenerates from seeds every frame, an option
+// here; by default we regenerate only when the desc changes), the hybrid animation of MODEL.md §4-6 per
+// tree, grabbing (§6.5), per-tree frustum culling and geometric LOD (§2.6-2.7) and meshing.
+// Parallel by tree: each tree writes its own pose, frames, records, LOD and mesh by index; shared
+// results (the record store, the concatenated mesh, the counters) are gathered afterwards in tree
+// order, so the output bits do not depend on the thread count.
 #include "forest/forest.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <glm/geometric.hpp>
 
+#include "lod/lod_triangle_count.h"
+#include "parallel/thread_pool.h"
 #include "skeleton/centerline.h"
 #include "skeleton/generate_skeleton.h"
 
@@ -33,6 +40,18 @@ void posedFrames(const Skeleton& s, const Pose& pose, const BranchFrame& root, f
     out[i].origin = mf.origin + scale * (mf.rotation * insertPoint[i]);
     out[i].rotation = mf.rotation * insertRotation[i] * joint;
   }
+}
+
+/// Appends `src` to `dst`, shifting its indices past `dst`'s vertices: the bytes buildMesh would have
+/// written appending to `dst` directly. `dst` must have room (no reallocation when reserved).
+void appendPart(const MeshPart& src, MeshPart& dst) {
+  const auto offset = static_cast<uint32_t>(dst.vertices.size());
+  dst.vertices.insert(dst.vertices.end(), src.vertices.begin(), src.vertices.end());
+  const size_t first = dst.indices.size();
+  dst.indices.resize(first + src.indices.size());
+  uint32_t* __restrict out = dst.indices.data() + first;
+  const uint32_t* __restrict in = src.indices.data();
+  for (size_t k = 0; k < src.indices.size(); ++k) out[k] = in[k] + offset;
 }
 
 }  // namespace
@@ -66,24 +85,48 @@ void Forest::rebuildTree(size_t i) {
   }
   tree.root = instanceFrame(tree.instance.transform);
   tree.scale = tree.instance.transform.scale;
-  buildProceduralRest(tree.skeleton, tree.root, tree.scale, settings_.params, tree.rest);
+  buildCaches(tree);
   restMassCoeff_ = settings_.params.massCoeff;
   restLeafDrag_ = settings_.params.leafDrag;
-  const size_t n = tree.skeleton.branches.size();
-  tree.insertPoint.assign(n, glm::vec3(0.0f));
-  tree.insertRotation.assign(n, glm::mat3(1.0f));
-  for (size_t b = 0; b < n; ++b) {
-    const Branch& br = tree.skeleton.branches[b];
-    if (br.parent == kNoBranch) continue;
-    tree.insertPoint[b] = centerlinePoint(tree.skeleton.branches[br.parent], br.offset);
-    tree.insertRotation[b] = centerlineRotation(tree.skeleton.branches[br.parent], br.offset);
-  }
   restPose(tree.skeleton, tree.pose);
   updateFrames(tree);
   tree.framesAtRest = true;
+  tree.updated = true;
   tree.animation = TreeAnimation{};
+  tree.store.clear();
   store_.eraseTree(static_cast<uint32_t>(i));
   if (grabbed_ && grabbed_->value == i) grabbed_.reset();
+}
+
+void Forest::buildCaches(TreeRuntime& tree) {
+  buildProceduralRest(tree.skeleton, tree.root, tree.scale, settings_.params, tree.rest);
+  const size_t n = tree.skeleton.branches.size();
+  tree.insertPoint.resize(n);
+  tree.insertRotation.resize(n);
+  for (size_t b = 0; b < n; ++b) {
+    const Branch& br = tree.skeleton.branches[b];
+    if (br.parent == kNoBranch) {
+      tree.insertPoint[b] = glm::vec3(0.0f);
+      tree.insertRotation[b] = glm::mat3(1.0f);
+      continue;
+    }
+    tree.insertPoint[b] = centerlinePoint(tree.skeleton.branches[br.parent], br.offset);
+    tree.insertRotation[b] = centerlineRotation(tree.skeleton.branches[br.parent], br.offset);
+  }
+}
+
+void Forest::setThreadPool(ThreadPool* pool) {
+  pool_ = pool;
+  scratch_.resize(pool_ != nullptr ? pool_->threadCount() : 1);
+}
+
+template <class Job>
+void Forest::forEachTree(Job&& job) {
+  if (pool_ == nullptr) {
+    for (size_t i = 0; i < trees_.size(); ++i) job(i, 0u);
+    return;
+  }
+  pool_->parallelFor(trees_.size(), job);
 }
 
 void Forest::updateFrames(TreeRuntime& tree) {
@@ -102,9 +145,16 @@ void Forest::updateFrames(TreeRuntime& tree) {
   float radius = 0;
   for (const BranchFrame& f : tree.frames) radius = std::max(radius, glm::length(f.origin - tree.bounds.center));
   tree.bounds.radius = radius + reach;
+  tree.cullBounds = treeBounds(tree.skeleton, tree.frames, tree.scale);
 }
 
 void Forest::update(double time, double dt, const Camera& camera) {
+  updateTrees(time, dt, cameraEye(camera), nullptr);
+}
+
+void Forest::update(double time, double dt, const LodView& view) { updateTrees(time, dt, view.eye, &view); }
+
+void Forest::updateTrees(double time, double dt, glm::vec3 eye, const LodView* view) {
   if (settings_.params.massCoeff != restMassCoeff_ || settings_.params.leafDrag != restLeafDrag_) {
     // The procedural gains depend on m and the frontal area: rebuild them for the new constants.
     for (TreeRuntime& tree : trees_) {
@@ -116,35 +166,60 @@ void Forest::update(double time, double dt, const Camera& camera) {
   const WindField field{desc_.winds, &desc_.globalWind, desc_.animationMode};
   centers_.resize(desc_.winds.size());
   windCenters(field, time, centers_);
-  const glm::vec3 eye = cameraEye(camera);
+  forEachTree([&](size_t i, unsigned thread) { animateOne(i, thread, time, static_cast<float>(dt), eye, view, field); });
   evaluatedJoints_ = 0;
   physicsSteps_ = 0;
-  for (size_t i = 0; i < trees_.size(); ++i) {
-    TreeRuntime& tree = trees_[i];
-    TreeAnimationInput in;
-    in.skeleton = &tree.skeleton;
-    in.rest = &tree.rest;
-    in.root = tree.root;
-    in.scale = tree.scale;
-    in.treeIndex = static_cast<uint32_t>(i);
-    in.params = &settings_.params;
-    in.field = &field;
-    in.centers = centers_;
-    in.time = time;
-    in.dt = static_cast<float>(dt);
-    in.eyeDistance = glm::length(eye - tree.root.origin);
-    in.basePhysicalDepth = settings_.physicalDepth;
-    in.snapLodOnStart = settings_.snapLodOnStart;
-    in.animationLod = settings_.animationLod;
-    const TreeAnimationResult r = animateTree(in, tree.animation, store_, scratch_, tree.pose);
-    evaluatedJoints_ += r.evaluatedJoints;
-    physicsSteps_ += r.physicsSteps;
-    if (r.atRest && tree.framesAtRest) continue;  // still tree: its frames are already the rest frames
-    updateFrames(tree);
-    tree.framesAtRest = r.atRest;
+  animatedTrees_ = 0;
+  for (const TreeRuntime& tree : trees_) {
+    evaluatedJoints_ += tree.result.evaluatedJoints;
+    physicsSteps_ += tree.result.physicsSteps;
+    animatedTrees_ += tree.updated ? 1 : 0;
   }
+  gatherStore();
   if (grabbed_ && trees_[grabbed_->value].animation.grab != GrabPhase::Held) grabbed_.reset();
   lastTime_ = time;
+}
+
+void Forest::animateOne(size_t i, unsigned thread, double time, float dt, glm::vec3 eye, const LodView* view,
+                        const WindField& field) {
+  TreeRuntime& tree = trees_[i];
+  tree.result = TreeAnimationResult{};
+  // Physics never pauses: a grabbed tree, or one with records, animates even out of view.
+  const bool physical = tree.animation.grab != GrabPhase::None || tree.store.size() > 0;
+  tree.updated = view == nullptr || physical || sphereVisible(*view, tree.cullBounds.center, tree.cullBounds.radius);
+  if (!tree.updated) return;
+  const bool regenerate = settings_.regenerateEveryFrame && tree.instance.species < desc_.species.size();
+  if (regenerate) {
+    generateSkeleton(tree.species, tree.instance.seed, tree.skeleton);
+    buildCaches(tree);
+  }
+  TreeAnimationInput in;
+  in.skeleton = &tree.skeleton;
+  in.rest = &tree.rest;
+  in.root = tree.root;
+  in.scale = tree.scale;
+  in.treeIndex = static_cast<uint32_t>(i);
+  in.params = &settings_.params;
+  in.field = &field;
+  in.centers = centers_;
+  in.time = time;
+  in.dt = dt;
+  in.eyeDistance = glm::length(eye - tree.root.origin);
+  in.basePhysicalDepth = settings_.physicalDepth;
+  in.snapLodOnStart = settings_.snapLodOnStart;
+  in.animationLod = settings_.animationLod;
+  tree.result = animateTree(in, tree.animation, tree.store, scratch_[thread], tree.pose);
+  if (tree.result.atRest && tree.framesAtRest && !regenerate) return;  // still tree: frames already at rest
+  updateFrames(tree);
+  tree.framesAtRest = tree.result.atRest;
+}
+
+void Forest::gatherStore() {
+  // Tree-major key order: appending the trees' sorted ranges in tree order keeps store_ sorted.
+  store_.clear();
+  for (const TreeRuntime& tree : trees_) {
+    for (const PhysicalEntry& e : tree.store.entries()) store_.set(e.key, e.record);
+  }
 }
 
 BranchMode Forest::branchMode(TreeId t, BranchIndex b) const {
@@ -231,8 +306,13 @@ void Forest::restoreState(const ForestState& state) {
     }
     updateFrames(trees_[i]);
     trees_[i].framesAtRest = false;
+    trees_[i].updated = true;
   }
   store_.restore(state.records);
+  for (TreeRuntime& tree : trees_) tree.store.clear();
+  for (const PhysicalEntry& e : state.records) {
+    if (e.key.tree < trees_.size()) trees_[e.key.tree].store.set(e.key, e.record);
+  }
   lastTime_ = state.lastTime;
   grabbed_.reset();
   for (size_t i = 0; i < trees_.size(); ++i) {
@@ -242,6 +322,98 @@ void Forest::restoreState(const ForestState& state) {
 
 void Forest::appendMesh(const MeshDetail& detail, Mesh& out) const {
   for (const TreeRuntime& t : trees_) buildMesh(t.skeleton, t.frames, t.scale, detail, out);
+}
+
+bool Forest::selectTree(size_t i, const LodView& view, float factor) {
+  TreeRuntime& tree = trees_[i];
+  tree.predictedTriangles = 0;
+  tree.meshed = tree.updated && sphereVisible(view, tree.cullBounds.center, tree.cullBounds.radius);
+  if (!tree.meshed) {
+    tree.lod.clear();
+    return false;
+  }
+  // Physical and blending depths are pinned (MODEL.md §2.6); selectLod pins their ancestors too.
+  std::array<uint8_t, kDepthCount> keepDepth{};
+  bool any = false;
+  for (int d = 0; d < kDepthCount; ++d) {
+    const BranchMode m = depthMode(tree.animation, d);
+    keepDepth[d] = m == BranchMode::Physical || m == BranchMode::Blending ? 1 : 0;
+    any = any || keepDepth[d] != 0;
+  }
+  const size_t n = tree.skeleton.branches.size();
+  tree.mustKeep.resize(any ? n : 0);
+  for (size_t b = 0; b < tree.mustKeep.size(); ++b) {
+    const int d = tree.skeleton.branches[b].depth;
+    tree.mustKeep[b] = d < kDepthCount ? keepDepth[d] : 0;
+  }
+  selectLod(tree.skeleton, tree.frames, tree.scale, view, factor, settings_.lod, tree.mustKeep, tree.lod);
+  return true;
+}
+
+void Forest::meshTrees(const LodView& view, const MeshDetail* detail, Mesh& out) {
+  // With a detail: culling only, every visible tree at that detail. Without: the LOD already selected.
+  auto meshOne = [&](size_t i, Mesh& into) {
+    const TreeRuntime& t = trees_[i];
+    if (detail != nullptr) {
+      buildMesh(t.skeleton, t.frames, t.scale, *detail, into);
+    } else {
+      buildMesh(t.skeleton, t.frames, t.scale, t.lod, into);
+    }
+  };
+  if (detail != nullptr) {
+    for (TreeRuntime& t : trees_) {
+      t.meshed = t.updated && sphereVisible(view, t.cullBounds.center, t.cullBounds.radius);
+      t.lod.clear();
+    }
+  }
+  meshedTrees_ = 0;
+  for (const TreeRuntime& t : trees_) meshedTrees_ += t.meshed ? 1 : 0;
+  if (pool_ == nullptr || pool_->threadCount() == 1) {
+    for (size_t i = 0; i < trees_.size(); ++i) {
+      if (trees_[i].meshed) meshOne(i, out);
+    }
+    return;
+  }
+  // Each tree into its own warm buffers, then concatenated in tree order: the same bytes as above.
+  forEachTree([&](size_t i, unsigned) {
+    TreeRuntime& t = trees_[i];
+    t.mesh.clear();
+    if (t.meshed) meshOne(i, t.mesh);
+  });
+  size_t barkV = out.bark.vertices.size(), barkI = out.bark.indices.size();
+  size_t leafV = out.leaves.vertices.size(), leafI = out.leaves.indices.size();
+  for (const TreeRuntime& t : trees_) {
+    barkV += t.mesh.bark.vertices.size(), barkI += t.mesh.bark.indices.size();
+    leafV += t.mesh.leaves.vertices.size(), leafI += t.mesh.leaves.indices.size();
+  }
+  out.bark.vertices.reserve(barkV), out.bark.indices.reserve(barkI);
+  out.leaves.vertices.reserve(leafV), out.leaves.indices.reserve(leafI);
+  for (const TreeRuntime& t : trees_) {
+    if (!t.meshed) continue;
+    appendPart(t.mesh.bark, out.bark);
+    appendPart(t.mesh.leaves, out.leaves);
+  }
+}
+
+void Forest::appendMesh(const LodView& view, const MeshDetail& detail, Mesh& out) { meshTrees(view, &detail, out); }
+
+void Forest::appendMesh(const LodView& view, float globalFactor, Mesh& out) {
+  forEachTree([&](size_t i, unsigned) { selectTree(i, view, globalFactor); });
+  meshTrees(view, nullptr, out);
+}
+
+size_t Forest::appendMesh(const LodView& view, LodBudget& budget, Mesh& out) {
+  const float before = budget.factor;
+  forEachTree([&](size_t i, unsigned) {
+    if (selectTree(i, view, before)) trees_[i].predictedTriangles = lodTriangleCount(trees_[i].skeleton, trees_[i].lod);
+  });
+  size_t predicted = 0;
+  for (const TreeRuntime& t : trees_) predicted += t.predictedTriangles;
+  const float factor = budget.update(predicted);
+  if (factor != before) forEachTree([&](size_t i, unsigned) { selectTree(i, view, factor); });
+  const size_t first = out.triangleCount();
+  meshTrees(view, nullptr, out);
+  return out.triangleCount() - first;
 }
 
 }  // namespace seedwood::core

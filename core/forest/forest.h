@@ -1,7 +1,9 @@
 #pragma once
 /// The runtime forest: skeletons generated from a ForestDesc (cached per tree, regenerated when the
-/// desc changes), animated every frame by the hybrid model (MODEL.md §4-6), with grabbing, per-branch
-/// display modes and meshing. Same inputs → same poses, bit for bit.
+/// desc changes, or every frame as the paper does), animated every frame by the hybrid model
+/// (MODEL.md §4-6), with grabbing, per-branch display modes, per-tree frustum culling, geometric LOD
+/// (MODEL.md §2.7) and meshing, spread over a ThreadPool. Same inputs → same poses and mesh bytes, bit
+/// for bit, whatever the thread count (docs/performance.md).
 #include <compare>
 #include <cstdint>
 #include <optional>
@@ -15,6 +17,11 @@
 #include "animation/physical_store.h"
 #include "forest/camera.h"
 #include "forest/forest_desc.h"
+#include "lod/branch_lod.h"
+#include "lod/lod_budget.h"
+#include "lod/lod_view.h"
+#include "lod/select_lod.h"
+#include "lod/tree_bounds.h"
 #include "mesh/build_mesh.h"
 #include "mesh/mesh.h"
 #include "skeleton/forward_kinematics.h"
@@ -29,11 +36,7 @@ struct TreeId {
   auto operator<=>(const TreeId&) const = default;
 };
 
-/// A sphere enclosing a tree in its current pose (world, m).
-struct BoundingSphere {
-  glm::vec3 center{0.0f};
-  float radius = 0;
-};
+class ThreadPool;
 
 /// Runtime settings of a Forest (not saved in the desc).
 struct ForestSettings {
@@ -41,6 +44,10 @@ struct ForestSettings {
   int physicalDepth = 0;       ///< n_phys of every tree without a grab: 0 = physics only for grabbed trees
   bool snapLodOnStart = true;  ///< the first update starts each tree at its LOD without a ramp
   bool animationLod = true;    ///< false: every tree animated at full depth, wind or not (E2 comparison)
+  /// The paper's way (§2.6): every updated tree regenerates its skeleton from its seed each frame instead
+  /// of keeping it from the last desc change. Same output bits, more work (docs/performance.md).
+  bool regenerateEveryFrame = false;
+  LodSettings lod;             ///< thresholds of the geometric LOD of appendMesh(view, factor, out)
   bool operator==(const ForestSettings&) const = default;
 };
 
@@ -74,6 +81,14 @@ class Forest {
 
   /// Animates every tree for the frame at absolute time `time` (s), `dt` (s) after the previous one.
   void update(double time, double dt, const Camera& camera);
+  /// The same, for the visible trees only: a tree whose last bounds lie outside `view`'s frustum keeps its
+  /// skeleton, pose and state untouched and costs nothing, unless it is grabbed or has physical records
+  /// (physics never pauses). The meshing overloads taking a LodView then skip it too.
+  void update(double time, double dt, const LodView& view);
+
+  /// Runs update and meshing on `pool` (not owned; null = the calling thread only). The output does not
+  /// depend on the pool's thread count. The pool must outlive its use by this forest.
+  void setThreadPool(ThreadPool* pool);
 
   [[nodiscard]] size_t treeCount() const { return trees_.size(); }
   [[nodiscard]] const Skeleton& skeleton(TreeId t) const { return trees_[t.value].skeleton; }
@@ -114,6 +129,24 @@ class Forest {
 
   /// Appends the mesh of every tree in its current pose to `out`.
   void appendMesh(const MeshDetail& detail, Mesh& out) const;
+  /// Appends the visible trees (frustum-culled by their current bounds, and updated by the last update)
+  /// at full `detail`, in tree order. Parallel on the pool.
+  void appendMesh(const LodView& view, const MeshDetail& detail, Mesh& out);
+  /// Appends the visible trees in tree order with per-branch geometric LOD at global factor G =
+  /// `globalFactor` (MODEL.md §2.7). Physical and blending branches (branchMode) and their ancestors are
+  /// never pruned (§2.6). Parallel on the pool; no allocation once `out` and the per-tree buffers are warm.
+  void appendMesh(const LodView& view, float globalFactor, Mesh& out);
+  /// The budget loop in its same-frame form: selects LOD at budget.factor, counts the triangles exactly
+  /// (lodTriangleCount), advances `budget` with that count, re-selects if G moved, and meshes. Returns
+  /// the triangles appended.
+  size_t appendMesh(const LodView& view, LodBudget& budget, Mesh& out);
+
+  /// Trees animated by the last update (all of them for update(…, Camera)).
+  [[nodiscard]] size_t animatedTrees() const { return animatedTrees_; }
+  /// Trees meshed by the last appendMesh taking a LodView (culled trees cost nothing).
+  [[nodiscard]] size_t meshedTrees() const { return meshedTrees_; }
+  /// The LOD chosen for each branch of tree `t` by the last LOD appendMesh (empty if it was culled).
+  [[nodiscard]] std::span<const BranchLod> branchLod(TreeId t) const { return trees_[t.value].lod; }
 
  private:
   struct TreeRuntime {
@@ -128,23 +161,44 @@ class Forest {
     std::vector<glm::vec3> insertPoint;     // centreline point of the mother at each branch's offset (cached)
     std::vector<glm::mat3> insertRotation;  // centreline rotation of the mother there (cached)
     BoundingSphere bounds;
+    BoundingSphere cullBounds;              // treeBounds of the current frames (leaves and wobble included)
     TreeAnimation animation;
+    PhysicalStore store;                    // this tree's records: trees animate in parallel
+    TreeAnimationResult result;             // of the last update
+    std::vector<BranchLod> lod;             // of the last LOD meshing
+    std::vector<uint8_t> mustKeep;          // physical or blending branches (MODEL.md §2.6)
+    Mesh mesh;                              // this tree's part of a parallel meshing, before concatenation
+    size_t predictedTriangles = 0;
     bool framesAtRest = false;
+    bool updated = true;                    // animated by the last update (false: culled)
+    bool meshed = false;                    // meshed by the last LodView appendMesh
   };
   void rebuildTree(size_t i);
+  void buildCaches(TreeRuntime& tree);
   void updateFrames(TreeRuntime& tree);
+  void updateTrees(double time, double dt, glm::vec3 eye, const LodView* view);
+  void animateOne(size_t i, unsigned thread, double time, float dt, glm::vec3 eye, const LodView* view,
+                  const WindField& field);
+  void gatherStore();
+  bool selectTree(size_t i, const LodView& view, float factor);
+  void meshTrees(const LodView& view, const MeshDetail* detail, Mesh& out);
+  template <class Job>
+  void forEachTree(Job&& job);
 
   ForestDesc desc_;
   ForestSettings settings_;
   std::vector<TreeRuntime> trees_;
-  PhysicalStore store_;
-  AnimationScratch scratch_;
+  PhysicalStore store_;                      // every tree's records, gathered after each update
+  std::vector<AnimationScratch> scratch_{1};  // one per pool thread
+  ThreadPool* pool_ = nullptr;
   std::vector<glm::vec2> centers_;
   float restMassCoeff_ = 0, restLeafDrag_ = 0;  // the params the ProceduralRest caches were built with
   std::optional<TreeId> grabbed_;
   double lastTime_ = 0;
   uint64_t evaluatedJoints_ = 0;
   uint64_t physicsSteps_ = 0;
+  size_t animatedTrees_ = 0;
+  size_t meshedTrees_ = 0;
 };
 
 }  // namespace seedwood::core

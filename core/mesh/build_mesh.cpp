@@ -1,5 +1,8 @@
 // Generalized cylinders (Bloomenthal 1985 style sweeps) along each branch's centreline arc, with a
 // tapered radius and a tip cap; leaves as single quads oriented by phyllotaxis and droop.
+// Throughput (docs/performance.md): ring tables once per radial count, the centreline's per-branch terms
+// hoisted, every branch and leaf run sized once and written through a pointer; the arithmetic is
+// unchanged operation for operation, so the mesh is bit-identical to the straightforward form.
 #include "mesh/build_mesh.h"
 
 #include <algorithm>
@@ -7,6 +10,7 @@
 #include <numbers>
 
 #include "lod/leaf_thinning.h"
+#include "math/noise.h"
 #include "skeleton/centerline.h"
 
 namespace seedwood::core {
@@ -14,6 +18,86 @@ namespace {
 
 constexpr float kTwoPi = 2.0f * std::numbers::pi_v<float>;
 constexpr int kMaxRadial = 32;
+
+/// cos, sin and u of the ring angles for every radial count, computed once with the expressions the
+/// per-branch loop used, so the values (and the mesh bits) are the same.
+struct RingTables {
+  float cosA[kMaxRadial + 1][kMaxRadial + 1];
+  float sinA[kMaxRadial + 1][kMaxRadial + 1];
+  float uA[kMaxRadial + 1][kMaxRadial + 1];
+  RingTables() {
+    for (int radial = 1; radial <= kMaxRadial; ++radial) {
+      for (int k = 0; k <= radial; ++k) {
+        const float a = kTwoPi * static_cast<float>(k) / static_cast<float>(radial);
+        cosA[radial][k] = std::cos(a);
+        sinA[radial][k] = std::sin(a);
+        uA[radial][k] = static_cast<float>(k) / static_cast<float>(radial);
+      }
+    }
+  }
+};
+
+const RingTables& ringTables() {
+  static const RingTables tables;
+  return tables;
+}
+
+/// centerlinePoint and centerlineRotation of one branch with the per-branch terms hoisted (the bend
+/// azimuth's sine and cosine and rotations, the noise offsets) and the arc's sine and cosine shared by
+/// point and rotation: the same operations on the same values as skeleton/centerline.cpp, so the same bits.
+struct Centerline {
+  const Branch& b;
+  float ca, sa;
+  glm::mat3 bendIn, bendOut;  // Rz(az), Rz(−az)
+  bool nearlyStraight;
+  float phaseX, phaseY;
+
+  explicit Centerline(const Branch& branch)
+      : b(branch),
+        ca(std::cos(branch.bendAzimuth)),
+        sa(std::sin(branch.bendAzimuth)),
+        bendIn(1.0f),
+        bendOut(1.0f),
+        nearlyStraight(std::fabs(branch.curvature * branch.length) < 1e-4f),
+        phaseX(branch.noisePhase),
+        phaseY(branch.noisePhase + 41.7f) {
+    if (b.curvature != 0.0f) {
+      bendIn = rotationZ(b.bendAzimuth);
+      bendOut = rotationZ(-b.bendAzimuth);
+    }
+  }
+
+  /// Point and rotation at arc length s.
+  void at(float s, glm::vec3& point, glm::mat3& rotation) const {
+    const float k = b.curvature;
+    const float ks = k * s;
+    float cks = 1.0f, sks = 0.0f;
+    if (k != 0.0f) {
+      cks = std::cos(ks);
+      sks = std::sin(ks);
+    }
+    float along, side;
+    if (nearlyStraight) {
+      along = s;
+      side = 0.5f * k * s * s;
+    } else {
+      along = sks / k;
+      side = (1.0f - cks) / k;
+    }
+    point = glm::vec3(side * ca, side * sa, along);
+    if (b.wobble > 0.0f) {
+      const float u = s / b.length;
+      const float w = b.wobble * u;
+      point.x += w * noise1(phaseX + 2.3f * u);
+      point.y += w * noise1(phaseY + 2.3f * u);
+    }
+    if (k == 0.0f) {
+      rotation = glm::mat3(1.0f);
+    } else {
+      rotation = bendIn * glm::mat3(cks, 0, -sks, 0, 1, 0, sks, 0, cks) * bendOut;
+    }
+  }
+};
 
 // One ring of a sweep: a flat loop over k, field by field, that the compiler vectorizes across k.
 void writeRing(MeshVertex* __restrict ring, const float* __restrict cosA, const float* __restrict sinA,
@@ -37,36 +121,35 @@ void writeRing(MeshVertex* __restrict ring, const float* __restrict cosA, const 
   for (int k = 0; k < count; ++k) ring[k].color = color;
 }
 
-void appendBranch(const Branch& b, const BranchFrame& f, float scale, int radial, int rings, uint32_t color,
-                  MeshPart& out) {
-  const auto base = static_cast<uint32_t>(out.vertices.size());
+/// Vertices and indices appendBranch writes for these segment counts.
+size_t branchVertexCount(int radial, int rings) { return static_cast<size_t>(rings + 1) * static_cast<size_t>(radial + 1) + 1; }
+size_t branchIndexCount(int radial, int rings) { return static_cast<size_t>(6 * rings + 3) * static_cast<size_t>(radial); }
+
+// Writes one branch at `v` / `idx` (room for branchVertexCount / branchIndexCount), first vertex
+// numbered `base`.
+void writeBranch(const Branch& b, const BranchFrame& f, float scale, int radial, int rings, uint32_t color,
+                 uint32_t base, MeshVertex* __restrict v, uint32_t* __restrict idx) {
   const float meanD = 0.5f * (b.baseDiameter + b.tipDiameter);
   const float vScale = 1.0f / (std::numbers::pi_v<float> * std::max(meanD, 1e-4f));
-  // The ring's cosines once per branch, not once per vertex (same values, so same bits).
-  float cosA[kMaxRadial + 1], sinA[kMaxRadial + 1], uA[kMaxRadial + 1];
-  for (int k = 0; k <= radial; ++k) {
-    const float a = kTwoPi * static_cast<float>(k) / static_cast<float>(radial);
-    cosA[k] = std::cos(a);
-    sinA[k] = std::sin(a);
-    uA[k] = static_cast<float>(k) / static_cast<float>(radial);
-  }
-  // Sized once, then written by index: flat loops without a capacity check per vertex.
+  const RingTables& tables = ringTables();
+  const float* cosA = tables.cosA[radial];
+  const float* sinA = tables.sinA[radial];
+  const float* uA = tables.uA[radial];
+  const Centerline line(b);
   const auto stride = static_cast<uint32_t>(radial + 1);
-  const size_t vertexCount = static_cast<size_t>(rings + 1) * stride + 1;
-  out.vertices.resize(base + vertexCount);
-  MeshVertex* v = out.vertices.data() + base;
+  const size_t vertexCount = branchVertexCount(radial, rings);
+  glm::vec3 point;
+  glm::mat3 bend;
   for (int j = 0; j <= rings; ++j) {
     const float s = b.length * static_cast<float>(j) / static_cast<float>(rings);
-    const glm::vec3 center = f.origin + scale * (f.rotation * centerlinePoint(b, s));
-    const glm::mat3 frame = f.rotation * centerlineRotation(b, s);
+    line.at(s, point, bend);
+    const glm::vec3 center = f.origin + scale * (f.rotation * point);
+    const glm::mat3 frame = f.rotation * bend;
     const float r = 0.5f * scale * (b.baseDiameter + (b.tipDiameter - b.baseDiameter) * (s / b.length));
     const float vCoord = s * vScale;
     MeshVertex* ring = v + static_cast<size_t>(j) * stride;
     writeRing(ring, cosA, sinA, uA, radial + 1, center, frame[0], frame[1], r, vCoord, color);
   }
-  const auto firstIndex = out.indices.size();
-  out.indices.resize(firstIndex + static_cast<size_t>(6 * rings + 3) * static_cast<size_t>(radial));
-  uint32_t* idx = out.indices.data() + firstIndex;
   for (int j = 0; j < rings; ++j) {
     const uint32_t row = base + static_cast<uint32_t>(j) * stride;
     for (int k = 0; k < radial; ++k) {
@@ -78,10 +161,10 @@ void appendBranch(const Branch& b, const BranchFrame& f, float scale, int radial
     idx += 6 * radial;
   }
   // Tip cap: a fan to one point so twigs do not look hollow.
-  const glm::mat3 tipFrame = f.rotation * centerlineRotation(b, b.length);
+  line.at(b.length, point, bend);
+  const glm::mat3 tipFrame = f.rotation * bend;
   const glm::vec3 tipAxis = tipFrame[2];
-  const glm::vec3 tip = f.origin + scale * (f.rotation * centerlinePoint(b, b.length)) +
-                        (0.5f * scale * b.tipDiameter) * tipAxis;
+  const glm::vec3 tip = f.origin + scale * (f.rotation * point) + (0.5f * scale * b.tipDiameter) * tipAxis;
   const auto tipIndex = static_cast<uint32_t>(base + vertexCount - 1);
   v[vertexCount - 1] = MeshVertex{tip, tipAxis, glm::vec2(0.5f, b.length * vScale), color};
   const uint32_t last = base + static_cast<uint32_t>(rings) * stride;
@@ -91,11 +174,25 @@ void appendBranch(const Branch& b, const BranchFrame& f, float scale, int radial
   }
 }
 
+// Sized once, then written by pointer: flat loops without a capacity check per vertex.
+void appendBranch(const Branch& b, const BranchFrame& f, float scale, int radial, int rings, uint32_t color,
+                  MeshPart& out) {
+  const auto base = static_cast<uint32_t>(out.vertices.size());
+  const size_t firstIndex = out.indices.size();
+  out.vertices.resize(base + branchVertexCount(radial, rings));
+  out.indices.resize(firstIndex + branchIndexCount(radial, rings));
+  writeBranch(b, f, scale, radial, rings, color, base, out.vertices.data() + base, out.indices.data() + firstIndex);
+}
+
+// Writes one leaf quad at `v` (4 vertices) and `idx` (6 indices), first vertex numbered `base`.
 // `droop` is (cos, sin) of the tree's leaf droop, computed once per tree.
-void appendLeaf(const Leaf& leaf, const Branch& b, const BranchFrame& f, float scale, glm::vec2 droop, float grow,
-                MeshPart& out) {
-  const glm::vec3 p = f.origin + scale * (f.rotation * centerlinePoint(b, leaf.along));
-  const glm::mat3 frame = f.rotation * centerlineRotation(b, leaf.along);
+void writeLeaf(const Leaf& leaf, const Centerline& line, const BranchFrame& f, float scale, glm::vec2 droop,
+               float grow, uint32_t base, MeshVertex* __restrict v, uint32_t* __restrict idx) {
+  glm::vec3 point;
+  glm::mat3 bend;
+  line.at(leaf.along, point, bend);
+  const glm::vec3 p = f.origin + scale * (f.rotation * point);
+  const glm::mat3 frame = f.rotation * bend;
   const glm::vec3 t = frame[2];
   const glm::vec3 radial = frame[0] * std::cos(leaf.azimuth) + frame[1] * std::sin(leaf.azimuth);
   glm::vec3 dir = std::cos(leaf.pitch) * t + std::sin(leaf.pitch) * radial;
@@ -107,13 +204,20 @@ void appendLeaf(const Leaf& leaf, const Branch& b, const BranchFrame& f, float s
   if (normal.z < 0.0f) normal = -normal;
   const float len = scale * leaf.size * grow;
   const glm::vec3 half = (0.5f * scale * leaf.width * grow) * side;
-  const auto base = static_cast<uint32_t>(out.vertices.size());
   const glm::vec3 tip = p + len * dir;
-  out.vertices.push_back({p - half, normal, glm::vec2(0, 0), leaf.color});
-  out.vertices.push_back({p + half, normal, glm::vec2(1, 0), leaf.color});
-  out.vertices.push_back({tip + half, normal, glm::vec2(1, 1), leaf.color});
-  out.vertices.push_back({tip - half, normal, glm::vec2(0, 1), leaf.color});
-  out.indices.insert(out.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+  v[0] = MeshVertex{p - half, normal, glm::vec2(0, 0), leaf.color};
+  v[1] = MeshVertex{p + half, normal, glm::vec2(1, 0), leaf.color};
+  v[2] = MeshVertex{tip + half, normal, glm::vec2(1, 1), leaf.color};
+  v[3] = MeshVertex{tip - half, normal, glm::vec2(0, 1), leaf.color};
+  idx[0] = base, idx[1] = base + 1, idx[2] = base + 2, idx[3] = base, idx[4] = base + 2, idx[5] = base + 3;
+}
+
+/// Room for `count` more leaves in `out`; returns the index of the first new vertex.
+uint32_t growLeaves(MeshPart& out, size_t count) {
+  const auto base = static_cast<uint32_t>(out.vertices.size());
+  out.vertices.resize(out.vertices.size() + 4 * count);
+  out.indices.resize(out.indices.size() + 6 * count);
+  return base;
 }
 
 }  // namespace
@@ -132,10 +236,18 @@ void buildMesh(const Skeleton& s, std::span<const BranchFrame> frames, float sca
     if (b.leafCount == 0) continue;
     const float t = leafThreshold(l.leafDensity);
     const float grow = leafGrow(l.leafDensity);
+    size_t kept = 0;
+    for (uint32_t j = b.firstLeaf; j < b.firstLeaf + b.leafCount; ++j) kept += leafWeight(t, j) > 0.0f ? 1 : 0;
+    if (kept == 0) continue;
+    uint32_t vertex = growLeaves(out.leaves, kept);
+    MeshVertex* v = out.leaves.vertices.data() + vertex;
+    uint32_t* idx = out.leaves.indices.data() + (out.leaves.indices.size() - 6 * kept);
+    const Centerline line(b);
     for (uint32_t j = b.firstLeaf; j < b.firstLeaf + b.leafCount; ++j) {
       const float w = leafWeight(t, j);
       if (w <= 0.0f) continue;
-      appendLeaf(s.leaves[j], b, f, sc, droop, grow * w, out.leaves);
+      writeLeaf(s.leaves[j], line, f, sc, droop, grow * w, vertex, v, idx);
+      vertex += 4, v += 4, idx += 6;
     }
   }
 }
@@ -156,11 +268,22 @@ void buildMesh(const Skeleton& s, std::span<const BranchFrame> frames, float sca
   const float density = std::clamp(detail.leafDensity, 1e-3f, 1.0f);
   const float grow = 1.0f / std::sqrt(density);  // keep the total leaf area
   const glm::vec2 droop(std::cos(s.leafDroop), std::sin(s.leafDroop));
-  for (size_t j = 0; j < s.leaves.size(); ++j) {
-    // Low-discrepancy thinning: the kept set only grows as density rises, so leaves never swap.
-    if (leafKey(j) >= density) continue;
-    const Leaf& leaf = s.leaves[j];
-    appendLeaf(leaf, s.branches[leaf.branch], frames[leaf.branch], scale, droop, grow, out.leaves);
+  // Low-discrepancy thinning: the kept set only grows as density rises, so leaves never swap.
+  size_t kept = 0;
+  for (size_t j = 0; j < s.leaves.size(); ++j) kept += leafKey(j) < density ? 1 : 0;
+  if (kept == 0) return;
+  uint32_t vertex = growLeaves(out.leaves, kept);
+  MeshVertex* v = out.leaves.vertices.data() + vertex;
+  uint32_t* idx = out.leaves.indices.data() + (out.leaves.indices.size() - 6 * kept);
+  for (size_t j = 0; j < s.leaves.size();) {
+    // Leaves are grouped by branch: one hoisted centreline per run.
+    const BranchIndex bi = s.leaves[j].branch;
+    const Centerline line(s.branches[bi]);
+    for (; j < s.leaves.size() && s.leaves[j].branch == bi; ++j) {
+      if (leafKey(j) >= density) continue;
+      writeLeaf(s.leaves[j], line, frames[bi], scale, droop, grow, vertex, v, idx);
+      vertex += 4, v += 4, idx += 6;
+    }
   }
 }
 

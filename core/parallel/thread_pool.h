@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <mutex>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 namespace seedwood::core {
@@ -30,8 +31,9 @@ class ThreadPool {
   /// when all have finished. Not reentrant: one loop at a time, from one thread.
   template <class Job>
   void parallelFor(size_t count, Job&& job) {
-    auto call = [](void* context, size_t index, unsigned thread) { (*static_cast<Job*>(context))(index, thread); };
-    run(count, call, &job);
+    using Fn = std::remove_reference_t<Job>;
+    auto call = [](void* context, size_t index, unsigned thread) { (*static_cast<Fn*>(context))(index, thread); };
+    run(count, call, const_cast<void*>(static_cast<const void*>(&job)));
   }
 
  private:

@@ -1,4 +1,5 @@
 #include <imgui.h>
+#include <glm/geometric.hpp>
 
 #include "app/panels.h"
 
@@ -29,10 +30,21 @@ void drawRenderSettings(App& app) {
     ImGui::SliderInt("Radial segments", &d.radialSegments, 3, 32);
     ImGui::SliderInt("Length segments", &d.lengthSegments, 1, 16);
     ImGui::SliderFloat("Leaf density", &d.leafDensity, 0.05f, 1.0f, "%.2f");
+    ImGui::Separator();
+    ImGui::TextDisabled("Physics (runtime settings, not saved)");
+    core::AnimationParams& p = app.view.physics.params;
+    const char* integrators[] = {"Explicit Euler (paper)", "Symplectic Euler", "Implicit Euler"};
+    int integrator = static_cast<int>(p.integrator);
+    if (ImGui::Combo("Integrator", &integrator, integrators, 3)) p.integrator = static_cast<core::Integrator>(integrator);
+    ImGui::SliderFloat("Grab strength", &p.grabForceLimit, 0.1f, 10.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Limit of the grab spring force, in units of the branch's own stiffness x length");
+    ImGui::SliderFloat("Blend back (s)", &p.blendTime, 0.1f, 5.0f, "%.2f");
+    ImGui::SliderFloat("Damping time (s)", &p.dampingTime, 0.005f, 0.5f, "%.3f", ImGuiSliderFlags_Logarithmic);
     ImGui::PopItemWidth();
     if (ImGui::Button("Defaults")) {
       s = RenderSettings{};
       d = core::MeshDetail{};
+      app.view.physics = core::ForestSettings{};
     }
   }
   ImGui::End();

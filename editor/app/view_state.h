@@ -54,6 +54,7 @@ struct ViewState {
   core::Camera camera;                 ///< live camera (the document's camera is only its initial value)
   RenderSettings render;
   core::MeshDetail detail;
+  core::ForestSettings physics;        ///< runtime settings of the Forest (integrator, grab strength, ...)
   PanelVisibility panels;
   ViewportTool tool = ViewportTool::Select;
   bool showWinds = true;               ///< wind disks and force arrows in the viewport

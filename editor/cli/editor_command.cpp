@@ -1,6 +1,7 @@
 // seedwood [edit FILE]: the editor on a species or forest (default: the grove preset), in a window, or
 // headless (OSMesa) for screenshots.
 #include <cstdio>
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -41,11 +42,11 @@ struct EditorArgs {
 bool findGrabPoint(const App& app, glm::vec2& out) {
   const glm::vec2 size = app.view.viewportSize;
   float best = 1e30f;
-  for (int y = 1; y < 48; ++y) {
-    for (int x = 1; x < 64; ++x) {
+  for (int y = 1; y < 120; ++y) {
+    for (int x = 1; x < 160; ++x) {
       // Whole screen pixels, as ImGui floors the mouse position.
       const glm::vec2 screen = glm::floor(app.view.viewportOrigin +
-                                          glm::vec2(size.x * static_cast<float>(x) / 64.0f, size.y * static_cast<float>(y) / 48.0f));
+                                          glm::vec2(size.x * static_cast<float>(x) / 160.0f, size.y * static_cast<float>(y) / 120.0f));
       const glm::vec2 px = screen - app.view.viewportOrigin;
       const core::Ray ray = core::cameraRay(app.view.camera, px.x, px.y, size.x, size.y);
       const auto hit = core::pickBranch(app.scene.forest, ray);
@@ -89,7 +90,8 @@ int runHeadless(const EditorArgs& args) {
     HeadlessInput input;
     if (args.demoGrab && k == grabStart) grabbing = findGrabPoint(app, press);
     if (grabbing && k >= grabStart) {
-      const float u = std::min(1.0f, static_cast<float>(k - grabStart) / std::max(1.0f, 0.6f * (frames - grabStart)));
+      // Hover at the point, press there on the next frame, then drag away over 60 % of the remaining frames.
+      const float u = std::clamp(static_cast<float>(k - grabStart - 1) / std::max(1.0f, 0.6f * (frames - grabStart)), 0.0f, 1.0f);
       input.mouse = press + u * glm::vec2(app.view.viewportSize.x * 0.16f, -app.view.viewportSize.y * 0.10f);
       input.buttons[0] = k > grabStart;  // press on the frame after the cursor arrives
       input.ctrl = true;

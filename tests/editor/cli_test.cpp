@@ -105,3 +105,30 @@ TEST(Cli, FormatCheckPassesOnShippedPresets) {
   const Outcome r = seedwood("fmt --check '" + preset("species/oak.json") + "' '" + preset("forests/grove.json") + "'");
   EXPECT_EQ(r.code, 0) << r.out;
 }
+
+TEST(Cli, SimulateTraceIsDeterministicAndRecordsReturnToZero) {
+  const auto dir = tempDir();
+  const std::string base = "simulate '" + preset("species/oak.json") + "' --duration 9 --grab 0:7:0,20,0@1-3 --json";
+  const Outcome a = seedwood(base + " --trace '" + (dir / "a.csv").string() + "'");
+  const Outcome b = seedwood(base + " --trace '" + (dir / "b.csv").string() + "'");
+  ASSERT_EQ(a.code, 0) << a.out;
+  ASSERT_EQ(b.code, 0) << b.out;
+  auto slurp = [](const std::filesystem::path& p) {
+    std::ifstream f(p);
+    return std::string(std::istreambuf_iterator<char>(f), {});
+  };
+  const std::string ta = slurp(dir / "a.csv");
+  EXPECT_GT(ta.size(), 1000u);
+  EXPECT_EQ(ta, slurp(dir / "b.csv")) << "the same simulation twice gives the same trace";
+  const auto j = nlohmann::json::parse(a.out);
+  EXPECT_FALSE(j["switches"].empty()) << "the grab switches branches to physics and back";
+  for (const auto& s : j["switches"]) EXPECT_LT(s["maxFrameJump"].get<double>(), 0.05) << s.dump();
+  // Released at 3 s: settled, blended and freed well before 9 s.
+  const std::string lastLine = ta.substr(ta.rfind('\n', ta.size() - 2) + 1);
+  EXPECT_EQ(lastLine.substr(lastLine.rfind(',') + 1), "0\n") << lastLine;
+}
+
+TEST(Cli, SimulateRejectsAMalformedGrab) {
+  const Outcome r = seedwood("simulate '" + preset("species/oak.json") + "' --grab nonsense");
+  EXPECT_NE(r.code, 0);
+}
