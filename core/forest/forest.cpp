@@ -54,6 +54,20 @@ void appendPart(const MeshPart& src, MeshPart& dst) {
   for (size_t k = 0; k < src.indices.size(); ++k) out[k] = in[k] + offset;
 }
 
+/// True when selectLod at `factor` would drop the whole tree: its trunk's projected length is at most
+/// τ_keep, computed with selectLod's own expression, so σ = 0 for the trunk and therefore for every
+/// branch (σ_i ≤ σ_parent). Only valid without pinned branches.
+bool trunkDropped(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const LodView& view,
+                  float factor, const LodSettings& settings) {
+  if (s.branches.empty()) return true;
+  const Branch& b = s.branches[0];
+  const BranchFrame& f = frames[0];
+  const float pxPerMetre = factor * view.kappa * scale;
+  const glm::vec3 mid = f.origin + (0.5f * scale * b.length) * f.rotation[2];
+  const float pxAtBranch = pxPerMetre / std::max(glm::length(mid - view.eye), 1e-3f);
+  return pxAtBranch * b.length <= settings.keepPx;
+}
+
 }  // namespace
 
 Forest::Forest(const ForestDesc& desc, const ForestSettings& settings) : settings_(settings) { setDesc(desc); }
@@ -187,6 +201,10 @@ void Forest::animateOne(size_t i, unsigned thread, double time, float dt, glm::v
   // Physics never pauses: a grabbed tree, or one with records, animates even out of view.
   const bool physical = tree.animation.grab != GrabPhase::None || tree.store.size() > 0;
   tree.updated = view == nullptr || physical || sphereVisible(*view, tree.cullBounds.center, tree.cullBounds.radius);
+  // A tree too small to be drawn even at twice the last LOD factor is not visible either.
+  if (tree.updated && view != nullptr && !physical && lodFactor_ > 0.0f) {
+    tree.updated = !trunkDropped(tree.skeleton, tree.frames, tree.scale, *view, 2.0f * lodFactor_, settings_.lod);
+  }
   if (!tree.updated) return;
   const bool regenerate = settings_.regenerateEveryFrame && tree.instance.species < desc_.species.size();
   if (regenerate) {
@@ -346,6 +364,11 @@ bool Forest::selectTree(size_t i, const LodView& view, float factor) {
     const int d = tree.skeleton.branches[b].depth;
     tree.mustKeep[b] = d < kDepthCount ? keepDepth[d] : 0;
   }
+  if (!any && trunkDropped(tree.skeleton, tree.frames, tree.scale, view, factor, settings_.lod)) {
+    tree.meshed = false;  // exactly what selectLod would give (nothing), at the cost of one branch
+    tree.lod.clear();
+    return false;
+  }
   selectLod(tree.skeleton, tree.frames, tree.scale, view, factor, settings_.lod, tree.mustKeep, tree.lod);
   return true;
 }
@@ -395,9 +418,13 @@ void Forest::meshTrees(const LodView& view, const MeshDetail* detail, Mesh& out)
   }
 }
 
-void Forest::appendMesh(const LodView& view, const MeshDetail& detail, Mesh& out) { meshTrees(view, &detail, out); }
+void Forest::appendMesh(const LodView& view, const MeshDetail& detail, Mesh& out) {
+  lodFactor_ = 0.0f;
+  meshTrees(view, &detail, out);
+}
 
 void Forest::appendMesh(const LodView& view, float globalFactor, Mesh& out) {
+  lodFactor_ = globalFactor;
   forEachTree([&](size_t i, unsigned) { selectTree(i, view, globalFactor); });
   meshTrees(view, nullptr, out);
 }
@@ -410,6 +437,7 @@ size_t Forest::appendMesh(const LodView& view, LodBudget& budget, Mesh& out) {
   size_t predicted = 0;
   for (const TreeRuntime& t : trees_) predicted += t.predictedTriangles;
   const float factor = budget.update(predicted);
+  lodFactor_ = factor;
   if (factor != before) forEachTree([&](size_t i, unsigned) { selectTree(i, view, factor); });
   const size_t first = out.triangleCount();
   meshTrees(view, nullptr, out);

@@ -81,7 +81,8 @@ class Forest {
 
   /// Animates every tree for the frame at absolute time `time` (s), `dt` (s) after the previous one.
   void update(double time, double dt, const Camera& camera);
-  /// The same, for the visible trees only: a tree whose last bounds lie outside `view`'s frustum keeps its
+  /// The same, for the visible trees only: a tree whose last bounds lie outside `view`'s frustum, or (after
+  /// a LOD appendMesh) whose trunk would be dropped by LOD even at twice that call's factor, keeps its
   /// skeleton, pose and state untouched and costs nothing, unless it is grabbed or has physical records
   /// (physics never pauses). The meshing overloads taking a LodView then skip it too.
   void update(double time, double dt, const LodView& view);
@@ -145,6 +146,8 @@ class Forest {
   [[nodiscard]] size_t animatedTrees() const { return animatedTrees_; }
   /// Trees meshed by the last appendMesh taking a LodView (culled trees cost nothing).
   [[nodiscard]] size_t meshedTrees() const { return meshedTrees_; }
+  /// Whether tree `t` was animated by the last update (false: culled, state untouched).
+  [[nodiscard]] bool treeAnimated(TreeId t) const { return trees_[t.value].updated; }
   /// The LOD chosen for each branch of tree `t` by the last LOD appendMesh (empty if it was culled).
   [[nodiscard]] std::span<const BranchLod> branchLod(TreeId t) const { return trees_[t.value].lod; }
 
@@ -199,6 +202,7 @@ class Forest {
   uint64_t physicsSteps_ = 0;
   size_t animatedTrees_ = 0;
   size_t meshedTrees_ = 0;
+  float lodFactor_ = 0;  // G of the last LOD meshing (0: none, or the last meshing was at a fixed detail)
 };
 
 }  // namespace seedwood::core
