@@ -40,17 +40,17 @@ def grove():
 def forest256():
     rng = random.Random(2001)
     trees = []
-    spacing = 12.0
+    spacing = 9.0
     weights = [("oak", 5), ("pine", 5), ("birch", 4), ("willow", 2), ("bush", 3), ("winter", 1)]
     bag = [s for s, w in weights for _ in range(w)]
     for j in range(16):
         for i in range(16):
-            x = (i - 7.5) * spacing + rng.uniform(-4, 4)
-            y = (j - 7.5) * spacing + rng.uniform(-4, 4)
+            x = (i - 7.5) * spacing + rng.uniform(-3, 3)
+            y = (j - 7.5) * spacing + rng.uniform(-3, 3)
             # Pines gather on one side, willows near the "stream" along y = -30.
             s = rng.choice(bag)
-            if x > 50 and rng.random() < 0.5: s = "pine"
-            if abs(y + 30) < 10 and rng.random() < 0.4: s = "willow"
+            if x > 35 and rng.random() < 0.5: s = "pine"
+            if abs(y + 25) < 8 and rng.random() < 0.4: s = "willow"
             trees.append(tree(s, 1000 + j * 16 + i, x, y, rng.uniform(0, 360), rng.uniform(0.8, 1.2)))
     winds = [
         wind("gust A", "disk", 25, [1.5, 0.5, 0.0], 3.1416, [(0, [-110, -60]), (20, [110, -20]), (40, [-110, -60])], mean=0.3),
@@ -58,7 +58,7 @@ def forest256():
         wind("whirlwind", "whirlwind", 15, [2.0, 0.0, 0.0], 2.5, [(0, [-40, 40]), (12, [0, 60]), (24, [-40, 40])]),
         wind("blast", "blast", 20, [2.5, 0.0, 0.0], 6.0, [(0, [60, 60])], interp="linear", wrap="clamp"),
     ]
-    cam = {"target": [0.0, 0.0, 5.0], "yaw": 35.0, "pitch": 22.0, "distance": 170.0, "fovY": 45.0}
+    cam = {"target": [0.0, 0.0, 4.0], "yaw": 35.0, "pitch": 18.0, "distance": 125.0, "fovY": 45.0}
     return forest("Forest of 256 trees", trees, winds, cam)
 
 if __name__ == "__main__":
