@@ -16,8 +16,10 @@ add_executable(seedwood_core_tests
   core/validate_test.cpp
   core/io_test.cpp
   core/preset_test.cpp
+  core/loader_mutation_test.cpp
 )
 target_link_libraries(seedwood_core_tests PRIVATE seedwood_core GTest::gtest_main seedwood_warnings)
+target_include_directories(seedwood_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(seedwood_core_tests PRIVATE
   SEEDWOOD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SEEDWOOD_PRESETS_DIR="${PROJECT_SOURCE_DIR}/presets")
@@ -53,3 +55,13 @@ add_test(NAME Sdk.InstalledCoreGeneratesTheGoldenOak
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/sdk_check
           -P ${CMAKE_CURRENT_SOURCE_DIR}/sdk/check_sdk.cmake)
+
+# libFuzzer target over every loader (needs clang): -DSEEDWOOD_BUILD_FUZZERS=ON.
+option(SEEDWOOD_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
+if(SEEDWOOD_BUILD_FUZZERS)
+  add_executable(seedwood_fuzz_loaders fuzz/fuzz_loaders.cpp)
+  target_include_directories(seedwood_fuzz_loaders PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_options(seedwood_fuzz_loaders PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(seedwood_fuzz_loaders PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(seedwood_fuzz_loaders PRIVATE seedwood_core)
+endif()
