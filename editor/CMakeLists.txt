@@ -88,6 +88,7 @@ add_executable(seedwood
   cli/format_command.cpp
   cli/docs_command.cpp
   cli/simulate_command.cpp
+  cli/bench_command.cpp
 )
 find_package(CLI11 REQUIRED)
 target_link_libraries(seedwood PRIVATE seedwood_editor_lib CLI11::CLI11 seedwood_warnings)

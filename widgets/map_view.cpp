@@ -36,8 +36,10 @@ ImU32 withAlpha(ImU32 c, int alpha) { return (c & ~IM_COL32_A_MASK) | (static_ca
 
 float distance(ImVec2 a, ImVec2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
-/// Crown radius drawn for a tree, m: a fraction of its trunk length (a cue, not the exact crown).
-float crownRadius(const core::ForestDesc& f, const core::TreeInstance& t) {
+/// Crown radius drawn for tree `i`, m: the caller's measure, else a fraction of its trunk length (a cue).
+float crownRadius(const core::ForestDesc& f, std::span<const float> crowns, size_t i) {
+  if (i < crowns.size()) return crowns[i];
+  const core::TreeInstance& t = f.trees[i];
   const float trunk = t.species < f.species.size() ? f.species[t.species].params.trunkLength : 4.0f;
   return std::max(0.5f, 0.4f * trunk * t.transform.scale);
 }
@@ -161,7 +163,8 @@ void drawCamera(ImDrawList& dl, const MapFrame& m, const core::Camera& cam) {
 }
 
 /// The item under `mouse`: keys of the selected wind first, then trees, then wind centres, then wind disks.
-MapItem hitTest(const core::ForestDesc& f, const MapFrame& m, double time, const MapItem& selected, ImVec2 mouse) {
+MapItem hitTest(const core::ForestDesc& f, std::span<const float> crowns, const MapFrame& m, double time,
+                const MapItem& selected, ImVec2 mouse) {
   if (selected.kind == MapItem::Kind::Wind || selected.kind == MapItem::Kind::Key) {
     const auto& keys = f.winds[selected.index].trajectory.keys;
     for (size_t k = 0; k < keys.size(); ++k) {
@@ -173,7 +176,7 @@ MapItem hitTest(const core::ForestDesc& f, const MapFrame& m, double time, const
   MapItem hit;
   for (size_t i = 0; i < f.trees.size(); ++i) {
     const float d = distance(m.toScreen(glm::vec2(f.trees[i].transform.position)), mouse);
-    const float reach = std::max(kPickPixels, crownRadius(f, f.trees[i]) * m.ppm * 0.5f);
+    const float reach = std::max(kPickPixels, crownRadius(f, crowns, i) * m.ppm * 0.5f);
     if (d <= reach && d < best) {
       best = d;
       hit = {MapItem::Kind::Tree, static_cast<uint32_t>(i), 0};
@@ -241,7 +244,7 @@ ImU32 speciesColor(size_t index) {
 }
 
 MapResult drawMapView(core::ForestDesc& forest, MapView& view, double time, MapItem& selected, ImVec2 size,
-                      const core::Camera* camera) {
+                      std::span<const float> crowns, const core::Camera* camera) {
   MapResult result;
   size.x = std::max(size.x, 32.0f);
   size.y = std::max(size.y, 32.0f);
@@ -271,7 +274,7 @@ MapResult drawMapView(core::ForestDesc& forest, MapView& view, double time, MapI
 
   // Selection and drags.
   if (ImGui::IsItemActivated() && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
-    const MapItem hit = hitTest(forest, m, time, selected, io.MousePos);
+    const MapItem hit = hitTest(forest, crowns, m, time, selected, io.MousePos);
     if (!(hit == selected)) {
       selected = hit;
       result.selectionChanged = true;
@@ -308,7 +311,7 @@ MapResult drawMapView(core::ForestDesc& forest, MapView& view, double time, MapI
     const core::TreeInstance& t = forest.trees[i];
     const ImVec2 p = m.toScreen(glm::vec2(t.transform.position));
     const ImU32 c = speciesColor(t.species);
-    const float crown = crownRadius(forest, t) * m.ppm;
+    const float crown = crownRadius(forest, crowns, i) * m.ppm;
     dl.AddCircleFilled(p, crown, withAlpha(c, 46), 32);
     dl.AddCircle(p, crown, withAlpha(c, 110), 32, 1.0f);
     dl.AddCircleFilled(p, 3.5f, c);
@@ -321,7 +324,7 @@ MapResult drawMapView(core::ForestDesc& forest, MapView& view, double time, MapI
 
   // Hover help.
   if (hovered && view.drag.kind == MapItem::Kind::None) {
-    const MapItem under = hitTest(forest, m, time, selected, io.MousePos);
+    const MapItem under = hitTest(forest, crowns, m, time, selected, io.MousePos);
     const glm::vec2 w = m.toWorld(io.MousePos);
     if (under.kind == MapItem::Kind::Tree) {
       const core::TreeInstance& t = forest.trees[under.index];

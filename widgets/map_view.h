@@ -3,6 +3,7 @@
 /// their current centre, trajectories as polylines with draggable keys. Click selects, left-drag moves trees,
 /// wind centres and keys, right/middle-drag pans, the wheel zooms about the cursor.
 #include <cstdint>
+#include <span>
 
 #include <imgui.h>
 #include <glm/vec2.hpp>
@@ -45,9 +46,10 @@ struct MapResult {
 
 /// Draws the map of `forest` at time `time` (s) into a `size` pixel canvas at the cursor, editing
 /// positions in place. `selected` is read and written (a click selects, a click on empty ground clears).
-/// `camera` (may be null) is drawn as an eye marker.
+/// `crowns` (m, one per tree, may be empty) are the crown radii drawn around the dots (else an estimate from
+/// the species); `camera` (may be null) is drawn as an eye marker.
 MapResult drawMapView(core::ForestDesc& forest, MapView& view, double time, MapItem& selected, ImVec2 size,
-                      const core::Camera* camera = nullptr);
+                      std::span<const float> crowns = {}, const core::Camera* camera = nullptr);
 
 /// A calm, distinct colour for species `index` (the same in the map, the outliner and the viewport). Pure.
 [[nodiscard]] ImU32 speciesColor(size_t index);

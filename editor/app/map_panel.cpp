@@ -41,7 +41,8 @@ widgets::EditResult drawMap(App& app, const PanelLayout& layout) {
     ImGui::SameLine();
     ImGui::TextDisabled("t = %.1f s", app.clock.time);
     const widgets::MapResult r = widgets::drawMapView(app.document.forest, app.view.map, app.clock.time, selected,
-                                                      ImGui::GetContentRegionAvail(), &app.view.camera);
+                                                      ImGui::GetContentRegionAvail(), app.scene.crowns,
+                                                      &app.view.camera);
     if (r.selectionChanged && !(selected == before)) app.selection = fromMapItem(selected, app);
     result = r.edit;
   }

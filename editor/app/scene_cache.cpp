@@ -1,5 +1,9 @@
 #include "app/scene_cache.h"
 
+#include <algorithm>
+
+#include <glm/geometric.hpp>
+
 namespace seedwood::editor {
 namespace {
 
@@ -49,6 +53,13 @@ void animateScene(SceneCache& cache, double time, double dt, const core::Camera&
   cache.lastTime = time;
   cache.mesh.clear();
   cache.forest.appendMesh(detail, cache.mesh);
+  cache.crowns.resize(cache.forest.treeCount());
+  for (size_t i = 0; i < cache.crowns.size(); ++i) {
+    const auto frames = cache.forest.frames(core::TreeId{static_cast<uint32_t>(i)});
+    float crown = 0.5f;
+    for (const core::BranchFrame& f : frames) crown = std::max(crown, glm::length(glm::vec2(f.origin - frames[0].origin)));
+    cache.crowns[i] = crown + 0.5f;  // the outermost branch bases plus a little for their twigs
+  }
 }
 
 bool sceneValid(const SceneCache& cache) {

@@ -20,6 +20,7 @@ struct SceneCache {
   std::vector<std::vector<core::Problem>> problems;  ///< validateSpecies of each document species
   core::Mesh mesh;                                   ///< this frame's forest mesh (capacity kept)
   std::vector<LineVertex> lines;                     ///< this frame's overlay lines (capacity kept)
+  std::vector<float> crowns;                         ///< m, horizontal reach of each tree's branches this frame
   bool built = false;
   double lastTime = 0;                               ///< s, time of the last animate
 };
@@ -32,7 +33,7 @@ bool syncScene(SceneCache& cache, const core::ForestDesc& doc);
 /// Drops the Forest and rebuilds it from `doc` (after New / Open: no state survives).
 void rebuildScene(SceneCache& cache, const core::ForestDesc& doc);
 
-/// Animates the forest at `time` (s), `dt` (s) after the last frame, and rebuilds `cache.mesh`.
+/// Animates the forest at `time` (s), `dt` (s) after the last frame, and rebuilds `cache.mesh` and `crowns`.
 void animateScene(SceneCache& cache, double time, double dt, const core::Camera& camera,
                   const core::MeshDetail& detail);
 

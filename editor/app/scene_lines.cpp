@@ -98,8 +98,8 @@ bool grabbedPoint(const core::Forest& forest, core::TreeId t, glm::vec3& out) {
   return true;
 }
 
-void buildSceneLines(const core::ForestDesc& doc, const core::Forest& forest, const Selection& selection,
-                     const ViewState& view, double time, std::vector<LineVertex>& out) {
+void buildSceneLines(const core::ForestDesc& doc, const core::Forest& forest, std::span<const float> crowns,
+                     const Selection& selection, const ViewState& view, double time, std::vector<LineVertex>& out) {
   out.clear();
   if (view.showWinds) {
     for (size_t i = 0; i < doc.winds.size(); ++i) {
@@ -108,12 +108,10 @@ void buildSceneLines(const core::ForestDesc& doc, const core::Forest& forest, co
     }
   }
   if (view.showSelection && selection.kind == Selection::Kind::Tree && selection.index < forest.treeCount()) {
-    const core::TreeId id{selection.index};
-    const auto frames = forest.frames(id);
+    const auto frames = forest.frames(core::TreeId{selection.index});
     const glm::vec3 base = frames.empty() ? glm::vec3(0.0f) : frames[0].origin;
-    float crown = 0.5f;  // m: horizontal reach of the branch bases, a fair outline of the crown
-    for (const core::BranchFrame& f : frames) crown = std::max(crown, glm::length(glm::vec2(f.origin - base)));
-    circle(out, {base.x, base.y, kGroundLift}, crown + 0.5f, kSelection, 96);
+    const float crown = selection.index < crowns.size() ? crowns[selection.index] : 1.0f;
+    circle(out, {base.x, base.y, kGroundLift}, crown, kSelection, 96);
     circle(out, {base.x, base.y, kGroundLift}, 0.25f, kSelection, 16);
   }
   glm::vec3 held;

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <string_view>
 
+#include "cli/bench_command.h"
 #include "cli/commands.h"
 #include "cli/simulate_command.h"
 
@@ -18,6 +19,7 @@ constexpr const char* kUsage =
     "       seedwood info FILE [--json]   branches, leaves, vertices, triangles, binary size, hashes\n"
     "       seedwood validate FILE...     one line per problem: FILE: /json/pointer: message\n"
     "       seedwood simulate FILE [...]  run the wind and physics headless (see --help)\n"
+    "       seedwood bench [FOREST] [...] measure frame cost with and without LOD (see --help)\n"
     "       seedwood fmt FILE...          rewrite files in canonical form\n"
     "       seedwood docs                 print the generated seed-format reference\n"
     "\n"
@@ -39,6 +41,7 @@ int runCommandLine(int argc, char** argv) {
   if (cmd == "info") return runInfoCommand(subArgc, subArgv);
   if (cmd == "validate") return runValidateCommand(subArgc, subArgv);
   if (cmd == "simulate") return runSimulateCommand(subArgc, subArgv);
+  if (cmd == "bench") return runBenchCommand(subArgc, subArgv);
   if (cmd == "fmt") return runFormatCommand(subArgc, subArgv);
   if (cmd == "docs") return runDocsCommand(subArgc, subArgv);
   std::fprintf(stderr, "seedwood: unknown command '%s'\n\n%s", argv[1], kUsage);

@@ -92,7 +92,7 @@ int runHeadless(const EditorArgs& args) {
     if (grabbing && k >= grabStart) {
       // Hover at the point, press there on the next frame, then drag away over 60 % of the remaining frames.
       const float u = std::clamp(static_cast<float>(k - grabStart - 1) / std::max(1.0f, 0.6f * (frames - grabStart)), 0.0f, 1.0f);
-      input.mouse = press + u * glm::vec2(app.view.viewportSize.x * 0.16f, -app.view.viewportSize.y * 0.10f);
+      input.mouse = press + u * glm::vec2(app.view.viewportSize.x * 0.07f, -app.view.viewportSize.y * 0.05f);
       input.buttons[0] = k > grabStart;  // press on the frame after the cursor arrives
       input.ctrl = true;
     }

@@ -233,29 +233,3 @@ TEST_F(EditorUi, DraggingATreeOnTheMapIsOneUndoStep) {
 
 }  // namespace
 }  // namespace seedwood::editor
-// TEMPDIAG
-namespace seedwood::editor { namespace {
-TEST(TempDiag, GrabMoves) {
-  HeadlessHost host; std::string e;
-  ASSERT_TRUE(host.create(800, 450, &e));
-  App& app = host.app();
-  openInApp(app, std::string(SEEDWOOD_PRESETS_DIR) + "/species/oak.json");
-  host.frame(); host.frame();
-  core::Forest& f = app.scene.forest;
-  const auto fr = f.frames(core::TreeId{0})[45];
-  const auto br = f.skeleton(core::TreeId{0}).branches[45];
-  glm::vec3 mid = fr.origin + fr.rotation[2] * br.length * 0.5f * f.scale(core::TreeId{0});
-  glm::vec3 tip = fr.origin + fr.rotation[2] * br.length * f.scale(core::TreeId{0});
-  std::printf("grab %d\n", f.grab(core::TreeId{0}, 45, mid));
-  app.view.grab.active = true; app.view.grab.tree = core::TreeId{0}; app.view.grab.target = tip + glm::vec3(1.5f, 0, 1);
-  for (int k = 0; k < 61; ++k) {
-    f.moveGrab(app.view.grab.target);
-    host.frame();
-    if (k % 20 == 0) {
-      const auto f2 = app.scene.forest.frames(core::TreeId{0})[45];
-      glm::vec3 tip2 = f2.origin + f2.rotation[2] * br.length * app.scene.forest.scale(core::TreeId{0});
-      std::printf("k %d t %.2f moved %.3f records %zu grabbed %d\n", k, app.clock.time, glm::length(tip2 - tip), app.scene.forest.physicalStore().size(), app.scene.forest.grabbedTree().has_value());
-    }
-  }
-}
-}}
