@@ -43,7 +43,10 @@ struct WindPrimitive {
   std::string name = "wind";
   WindKind kind = WindKind::Disk;
   float radius = 12;                  ///< m, radius of the disk of influence
-  glm::vec3 force{1.5f, 0, 0};        ///< force vector (Disk) or its magnitude along x (Whirlwind, Blast), model units
+  /// Force vector (Disk) or its strength in x (Whirlwind, Blast), model units. Faithful mode applies it as
+  /// the paper's uniform F on every branch; default mode reads it as a pressure P scaled by each branch's
+  /// frontal area l·d̄ (MODEL.md §3.3b), so the same value moves twigs and trunk alike.
+  glm::vec3 force{1.5f, 0, 0};
   float pulsation = 3.14159265f;      ///< rad/s, angular frequency ω of the sinusoid
   float phase = 0;                    ///< rad
   float edgeSoftness = 0.25f;         ///< fraction of the radius over which the force fades out (default mode)
