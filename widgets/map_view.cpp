@@ -165,7 +165,7 @@ void drawCamera(ImDrawList& dl, const MapFrame& m, const core::Camera& cam) {
 /// The item under `mouse`: keys of the selected wind first, then trees, then wind centres, then wind disks.
 MapItem hitTest(const core::ForestDesc& f, std::span<const float> crowns, const MapFrame& m, double time,
                 const MapItem& selected, ImVec2 mouse) {
-  if (selected.kind == MapItem::Kind::Wind || selected.kind == MapItem::Kind::Key) {
+  if ((selected.kind == MapItem::Kind::Wind || selected.kind == MapItem::Kind::Key) && selected.index < f.winds.size()) {
     const auto& keys = f.winds[selected.index].trajectory.keys;
     for (size_t k = 0; k < keys.size(); ++k) {
       if (distance(m.toScreen(keys[k].center), mouse) <= kPickPixels)
@@ -191,6 +191,17 @@ MapItem hitTest(const core::ForestDesc& f, std::span<const float> crowns, const 
     }
   }
   return hit;
+}
+
+/// Whether `it` names something that exists in `f`.
+bool isValid(const core::ForestDesc& f, const MapItem& it) {
+  switch (it.kind) {
+    case MapItem::Kind::Tree: return it.index < f.trees.size();
+    case MapItem::Kind::Wind: return it.index < f.winds.size();
+    case MapItem::Kind::Key: return it.index < f.winds.size() && it.key < f.winds[it.index].trajectory.keys.size();
+    case MapItem::Kind::None: break;
+  }
+  return true;
 }
 
 /// World position of a draggable item.
@@ -249,6 +260,8 @@ MapResult drawMapView(core::ForestDesc& forest, MapView& view, double time, MapI
   size.x = std::max(size.x, 32.0f);
   size.y = std::max(size.y, 32.0f);
   if (!view.fitted) fit(view, forest, size);
+  if (!isValid(forest, view.drag)) view.drag = {};  // removed (or undone away) while dragged
+  if (!isValid(forest, selected)) selected = {};
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   view.canvasOrigin = {origin.x, origin.y};
   view.canvasSize = {size.x, size.y};

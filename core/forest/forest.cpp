@@ -3,7 +3,8 @@
 // tree, grabbing (§6.5), per-tree frustum culling and geometric LOD (§2.6-2.7) and meshing.
 // Parallel by tree: each tree writes its own pose, frames, records, LOD and mesh by index; shared
 // results (the record store, the concatenated mesh, the counters) are gathered afterwards in tree
-// order, so the output bits do not depend on the thread count.
+// order, and each tree writes its own range of the one output mesh, so the output bits do not depend on
+// the thread count.
 #include "forest/forest.h"
 
 #include <algorithm>
@@ -40,18 +41,6 @@ void posedFrames(const Skeleton& s, const Pose& pose, const BranchFrame& root, f
     out[i].origin = mf.origin + scale * (mf.rotation * insertPoint[i]);
     out[i].rotation = mf.rotation * insertRotation[i] * joint;
   }
-}
-
-/// Appends `src` to `dst`, shifting its indices past `dst`'s vertices: the bytes buildMesh would have
-/// written appending to `dst` directly. `dst` must have room (no reallocation when reserved).
-void appendPart(const MeshPart& src, MeshPart& dst) {
-  const auto offset = static_cast<uint32_t>(dst.vertices.size());
-  dst.vertices.insert(dst.vertices.end(), src.vertices.begin(), src.vertices.end());
-  const size_t first = dst.indices.size();
-  dst.indices.resize(first + src.indices.size());
-  uint32_t* __restrict out = dst.indices.data() + first;
-  const uint32_t* __restrict in = src.indices.data();
-  for (size_t k = 0; k < src.indices.size(); ++k) out[k] = in[k] + offset;
 }
 
 /// True when selectLod at `factor` would drop the whole tree: its trunk's projected length is at most
@@ -375,47 +364,38 @@ bool Forest::selectTree(size_t i, const LodView& view, float factor) {
 
 void Forest::meshTrees(const LodView& view, const MeshDetail* detail, Mesh& out) {
   // With a detail: culling only, every visible tree at that detail. Without: the LOD already selected.
-  auto meshOne = [&](size_t i, Mesh& into) {
-    const TreeRuntime& t = trees_[i];
+  // Pass 1 (parallel): what each tree will write. Then its place in `out`, in tree order. Pass 2
+  // (parallel): every tree writes its own range, so the bytes are those of appending tree by tree.
+  forEachTree([&](size_t i, unsigned) {
+    TreeRuntime& t = trees_[i];
     if (detail != nullptr) {
-      buildMesh(t.skeleton, t.frames, t.scale, *detail, into);
-    } else {
-      buildMesh(t.skeleton, t.frames, t.scale, t.lod, into);
-    }
-  };
-  if (detail != nullptr) {
-    for (TreeRuntime& t : trees_) {
       t.meshed = t.updated && sphereVisible(view, t.cullBounds.center, t.cullBounds.radius);
       t.lod.clear();
     }
-  }
-  meshedTrees_ = 0;
-  for (const TreeRuntime& t : trees_) meshedTrees_ += t.meshed ? 1 : 0;
-  if (pool_ == nullptr || pool_->threadCount() == 1) {
-    for (size_t i = 0; i < trees_.size(); ++i) {
-      if (trees_[i].meshed) meshOne(i, out);
-    }
-    return;
-  }
-  // Each tree into its own warm buffers, then concatenated in tree order: the same bytes as above.
-  forEachTree([&](size_t i, unsigned) {
-    TreeRuntime& t = trees_[i];
-    t.mesh.clear();
-    if (t.meshed) meshOne(i, t.mesh);
+    t.meshSize = !t.meshed              ? MeshCounts{}
+                 : detail != nullptr ? meshCounts(t.skeleton, *detail)
+                                     : meshCounts(t.skeleton, t.lod);
   });
-  size_t barkV = out.bark.vertices.size(), barkI = out.bark.indices.size();
-  size_t leafV = out.leaves.vertices.size(), leafI = out.leaves.indices.size();
-  for (const TreeRuntime& t : trees_) {
-    barkV += t.mesh.bark.vertices.size(), barkI += t.mesh.bark.indices.size();
-    leafV += t.mesh.leaves.vertices.size(), leafI += t.mesh.leaves.indices.size();
+  MeshCounts at{out.bark.vertices.size(), out.bark.indices.size(), out.leaves.vertices.size(),
+                out.leaves.indices.size()};
+  meshedTrees_ = 0;
+  for (TreeRuntime& t : trees_) {
+    t.meshAt = at;
+    at.barkVertices += t.meshSize.barkVertices, at.barkIndices += t.meshSize.barkIndices;
+    at.leafVertices += t.meshSize.leafVertices, at.leafIndices += t.meshSize.leafIndices;
+    meshedTrees_ += t.meshed ? 1 : 0;
   }
-  out.bark.vertices.reserve(barkV), out.bark.indices.reserve(barkI);
-  out.leaves.vertices.reserve(leafV), out.leaves.indices.reserve(leafI);
-  for (const TreeRuntime& t : trees_) {
-    if (!t.meshed) continue;
-    appendPart(t.mesh.bark, out.bark);
-    appendPart(t.mesh.leaves, out.leaves);
-  }
+  out.bark.vertices.resize(at.barkVertices), out.bark.indices.resize(at.barkIndices);
+  out.leaves.vertices.resize(at.leafVertices), out.leaves.indices.resize(at.leafIndices);
+  forEachTree([&](size_t i, unsigned) {
+    const TreeRuntime& t = trees_[i];
+    if (!t.meshed) return;
+    if (detail != nullptr) {
+      writeMesh(t.skeleton, t.frames, t.scale, *detail, t.meshAt, out);
+    } else {
+      writeMesh(t.skeleton, t.frames, t.scale, t.lod, t.meshAt, out);
+    }
+  });
 }
 
 void Forest::appendMesh(const LodView& view, const MeshDetail& detail, Mesh& out) {
@@ -424,10 +404,16 @@ void Forest::appendMesh(const LodView& view, const MeshDetail& detail, Mesh& out
 }
 
 void Forest::appendMesh(const LodView& view, float globalFactor, Mesh& out) {
+  chooseLod(view, globalFactor);
+  appendChosenMesh(view, out);
+}
+
+void Forest::chooseLod(const LodView& view, float globalFactor) {
   lodFactor_ = globalFactor;
   forEachTree([&](size_t i, unsigned) { selectTree(i, view, globalFactor); });
-  meshTrees(view, nullptr, out);
 }
+
+void Forest::appendChosenMesh(const LodView& view, Mesh& out) { meshTrees(view, nullptr, out); }
 
 size_t Forest::appendMesh(const LodView& view, LodBudget& budget, Mesh& out) {
   const float before = budget.factor;

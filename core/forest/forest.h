@@ -137,6 +137,10 @@ class Forest {
   /// `globalFactor` (MODEL.md §2.7). Physical and blending branches (branchMode) and their ancestors are
   /// never pruned (§2.6). Parallel on the pool; no allocation once `out` and the per-tree buffers are warm.
   void appendMesh(const LodView& view, float globalFactor, Mesh& out);
+  /// The two halves of the call above, for timing them apart: per-tree culling and LOD selection ...
+  void chooseLod(const LodView& view, float globalFactor);
+  /// ... then the meshing of what chooseLod kept (`view` must be the one given to chooseLod).
+  void appendChosenMesh(const LodView& view, Mesh& out);
   /// The budget loop in its same-frame form: selects LOD at budget.factor, counts the triangles exactly
   /// (lodTriangleCount), advances `budget` with that count, re-selects if G moved, and meshes. Returns
   /// the triangles appended.
@@ -170,7 +174,8 @@ class Forest {
     TreeAnimationResult result;             // of the last update
     std::vector<BranchLod> lod;             // of the last LOD meshing
     std::vector<uint8_t> mustKeep;          // physical or blending branches (MODEL.md §2.6)
-    Mesh mesh;                              // this tree's part of a parallel meshing, before concatenation
+    MeshCounts meshSize;                    // what this tree appends to the mesh this frame
+    MeshCounts meshAt;                      // where in the mesh it writes
     size_t predictedTriangles = 0;
     bool framesAtRest = false;
     bool updated = true;                    // animated by the last update (false: culled)

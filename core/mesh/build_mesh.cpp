@@ -121,7 +121,7 @@ void writeRing(MeshVertex* __restrict ring, const float* __restrict cosA, const 
   for (int k = 0; k < count; ++k) ring[k].color = color;
 }
 
-/// Vertices and indices appendBranch writes for these segment counts.
+/// Vertices and indices writeBranch writes for these segment counts.
 size_t branchVertexCount(int radial, int rings) { return static_cast<size_t>(rings + 1) * static_cast<size_t>(radial + 1) + 1; }
 size_t branchIndexCount(int radial, int rings) { return static_cast<size_t>(6 * rings + 3) * static_cast<size_t>(radial); }
 
@@ -174,16 +174,6 @@ void writeBranch(const Branch& b, const BranchFrame& f, float scale, int radial,
   }
 }
 
-// Sized once, then written by pointer: flat loops without a capacity check per vertex.
-void appendBranch(const Branch& b, const BranchFrame& f, float scale, int radial, int rings, uint32_t color,
-                  MeshPart& out) {
-  const auto base = static_cast<uint32_t>(out.vertices.size());
-  const size_t firstIndex = out.indices.size();
-  out.vertices.resize(base + branchVertexCount(radial, rings));
-  out.indices.resize(firstIndex + branchIndexCount(radial, rings));
-  writeBranch(b, f, scale, radial, rings, color, base, out.vertices.data() + base, out.indices.data() + firstIndex);
-}
-
 // Writes one leaf quad at `v` (4 vertices) and `idx` (6 indices), first vertex numbered `base`.
 // `droop` is (cos, sin) of the tree's leaf droop, computed once per tree.
 void writeLeaf(const Leaf& leaf, const Centerline& line, const BranchFrame& f, float scale, glm::vec2 droop,
@@ -212,79 +202,149 @@ void writeLeaf(const Leaf& leaf, const Centerline& line, const BranchFrame& f, f
   idx[0] = base, idx[1] = base + 1, idx[2] = base + 2, idx[3] = base, idx[4] = base + 2, idx[5] = base + 3;
 }
 
-/// Room for `count` more leaves in `out`; returns the index of the first new vertex.
-uint32_t growLeaves(MeshPart& out, size_t count) {
-  const auto base = static_cast<uint32_t>(out.vertices.size());
-  out.vertices.resize(out.vertices.size() + 4 * count);
-  out.indices.resize(out.indices.size() + 6 * count);
-  return base;
+/// Where the next branch or leaf of one part goes: pointers into the pre-sized buffers and the index of
+/// the vertex at `v`.
+struct Cursor {
+  MeshVertex* v;
+  uint32_t* idx;
+  uint32_t base;
+};
+
+Cursor cursorAt(MeshPart& part, size_t vertex, size_t index) {
+  return Cursor{part.vertices.data() + vertex, part.indices.data() + index, static_cast<uint32_t>(vertex)};
+}
+
+void putBranch(const Branch& b, const BranchFrame& f, float scale, int radial, int rings, uint32_t color, Cursor& c) {
+  writeBranch(b, f, scale, radial, rings, color, c.base, c.v, c.idx);
+  const size_t nv = branchVertexCount(radial, rings);
+  c.v += nv, c.idx += branchIndexCount(radial, rings), c.base += static_cast<uint32_t>(nv);
+}
+
+/// The detail form's segment counts of a branch.
+void detailSegments(const Branch& b, int maxRadial, int rings, float trunkD, int& radialOut, int& ringsOut) {
+  // Thin branches need fewer sides: scale the count with the diameter relative to the trunk.
+  const float rel = std::sqrt(b.baseDiameter / trunkD);
+  radialOut = std::clamp(static_cast<int>(std::ceil(static_cast<float>(maxRadial) * rel)), 3, maxRadial);
+  const bool straight = b.curvature == 0.0f && b.wobble == 0.0f;
+  ringsOut = straight ? 1 : rings;
+}
+
+void resizeFor(Mesh& out, const MeshCounts& at, const MeshCounts& add) {
+  out.bark.vertices.resize(at.barkVertices + add.barkVertices);
+  out.bark.indices.resize(at.barkIndices + add.barkIndices);
+  out.leaves.vertices.resize(at.leafVertices + add.leafVertices);
+  out.leaves.indices.resize(at.leafIndices + add.leafIndices);
+}
+
+MeshCounts countsOf(const Mesh& m) {
+  return MeshCounts{m.bark.vertices.size(), m.bark.indices.size(), m.leaves.vertices.size(), m.leaves.indices.size()};
 }
 
 }  // namespace
 
-void buildMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, std::span<const BranchLod> lod,
-               Mesh& out) {
+MeshCounts meshCounts(const Skeleton& s, std::span<const BranchLod> lod) {
+  MeshCounts c;
+  for (size_t i = 0; i < s.branches.size(); ++i) {
+    const BranchLod& l = lod[i];
+    if (l.scale <= 0.0f) continue;
+    const int radial = std::clamp<int>(l.radial, 3, kMaxRadial), rings = std::clamp<int>(l.rings, 1, 16);
+    c.barkVertices += branchVertexCount(radial, rings);
+    c.barkIndices += branchIndexCount(radial, rings);
+    const Branch& b = s.branches[i];
+    if (b.leafCount == 0) continue;
+    const float t = leafThreshold(l.leafDensity);
+    size_t kept = 0;
+    for (uint32_t j = b.firstLeaf; j < b.firstLeaf + b.leafCount; ++j) kept += leafWeight(t, j) > 0.0f ? 1 : 0;
+    c.leafVertices += 4 * kept;
+    c.leafIndices += 6 * kept;
+  }
+  return c;
+}
+
+MeshCounts meshCounts(const Skeleton& s, const MeshDetail& detail) {
+  const int maxRadial = std::clamp(detail.radialSegments, 3, 32);
+  const int rings = std::clamp(detail.lengthSegments, 1, 16);
+  const float trunkD = s.branches.empty() ? 1.0f : s.branches[0].baseDiameter;
+  MeshCounts c;
+  for (const Branch& b : s.branches) {
+    int radial = 3, r = 1;
+    detailSegments(b, maxRadial, rings, trunkD, radial, r);
+    c.barkVertices += branchVertexCount(radial, r);
+    c.barkIndices += branchIndexCount(radial, r);
+  }
+  const float density = std::clamp(detail.leafDensity, 1e-3f, 1.0f);
+  size_t kept = 0;
+  for (size_t j = 0; j < s.leaves.size(); ++j) kept += leafKey(j) < density ? 1 : 0;
+  c.leafVertices = 4 * kept;
+  c.leafIndices = 6 * kept;
+  return c;
+}
+
+void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, std::span<const BranchLod> lod,
+               const MeshCounts& at, Mesh& out) {
   const glm::vec2 droop(std::cos(s.leafDroop), std::sin(s.leafDroop));
+  Cursor bark = cursorAt(out.bark, at.barkVertices, at.barkIndices);
+  Cursor leaves = cursorAt(out.leaves, at.leafVertices, at.leafIndices);
   for (size_t i = 0; i < s.branches.size(); ++i) {
     const BranchLod& l = lod[i];
     if (l.scale <= 0.0f) continue;
     const Branch& b = s.branches[i];
     const BranchFrame f{l.base, frames[i].rotation};
     const float sc = scale * l.scale;
-    appendBranch(b, f, sc, std::clamp<int>(l.radial, 3, kMaxRadial), std::clamp<int>(l.rings, 1, 16), s.barkColor,
-                 out.bark);
+    putBranch(b, f, sc, std::clamp<int>(l.radial, 3, kMaxRadial), std::clamp<int>(l.rings, 1, 16), s.barkColor, bark);
     if (b.leafCount == 0) continue;
     const float t = leafThreshold(l.leafDensity);
     const float grow = leafGrow(l.leafDensity);
-    size_t kept = 0;
-    for (uint32_t j = b.firstLeaf; j < b.firstLeaf + b.leafCount; ++j) kept += leafWeight(t, j) > 0.0f ? 1 : 0;
-    if (kept == 0) continue;
-    uint32_t vertex = growLeaves(out.leaves, kept);
-    MeshVertex* v = out.leaves.vertices.data() + vertex;
-    uint32_t* idx = out.leaves.indices.data() + (out.leaves.indices.size() - 6 * kept);
     const Centerline line(b);
     for (uint32_t j = b.firstLeaf; j < b.firstLeaf + b.leafCount; ++j) {
       const float w = leafWeight(t, j);
       if (w <= 0.0f) continue;
-      writeLeaf(s.leaves[j], line, f, sc, droop, grow * w, vertex, v, idx);
-      vertex += 4, v += 4, idx += 6;
+      writeLeaf(s.leaves[j], line, f, sc, droop, grow * w, leaves.base, leaves.v, leaves.idx);
+      leaves.v += 4, leaves.idx += 6, leaves.base += 4;
     }
   }
 }
 
-void buildMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const MeshDetail& detail,
-               Mesh& out) {
+void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const MeshDetail& detail,
+               const MeshCounts& at, Mesh& out) {
   const int maxRadial = std::clamp(detail.radialSegments, 3, 32);
   const int rings = std::clamp(detail.lengthSegments, 1, 16);
   const float trunkD = s.branches.empty() ? 1.0f : s.branches[0].baseDiameter;
+  Cursor bark = cursorAt(out.bark, at.barkVertices, at.barkIndices);
   for (size_t i = 0; i < s.branches.size(); ++i) {
-    const Branch& b = s.branches[i];
-    // Thin branches need fewer sides: scale the count with the diameter relative to the trunk.
-    const float rel = std::sqrt(b.baseDiameter / trunkD);
-    const int radial = std::clamp(static_cast<int>(std::ceil(static_cast<float>(maxRadial) * rel)), 3, maxRadial);
-    const bool straight = b.curvature == 0.0f && b.wobble == 0.0f;
-    appendBranch(b, frames[i], scale, radial, straight ? 1 : rings, s.barkColor, out.bark);
+    int radial = 3, r = 1;
+    detailSegments(s.branches[i], maxRadial, rings, trunkD, radial, r);
+    putBranch(s.branches[i], frames[i], scale, radial, r, s.barkColor, bark);
   }
   const float density = std::clamp(detail.leafDensity, 1e-3f, 1.0f);
   const float grow = 1.0f / std::sqrt(density);  // keep the total leaf area
   const glm::vec2 droop(std::cos(s.leafDroop), std::sin(s.leafDroop));
-  // Low-discrepancy thinning: the kept set only grows as density rises, so leaves never swap.
-  size_t kept = 0;
-  for (size_t j = 0; j < s.leaves.size(); ++j) kept += leafKey(j) < density ? 1 : 0;
-  if (kept == 0) return;
-  uint32_t vertex = growLeaves(out.leaves, kept);
-  MeshVertex* v = out.leaves.vertices.data() + vertex;
-  uint32_t* idx = out.leaves.indices.data() + (out.leaves.indices.size() - 6 * kept);
+  Cursor leaves = cursorAt(out.leaves, at.leafVertices, at.leafIndices);
   for (size_t j = 0; j < s.leaves.size();) {
-    // Leaves are grouped by branch: one hoisted centreline per run.
+    // Leaves are grouped by branch: one hoisted centreline per run. Low-discrepancy thinning: the kept
+    // set only grows as density rises, so leaves never swap.
     const BranchIndex bi = s.leaves[j].branch;
     const Centerline line(s.branches[bi]);
     for (; j < s.leaves.size() && s.leaves[j].branch == bi; ++j) {
       if (leafKey(j) >= density) continue;
-      writeLeaf(s.leaves[j], line, frames[bi], scale, droop, grow, vertex, v, idx);
-      vertex += 4, v += 4, idx += 6;
+      writeLeaf(s.leaves[j], line, frames[bi], scale, droop, grow, leaves.base, leaves.v, leaves.idx);
+      leaves.v += 4, leaves.idx += 6, leaves.base += 4;
     }
   }
+}
+
+void buildMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, std::span<const BranchLod> lod,
+               Mesh& out) {
+  const MeshCounts at = countsOf(out);
+  resizeFor(out, at, meshCounts(s, lod));
+  writeMesh(s, frames, scale, lod, at, out);
+}
+
+void buildMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const MeshDetail& detail,
+               Mesh& out) {
+  const MeshCounts at = countsOf(out);
+  resizeFor(out, at, meshCounts(s, detail));
+  writeMesh(s, frames, scale, detail, at, out);
 }
 
 }  // namespace seedwood::core

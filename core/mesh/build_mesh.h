@@ -2,6 +2,7 @@
 /// Skeleton + world frames → renderable mesh: branches as generalized cylinders swept along their
 /// centrelines, leaves as alpha-tested quads. Runs every frame for every visible tree (the paper
 /// rebuilds geometry at each redraw), so it only appends into caller-owned, reused buffers.
+#include <cstddef>
 #include <span>
 
 #include "lod/branch_lod.h"
@@ -20,6 +21,12 @@ struct MeshDetail {
   bool operator==(const MeshDetail&) const = default;
 };
 
+/// Sizes of the four buffers of a Mesh: what a mesher appends, or where it starts writing.
+struct MeshCounts {
+  size_t barkVertices = 0, barkIndices = 0, leafVertices = 0, leafIndices = 0;
+  bool operator==(const MeshCounts&) const = default;
+};
+
 /// Appends the tree's geometry to `out` (does not clear it: a forest appends many trees).
 /// `frames` come from forwardKinematics with the same `scale`. Pure apart from writing `out`.
 void buildMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const MeshDetail& detail,
@@ -31,5 +38,17 @@ void buildMesh(const Skeleton& s, std::span<const BranchFrame> frames, float sca
 /// selectLod for the same skeleton, frames and scale. Appends to `out`; pure apart from writing `out`.
 void buildMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, std::span<const BranchLod> lod,
                Mesh& out);
+
+/// Exactly what the corresponding buildMesh appends, without building it. Pure, no allocation.
+[[nodiscard]] MeshCounts meshCounts(const Skeleton& s, std::span<const BranchLod> lod);
+[[nodiscard]] MeshCounts meshCounts(const Skeleton& s, const MeshDetail& detail);
+
+/// buildMesh into buffers already sized: writes the tree's meshCounts elements starting at `at` (the
+/// first vertex written is numbered at.barkVertices / at.leafVertices), so trees can be written in
+/// parallel into one mesh. Same bytes as buildMesh appending to a mesh of size `at`.
+void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, std::span<const BranchLod> lod,
+               const MeshCounts& at, Mesh& out);
+void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const MeshDetail& detail,
+               const MeshCounts& at, Mesh& out);
 
 }  // namespace seedwood::core

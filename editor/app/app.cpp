@@ -174,6 +174,14 @@ void shutdownApp(App& app) {
   app.renderer.shutdown();
 }
 
+void requestLeave(App& app, EditAction action) {
+  if (isDirty(app.document)) {
+    app.messages.confirmDiscard = std::move(action);
+  } else {
+    app.actions.push_back(std::move(action));
+  }
+}
+
 bool openInApp(App& app, const std::string& path) {
   core::Expected<Document> doc = openDocument(path);
   if (!doc) {
@@ -278,7 +286,10 @@ void runAppFrame(App& app, double realDt) {
   // 2. Structural edits, after every panel has drawn.
   EditQueue queued;
   queued.swap(app.actions);
-  for (const EditAction& a : queued) applyAction(app, a);
+  for (const EditAction& a : queued) {
+    applyAction(app, a);
+    if (!app.messages.modalTitle.empty()) break;  // a failed open or save cancels what was queued after it
+  }
   clampSelection(app);
 
   // 3. One history step per finished gesture.

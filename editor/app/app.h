@@ -26,6 +26,7 @@ struct Messages {
   std::string modalTitle;  ///< non-empty: the modal is open
   std::string modalText;
   std::string status;      ///< shown in the status bar
+  std::optional<EditAction> confirmDiscard;  ///< New / Open / Quit waiting for "discard unsaved changes?"
 };
 
 /// The editor. Members are independent; functions below take the App and do one thing each.
@@ -54,6 +55,8 @@ void shutdownApp(App& app);
 /// ImGui::Render(); `realDt` is the wall time since the last frame (s).
 void runAppFrame(App& app, double realDt);
 
+/// Queues `action` (New, Open or Quit), first asking to discard unsaved changes when the document is dirty.
+void requestLeave(App& app, EditAction action);
 /// Replaces the document with `path`; on failure keeps the current one and opens the error modal.
 bool openInApp(App& app, const std::string& path);
 /// Saves to `path` ("" = the document's path); on failure opens the error modal.

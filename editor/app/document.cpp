@@ -62,6 +62,16 @@ bool saveDocument(Document& doc, const std::string& path, std::string* error) {
     return true;
   }
 
+  for (size_t i = 0; i < doc.forest.species.size(); ++i) {
+    const std::string& id = doc.forest.species[i].id;
+    bool duplicate = false;
+    for (size_t j = 0; j < i; ++j) duplicate |= doc.forest.species[j].id == id;
+    if (id.empty() || duplicate) {
+      if (error) *error = "species " + std::to_string(i) + ": the id \"" + id + "\" is " +
+                          (id.empty() ? "empty" : "used twice") + "; trees refer to species by id";
+      return false;
+    }
+  }
   core::ForestDesc out = doc.forest;
   const fs::path oldDir = directoryOf(doc.path.empty() ? path : doc.path), newDir = directoryOf(path);
   for (size_t i = 0; i < out.species.size(); ++i) {

@@ -41,7 +41,7 @@ void handleShortcuts(App& app) {
   }
   if (pressed('Z')) queue(app, io.KeyShift ? EditAction::Kind::Redo : EditAction::Kind::Undo);
   if (pressed('Y')) queue(app, EditAction::Kind::Redo);
-  if (pressed('N')) queue(app, EditAction::Kind::New);
+  if (pressed('N')) requestLeave(app, {EditAction::Kind::New, 0, 0, {}});
   if (pressed('O')) requestFileDialog(app, false);
   if (pressed('S')) {
     if (io.KeyShift || app.document.path.empty()) {
@@ -53,7 +53,7 @@ void handleShortcuts(App& app) {
   if (pressed('D') && app.selection.kind == Selection::Kind::Tree) {
     queue(app, EditAction::Kind::DuplicateTree, app.selection.index);
   }
-  if (pressed('Q')) queue(app, EditAction::Kind::Quit);
+  if (pressed('Q')) requestLeave(app, {EditAction::Kind::Quit, 0, 0, {}});
 }
 
 /// JSON files next to the document and in the presets, for the file dialog.
@@ -105,7 +105,8 @@ void drawFileDialog(App& app) {
       ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
     ImGui::CloseCurrentPopup();
   } else if (ok && !d.path.empty()) {
-    app.actions.push_back(EditAction{d.saving ? EditAction::Kind::SaveAs : EditAction::Kind::Open, 0, 0, d.path});
+    EditAction action{d.saving ? EditAction::Kind::SaveAs : EditAction::Kind::Open, 0, 0, d.path};
+    if (d.saving) app.actions.push_back(action); else requestLeave(app, action);
     ImGui::CloseCurrentPopup();
   }
   ImGui::EndPopup();
@@ -117,14 +118,14 @@ void drawMainMenu(App& app) {
   handleShortcuts(app);
   if (ImGui::BeginMainMenuBar()) {
     if (ImGui::BeginMenu("File")) {
-      if (ImGui::MenuItem("New", "Ctrl+N")) queue(app, EditAction::Kind::New);
+      if (ImGui::MenuItem("New", "Ctrl+N")) requestLeave(app, {EditAction::Kind::New, 0, 0, {}});
       if (ImGui::MenuItem("Open...", "Ctrl+O")) requestFileDialog(app, false);
       if (ImGui::MenuItem("Save", "Ctrl+S")) {
         if (app.document.path.empty()) requestFileDialog(app, true); else queue(app, EditAction::Kind::Save);
       }
       if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) requestFileDialog(app, true);
       ImGui::Separator();
-      if (ImGui::MenuItem("Quit", "Ctrl+Q")) queue(app, EditAction::Kind::Quit);
+      if (ImGui::MenuItem("Quit", "Ctrl+Q")) requestLeave(app, {EditAction::Kind::Quit, 0, 0, {}});
       ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("Edit")) {

@@ -87,8 +87,12 @@ int runWindow(const WindowOptions& options, App& app, const std::string& file) {
   if (!file.empty()) openInApp(app, file);  // a failure shows in the modal, over a new document
 
   double last = glfwGetTime();
-  for (int frameIndex = 0; !glfwWindowShouldClose(session.window) && !app.quit; ++frameIndex) {
+  for (int frameIndex = 0; !app.quit; ++frameIndex) {
     glfwPollEvents();
+    if (glfwWindowShouldClose(session.window)) {  // the close button asks like File > Quit
+      glfwSetWindowShouldClose(session.window, GLFW_FALSE);
+      requestLeave(app, {EditAction::Kind::Quit, 0, 0, {}});
+    }
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();

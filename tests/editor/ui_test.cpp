@@ -231,5 +231,27 @@ TEST_F(EditorUi, DraggingATreeOnTheMapIsOneUndoStep) {
   EXPECT_EQ(app().document.forest, before);
 }
 
+TEST_F(EditorUi, LeavingWithUnsavedChangesAsksFirst) {
+  requestLeave(app(), {EditAction::Kind::Quit, 0, 0, {}});
+  frames(1);
+  EXPECT_TRUE(app().quit) << "nothing to lose: quits at once";
+  app().quit = false;
+
+  app().document.forest.trees[0].seed += 1;
+  commitEdit(app());
+  requestLeave(app(), {EditAction::Kind::Quit, 0, 0, {}});
+  frames(2);
+  EXPECT_FALSE(app().quit);
+  ASSERT_TRUE(app().messages.confirmDiscard.has_value()) << "the unsaved-changes modal is open";
+}
+
+TEST_F(EditorUi, SavingRefusesDuplicateSpeciesIds) {
+  app().document.forest.species[1].id = app().document.forest.species[0].id;
+  const fs::path out = tempDir("dup") / "dup.json";
+  EXPECT_FALSE(saveFromApp(app(), out.string()));
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_NE(app().messages.modalText.find("used twice"), std::string::npos) << app().messages.modalText;
+}
+
 }  // namespace
 }  // namespace seedwood::editor

@@ -1,0 +1,619 @@
+// seedwood bench: the CPU side of a frame measured on a scripted walk (MODEL.md §7 E2, E6; the paper's
+// "27 fps with LOD against about 1 fps without"). Every figure is a median over the walk's frames, and
+// every comparison runs in the same process on the same frames. Timings are reported, never asserted:
+// docs/performance.md records one run and the machine it ran on.
+#include "cli/bench_command.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+#include <nlohmann/json.hpp>
+
+#include "animation/physics_step.h"
+#include "cli/command_line.h"
+#include "cli/parse_args.h"
+#include "forest/forest.h"
+#include "io/load_scene.h"
+#include "io/species_io.h"
+#include "lod/lod_budget.h"
+#include "lod/lod_view.h"
+#include "mesh/build_mesh.h"
+#include "parallel/thread_pool.h"
+#include "skeleton/generate_skeleton.h"
+
+namespace seedwood::editor {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using Json = nlohmann::ordered_json;
+
+constexpr float kViewWidth = 1920, kViewHeight = 1080;
+constexpr double kFrameStep = 1.0 / 30.0;  // s of wind time per walk frame
+
+double msSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const size_t m = v.size() / 2;
+  return v.size() % 2 == 1 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
+size_t meshBytes(const core::Mesh& m) {
+  return m.vertexCount() * sizeof(core::MeshVertex) +
+         (m.bark.indices.size() + m.leaves.indices.size()) * sizeof(uint32_t);
+}
+
+/// FNV-1a over 64-bit words (the thread-count identity check; not timed).
+struct WordHash {
+  uint64_t h = 1469598103934665603ull;
+  void bytes(const void* p, size_t n) {
+    const auto* c = static_cast<const unsigned char*>(p);
+    size_t i = 0;
+    for (; i + 8 <= n; i += 8) {
+      uint64_t w;
+      std::memcpy(&w, c + i, 8);
+      h = (h ^ w) * 1099511628211ull;
+    }
+    for (; i < n; ++i) h = (h ^ c[i]) * 1099511628211ull;
+  }
+  void mesh(const core::Mesh& m) {
+    bytes(m.bark.vertices.data(), m.bark.vertices.size() * sizeof(core::MeshVertex));
+    bytes(m.bark.indices.data(), m.bark.indices.size() * sizeof(uint32_t));
+    bytes(m.leaves.vertices.data(), m.leaves.vertices.size() * sizeof(core::MeshVertex));
+    bytes(m.leaves.indices.data(), m.leaves.indices.size() * sizeof(uint32_t));
+  }
+};
+
+/// The scripted walk: a straight line across the base forest's bounding box (10 % in from two opposite
+/// corners), the camera 10 m behind the walker looking along the path, 60° field of view, fog at 250 m.
+struct Walk {
+  glm::vec3 from{0.0f}, to{0.0f};
+  int frames = 240;
+
+  [[nodiscard]] core::Camera camera(int k) const {
+    const float u = frames > 1 ? static_cast<float>(k) / static_cast<float>(frames - 1) : 0.0f;
+    core::Camera c;
+    c.target = from + u * (to - from);
+    const glm::vec3 d = to - from;
+    c.yaw = glm::degrees(std::atan2(-d.x, d.y));  // yaw 0 looks along +y
+    c.pitch = 8.0f;
+    c.distance = 10.0f;
+    c.fovY = 60.0f;
+    c.farPlane = 250.0f;
+    return c;
+  }
+};
+
+Walk makeWalk(const core::ForestDesc& desc, int frames) {
+  glm::vec3 lo(0.0f), hi(0.0f);
+  for (size_t i = 0; i < desc.trees.size(); ++i) {
+    const glm::vec3 p = desc.trees[i].transform.position;
+    lo = i == 0 ? p : glm::min(lo, p);
+    hi = i == 0 ? p : glm::max(hi, p);
+  }
+  Walk w;
+  w.from = glm::vec3(lo.x + 0.1f * (hi.x - lo.x), lo.y + 0.1f * (hi.y - lo.y), 3.0f);
+  w.to = glm::vec3(hi.x - 0.1f * (hi.x - lo.x), hi.y - 0.1f * (hi.y - lo.y), 3.0f);
+  w.frames = frames;
+  return w;
+}
+
+/// The forest tiled `side` × `side` times (side² × its trees), each copy with new seeds and its own copy
+/// of the wind primitives, the original at the centre-most tile so the same walk crosses it.
+core::ForestDesc tileForest(const core::ForestDesc& base, int side) {
+  if (side <= 1) return base;
+  glm::vec2 lo(0.0f), hi(0.0f);
+  for (size_t i = 0; i < base.trees.size(); ++i) {
+    const glm::vec2 p(base.trees[i].transform.position);
+    lo = i == 0 ? p : glm::min(lo, p);
+    hi = i == 0 ? p : glm::max(hi, p);
+  }
+  const glm::vec2 pitch = (hi - lo) + glm::vec2(10.0f);
+  core::ForestDesc out = base;
+  out.trees.clear();
+  out.winds.clear();
+  const int origin = (side - 1) / 2;
+  uint32_t copy = 0;
+  for (int y = 0; y < side; ++y) {
+    for (int x = 0; x < side; ++x, ++copy) {
+      const glm::vec2 shift = glm::vec2(static_cast<float>(x - origin), static_cast<float>(y - origin)) * pitch;
+      const bool original = x == origin && y == origin;
+      for (core::TreeInstance t : base.trees) {
+        t.transform.position += glm::vec3(shift, 0.0f);
+        if (!original) t.seed = t.seed + 100000u * copy;
+        out.trees.push_back(t);
+      }
+      for (core::WindPrimitive w : base.winds) {
+        for (core::TrajectoryKey& key : w.trajectory.keys) key.center += shift;
+        out.winds.push_back(w);
+      }
+    }
+  }
+  return out;
+}
+
+struct WalkOptions {
+  bool lod = true;               // geometric LOD + budget + animation LOD; false: full detail, all depths mobile
+  bool regenerate = false;       // ForestSettings::regenerateEveryFrame
+  size_t budget = 200000;        // triangles
+  bool hash = false;             // hash poses and meshes of every frame (identity check)
+};
+
+struct WalkResult {
+  std::vector<double> updateMs, lodMs, meshMs, frameMs, triangles, vertices, bytesPerSecond;
+  std::vector<double> physical, procedural, fixed, culledTrees, physicsSteps, physicalBranchSteps;
+  std::vector<size_t> trianglesPerFrame;
+  uint64_t hash = 0;
+  size_t maxTrees = 0;
+};
+
+/// Plays the walk on a fresh forest: frame k at t = k/30 s; a branch of the tree nearest the walker is
+/// grabbed over the second quarter of the walk, its cursor swaying, then released.
+WalkResult runWalk(const core::ForestDesc& desc, const Walk& walk, const WalkOptions& opt, core::ThreadPool* pool) {
+  core::ForestSettings settings;
+  settings.animationLod = opt.lod;
+  settings.regenerateEveryFrame = opt.regenerate;
+  core::Forest forest(desc, settings);
+  forest.setThreadPool(pool);
+  core::LodBudget budget;
+  budget.targetTriangles = opt.budget;
+  core::Mesh mesh;
+  WalkResult r;
+  WordHash hash;
+  // Branch count per depth of each tree, for the mode census (taken outside the timers).
+  std::vector<std::array<uint32_t, core::kDepthCount>> perDepth(forest.treeCount());
+  for (uint32_t t = 0; t < forest.treeCount(); ++t) {
+    perDepth[t].fill(0);
+    for (const core::Branch& b : forest.skeleton(core::TreeId{t}).branches) {
+      if (b.depth < core::kDepthCount) ++perDepth[t][b.depth];
+    }
+  }
+  size_t lastTriangles = 0;
+  const int grabStart = walk.frames / 4, grabEnd = walk.frames / 2;
+  glm::vec3 grabBase(0.0f);
+  for (int k = 0; k < walk.frames; ++k) {
+    const core::Camera cam = walk.camera(k);
+    const double time = k * kFrameStep;
+    if (k == grabStart && forest.treeCount() > 0) {
+      uint32_t best = 0;
+      float bestD = 1e30f;
+      for (uint32_t t = 0; t < forest.treeCount(); ++t) {
+        const float d = glm::length(glm::vec2(forest.desc().trees[t].transform.position - cam.target));
+        if (d < bestD) bestD = d, best = t;
+      }
+      const core::Skeleton& s = forest.skeleton(core::TreeId{best});
+      core::BranchIndex b = 0;
+      for (core::BranchIndex i = 0; i < s.branches.size(); ++i) {
+        if (s.branches[i].depth == std::min<int>(2, s.levels)) {
+          b = i;
+          break;
+        }
+      }
+      const core::BranchFrame f = forest.frames(core::TreeId{best})[b];
+      grabBase = f.origin + forest.scale(core::TreeId{best}) * s.branches[b].length * f.rotation[2];
+      forest.grab(core::TreeId{best}, b, grabBase + glm::vec3(0.5f, 0.0f, 0.0f));
+    } else if (k > grabStart && k < grabEnd) {
+      forest.moveGrab(grabBase + glm::vec3(0.5f + 0.3f * std::sin(0.2f * static_cast<float>(k)), 0.0f, 0.0f));
+    } else if (k == grabEnd) {
+      forest.release();
+    }
+    const core::LodView view = core::makeLodView(cam, kViewWidth, kViewHeight);
+    mesh.clear();
+    const auto t0 = Clock::now();
+    forest.update(time, kFrameStep, view);
+    const double updateMs = msSince(t0);
+    // The paper's feedback: G from the previous frame's triangle count.
+    const auto t1 = Clock::now();
+    if (opt.lod) forest.chooseLod(view, budget.update(lastTriangles));
+    const double lodMs = msSince(t1);
+    const auto t2 = Clock::now();
+    if (opt.lod) {
+      forest.appendChosenMesh(view, mesh);
+    } else {
+      forest.appendMesh(view, core::MeshDetail{}, mesh);
+    }
+    const double meshMs = msSince(t2);
+    lastTriangles = mesh.triangleCount();
+    r.updateMs.push_back(updateMs);
+    r.lodMs.push_back(lodMs);
+    r.meshMs.push_back(meshMs);
+    r.frameMs.push_back(updateMs + lodMs + meshMs);
+    r.triangles.push_back(static_cast<double>(mesh.triangleCount()));
+    r.trianglesPerFrame.push_back(mesh.triangleCount());
+    r.vertices.push_back(static_cast<double>(mesh.vertexCount()));
+    r.bytesPerSecond.push_back(meshMs > 0 ? static_cast<double>(meshBytes(mesh)) / (meshMs * 1e-3) : 0.0);
+    double phys = 0, proc = 0, fixed = 0, culled = 0, physicalBranches = 0;
+    for (uint32_t t = 0; t < forest.treeCount(); ++t) {
+      const core::TreeId id{t};
+      if (!forest.treeAnimated(id)) {
+        ++culled;
+        continue;
+      }
+      for (int d = 0; d < core::kDepthCount; ++d) {
+        const auto n = static_cast<double>(perDepth[t][d]);
+        switch (core::depthMode(forest.animation(id), d)) {
+          case core::BranchMode::Physical:
+          case core::BranchMode::Blending: phys += n; break;
+          case core::BranchMode::Procedural: proc += n; break;
+          case core::BranchMode::Fixed: fixed += n; break;
+        }
+      }
+      physicalBranches += static_cast<double>(forest.physicalStore().countTree(t));
+    }
+    r.physical.push_back(phys);
+    r.procedural.push_back(proc);
+    r.fixed.push_back(fixed);
+    r.culledTrees.push_back(culled);
+    r.physicsSteps.push_back(static_cast<double>(forest.physicsSteps()));
+    r.physicalBranchSteps.push_back(physicalBranches * static_cast<double>(forest.physicsSteps()));
+    if (opt.hash) {
+      for (uint32_t t = 0; t < forest.treeCount(); ++t) {
+        const core::Pose& p = forest.pose(core::TreeId{t});
+        hash.bytes(p.theta.data(), p.theta.size() * sizeof(float));
+        hash.bytes(p.phi.data(), p.phi.size() * sizeof(float));
+      }
+      hash.mesh(mesh);
+    }
+  }
+  r.hash = hash.h;
+  return r;
+}
+
+/// Memory bandwidth of a plain copy of 256 MiB (bytes written per second, median of 5).
+double copyBandwidth() {
+  const size_t bytes = size_t{256} << 20;
+  std::vector<unsigned char> a(bytes, 1), b(bytes, 0);
+  std::vector<double> rates;
+  for (int i = 0; i < 6; ++i) {
+    const auto t0 = Clock::now();
+    std::memcpy(b.data(), a.data(), bytes);
+    const double ms = msSince(t0);
+    if (i > 0) rates.push_back(static_cast<double>(bytes) / (ms * 1e-3));  // the first pass faults pages in
+    a[static_cast<size_t>(i)] = b[bytes - 1 - static_cast<size_t>(i)];
+  }
+  return median(rates);
+}
+
+struct PhysicsCost {
+  size_t branches = 0;
+  double stepNsPerBranch = 0;    // stepPhysics alone
+  double forestNsPerBranch = 0;  // Forest::update with every branch physical, per branch per step
+};
+
+/// Physics on the first trees of `desc` holding ≥ 10,000 branches, every branch physical, one core.
+PhysicsCost physicsCost(const core::ForestDesc& desc) {
+  PhysicsCost out;
+  core::ForestDesc sub = desc;
+  sub.trees.clear();
+  {
+    core::Forest probe(desc);
+    for (uint32_t t = 0; t < probe.treeCount() && out.branches < 10000; ++t) {
+      out.branches += probe.skeleton(core::TreeId{t}).branches.size();
+      sub.trees.push_back(desc.trees[t]);
+    }
+  }
+  core::ForestSettings settings;
+  settings.physicalDepth = core::kDepthCount;
+  core::Forest forest(sub, settings);
+  // stepPhysics alone, tree by tree, as the runtime gathers it (no wind; the feed-forward reference at rest).
+  {
+    core::AnimationParams params;
+    struct Tree {
+      core::ProceduralRest rest;
+      std::vector<uint8_t> physical;
+      std::vector<core::JointMotion> procedural;
+      std::vector<core::JointState> joints;
+    };
+    std::vector<Tree> trees(forest.treeCount());
+    for (uint32_t t = 0; t < forest.treeCount(); ++t) {
+      const core::Skeleton& s = forest.skeleton(core::TreeId{t});
+      const size_t n = s.branches.size();
+      core::buildProceduralRest(s, core::BranchFrame{}, 1.0f, params, trees[t].rest);
+      trees[t].physical.assign(n, 1);
+      trees[t].procedural.assign(n, core::JointMotion{});
+      trees[t].joints.resize(n);
+      for (size_t i = 0; i < n; ++i) {
+        trees[t].joints[i].angle[0] = core::restTheta(s.branches[i]) + 0.02f;
+        trees[t].joints[i].angle[1] = s.branches[i].phi0;
+      }
+    }
+    core::PhysicsScratch scratch;
+    std::vector<double> ns;
+    for (int step = 0; step < 60; ++step) {
+      const auto t0 = Clock::now();
+      for (uint32_t t = 0; t < forest.treeCount(); ++t) {
+        core::PhysicsInput in;
+        in.skeleton = &forest.skeleton(core::TreeId{t});
+        in.rest = &trees[t].rest;
+        in.params = &params;
+        in.physical = trees[t].physical;
+        in.procedural = trees[t].procedural;
+        in.time = step * params.physicsStep;
+        core::stepPhysics(in, trees[t].joints, scratch);
+      }
+      ns.push_back(msSince(t0) * 1e6 / static_cast<double>(out.branches));
+    }
+    out.stepNsPerBranch = median(ns);
+  }
+  // The whole forest update, one physics step per frame, in the forest's wind.
+  {
+    const double h = forest.settings().params.physicsStep;
+    core::Camera cam = desc.camera;
+    std::vector<double> ns;
+    for (int k = 0; k < 60; ++k) {
+      const auto t0 = Clock::now();
+      forest.update((k + 1) * h, h, cam);
+      const double ms = msSince(t0);
+      if (k > 0 && forest.physicsSteps() > 0) {
+        ns.push_back(ms * 1e6 / (static_cast<double>(forest.physicalStore().size()) *
+                                 static_cast<double>(forest.physicsSteps()) / static_cast<double>(forest.treeCount())));
+      }
+    }
+    out.forestNsPerBranch = median(ns);
+  }
+  return out;
+}
+
+std::string findDefaultForest() {
+  namespace fs = std::filesystem;
+  for (const fs::path& p : {fs::path("presets/forests/forest256.json"), fs::path("../presets/forests/forest256.json"),
+                            fs::path(SEEDWOOD_PRESETS_DIR) / "forests/forest256.json"}) {
+    if (fs::exists(p)) return p.string();
+  }
+  return (fs::path(SEEDWOOD_PRESETS_DIR) / "forests/forest256.json").string();
+}
+
+Json walkSummary(const WalkResult& r) {
+  Json j;
+  j["frameMs"] = median(r.frameMs);
+  j["updateMs"] = median(r.updateMs);
+  j["lodMs"] = median(r.lodMs);
+  j["meshMs"] = median(r.meshMs);
+  j["triangles"] = median(r.triangles);
+  j["vertices"] = median(r.vertices);
+  j["meshBytesPerSecond"] = median(r.bytesPerSecond);
+  j["branches"] = {{"physical", median(r.physical)}, {"procedural", median(r.procedural)}, {"fixed", median(r.fixed)}};
+  j["maxPhysicalBranches"] = *std::max_element(r.physical.begin(), r.physical.end());
+  j["culledTrees"] = median(r.culledTrees);
+  return j;
+}
+
+/// Budget tracking: the first frame from which every later frame is within ±10 % of the target, and the
+/// largest deviation after frame 5.
+Json budgetSummary(const WalkResult& r, size_t target) {
+  int settledFrom = -1;
+  for (int k = static_cast<int>(r.trianglesPerFrame.size()) - 1; k >= 0; --k) {
+    const double dev = std::fabs(static_cast<double>(r.trianglesPerFrame[k]) / static_cast<double>(target) - 1.0);
+    if (dev > 0.10) break;
+    settledFrom = k;
+  }
+  double worst = 0;
+  for (size_t k = 5; k < r.trianglesPerFrame.size(); ++k) {
+    worst = std::max(worst, std::fabs(static_cast<double>(r.trianglesPerFrame[k]) / static_cast<double>(target) - 1.0));
+  }
+  return Json{{"target", target}, {"withinTenPercentFromFrame", settledFrom}, {"maxDeviationAfterFrame5", worst}};
+}
+
+int runGenerate(const std::string& path, bool json) {
+  const auto species = core::loadSpeciesFile(path);
+  if (!species) {
+    std::fputs(core::formatErrors(species.errors()).c_str(), stderr);
+    return kExitInvalidInput;
+  }
+  core::Skeleton s;
+  core::Pose pose;
+  std::vector<core::BranchFrame> frames;
+  core::Mesh mesh;
+  size_t vertices = 0, triangles = 0, branches = 0, leaves = 0;
+  double skeletonMs = 0, meshMs = 0;
+  for (uint32_t seed = 0; seed <= 256; ++seed) {  // seed 0 warms the buffers up and is not counted
+    const auto t0 = Clock::now();
+    core::generateSkeleton(species.value(), seed == 0 ? 1 : seed, s);
+    core::restPose(s, pose);
+    core::forwardKinematics(s, pose, core::BranchFrame{}, 1.0f, frames);
+    const double ms0 = msSince(t0);
+    mesh.clear();
+    const auto t1 = Clock::now();
+    core::buildMesh(s, frames, 1.0f, core::MeshDetail{}, mesh);
+    const double ms1 = msSince(t1);
+    if (seed == 0) continue;
+    skeletonMs += ms0, meshMs += ms1;
+    vertices += mesh.vertexCount(), triangles += mesh.triangleCount();
+    branches += s.branches.size(), leaves += s.leaves.size();
+  }
+  const double trees = 256;
+  Json j;
+  j["species"] = path;
+  j["seeds"] = "1..256";
+  j["detail"] = Json{{"radialSegments", core::MeshDetail{}.radialSegments},
+                     {"lengthSegments", core::MeshDetail{}.lengthSegments}, {"leafDensity", 1}};
+  j["branchesPerTree"] = static_cast<double>(branches) / trees;
+  j["leavesPerTree"] = static_cast<double>(leaves) / trees;
+  j["verticesPerTree"] = static_cast<double>(vertices) / trees;
+  j["trianglesPerTree"] = static_cast<double>(triangles) / trees;
+  j["skeletonMsPerTree"] = skeletonMs / trees;
+  j["meshMsPerTree"] = meshMs / trees;
+  j["msPerTree"] = (skeletonMs + meshMs) / trees;
+  j["verticesPerMs"] = static_cast<double>(vertices) / (skeletonMs + meshMs);
+  if (json) {
+    std::printf("%s\n", j.dump(2).c_str());
+  } else {
+    std::printf("%s, seeds 1..256, full detail, one thread\n", path.c_str());
+    std::printf("  per tree: %.0f branches, %.0f leaves, %.0f vertices, %.0f triangles\n",
+                j["branchesPerTree"].get<double>(), j["leavesPerTree"].get<double>(),
+                j["verticesPerTree"].get<double>(), j["trianglesPerTree"].get<double>());
+    std::printf("  ms per tree: %.3f (skeleton + FK %.3f, mesh %.3f); %.0f vertices per ms\n",
+                j["msPerTree"].get<double>(), j["skeletonMsPerTree"].get<double>(), j["meshMsPerTree"].get<double>(),
+                j["verticesPerMs"].get<double>());
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+int runBenchCommand(int argc, char** argv) {
+  CLI::App app{"Measure the CPU side of a frame on a scripted walk (docs/performance.md)", "seedwood bench"};
+  std::string file;
+  std::string generate;
+  int frames = 240;
+  unsigned threads = 0;
+  size_t budget = 200000;
+  bool json = false;
+  app.add_option("FOREST", file, "forest file (default: presets/forests/forest256.json)");
+  app.add_option("--generate", generate, "instead: regenerate this species from seeds 1..256 at full detail");
+  app.add_option("--frames", frames, "frames of the walk")->check(CLI::Range(8, 100000))->capture_default_str();
+  app.add_option("--threads", threads, "threads (0: hardware concurrency)")->check(CLI::Range(0u, 256u));
+  app.add_option("--budget", budget, "triangle budget of the LOD loop")->check(CLI::Range(size_t{1000}, size_t{100000000}))
+      ->capture_default_str();
+  app.add_flag("--json", json, "print the results as JSON");
+  if (auto code = parseArgs(app, argc, argv)) return *code;
+  if (!generate.empty()) return runGenerate(generate, json);
+
+  if (file.empty()) file = findDefaultForest();
+  const auto scene = core::loadSceneFile(file);
+  if (!scene) {
+    std::fputs(core::formatErrors(scene.errors()).c_str(), stderr);
+    return kExitInvalidInput;
+  }
+  const core::ForestDesc& base = scene.value().forest;
+  const unsigned n = core::resolveThreadCount(threads);
+  core::ThreadPool pool(n);
+  core::ThreadPool single(1);
+  const Walk walk = makeWalk(base, frames);
+  // Without LOD a frame costs seconds at 4,096 trees: those runs sample the same path with fewer frames.
+  const Walk coarseWalk = makeWalk(base, std::min(frames, 48));
+  auto say = [&](const char* what) {
+    if (!json) std::fprintf(stderr, "  running %s...\n", what);
+  };
+
+  WalkOptions lod;
+  lod.budget = budget;
+  WalkOptions noLod = lod;
+  noLod.lod = false;
+  WalkOptions regen = lod;
+  regen.regenerate = true;
+  WalkOptions hashed = lod;
+  hashed.hash = true;
+
+  say("256-tree walk with LOD");
+  const WalkResult withLod = runWalk(base, walk, lod, &pool);
+  say("256-tree walk without LOD");
+  const WalkResult withoutLod = runWalk(base, coarseWalk, noLod, &pool);
+  say("256-tree walk regenerating skeletons every frame");
+  const WalkResult regenerated = runWalk(base, walk, regen, &pool);
+  say("256-tree walk on 1 thread, and hashed on 1 and N threads");
+  const WalkResult oneThread = runWalk(base, walk, lod, &single);
+  const WalkResult hashOne = runWalk(base, walk, hashed, &single);
+  const WalkResult hashN = runWalk(base, walk, hashed, &pool);
+  say("memcpy bandwidth");
+  const double copyBytesPerSecond = copyBandwidth();
+  say("physics");
+  const PhysicsCost physics = physicsCost(base);
+
+  Json scaling = Json::array();
+  std::vector<double> lodMs{median(withLod.frameMs)}, noLodMs{median(withoutLod.frameMs)};
+  std::vector<size_t> counts{base.trees.size()};
+  for (int side : {2, 4}) {
+    const core::ForestDesc tiled = tileForest(base, side);
+    say(side == 2 ? "1,024-tree walks" : "4,096-tree walks");
+    const WalkResult a = runWalk(tiled, walk, lod, &pool);
+    const WalkResult b = runWalk(tiled, coarseWalk, noLod, &pool);
+    counts.push_back(tiled.trees.size());
+    lodMs.push_back(median(a.frameMs));
+    noLodMs.push_back(median(b.frameMs));
+    Json row;
+    row["trees"] = tiled.trees.size();
+    row["withLod"] = walkSummary(a);
+    row["withoutLod"] = walkSummary(b);
+    row["lodFrameCostRatioTo256"] = median(a.frameMs) / median(withLod.frameMs);
+    row["budget"] = budgetSummary(a, budget);
+    scaling.push_back(row);
+  }
+
+  Json j;
+  j["forest"] = file;
+  j["frames"] = frames;
+  j["framesWithoutLod"] = coarseWalk.frames;
+  j["threads"] = n;
+  j["budget"] = budget;
+  j["walk"] = {{"from", {walk.from.x, walk.from.y}}, {"to", {walk.to.x, walk.to.y}}, {"frameStep", kFrameStep},
+               {"viewport", {kViewWidth, kViewHeight}}, {"grabFrames", {frames / 4, frames / 2}}};
+  j["withLod"] = walkSummary(withLod);
+  j["withLod"]["budget"] = budgetSummary(withLod, budget);
+  j["withoutLod"] = walkSummary(withoutLod);
+  j["lodSpeedup"] = median(withoutLod.frameMs) / median(withLod.frameMs);
+  j["regenerateEveryFrame"] = walkSummary(regenerated);
+  j["regenerateCostRatio"] = median(regenerated.frameMs) / median(withLod.frameMs);
+  j["memcpyBytesPerSecond"] = copyBytesPerSecond;
+  j["meshToCopyBandwidth"] = median(withLod.bytesPerSecond) / copyBytesPerSecond;
+  j["meshToCopyBandwidthWithoutLod"] = median(withoutLod.bytesPerSecond) / copyBytesPerSecond;
+  j["physics"] = {{"branches", physics.branches},
+                  {"stepNsPerBranch", physics.stepNsPerBranch},
+                  {"stepMsFor10000Branches", physics.stepNsPerBranch * 1e-2},
+                  {"forestUpdateNsPerBranchStep", physics.forestNsPerBranch},
+                  {"walkPhysicsStepsPerFrame", median(withLod.physicsSteps)}};
+  j["scaling"] = scaling;
+  j["threadSpeedup"] = {{"threads", n}, {"oneThreadFrameMs", median(oneThread.frameMs)},
+                        {"nThreadFrameMs", median(withLod.frameMs)},
+                        {"speedup", median(oneThread.frameMs) / median(withLod.frameMs)},
+                        {"identicalOutput", hashOne.hash == hashN.hash}};
+  j["plot"] = {{"trees", counts}, {"withLodMs", lodMs}, {"withoutLodMs", noLodMs}};
+
+  if (json) {
+    std::printf("%s\n", j.dump(2).c_str());
+    return kExitOk;
+  }
+  const Json& wl = j["withLod"];
+  const Json& wo = j["withoutLod"];
+  std::printf("seedwood bench %s: %d frames, %u threads, budget %zu triangles\n", file.c_str(), frames, n, budget);
+  std::printf("256 trees   with LOD: %.2f ms/frame (update %.2f, LOD %.2f, mesh %.2f), %.0f triangles, %.0f vertices\n",
+              wl["frameMs"].get<double>(), wl["updateMs"].get<double>(), wl["lodMs"].get<double>(), wl["meshMs"].get<double>(),
+              wl["triangles"].get<double>(), wl["vertices"].get<double>());
+  std::printf("         without LOD: %.2f ms/frame (update %.2f, mesh %.2f), %.0f triangles, %.0f vertices\n",
+              wo["frameMs"].get<double>(), wo["updateMs"].get<double>(), wo["meshMs"].get<double>(),
+              wo["triangles"].get<double>(), wo["vertices"].get<double>());
+  std::printf("         LOD speed-up: %.1fx\n", j["lodSpeedup"].get<double>());
+  std::printf("         budget: within 10%% from frame %d, worst deviation after frame 5: %.1f%%\n",
+              wl["budget"]["withinTenPercentFromFrame"].get<int>(),
+              100.0 * wl["budget"]["maxDeviationAfterFrame5"].get<double>());
+  std::printf("         branches (median, animated trees): physical %.0f (max %.0f), procedural %.0f, fixed %.0f; "
+              "%.0f trees culled\n",
+              wl["branches"]["physical"].get<double>(), wl["maxPhysicalBranches"].get<double>(),
+              wl["branches"]["procedural"].get<double>(), wl["branches"]["fixed"].get<double>(),
+              wl["culledTrees"].get<double>());
+  std::printf("         regenerate every frame: %.2f ms/frame (%.2fx)\n",
+              j["regenerateEveryFrame"]["frameMs"].get<double>(), j["regenerateCostRatio"].get<double>());
+  std::printf("mesh write: %.2f GB/s with LOD, %.2f GB/s without; memcpy %.2f GB/s: %.0f %% / %.0f %%\n",
+              wl["meshBytesPerSecond"].get<double>() * 1e-9, wo["meshBytesPerSecond"].get<double>() * 1e-9,
+              copyBytesPerSecond * 1e-9, 100.0 * j["meshToCopyBandwidth"].get<double>(),
+              100.0 * j["meshToCopyBandwidthWithoutLod"].get<double>());
+  std::printf("physics: %.1f ns per physical branch per step (stepPhysics, %zu branches: %.3f ms per step for "
+              "10,000); %.1f ns with the whole forest update\n",
+              physics.stepNsPerBranch, physics.branches, physics.stepNsPerBranch * 1e-2, physics.forestNsPerBranch);
+  for (const Json& row : scaling) {
+    std::printf("%zu trees with LOD: %.2f ms/frame (%.2fx the 256-tree cost), %.0f triangles; without LOD %.2f ms\n",
+                row["trees"].get<size_t>(), row["withLod"]["frameMs"].get<double>(),
+                row["lodFrameCostRatioTo256"].get<double>(), row["withLod"]["triangles"].get<double>(),
+                row["withoutLod"]["frameMs"].get<double>());
+  }
+  std::printf("threads: 1 -> %u: %.2f -> %.2f ms/frame, speed-up %.2fx, identical output: %s\n", n,
+              j["threadSpeedup"]["oneThreadFrameMs"].get<double>(), j["threadSpeedup"]["nThreadFrameMs"].get<double>(),
+              j["threadSpeedup"]["speedup"].get<double>(), j["threadSpeedup"]["identicalOutput"].get<bool>() ? "yes" : "NO");
+  return kExitOk;
+}
+
+}  // namespace seedwood::editor
