@@ -12,6 +12,7 @@ add_executable(seedwood_core_tests
   core/animation_physics_test.cpp
   core/animation_hybrid_test.cpp
   core/forest_test.cpp
+  core/forest_perf_test.cpp
   core/lod_test.cpp
   core/validate_test.cpp
   core/io_test.cpp
@@ -54,6 +55,7 @@ endif()
 add_test(NAME Sdk.InstalledCoreGeneratesTheGoldenOak
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/sdk_check
+          "-DCONSUMER_CXX_FLAGS=${CMAKE_CXX_FLAGS}" "-DCONSUMER_LINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/sdk/check_sdk.cmake)
 
 # libFuzzer target over every loader (needs clang): -DSEEDWOOD_BUILD_FUZZERS=ON.

@@ -1,5 +1,6 @@
 # ctest -P script: install the core SDK from the build tree, build the consumer against it, and check
-# that it generates the golden oak skeleton of tests/core/preset_test.cpp. Inputs: BUILD_DIR, SOURCE_DIR, WORK_DIR.
+# that it generates the golden oak skeleton of tests/core/preset_test.cpp. Inputs: BUILD_DIR, SOURCE_DIR, WORK_DIR,
+# and the build's own CONSUMER_CXX_FLAGS / CONSUMER_LINKER_FLAGS (a sanitizer build links its runtime).
 file(READ ${SOURCE_DIR}/tests/core/preset_test.cpp golden_source)
 string(REGEX MATCH "\\{\"oak\", 0x([0-9a-f]+)ull\\}" _ "${golden_source}")
 set(EXPECTED "${CMAKE_MATCH_1}")
@@ -14,6 +15,7 @@ if(NOT rc EQUAL 0)
 endif()
 execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/sdk -B ${WORK_DIR}/build
                         -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCMAKE_BUILD_TYPE=Release
+                        "-DCMAKE_CXX_FLAGS=${CONSUMER_CXX_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${CONSUMER_LINKER_FLAGS}"
                 RESULT_VARIABLE rc OUTPUT_QUIET)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "configuring the consumer against the installed package failed: ${rc}")
