@@ -416,18 +416,31 @@ void Forest::chooseLod(const LodView& view, float globalFactor) {
 void Forest::appendChosenMesh(const LodView& view, Mesh& out) { meshTrees(view, nullptr, out); }
 
 size_t Forest::appendMesh(const LodView& view, LodBudget& budget, Mesh& out) {
-  const float before = budget.factor;
-  forEachTree([&](size_t i, unsigned) {
-    if (selectTree(i, view, before)) trees_[i].predictedTriangles = lodTriangleCount(trees_[i].skeleton, trees_[i].lod);
-  });
-  size_t predicted = 0;
-  for (const TreeRuntime& t : trees_) predicted += t.predictedTriangles;
-  const float factor = budget.update(predicted);
-  lodFactor_ = factor;
-  if (factor != before) forEachTree([&](size_t i, unsigned) { selectTree(i, view, factor); });
+  chooseLod(view, budget);
   const size_t first = out.triangleCount();
   meshTrees(view, nullptr, out);
   return out.triangleCount() - first;
+}
+
+void Forest::chooseLod(const LodView& view, LodBudget& budget) {
+  // Up to kBudgetPasses count-and-correct passes on this frame's view: each budget update then also
+  // measures the slope of C(G) on the view being drawn, so trees entering the view are corrected
+  // before they are drawn rather than a frame later.
+  constexpr int kBudgetPasses = 3;
+  for (int pass = 0; pass < kBudgetPasses; ++pass) {
+    const float factor = budget.factor;
+    forEachTree([&](size_t i, unsigned) {
+      if (selectTree(i, view, factor)) trees_[i].predictedTriangles = lodTriangleCount(trees_[i].skeleton, trees_[i].lod);
+    });
+    size_t predicted = 0;
+    for (const TreeRuntime& t : trees_) predicted += t.predictedTriangles;
+    lodFactor_ = factor;
+    if (budget.update(predicted) == factor) break;  // within the dead band (or clamped): draw this selection
+    if (pass + 1 == kBudgetPasses) {
+      lodFactor_ = budget.factor;
+      forEachTree([&](size_t i, unsigned) { selectTree(i, view, budget.factor); });
+    }
+  }
 }
 
 }  // namespace seedwood::core

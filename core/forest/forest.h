@@ -141,9 +141,11 @@ class Forest {
   void chooseLod(const LodView& view, float globalFactor);
   /// ... then the meshing of what chooseLod kept (`view` must be the one given to chooseLod).
   void appendChosenMesh(const LodView& view, Mesh& out);
+  /// The selection half of appendMesh(view, budget, out); mesh with appendChosenMesh.
+  void chooseLod(const LodView& view, LodBudget& budget);
   /// The budget loop in its same-frame form: selects LOD at budget.factor, counts the triangles exactly
-  /// (lodTriangleCount), advances `budget` with that count, re-selects if G moved, and meshes. Returns
-  /// the triangles appended.
+  /// (lodTriangleCount) and advances `budget` with that count, up to three times while G moves, then
+  /// meshes the last selection. Returns the triangles appended.
   size_t appendMesh(const LodView& view, LodBudget& budget, Mesh& out);
 
   /// Trees animated by the last update (all of them for update(…, Camera)).

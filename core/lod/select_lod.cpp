@@ -35,8 +35,25 @@ void selectLod(const Skeleton& s, std::span<const BranchFrame> frames, float sca
 
   // Pass 1, independent per branch: the local rules of MODEL.md §2.7. smoothstep is exactly 0 at and
   // below τ_keep, so "keep iff s_l ≥ τ_keep" and "fade before dropping" are one expression.
+  // Without pins, passes 1 and 3 fuse parents first, and the subtree of a dropped branch is dropped
+  // without evaluating its rules (σ_i ≤ σ_parent = 0): far trees cost little more than their kept
+  // branches. Kept branches get exactly the values of the three-pass form.
+  const bool fused = mustKeep.empty();
   for (size_t i = 0; i < n; ++i) {
     const Branch& b = s.branches[i];
+    const BranchIndex parent = b.parent;
+    if (fused && parent != kNoBranch && out[parent].scale <= 0.0f) {
+      BranchLod& o = out[i];
+      o.scale = 0.0f;
+      o.radial = static_cast<uint8_t>(settings.minRadial);
+      o.rings = 1;
+      o.leafDensity = 1.0f;
+      o.pinned = 0;
+      const BranchLod& m = out[parent];
+      const glm::vec3 offset = frames[i].origin - frames[parent].origin;
+      o.base = frames[i].origin + (m.base - frames[parent].origin) + (m.scale - 1.0f) * offset;
+      continue;
+    }
     const BranchFrame& f = frames[i];
     const glm::vec3 mid = f.origin + (0.5f * scale * b.length) * f.rotation[2];
     const float pxAtBranch = pxPerMetre / std::max(glm::length(mid - view.eye), 1e-3f);
@@ -54,7 +71,18 @@ void selectLod(const Skeleton& s, std::span<const BranchFrame> frames, float sca
       o.leafDensity = std::clamp(rel * rel, settings.minLeafDensity, 1.0f);
     }
     o.pinned = mustKeep.empty() ? 0 : static_cast<uint8_t>(mustKeep[i] != 0);
+    if (fused) {  // pass 3 for this branch, its mother being final already
+      if (parent == kNoBranch) {
+        o.base = f.origin;
+        continue;
+      }
+      const BranchLod& m = out[parent];
+      o.scale = std::min(o.scale, m.scale);
+      const glm::vec3 offset = f.origin - frames[parent].origin;
+      o.base = f.origin + (m.base - frames[parent].origin) + (m.scale - 1.0f) * offset;
+    }
   }
+  if (fused) return;
 
   // Pass 2, children before parents: a kept branch keeps its mother (the pinned set is ancestor-closed).
   if (!mustKeep.empty()) {

@@ -29,7 +29,8 @@ struct LodSettings {
 /// allocation). `frames` come from forwardKinematics with the same `scale`; `factor` is G (> 0).
 /// `mustKeep` is empty or one flag per branch (non-zero: physical or in transition); a flagged branch
 /// and its ancestors are never dropped and keep σ = 1. Invariant: out[i].scale ≤ out[parent].scale
-/// unless i is pinned. Pure and deterministic.
+/// unless i is pinned. A dropped branch (scale 0) has meaningful `scale` and `base` only; its segment
+/// counts and leaf density are unspecified (nothing is emitted for it). Pure and deterministic.
 void selectLod(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const LodView& view,
                float factor, const LodSettings& settings, std::span<const uint8_t> mustKeep,
                std::vector<BranchLod>& out);

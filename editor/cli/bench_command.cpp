@@ -182,7 +182,6 @@ WalkResult runWalk(const core::ForestDesc& desc, const Walk& walk, const WalkOpt
       if (b.depth < core::kDepthCount) ++perDepth[t][b.depth];
     }
   }
-  size_t lastTriangles = 0;
   const int grabStart = walk.frames / 4, grabEnd = walk.frames / 2;
   glm::vec3 grabBase(0.0f);
   for (int k = 0; k < walk.frames; ++k) {
@@ -216,9 +215,9 @@ WalkResult runWalk(const core::ForestDesc& desc, const Walk& walk, const WalkOpt
     const auto t0 = Clock::now();
     forest.update(time, kFrameStep, view);
     const double updateMs = msSince(t0);
-    // The paper's feedback: G from the previous frame's triangle count.
+    // The budget in its same-frame form: G corrected on this frame's exact count before meshing.
     const auto t1 = Clock::now();
-    if (opt.lod) forest.chooseLod(view, budget.update(lastTriangles));
+    if (opt.lod) forest.chooseLod(view, budget);
     const double lodMs = msSince(t1);
     const auto t2 = Clock::now();
     if (opt.lod) {
@@ -227,7 +226,6 @@ WalkResult runWalk(const core::ForestDesc& desc, const Walk& walk, const WalkOpt
       forest.appendMesh(view, core::MeshDetail{}, mesh);
     }
     const double meshMs = msSince(t2);
-    lastTriangles = mesh.triangleCount();
     r.updateMs.push_back(updateMs);
     r.lodMs.push_back(lodMs);
     r.meshMs.push_back(meshMs);
@@ -495,7 +493,7 @@ int runBenchCommand(int argc, char** argv) {
   core::ThreadPool single(1);
   const Walk walk = makeWalk(base, frames);
   // Without LOD a frame costs seconds at 4,096 trees: those runs sample the same path with fewer frames.
-  const Walk coarseWalk = makeWalk(base, std::min(frames, 48));
+  const Walk coarseWalk = makeWalk(base, std::min(frames, 16));
   auto say = [&](const char* what) {
     if (!json) std::fprintf(stderr, "  running %s...\n", what);
   };

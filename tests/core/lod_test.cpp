@@ -20,12 +20,18 @@
 #include "lod/tree_bounds.h"
 #include "mesh/build_mesh.h"
 #include "skeleton/generate_skeleton.h"
+#include "alloc_counter.h"
 #include "test_species.h"
 
 // Counting allocator for the whole test binary: forwards to malloc/free and counts only while enabled.
-namespace {
+// The counter is shared with the other suites through alloc_counter.h.
+namespace seedwood::core::test {
 bool gCountAllocations = false;
 size_t gAllocations = 0;
+}  // namespace seedwood::core::test
+namespace {
+using seedwood::core::test::gAllocations;
+using seedwood::core::test::gCountAllocations;
 void* countedAlloc(std::size_t n) {
   if (gCountAllocations) ++gAllocations;
   if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
@@ -51,6 +57,9 @@ void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); 
 
 namespace seedwood::core {
 namespace {
+
+using test::gAllocations;
+using test::gCountAllocations;
 
 constexpr float kWidth = 1280, kHeight = 720;
 
