@@ -8,6 +8,8 @@
 #include "cli/parse_args.h"
 #include "forest/forest.h"
 #include "io/load_scene.h"
+#include "lod/lod_budget.h"
+#include "lod/lod_view.h"
 #include "render/render_to_png.h"
 
 namespace seedwood::editor {
@@ -21,6 +23,7 @@ int runRenderCommand(int argc, char** argv) {
   float fov = 0;
   bool noShadows = false;
   double time = 0;
+  size_t budget = 0;
   app.add_option("FILE", file, "species or forest JSON file")->required();
   app.add_option("-o,--output", output, "PNG file to write")->required();
   app.add_option("--width", width, "image width in pixels")->check(CLI::Range(16, 8192))->capture_default_str();
@@ -33,6 +36,7 @@ int runRenderCommand(int argc, char** argv) {
   app.add_flag("--no-shadows", noShadows, "disable sun shadows");
   app.add_option("--time", time, "animate the forest's wind up to this time first, seconds (0: rest pose)")
       ->check(CLI::Range(0.0, 3600.0));
+  app.add_option("--budget", budget, "triangle budget for levels of detail (0: every tree at full detail)");
   if (auto code = parseArgs(app, argc, argv)) return *code;
 
   const auto scene = core::loadSceneFile(file, seed);
@@ -56,7 +60,18 @@ int runRenderCommand(int argc, char** argv) {
   const int steps = static_cast<int>(time / kStep + 0.5);
   for (int i = 1; i <= steps; ++i) live.update(i * kStep, kStep, cam);
   core::Mesh mesh;
-  live.appendMesh(core::MeshDetail{}, mesh);
+  if (budget == 0) {
+    live.appendMesh(core::MeshDetail{}, mesh);
+  } else {
+    // The same-frame budget loop settles G within a few passes; a few frames make it exact.
+    const core::LodView view = core::makeLodView(cam, static_cast<float>(width), static_cast<float>(height));
+    core::LodBudget lod;
+    lod.targetTriangles = budget;
+    for (int i = 0; i < 4; ++i) {
+      mesh.clear();
+      live.appendMesh(view, lod, mesh);
+    }
+  }
   RenderSettings settings;
   settings.shadows = !noShadows;
   std::string error;
