@@ -530,7 +530,7 @@ TEST(ForestIo, FailedLoadLeavesThePreviousForestUntouched) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Presets (written by the lead; canonical text is writeSpecies / writeForest output)
+// Presets (their canonical text is writeSpecies / writeForest output)
 
 std::vector<std::string> jsonFilesIn(const std::string& dir) {
   std::vector<std::string> files;
