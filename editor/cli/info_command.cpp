@@ -50,16 +50,13 @@ int runInfoCommand(int argc, char** argv) {
   app.add_option("--seed", seed, "seed of the tree when FILE is a species")->capture_default_str();
   if (auto code = parseArgs(app, argc, argv)) return *code;
 
-  const auto scene = core::loadSceneFile(file, seed);
-  if (!scene) {
-    std::fputs(core::formatErrors(scene.errors()).c_str(), stderr);
-    return kExitInvalidInput;
-  }
-  const core::ForestDesc& forest = scene.value().forest;
+  const auto scene = loadSceneOrReport(file, seed);
+  if (!scene) return kExitInvalidInput;
+  const core::ForestDesc& forest = scene->forest;
 
   nlohmann::ordered_json out;
   out["file"] = file;
-  out["kind"] = scene.value().kind == core::DocumentKind::Species ? "species" : "forest";
+  out["kind"] = scene->kind == core::DocumentKind::Species ? "species" : "forest";
   nlohmann::ordered_json species = nlohmann::ordered_json::array();
   for (const core::SpeciesEntry& e : forest.species) {
     species.push_back({{"id", e.id}, {"name", e.params.name}, {"binaryBytes", core::encodeSpeciesBinary(e.params).size()}});

@@ -39,12 +39,9 @@ int runRenderCommand(int argc, char** argv) {
   app.add_option("--budget", budget, "triangle budget for levels of detail (0: every tree at full detail)");
   if (auto code = parseArgs(app, argc, argv)) return *code;
 
-  const auto scene = core::loadSceneFile(file, seed);
-  if (!scene) {
-    std::fputs(core::formatErrors(scene.errors()).c_str(), stderr);
-    return kExitInvalidInput;
-  }
-  const core::ForestDesc& forest = scene.value().forest;
+  const auto scene = loadSceneOrReport(file, seed);
+  if (!scene) return kExitInvalidInput;
+  const core::ForestDesc& forest = scene->forest;
   core::Camera cam = forest.camera;
   if (orbit.size() == 3) {
     cam.yaw = orbit[0];
