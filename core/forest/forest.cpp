@@ -21,28 +21,6 @@
 namespace seedwood::core {
 namespace {
 
-/// forwardKinematics with the mothers' centreline points and rotations at the insertion offsets taken
-/// from a cache (they do not depend on the pose): the same operations in the same order, so the frames are
-/// bit-identical, without evaluating the centreline noise every frame.
-void posedFrames(const Skeleton& s, const Pose& pose, const BranchFrame& root, float scale,
-                 std::span<const glm::vec3> insertPoint, std::span<const glm::mat3> insertRotation,
-                 std::vector<BranchFrame>& out) {
-  const size_t n = s.branches.size();
-  out.resize(n);
-  for (size_t i = 0; i < n; ++i) {
-    const Branch& b = s.branches[i];
-    const glm::mat3 joint = jointRotation(b, pose.theta[i], pose.phi[i]);
-    if (b.parent == kNoBranch) {
-      out[i].origin = root.origin;
-      out[i].rotation = root.rotation * joint;
-      continue;
-    }
-    const BranchFrame& mf = out[b.parent];
-    out[i].origin = mf.origin + scale * (mf.rotation * insertPoint[i]);
-    out[i].rotation = mf.rotation * insertRotation[i] * joint;
-  }
-}
-
 /// True when selectLod at `factor` would drop the whole tree: its trunk's projected length is at most
 /// τ_keep, computed with selectLod's own expression, so σ = 0 for the trunk and therefore for every
 /// branch (σ_i ≤ σ_parent). Only valid without pinned branches.
@@ -103,19 +81,7 @@ void Forest::rebuildTree(size_t i) {
 
 void Forest::buildCaches(TreeRuntime& tree) {
   buildProceduralRest(tree.skeleton, tree.root, tree.scale, settings_.params, tree.rest);
-  const size_t n = tree.skeleton.branches.size();
-  tree.insertPoint.resize(n);
-  tree.insertRotation.resize(n);
-  for (size_t b = 0; b < n; ++b) {
-    const Branch& br = tree.skeleton.branches[b];
-    if (br.parent == kNoBranch) {
-      tree.insertPoint[b] = glm::vec3(0.0f);
-      tree.insertRotation[b] = glm::mat3(1.0f);
-      continue;
-    }
-    tree.insertPoint[b] = centerlinePoint(tree.skeleton.branches[br.parent], br.offset);
-    tree.insertRotation[b] = centerlineRotation(tree.skeleton.branches[br.parent], br.offset);
-  }
+  cacheInsertions(tree.skeleton, tree.insertions);
 }
 
 void Forest::setThreadPool(ThreadPool* pool) {
@@ -133,7 +99,7 @@ void Forest::forEachTree(Job&& job) {
 }
 
 void Forest::updateFrames(TreeRuntime& tree) {
-  posedFrames(tree.skeleton, tree.pose, tree.root, tree.scale, tree.insertPoint, tree.insertRotation, tree.frames);
+  forwardKinematics(tree.skeleton, tree.pose, tree.root, tree.scale, tree.insertions, tree.frames);
   // Bounds from the branch bases only, grown by the longest branch: every tip lies within its length
   // of its base, and this costs no centreline evaluation per frame.
   glm::vec3 lo(tree.root.origin), hi(tree.root.origin);

@@ -167,8 +167,7 @@ class Forest {
     float scale = 1;
     Pose pose;
     std::vector<BranchFrame> frames;
-    std::vector<glm::vec3> insertPoint;     // centreline point of the mother at each branch's offset (cached)
-    std::vector<glm::mat3> insertRotation;  // centreline rotation of the mother there (cached)
+    InsertionCache insertions;              // where each branch sits on its mother (pose-independent)
     BoundingSphere bounds;
     BoundingSphere cullBounds;              // treeBounds of the current frames (leaves and wobble included)
     TreeAnimation animation;

@@ -3,6 +3,8 @@
 // local frame there; with zero curvature this is exactly o_i = o_p + h R_p e_z, R_i = R_p Rz(θ) Ry(φ).
 #include "skeleton/forward_kinematics.h"
 
+#include <utility>
+
 #include <glm/trigonometric.hpp>
 
 #include "forest/forest_desc.h"
@@ -29,8 +31,12 @@ BranchFrame instanceFrame(const Transform& t) {
   return BranchFrame{t.position, rotationZ(glm::radians(t.yaw))};
 }
 
-void forwardKinematics(const Skeleton& s, const Pose& pose, const BranchFrame& root, float scale,
-                       std::vector<BranchFrame>& out) {
+namespace {
+
+/// The one FK loop; `insertion(i)` gives branch i's point and rotation on its mother's centreline.
+template <class Insertion>
+void posedFrames(const Skeleton& s, const Pose& pose, const BranchFrame& root, float scale, Insertion insertion,
+                 std::vector<BranchFrame>& out) {
   const size_t n = s.branches.size();
   out.resize(n);
   for (size_t i = 0; i < n; ++i) {
@@ -41,11 +47,45 @@ void forwardKinematics(const Skeleton& s, const Pose& pose, const BranchFrame& r
       out[i].rotation = root.rotation * joint;
       continue;
     }
-    const Branch& m = s.branches[b.parent];
     const BranchFrame& mf = out[b.parent];
-    out[i].origin = mf.origin + scale * (mf.rotation * centerlinePoint(m, b.offset));
-    out[i].rotation = mf.rotation * centerlineRotation(m, b.offset) * joint;
+    const auto [point, rotation] = insertion(i);
+    out[i].origin = mf.origin + scale * (mf.rotation * point);
+    out[i].rotation = mf.rotation * rotation * joint;
   }
+}
+
+}  // namespace
+
+void forwardKinematics(const Skeleton& s, const Pose& pose, const BranchFrame& root, float scale,
+                       std::vector<BranchFrame>& out) {
+  posedFrames(s, pose, root, scale, [&s](size_t i) {
+    const Branch& b = s.branches[i];
+    const Branch& m = s.branches[b.parent];
+    return std::pair{centerlinePoint(m, b.offset), centerlineRotation(m, b.offset)};
+  }, out);
+}
+
+void cacheInsertions(const Skeleton& s, InsertionCache& out) {
+  const size_t n = s.branches.size();
+  out.point.resize(n);
+  out.rotation.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    const Branch& b = s.branches[i];
+    if (b.parent == kNoBranch) {
+      out.point[i] = glm::vec3(0.0f);
+      out.rotation[i] = glm::mat3(1.0f);
+      continue;
+    }
+    out.point[i] = centerlinePoint(s.branches[b.parent], b.offset);
+    out.rotation[i] = centerlineRotation(s.branches[b.parent], b.offset);
+  }
+}
+
+void forwardKinematics(const Skeleton& s, const Pose& pose, const BranchFrame& root, float scale,
+                       const InsertionCache& cache, std::vector<BranchFrame>& out) {
+  posedFrames(s, pose, root, scale, [&cache](size_t i) {
+    return std::pair<const glm::vec3&, const glm::mat3&>{cache.point[i], cache.rotation[i]};
+  }, out);
 }
 
 }  // namespace seedwood::core

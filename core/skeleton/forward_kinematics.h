@@ -28,6 +28,22 @@ struct BranchFrame {
 void forwardKinematics(const Skeleton& s, const Pose& pose, const BranchFrame& root, float scale,
                        std::vector<BranchFrame>& out);
 
+/// Where each branch sits on its mother, which does not depend on the pose: the mother's centreline point
+/// and rotation at the branch's offset (identity for the trunk). Cache it per skeleton to skip the
+/// centreline noise in every frame's forward kinematics.
+struct InsertionCache {
+  std::vector<glm::vec3> point;
+  std::vector<glm::mat3> rotation;
+};
+
+/// Fills `out` (resized, capacity reused) for skeleton `s`. Pure apart from writing `out`.
+void cacheInsertions(const Skeleton& s, InsertionCache& out);
+
+/// forwardKinematics with the insertions taken from `cache` (made by cacheInsertions for `s`): the same
+/// operations in the same order, so the frames are bit-identical to the uncached form.
+void forwardKinematics(const Skeleton& s, const Pose& pose, const BranchFrame& root, float scale,
+                       const InsertionCache& cache, std::vector<BranchFrame>& out);
+
 /// The instance frame of a tree transform (yaw about z, position). Pure.
 [[nodiscard]] BranchFrame instanceFrame(const Transform& t);
 

@@ -1,4 +1,5 @@
 #include <cmath>
+#include <cstring>
 #include <set>
 
 #include <glm/glm.hpp>
@@ -176,6 +177,25 @@ TEST(ForwardKinematics, WeepingBranchesEndUpPointingDown) {
     EXPECT_LT(tipAxis.z, frames[i].rotation[2].z) << "droop bends the tip towards the ground";
     EXPECT_GE(tipAxis.z, -1.0f - 1e-5f);
   }
+}
+
+}  // namespace seedwood::core
+
+namespace seedwood::core {
+
+TEST(ForwardKinematics, CachedInsertionsGiveBitIdenticalFrames) {
+  const Skeleton s = generateSkeleton(test::naturalSpecies(), 9);
+  Pose pose;
+  restPose(s, pose);
+  for (size_t i = 0; i < pose.theta.size(); ++i) pose.theta[i] += 0.01f * static_cast<float>(i % 7);
+  InsertionCache cache;
+  cacheInsertions(s, cache);
+  std::vector<BranchFrame> plain, cached;
+  const BranchFrame root{glm::vec3(1, 2, 0), rotationZ(0.3f)};
+  forwardKinematics(s, pose, root, 1.3f, plain);
+  forwardKinematics(s, pose, root, 1.3f, cache, cached);
+  ASSERT_EQ(plain.size(), cached.size());
+  EXPECT_EQ(std::memcmp(plain.data(), cached.data(), plain.size() * sizeof(BranchFrame)), 0);
 }
 
 }  // namespace seedwood::core
