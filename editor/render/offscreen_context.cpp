@@ -1,5 +1,7 @@
 #include "render/offscreen_context.h"
 
+#include "render/multisample_storage.h"
+
 // After glad (gl.h): osmesa.h's own include of GL/gl.h is then skipped, and glad's GLAPI macros are used.
 #include <GL/osmesa.h>
 
@@ -57,14 +59,7 @@ bool OffscreenContext::create(int width, int height, std::string* error) {
     glGenFramebuffers(1, &fbo_);
     glGenRenderbuffers(1, &colorRb_);
     glGenRenderbuffers(1, &depthRb_);
-    glBindRenderbuffer(GL_RENDERBUFFER, colorRb_);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
-    glBindRenderbuffer(GL_RENDERBUFFER, depthRb_);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH24_STENCIL8, width, height);
-    glBindRenderbuffer(GL_RENDERBUFFER, 0);
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colorRb_);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depthRb_);
+    attachMultisampleStorage(fbo_, colorRb_, depthRb_, samples, width, height);
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE) {
       samples_ = samples;
     } else {

@@ -9,13 +9,11 @@
 #include <gtest/gtest.h>
 #include <stb/stb_image.h>
 
+#include "forest/forest.h"
 #include "io/load_scene.h"
-#include "mesh/build_mesh.h"
 #include "render/image_io.h"
 #include "render/offscreen_context.h"
 #include "render/renderer.h"
-#include "skeleton/forward_kinematics.h"
-#include "skeleton/generate_skeleton.h"
 
 namespace seedwood::editor {
 namespace {
@@ -28,14 +26,7 @@ struct Rendered {
 
 core::Mesh restMesh(const core::ForestDesc& forest) {
   core::Mesh mesh;
-  for (const core::TreeInstance& t : forest.trees) {
-    const core::Skeleton s = core::generateSkeleton(forest.species[t.species].params, t.seed);
-    core::Pose pose;
-    core::restPose(s, pose);
-    std::vector<core::BranchFrame> frames;
-    core::forwardKinematics(s, pose, core::instanceFrame(t.transform), t.transform.scale, frames);
-    core::buildMesh(s, frames, t.transform.scale, core::MeshDetail{}, mesh);
-  }
+  core::Forest(forest).appendMesh(core::MeshDetail{}, mesh);  // no update yet: every tree at rest
   return mesh;
 }
 
