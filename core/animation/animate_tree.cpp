@@ -134,6 +134,7 @@ TreeAnimationResult animateTree(const TreeAnimationInput& in, TreeAnimation& st,
     PhysicsInput pin;
     pin.skeleton = &s;
     pin.rest = &rest;
+    pin.insertions = in.insertions;
     pin.root = in.root;
     pin.scale = in.scale;
     pin.params = &p;

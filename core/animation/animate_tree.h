@@ -51,6 +51,7 @@ struct TreeAnimation {
 struct TreeAnimationInput {
   const Skeleton* skeleton = nullptr;
   const ProceduralRest* rest = nullptr;
+  const InsertionCache* insertions = nullptr;  ///< cacheInsertions of `skeleton` (for physics)
   BranchFrame root;
   float scale = 1;
   uint32_t treeIndex = 0;                 ///< key of the tree's physical records

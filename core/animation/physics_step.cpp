@@ -25,6 +25,26 @@ BranchPhysics branchPhysics(const Branch& b, float scale, const AnimationParams&
   return out;
 }
 
+namespace {
+
+/// jointRotation and jointAxes of one branch with one sine and cosine per angle: for a Paper joint
+/// Rz(θ)Ry(φ) written out (the same products as the matrix form, whose other terms are zeros).
+void jointFrame(const Branch& b, const glm::mat3& insertion, float first, float second, glm::mat3& rotation,
+                JointAxes& axes) {
+  if (b.joint == JointKind::Leader) {
+    rotation = insertion * jointRotation(b, first, second);
+    axes = jointAxes(b, insertion, first);
+    return;
+  }
+  const float c = std::cos(first), s = std::sin(first);
+  const float cp = std::cos(second), sp = std::sin(second);
+  const glm::mat3 joint(c * cp, s * cp, -sp, -s, c, 0.0f, c * sp, s * sp, cp);
+  rotation = insertion * joint;
+  axes = JointAxes{insertion[2], insertion * glm::vec3(-s, c, 0.0f)};
+}
+
+}  // namespace
+
 glm::vec3 pullPoint(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const Pull& pull) {
   const BranchFrame& f = frames[pull.branch];
   return f.origin + scale * (f.rotation * centerlinePoint(s.branches[pull.branch], pull.along));
@@ -32,17 +52,20 @@ glm::vec3 pullPoint(const Skeleton& s, std::span<const BranchFrame> frames, floa
 
 void stepPhysics(const PhysicsInput& in, std::span<JointState> state, PhysicsScratch& sc) {
   const Skeleton& s = *in.skeleton;
+  const InsertionCache& ins = *in.insertions;
   const AnimationParams& p = *in.params;
   const size_t n = s.branches.size();
   sc.frames.resize(n);
   sc.axes.resize(n);
+  sc.constants.resize(n);
   sc.jointTorque.resize(n);
   sc.targetJointTorque.resize(n);
   sc.targetAccel.resize(n);
   sc.angularAccel.resize(n);
   const bool feedForward = in.mode == AnimationMode::Default;
 
-  // Frames, axes and joint torques of the physical branches and of their direct children (§5.10, first two loops).
+  // Frames, axes and joint torques of the physical branches and of their direct children (§5.10, first two
+  // loops). m, k and ν follow the geometry (§5.2) but are derived once here, not in every loop below.
   for (size_t i = 0; i < n; ++i) {
     const Branch& b = s.branches[i];
     const bool parentPhysical = b.parent != kNoBranch && in.physical[b.parent] != 0;
@@ -58,16 +81,19 @@ void stepPhysics(const PhysicsInput& in, std::span<JointState> state, PhysicsScr
         js.rate[k] = q.rate[k];
       }
     }
-    const glm::mat3 ins = insertionRotation(s, static_cast<BranchIndex>(i), sc.frames, in.root.rotation);
+    // R_p · B_p(h) and o_p + s R_p c_p(h), with the mother's centreline taken from the cache.
     BranchFrame& f = sc.frames[i];
-    f.rotation = ins * jointRotation(b, js.angle[0], js.angle[1]);
-    f.origin = b.parent == kNoBranch
-                   ? in.root.origin
-                   : sc.frames[b.parent].origin +
-                         in.scale * (sc.frames[b.parent].rotation * centerlinePoint(s.branches[b.parent], b.offset));
-    const JointAxes ax = jointAxes(b, ins, js.angle[0]);
-    sc.axes[i] = ax;
+    glm::mat3 insertion = in.root.rotation;
+    f.origin = in.root.origin;
+    if (b.parent != kNoBranch) {
+      const BranchFrame& m = sc.frames[b.parent];
+      insertion = m.rotation * ins.rotation[i];
+      f.origin = m.origin + in.scale * (m.rotation * ins.point[i]);
+    }
+    jointFrame(b, insertion, js.angle[0], js.angle[1], f.rotation, sc.axes[i]);
+    const JointAxes& ax = sc.axes[i];
     const BranchPhysics bp = branchPhysics(b, in.scale, p);
+    sc.constants[i] = bp;
     sc.jointTorque[i] = -bp.stiffness * ((js.angle[0] - rest[0]) * ax.first + (js.angle[1] - rest[1]) * ax.second) -
                         bp.damping * (js.rate[0] * ax.first + js.rate[1] * ax.second);
     if (feedForward) {
@@ -84,7 +110,7 @@ void stepPhysics(const PhysicsInput& in, std::span<JointState> state, PhysicsScr
   for (size_t i = 0; i < n; ++i) {
     if (in.physical[i] == 0) continue;
     const Branch& b = s.branches[i];
-    const BranchPhysics bp = branchPhysics(b, in.scale, p);
+    const BranchPhysics& bp = sc.constants[i];
     glm::vec3 torque = sc.jointTorque[i];
     for (uint32_t c = b.firstChild; c < b.firstChild + b.childCount; ++c) torque -= sc.jointTorque[c];
     if (feedForward) {
@@ -128,9 +154,8 @@ void stepPhysics(const PhysicsInput& in, std::span<JointState> state, PhysicsScr
     const float rest[2] = {restTheta(b), b.phi0};
     JointState& js = state[i];
     if (p.integrator == Integrator::Implicit) {
-      const BranchPhysics bp = branchPhysics(b, in.scale, p);
-      const float w = 1.0f / bp.mass +
-                      (b.parent == kNoBranch ? 0.0f : 1.0f / branchPhysics(s.branches[b.parent], in.scale, p).mass);
+      const BranchPhysics& bp = sc.constants[i];
+      const float w = 1.0f / bp.mass + (b.parent == kNoBranch ? 0.0f : 1.0f / sc.constants[b.parent].mass);
       const float k = bp.stiffness, nu = bp.damping;
       const JointMotion& q = in.procedural[i];
       for (int a = 0; a < 2; ++a) {

@@ -44,6 +44,7 @@ struct BranchPhysics {
 struct PhysicsScratch {
   std::vector<BranchFrame> frames;
   std::vector<JointAxes> axes;
+  std::vector<BranchPhysics> constants;  ///< m, k, ν of this step's branches, derived once per step
   std::vector<glm::vec3> jointTorque, targetJointTorque, targetAccel, angularAccel;
 };
 
@@ -51,6 +52,7 @@ struct PhysicsScratch {
 struct PhysicsInput {
   const Skeleton* skeleton = nullptr;
   const ProceduralRest* rest = nullptr;
+  const InsertionCache* insertions = nullptr;  ///< cacheInsertions of `skeleton`: no centreline per step
   BranchFrame root;
   float scale = 1;
   const AnimationParams* params = nullptr;

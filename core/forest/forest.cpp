@@ -169,6 +169,7 @@ void Forest::animateOne(size_t i, unsigned thread, double time, float dt, glm::v
   TreeAnimationInput in;
   in.skeleton = &tree.skeleton;
   in.rest = &tree.rest;
+  in.insertions = &tree.insertions;
   in.root = tree.root;
   in.scale = tree.scale;
   in.treeIndex = static_cast<uint32_t>(i);

@@ -312,6 +312,7 @@ PhysicsCost physicsCost(const core::ForestDesc& desc) {
     core::AnimationParams params;
     struct Tree {
       core::ProceduralRest rest;
+      core::InsertionCache insertions;
       std::vector<uint8_t> physical;
       std::vector<core::JointMotion> procedural;
       std::vector<core::JointState> joints;
@@ -321,6 +322,7 @@ PhysicsCost physicsCost(const core::ForestDesc& desc) {
       const core::Skeleton& s = forest.skeleton(core::TreeId{t});
       const size_t n = s.branches.size();
       core::buildProceduralRest(s, core::BranchFrame{}, 1.0f, params, trees[t].rest);
+      core::cacheInsertions(s, trees[t].insertions);
       trees[t].physical.assign(n, 1);
       trees[t].procedural.assign(n, core::JointMotion{});
       trees[t].joints.resize(n);
@@ -337,6 +339,7 @@ PhysicsCost physicsCost(const core::ForestDesc& desc) {
         core::PhysicsInput in;
         in.skeleton = &forest.skeleton(core::TreeId{t});
         in.rest = &trees[t].rest;
+        in.insertions = &trees[t].insertions;
         in.params = &params;
         in.physical = trees[t].physical;
         in.procedural = trees[t].procedural;

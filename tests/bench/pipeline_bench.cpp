@@ -144,6 +144,8 @@ void BM_PhysicsStep(benchmark::State& state) {
   AnimationParams params;
   ProceduralRest rest;
   buildProceduralRest(t.skeleton, BranchFrame{}, 1.0f, params, rest);
+  InsertionCache insertions;
+  cacheInsertions(t.skeleton, insertions);
   std::vector<uint8_t> physical(n, 1);
   std::vector<JointMotion> procedural(n);
   std::vector<JointState> joints(n);
@@ -154,6 +156,7 @@ void BM_PhysicsStep(benchmark::State& state) {
   PhysicsInput in;
   in.skeleton = &t.skeleton;
   in.rest = &rest;
+  in.insertions = &insertions;
   in.params = &params;
   in.physical = physical;
   in.procedural = procedural;
