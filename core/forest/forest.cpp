@@ -19,23 +19,6 @@
 #include "skeleton/generate_skeleton.h"
 
 namespace seedwood::core {
-namespace {
-
-/// True when selectLod at `factor` would drop the whole tree: its trunk's projected length is at most
-/// τ_keep, computed with selectLod's own expression, so σ = 0 for the trunk and therefore for every
-/// branch (σ_i ≤ σ_parent). Only valid without pinned branches.
-bool trunkDropped(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const LodView& view,
-                  float factor, const LodSettings& settings) {
-  if (s.branches.empty()) return true;
-  const Branch& b = s.branches[0];
-  const BranchFrame& f = frames[0];
-  const float pxPerMetre = factor * view.kappa * scale;
-  const glm::vec3 mid = f.origin + (0.5f * scale * b.length) * f.rotation[2];
-  const float pxAtBranch = pxPerMetre / std::max(glm::length(mid - view.eye), 1e-3f);
-  return pxAtBranch * b.length <= settings.keepPx;
-}
-
-}  // namespace
 
 Forest::Forest(const ForestDesc& desc, const ForestSettings& settings) : settings_(settings) { setDesc(desc); }
 

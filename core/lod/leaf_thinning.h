@@ -6,6 +6,11 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <span>
+#include <utility>
+
+#include "lod/branch_lod.h"
+#include "skeleton/skeleton.h"
 
 namespace seedwood::core {
 
@@ -13,7 +18,8 @@ namespace seedwood::core {
 inline constexpr float kLeafFade = 0.1f;
 
 /// Low-discrepancy thinning key of leaf j (index into Skeleton::leaves), in [0, 1): the kept set only
-/// grows as the density rises, so leaves never swap.
+/// grows as the density rises, so leaves never swap. Used by the MeshDetail form, and per branch for the
+/// offset of LeafOrder.
 [[nodiscard]] inline float leafKey(size_t j) {
   // fmod(x, 1) without the libm call: for 0 ≤ x < 2^63 the fractional part x − trunc(x) is exact, so
   // this equals std::fmod(x, 1.0f) bit for bit.
@@ -21,13 +27,13 @@ inline constexpr float kLeafFade = 0.1f;
   return x - static_cast<float>(static_cast<int64_t>(x));
 }
 
-/// The fade threshold t of a density in (0, 1]: leaf j is drawn iff leafWeight(t, j) > 0.
+/// The fade threshold t of a density in (0, 1]: a leaf with key k is drawn iff leafWeight(t, k) > 0.
 [[nodiscard]] inline float leafThreshold(float density) {
-  return std::clamp(density, 1e-3f, 1.0f) * (1.0f + kLeafFade);
+  return std::clamp(density, 1e-4f, 1.0f) * (1.0f + kLeafFade);
 }
 
-/// Size weight in [0, 1] of leaf j at threshold t (≤ 0: not drawn).
-[[nodiscard]] inline float leafWeight(float t, size_t j) { return std::min((t - leafKey(j)) / kLeafFade, 1.0f); }
+/// Size weight in [0, 1] of a leaf with key k at threshold t (≤ 0: not drawn).
+[[nodiscard]] inline float leafWeight(float t, float key) { return std::min((t - key) / kLeafFade, 1.0f); }
 
 /// Growth of every drawn leaf at a density so the expected foliage area does not depend on it:
 /// 1 / sqrt(mean of weight² over uniform keys); exactly 1 at density 1.
@@ -40,6 +46,59 @@ inline constexpr float kLeafFade = 0.1f;
   };
   const float t = leafThreshold(density);
   return 1.0f / std::sqrt(areaUpTo(t) - areaUpTo(t - 1.0f));
+}
+
+/// The thinning order of one branch's N leaves in the LOD form. Keys are evenly spaced, o + m/N for
+/// m = 0..N−1, with a golden offset o = leafKey(branch)/N in [0, 1/N) per branch, and key m belongs to
+/// the branch's local leaf (m · stride) mod N, the stride being the integer nearest N/φ coprime with N.
+/// So the leaves under a threshold are a prefix of m (counted in closed form, walked at the cost of
+/// the leaves drawn), spread along the branch; and keys stay uniform across branches, so a density
+/// below one leaf per branch keeps leaves on that fraction of the branches, with no floor per twig.
+struct LeafOrder {
+  uint32_t count = 0;
+  float offset = 0;
+  uint32_t stride = 1;
+
+  LeafOrder(uint32_t leafCount, size_t branch)
+      : count(leafCount), offset(offsetOf(leafCount, branch)), stride(strideOf(leafCount)) {}
+
+  /// Key of rank m.
+  [[nodiscard]] float key(uint32_t m) const { return offset + static_cast<float>(m) / static_cast<float>(count); }
+  /// Local index (from Branch::firstLeaf) of the leaf of rank m.
+  [[nodiscard]] uint32_t leaf(uint32_t m) const {
+    return static_cast<uint32_t>(static_cast<uint64_t>(m) * stride % count);
+  }
+  /// Ranks drawn at threshold t: 0..kept−1 (the last may have weight 0 by rounding: drawn at size 0).
+  [[nodiscard]] static uint32_t kept(float t, uint32_t count, size_t branch) {
+    const float x = (t - offsetOf(count, branch)) * static_cast<float>(count);
+    if (!(x > 0.0f)) return 0;
+    return std::min(count, static_cast<uint32_t>(std::ceil(x)));
+  }
+
+ private:
+  static float offsetOf(uint32_t count, size_t branch) {
+    return count == 0 ? 0.0f : leafKey(branch) / static_cast<float>(count);
+  }
+  static uint32_t strideOf(uint32_t count) {
+    const auto gcd = [](uint32_t a, uint32_t b) {
+      while (b != 0) a = std::exchange(b, a % b);
+      return a;
+    };
+    const auto golden = static_cast<uint32_t>(static_cast<uint64_t>(count) * 618034u / 1000000u);
+    for (uint32_t d = 0; d <= count; ++d) {  // terminates: gcd(1, N) = 1
+      if (golden + d >= 1 && gcd(golden + d, count) == 1) return golden + d;
+      if (golden >= d + 1 && gcd(golden - d, count) == 1) return golden - d;
+    }
+    return 1;
+  }
+};
+
+/// Leaves the LOD form draws for branch i: its density's prefix of LeafOrder, also when the bark is dropped;
+/// none when leafDensity is 0 (the whole tree is dropped).
+[[nodiscard]] inline uint32_t lodLeavesDrawn(const Skeleton& s, std::span<const BranchLod> lod, size_t i) {
+  const Branch& b = s.branches[i];
+  if (b.leafCount == 0 || !(lod[i].leafDensity > 0.0f)) return 0;
+  return LeafOrder::kept(leafThreshold(lod[i].leafDensity), b.leafCount, i);
 }
 
 }  // namespace seedwood::core

@@ -12,14 +12,12 @@ size_t lodTriangleCount(const Skeleton& s, std::span<const BranchLod> lod) {
   size_t triangles = 0;
   for (size_t i = 0; i < s.branches.size(); ++i) {
     const BranchLod& l = lod[i];
-    if (l.scale <= 0.0f) continue;
-    const size_t radial = static_cast<size_t>(std::clamp<int>(l.radial, 3, 32));
-    const size_t rings = static_cast<size_t>(std::clamp<int>(l.rings, 1, 16));
-    triangles += radial * (2 * rings + 1);
-    const Branch& b = s.branches[i];
-    if (b.leafCount == 0) continue;
-    const float t = leafThreshold(l.leafDensity);
-    for (uint32_t j = b.firstLeaf; j < b.firstLeaf + b.leafCount; ++j) triangles += leafWeight(t, j) > 0.0f ? 2 : 0;
+    if (l.scale > 0.0f) {
+      const size_t radial = static_cast<size_t>(std::clamp<int>(l.radial, 3, 32));
+      const size_t rings = static_cast<size_t>(std::clamp<int>(l.rings, 1, 16));
+      triangles += radial * (2 * rings + 1);
+    }
+    triangles += 2 * static_cast<size_t>(lodLeavesDrawn(s, lod, i));
   }
   return triangles;
 }

@@ -10,6 +10,7 @@
 
 #include <glm/geometric.hpp>
 
+
 namespace seedwood::core {
 namespace {
 
@@ -18,7 +19,26 @@ float smoothstep(float e0, float e1, float x) {
   return t * t * (3.0f - 2.0f * t);
 }
 
+/// Projected pixels per metre at the middle of branch b: G κ scale / distance.
+float pxAtMiddle(const Branch& b, const BranchFrame& f, float scale, const LodView& view, float pxPerMetre) {
+  const glm::vec3 mid = f.origin + (0.5f * scale * b.length) * f.rotation[2];
+  return pxPerMetre / std::max(glm::length(mid - view.eye), 1e-3f);
+}
+
+/// A tree whose trunk is dropped is dropped whole, foliage included (leafDensity 0).
+void dropFoliageWithTrunk(std::vector<BranchLod>& out) {
+  if (out.empty() || out[0].scale > 0.0f) return;
+  for (BranchLod& o : out) o.leafDensity = 0.0f;
+}
+
 }  // namespace
+
+bool trunkDropped(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const LodView& view,
+                  float factor, const LodSettings& settings) {
+  if (s.branches.empty()) return true;
+  const Branch& b = s.branches[0];
+  return keepSizePx(b, pxAtMiddle(b, frames[0], scale, view, factor * view.kappa * scale), settings) <= settings.keepPx;
+}
 
 void selectLod(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const LodView& view,
                float factor, const LodSettings& settings, std::span<const uint8_t> mustKeep,
@@ -32,12 +52,22 @@ void selectLod(const Skeleton& s, std::span<const BranchFrame> frames, float sca
   const float maxRadial = static_cast<float>(settings.maxRadial);
   const float maxRings = static_cast<float>(settings.maxRings);
   const float fullPx = std::max(settings.fullPx, settings.keepPx + 1e-3f);
+  // Foliage density is computed for every leaf-bearing branch, dropped ones too: foliage outlives its twigs.
+  auto pxAt = [&](const Branch& b, const BranchFrame& f) { return pxAtMiddle(b, f, scale, view, pxPerMetre); };
+  // Density ∝ (projected leaf size)²: kept leaves grow to about leafFullPx on screen, keeping the area.
+  auto setFoliage = [&](const Branch& b, float pxAtBranch, BranchLod& o) {
+    o.leafDensity = 1.0f;
+    if (b.leafCount == 0) return;
+    const float rel = pxAtBranch * s.leaves[b.firstLeaf].size / settings.leafFullPx;
+    o.leafDensity = std::clamp(rel * rel, settings.minLeafDensity, 1.0f);
+  };
+
 
   // Pass 1, independent per branch: the local rules of MODEL.md §2.7. smoothstep is exactly 0 at and
   // below τ_keep, so "keep iff s_l ≥ τ_keep" and "fade before dropping" are one expression.
   // Without pins, passes 1 and 3 fuse parents first, and the subtree of a dropped branch is dropped
-  // without evaluating its rules (σ_i ≤ σ_parent = 0): far trees cost little more than their kept
-  // branches. Kept branches get exactly the values of the three-pass form.
+  // without evaluating its rules (σ_i ≤ σ_parent = 0) except its foliage density: far trees cost little
+  // more than their kept branches and leaves. Kept branches get exactly the values of the three-pass form.
   const bool fused = mustKeep.empty();
   for (size_t i = 0; i < n; ++i) {
     const Branch& b = s.branches[i];
@@ -47,7 +77,7 @@ void selectLod(const Skeleton& s, std::span<const BranchFrame> frames, float sca
       o.scale = 0.0f;
       o.radial = static_cast<uint8_t>(settings.minRadial);
       o.rings = 1;
-      o.leafDensity = 1.0f;
+      setFoliage(b, b.leafCount > 0 ? pxAt(b, frames[i]) : 0.0f, o);
       o.pinned = 0;
       const BranchLod& m = out[parent];
       const glm::vec3 offset = frames[i].origin - frames[parent].origin;
@@ -55,21 +85,15 @@ void selectLod(const Skeleton& s, std::span<const BranchFrame> frames, float sca
       continue;
     }
     const BranchFrame& f = frames[i];
-    const glm::vec3 mid = f.origin + (0.5f * scale * b.length) * f.rotation[2];
-    const float pxAtBranch = pxPerMetre / std::max(glm::length(mid - view.eye), 1e-3f);
+    const float pxAtBranch = pxAt(b, f);
     const float sl = pxAtBranch * b.length;                                             // s_l,i
     const float sd = pxAtBranch * 0.5f * (b.baseDiameter + b.tipDiameter);              // s_i
     const float bend = std::fabs(b.curvature) * b.length + 4.0f * b.wobble / b.length;  // rad, arc + wobble
     BranchLod& o = out[i];
-    o.scale = smoothstep(settings.keepPx, fullPx, sl);
+    o.scale = smoothstep(settings.keepPx, fullPx, keepSizePx(b, pxAtBranch, settings));
     o.radial = static_cast<uint8_t>(std::clamp(std::ceil(sd / settings.radialPx), minRadial, maxRadial));
     o.rings = static_cast<uint8_t>(std::clamp(std::ceil(sl * bend / settings.axialPx), 1.0f, maxRings));
-    o.leafDensity = 1.0f;
-    if (b.leafCount > 0) {
-      // Density ∝ (projected leaf size)²: kept leaves then grow to about leafFullPx on screen.
-      const float rel = pxAtBranch * s.leaves[b.firstLeaf].size / settings.leafFullPx;
-      o.leafDensity = std::clamp(rel * rel, settings.minLeafDensity, 1.0f);
-    }
+    setFoliage(b, pxAtBranch, o);
     o.pinned = mustKeep.empty() ? 0 : static_cast<uint8_t>(mustKeep[i] != 0);
     if (fused) {  // pass 3 for this branch, its mother being final already
       if (parent == kNoBranch) {
@@ -82,7 +106,10 @@ void selectLod(const Skeleton& s, std::span<const BranchFrame> frames, float sca
       o.base = f.origin + (m.base - frames[parent].origin) + (m.scale - 1.0f) * offset;
     }
   }
-  if (fused) return;
+  if (fused) {
+    dropFoliageWithTrunk(out);
+    return;
+  }
 
   // Pass 2, children before parents: a kept branch keeps its mother (the pinned set is ancestor-closed).
   if (!mustKeep.empty()) {
@@ -108,6 +135,7 @@ void selectLod(const Skeleton& s, std::span<const BranchFrame> frames, float sca
     const glm::vec3 offset = frames[i].origin - frames[p].origin;
     o.base = frames[i].origin + (m.base - frames[p].origin) + (m.scale - 1.0f) * offset;
   }
+  dropFoliageWithTrunk(out);
 }
 
 }  // namespace seedwood::core

@@ -13,17 +13,32 @@ namespace seedwood::core {
 
 /// Thresholds of the LOD rules, in projected pixels (MODEL.md §2.7, §9 defaults).
 struct LodSettings {
-  float keepPx = 1.5f;          ///< τ_keep: a subtree is dropped when its root's projected length is below
-  float fullPx = 4.0f;          ///< τ_full: full size (σ = 1) from this projected length up
+  float keepPx = 1.5f;          ///< τ_keep: a subtree is dropped when its root's keep size (keepSizePx) is below
+  float fullPx = 4.0f;          ///< τ_full: full size (σ = 1) from this keep size up
+  float thinPx = 1.0f;          ///< τ_thin: a branch thinner than this on screen is judged by its coverage
   float radialPx = 4.0f;        ///< τ_r: projected diameter per radial segment
   float axialPx = 2.0f;         ///< τ_a: projected length × bend (px · rad) per axial segment
   int minRadial = 3;            ///< 3..32
   int maxRadial = 16;           ///< minRadial..32
   int maxRings = 8;             ///< 1..16
   float leafFullPx = 6.0f;      ///< leaves projected at least this long keep every leaf; below, density ∝ (s/τ)²
-  float minLeafDensity = 0.02f; ///< (0, 1]: the thinnest foliage kept (its leaves grow to keep the area)
+  float minLeafDensity = 0.002f; ///< (0, 1]: the thinnest foliage kept (its leaves grow to keep the area)
   bool operator==(const LodSettings&) const = default;
 };
+
+/// The size the keep and fade rules test, in pixels: MODEL.md §2.7's projected length s_l, times
+/// min(1, s_d / τ_thin) with s_d the projected mean diameter ([D]: a twig a fraction of a pixel thick covers
+/// that fraction, so it fades with its coverage; its leaves stay, see BranchLod::leafDensity).
+/// `pxPerMetre` is G κ scale / distance at the branch. Pure.
+[[nodiscard]] inline float keepSizePx(const Branch& b, float pxPerMetre, const LodSettings& settings) {
+  const float length = pxPerMetre * b.length;
+  const float diameter = pxPerMetre * 0.5f * (b.baseDiameter + b.tipDiameter);
+  return diameter < settings.thinPx ? length * (diameter / settings.thinPx) : length;
+}
+
+/// Whether selectLod would drop the trunk, hence the whole tree, without pins: one branch's work. Pure.
+[[nodiscard]] bool trunkDropped(const Skeleton& s, std::span<const BranchFrame> frames, float scale,
+                                const LodView& view, float factor, const LodSettings& settings);
 
 /// Chooses the LOD of every branch of one posed tree into `out` (resized, capacity reused; no other
 /// allocation). `frames` come from forwardKinematics with the same `scale`; `factor` is G (> 0).

@@ -246,15 +246,12 @@ MeshCounts meshCounts(const Skeleton& s, std::span<const BranchLod> lod) {
   MeshCounts c;
   for (size_t i = 0; i < s.branches.size(); ++i) {
     const BranchLod& l = lod[i];
-    if (l.scale <= 0.0f) continue;
-    const int radial = std::clamp<int>(l.radial, 3, kMaxRadial), rings = std::clamp<int>(l.rings, 1, 16);
-    c.barkVertices += branchVertexCount(radial, rings);
-    c.barkIndices += branchIndexCount(radial, rings);
-    const Branch& b = s.branches[i];
-    if (b.leafCount == 0) continue;
-    const float t = leafThreshold(l.leafDensity);
-    size_t kept = 0;
-    for (uint32_t j = b.firstLeaf; j < b.firstLeaf + b.leafCount; ++j) kept += leafWeight(t, j) > 0.0f ? 1 : 0;
+    if (l.scale > 0.0f) {
+      const int radial = std::clamp<int>(l.radial, 3, kMaxRadial), rings = std::clamp<int>(l.rings, 1, 16);
+      c.barkVertices += branchVertexCount(radial, rings);
+      c.barkIndices += branchIndexCount(radial, rings);
+    }
+    const size_t kept = lodLeavesDrawn(s, lod, i);
     c.leafVertices += 4 * kept;
     c.leafIndices += 6 * kept;
   }
@@ -285,21 +282,28 @@ void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float sca
   const glm::vec2 droop(std::cos(s.leafDroop), std::sin(s.leafDroop));
   Cursor bark = cursorAt(out.bark, at.barkVertices, at.barkIndices);
   Cursor leaves = cursorAt(out.leaves, at.leafVertices, at.leafIndices);
+  // The whole crown fades with the trunk, so a tree about to be dropped does not lose its foliage at once.
+  const float crownFade = lod.empty() ? 0.0f : lod[0].scale;
   for (size_t i = 0; i < s.branches.size(); ++i) {
     const BranchLod& l = lod[i];
-    if (l.scale <= 0.0f) continue;
     const Branch& b = s.branches[i];
-    const BranchFrame f{l.base, frames[i].rotation};
-    const float sc = scale * l.scale;
-    putBranch(b, f, sc, std::clamp<int>(l.radial, 3, kMaxRadial), std::clamp<int>(l.rings, 1, 16), s.barkColor, bark);
-    if (b.leafCount == 0) continue;
+    if (l.scale > 0.0f) {
+      const BranchFrame f{l.base, frames[i].rotation};
+      putBranch(b, f, scale * l.scale, std::clamp<int>(l.radial, 3, kMaxRadial), std::clamp<int>(l.rings, 1, 16),
+                s.barkColor, bark);
+    }
+    // Foliage outlives its twig: the leaves stay where the branch is (not where its fading bark shrinks
+    // to), thinned by the branch's density, so a far crown keeps its area after its twigs are dropped.
+    const uint32_t kept = lodLeavesDrawn(s, lod, i);
+    if (kept == 0) continue;
+    const LeafOrder order(b.leafCount, i);
     const float t = leafThreshold(l.leafDensity);
-    const float grow = leafGrow(l.leafDensity);
+    const float grow = crownFade * leafGrow(l.leafDensity);
     const Centerline line(b);
-    for (uint32_t j = b.firstLeaf; j < b.firstLeaf + b.leafCount; ++j) {
-      const float w = leafWeight(t, j);
-      if (w <= 0.0f) continue;
-      writeLeaf(s.leaves[j], line, f, sc, droop, grow * w, leaves.base, leaves.v, leaves.idx);
+    for (uint32_t m = 0; m < kept; ++m) {
+      const float w = std::max(leafWeight(t, order.key(m)), 0.0f);
+      writeLeaf(s.leaves[b.firstLeaf + order.leaf(m)], line, frames[i], scale, droop, grow * w, leaves.base, leaves.v,
+                leaves.idx);
       leaves.v += 4, leaves.idx += 6, leaves.base += 4;
     }
   }

@@ -57,6 +57,7 @@ int runRenderCommand(int argc, char** argv) {
   const int steps = static_cast<int>(time / kStep + 0.5);
   for (int i = 1; i <= steps; ++i) live.update(i * kStep, kStep, cam);
   core::Mesh mesh;
+  float factor = 0;
   if (budget == 0) {
     live.appendMesh(core::MeshDetail{}, mesh);
   } else {
@@ -68,6 +69,7 @@ int runRenderCommand(int argc, char** argv) {
       mesh.clear();
       live.appendMesh(view, lod, mesh);
     }
+    factor = lod.factor;
   }
   RenderSettings settings;
   settings.shadows = !noShadows;
@@ -76,8 +78,10 @@ int runRenderCommand(int argc, char** argv) {
     std::fprintf(stderr, "seedwood render: %s\n", error.c_str());
     return kExitInvalidInput;
   }
-  std::printf("%s: %zu trees, %zu triangles -> %s\n", file.c_str(), forest.trees.size(), mesh.triangleCount(),
-              output.c_str());
+  std::printf("%s: %zu trees, %zu triangles (bark %zu, leaves %zu)", file.c_str(), forest.trees.size(),
+              mesh.triangleCount(), mesh.bark.indices.size() / 3, mesh.leaves.indices.size() / 3);
+  if (budget != 0) std::printf(", LOD factor G %.3f", static_cast<double>(factor));
+  std::printf(" -> %s\n", output.c_str());
   return kExitOk;
 }
 

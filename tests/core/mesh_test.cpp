@@ -1,6 +1,8 @@
 #include "mesh/build_mesh.h"
 
 #include <algorithm>
+#include <array>
+#include <cstring>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -128,7 +130,15 @@ TEST(Mesh, LodOverloadAtFullSizeMatchesTheDetailOverloadBitForBit) {
                                 reinterpret_cast<const uint8_t*>(p.vertices.data() + p.vertices.size()));
   };
   EXPECT_EQ(bits(got.bark), bits(want.bark));
-  EXPECT_EQ(bits(got.leaves), bits(want.leaves));
+  // The LOD form walks each branch's leaves in its thinning order: the same quads, bit for bit, in
+  // another order.
+  auto quads = [](const MeshPart& p) {
+    std::vector<std::array<uint8_t, 4 * sizeof(MeshVertex)>> q(p.vertices.size() / 4);
+    for (size_t i = 0; i < q.size(); ++i) std::memcpy(q[i].data(), p.vertices.data() + 4 * i, q[i].size());
+    std::sort(q.begin(), q.end());
+    return q;
+  };
+  EXPECT_EQ(quads(got.leaves), quads(want.leaves));
 }
 
 TEST(Mesh, LodLeafThinningKeepsAreaAndOnlyAddsLeavesAsDensityRises) {
