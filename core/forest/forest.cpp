@@ -82,6 +82,7 @@ void Forest::rebuildTree(size_t i) {
 void Forest::buildCaches(TreeRuntime& tree) {
   buildProceduralRest(tree.skeleton, tree.root, tree.scale, settings_.params, tree.rest);
   cacheInsertions(tree.skeleton, tree.insertions);
+  cacheLeaves(tree.skeleton, tree.leaves);
 }
 
 void Forest::setThreadPool(ThreadPool* pool) {
@@ -294,7 +295,7 @@ void Forest::restoreState(const ForestState& state) {
 }
 
 void Forest::appendMesh(const MeshDetail& detail, Mesh& out) const {
-  for (const TreeRuntime& t : trees_) buildMesh(t.skeleton, t.frames, t.scale, detail, out);
+  for (const TreeRuntime& t : trees_) buildMesh(t.skeleton, t.frames, t.scale, detail, t.leaves, out);
 }
 
 bool Forest::selectTree(size_t i, const LodView& view, float factor) {
@@ -357,9 +358,9 @@ void Forest::meshTrees(const LodView& view, const MeshDetail* detail, Mesh& out)
     const TreeRuntime& t = trees_[i];
     if (!t.meshed) return;
     if (detail != nullptr) {
-      writeMesh(t.skeleton, t.frames, t.scale, *detail, t.meshAt, out);
+      writeMesh(t.skeleton, t.frames, t.scale, *detail, t.leaves, t.meshAt, out);
     } else {
-      writeMesh(t.skeleton, t.frames, t.scale, t.lod, t.meshAt, out);
+      writeMesh(t.skeleton, t.frames, t.scale, t.lod, t.leaves, t.meshAt, out);
     }
   });
 }

@@ -168,6 +168,7 @@ class Forest {
     Pose pose;
     std::vector<BranchFrame> frames;
     InsertionCache insertions;              // where each branch sits on its mother (pose-independent)
+    LeafCache leaves;                       // each leaf's place and directions on its branch (pose-independent)
     BoundingSphere bounds;
     BoundingSphere cullBounds;              // treeBounds of the current frames (leaves and wobble included)
     TreeAnimation animation;

@@ -1,13 +1,16 @@
 // Generalized cylinders (Bloomenthal 1985 style sweeps) along each branch's centreline arc, with a
 // tapered radius and a tip cap; leaves as single quads oriented by phyllotaxis and droop.
 // Throughput (docs/performance.md): ring tables once per radial count, the centreline's per-branch terms
-// hoisted, every branch and leaf run sized once and written through a pointer; the arithmetic is
-// unchanged operation for operation, so the mesh is bit-identical to the straightforward form.
+// hoisted, every branch and leaf run sized once and written through a pointer. Bark arithmetic is
+// unchanged operation for operation from the straightforward form. Leaves split into a pose-independent
+// part in the branch frame (LeafLocal, cacheable per skeleton) rotated into the world each frame, which
+// rounds differently from rotating the frame first (a few ulps), but cached and uncached agree bit for bit.
 #include "mesh/build_mesh.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "lod/leaf_thinning.h"
 #include "math/noise.h"
@@ -174,23 +177,38 @@ void writeBranch(const Branch& b, const BranchFrame& f, float scale, int radial,
   }
 }
 
-// Writes one leaf quad at `v` (4 vertices) and `idx` (6 indices), first vertex numbered `base`.
-// `droop` is (cos, sin) of the tree's leaf droop, computed once per tree.
-void writeLeaf(const Leaf& leaf, const Centerline& line, const BranchFrame& f, float scale, glm::vec2 droop,
-               float grow, uint32_t base, MeshVertex* __restrict v, uint32_t* __restrict idx) {
+/// The pose-independent terms of `leaf` on the branch whose centreline is `line`; `droop` is (cos, sin)
+/// of the tree's leaf droop. Everything here is in the branch frame, so the per-frame rotation can be
+/// applied afterwards: R (cos(droop) d + 1e-6 r) = cos(droop) (R d) + 1e-6 (R r).
+LeafLocal leafLocal(const Centerline& line, const Leaf& leaf, glm::vec2 droop) {
   glm::vec3 point;
   glm::mat3 bend;
   line.at(leaf.along, point, bend);
-  const glm::vec3 p = f.origin + scale * (f.rotation * point);
-  const glm::mat3 frame = f.rotation * bend;
-  const glm::vec3 t = frame[2];
-  const glm::vec3 radial = frame[0] * std::cos(leaf.azimuth) + frame[1] * std::sin(leaf.azimuth);
-  glm::vec3 dir = std::cos(leaf.pitch) * t + std::sin(leaf.pitch) * radial;
-  dir = glm::normalize(droop.x * dir + droop.y * glm::vec3(0.0f, 0.0f, -1.0f) + 1e-6f * radial);
-  glm::vec3 side = glm::cross(dir, t);
-  const float sideLen = glm::length(side);
-  side = sideLen > 1e-4f ? side / sideLen : frame[0];
-  glm::vec3 normal = glm::normalize(glm::cross(side, dir));
+  const glm::vec3 t = bend[2];
+  const glm::vec3 radial = bend[0] * std::cos(leaf.azimuth) + bend[1] * std::sin(leaf.azimuth);
+  const glm::vec3 dir = std::cos(leaf.pitch) * t + std::sin(leaf.pitch) * radial;
+  // The tiny radial term keeps the side defined when the droop turns the leaf onto the tangent.
+  return LeafLocal{point, t, droop.x * dir + 1e-6f * radial, bend[0]};
+}
+
+// Writes one leaf quad at `v` (4 vertices) and `idx` (6 indices), first vertex numbered `base`.
+// `droopSin` is sin of the tree's leaf droop: how far the leaf direction is pulled towards world -z.
+void writeLeaf(const Leaf& leaf, const LeafLocal& local, const BranchFrame& f, float scale, float droopSin,
+               float grow, uint32_t base, MeshVertex* __restrict v, uint32_t* __restrict idx) {
+  const glm::mat3& r = f.rotation;
+  const glm::vec3 p = f.origin + scale * (r * local.point);
+  const glm::vec3 t = r * local.tangent;
+  glm::vec3 u = r * local.lean;  // the leaf direction, not yet unit
+  u.z -= droopSin;
+  // side = normalize(cross(dir, t)) with dir = u / |u|: cross(u, t) has the same direction, so both
+  // square roots can run side by side instead of one after the other (a latency chain per leaf).
+  const glm::vec3 c = glm::cross(u, t);
+  const float uu = glm::dot(u, u), cc = glm::dot(c, c);
+  const glm::vec3 dir = u * (1.0f / std::sqrt(uu));
+  // |cross(dir, t)| > 1e-4, squared; else the leaf points along the branch and the frame gives the side.
+  const glm::vec3 side = cc > 1e-8f * uu ? c * (1.0f / std::sqrt(cc)) : r * local.across;
+  // Unit already: side is a unit vector perpendicular to the unit dir (or, in the fallback, within 1e-4 of it).
+  glm::vec3 normal = glm::cross(side, dir);
   if (normal.z < 0.0f) normal = -normal;
   const float len = scale * leaf.size * grow;
   const glm::vec3 half = (0.5f * scale * leaf.width * grow) * side;
@@ -201,6 +219,25 @@ void writeLeaf(const Leaf& leaf, const Centerline& line, const BranchFrame& f, f
   v[3] = MeshVertex{tip - half, normal, glm::vec2(0, 1), leaf.color};
   idx[0] = base, idx[1] = base + 1, idx[2] = base + 2, idx[3] = base, idx[4] = base + 2, idx[5] = base + 3;
 }
+
+/// The LeafLocal of the leaves of one branch: read from a cache, or computed on the spot with the
+/// function cacheLeaves uses (so both give the same bits).
+class BranchLeaves {
+ public:
+  BranchLeaves(const Skeleton& s, const Branch& b, const LeafCache* cache, glm::vec2 droop)
+      : s_(s), cache_(cache), droop_(droop) {
+    if (cache == nullptr) line_.emplace(b);  // the centreline's per-branch terms, only when needed
+  }
+  [[nodiscard]] LeafLocal operator[](size_t j) const {
+    return cache_ != nullptr ? cache_->leaves[j] : leafLocal(*line_, s_.leaves[j], droop_);
+  }
+
+ private:
+  const Skeleton& s_;
+  const LeafCache* cache_;
+  glm::vec2 droop_;
+  std::optional<Centerline> line_;
+};
 
 /// Where the next branch or leaf of one part goes: pointers into the pre-sized buffers and the index of
 /// the vertex at `v`.
@@ -280,8 +317,10 @@ MeshCounts meshCounts(const Skeleton& s, const MeshDetail& detail) {
   return c;
 }
 
-void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, std::span<const BranchLod> lod,
-               const MeshCounts& at, Mesh& out) {
+namespace {
+
+void writeLodMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, std::span<const BranchLod> lod,
+                  const LeafCache* cache, const MeshCounts& at, Mesh& out) {
   const glm::vec2 droop(std::cos(s.leafDroop), std::sin(s.leafDroop));
   Cursor bark = cursorAt(out.bark, at.barkVertices, at.barkIndices);
   Cursor leaves = cursorAt(out.leaves, at.leafVertices, at.leafIndices);
@@ -295,18 +334,18 @@ void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float sca
     if (b.leafCount == 0) continue;
     const float t = leafThreshold(l.leafDensity);
     const float grow = leafGrow(l.leafDensity);
-    const Centerline line(b);
+    const BranchLeaves local(s, b, cache, droop);
     for (uint32_t j = b.firstLeaf; j < b.firstLeaf + b.leafCount; ++j) {
       const float w = leafWeight(t, j);
       if (w <= 0.0f) continue;
-      writeLeaf(s.leaves[j], line, f, sc, droop, grow * w, leaves.base, leaves.v, leaves.idx);
+      writeLeaf(s.leaves[j], local[j], f, sc, droop.y, grow * w, leaves.base, leaves.v, leaves.idx);
       leaves.v += 4, leaves.idx += 6, leaves.base += 4;
     }
   }
 }
 
-void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const MeshDetail& detail,
-               const MeshCounts& at, Mesh& out) {
+void writeDetailMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const MeshDetail& detail,
+                     const LeafCache* cache, const MeshCounts& at, Mesh& out) {
   const int maxRadial = std::clamp(detail.radialSegments, 3, 32);
   const int rings = std::clamp(detail.lengthSegments, 1, 16);
   const float trunkD = s.branches.empty() ? 1.0f : s.branches[0].baseDiameter;
@@ -324,27 +363,73 @@ void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float sca
     // Leaves are grouped by branch: one hoisted centreline per run. Low-discrepancy thinning: the kept
     // set only grows as density rises, so leaves never swap.
     const BranchIndex bi = s.leaves[j].branch;
-    const Centerline line(s.branches[bi]);
+    const BranchLeaves local(s, s.branches[bi], cache, droop);
     for (; j < s.leaves.size() && s.leaves[j].branch == bi; ++j) {
       if (leafKey(j) >= density) continue;
-      writeLeaf(s.leaves[j], line, frames[bi], scale, droop, grow, leaves.base, leaves.v, leaves.idx);
+      writeLeaf(s.leaves[j], local[j], frames[bi], scale, droop.y, grow, leaves.base, leaves.v, leaves.idx);
       leaves.v += 4, leaves.idx += 6, leaves.base += 4;
     }
   }
+}
+
+}  // namespace
+
+void cacheLeaves(const Skeleton& s, LeafCache& out) {
+  out.leaves.resize(s.leaves.size());
+  const glm::vec2 droop(std::cos(s.leafDroop), std::sin(s.leafDroop));
+  for (const Branch& b : s.branches) {
+    if (b.leafCount == 0) continue;
+    const Centerline line(b);
+    for (uint32_t j = b.firstLeaf; j < b.firstLeaf + b.leafCount; ++j) out.leaves[j] = leafLocal(line, s.leaves[j], droop);
+  }
+}
+
+void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, std::span<const BranchLod> lod,
+               const MeshCounts& at, Mesh& out) {
+  writeLodMesh(s, frames, scale, lod, nullptr, at, out);
+}
+
+void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const MeshDetail& detail,
+               const MeshCounts& at, Mesh& out) {
+  writeDetailMesh(s, frames, scale, detail, nullptr, at, out);
+}
+
+void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, std::span<const BranchLod> lod,
+               const LeafCache& leaves, const MeshCounts& at, Mesh& out) {
+  writeLodMesh(s, frames, scale, lod, &leaves, at, out);
+}
+
+void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const MeshDetail& detail,
+               const LeafCache& leaves, const MeshCounts& at, Mesh& out) {
+  writeDetailMesh(s, frames, scale, detail, &leaves, at, out);
 }
 
 void buildMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, std::span<const BranchLod> lod,
                Mesh& out) {
   const MeshCounts at = countsOf(out);
   resizeFor(out, at, meshCounts(s, lod));
-  writeMesh(s, frames, scale, lod, at, out);
+  writeLodMesh(s, frames, scale, lod, nullptr, at, out);
 }
 
 void buildMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const MeshDetail& detail,
                Mesh& out) {
   const MeshCounts at = countsOf(out);
   resizeFor(out, at, meshCounts(s, detail));
-  writeMesh(s, frames, scale, detail, at, out);
+  writeDetailMesh(s, frames, scale, detail, nullptr, at, out);
+}
+
+void buildMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, std::span<const BranchLod> lod,
+               const LeafCache& leaves, Mesh& out) {
+  const MeshCounts at = countsOf(out);
+  resizeFor(out, at, meshCounts(s, lod));
+  writeLodMesh(s, frames, scale, lod, &leaves, at, out);
+}
+
+void buildMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const MeshDetail& detail,
+               const LeafCache& leaves, Mesh& out) {
+  const MeshCounts at = countsOf(out);
+  resizeFor(out, at, meshCounts(s, detail));
+  writeDetailMesh(s, frames, scale, detail, &leaves, at, out);
 }
 
 }  // namespace seedwood::core

@@ -4,6 +4,9 @@
 /// rebuilds geometry at each redraw), so it only appends into caller-owned, reused buffers.
 #include <cstddef>
 #include <span>
+#include <vector>
+
+#include <glm/vec3.hpp>
 
 #include "lod/branch_lod.h"
 #include "mesh/mesh.h"
@@ -26,6 +29,24 @@ struct MeshCounts {
   size_t barkVertices = 0, barkIndices = 0, leafVertices = 0, leafIndices = 0;
   bool operator==(const MeshCounts&) const = default;
 };
+
+/// The pose-independent part of one leaf quad, in its branch's frame. The centreline (its noise wobble
+/// and arc) and the leaf's azimuth, pitch and the tree's droop are fixed per skeleton, so caching them
+/// leaves a few rotations per leaf and frame instead of the noise and five sines and cosines.
+struct LeafLocal {
+  glm::vec3 point;    ///< centreline point at the leaf's arc length
+  glm::vec3 tangent;  ///< centreline tangent there
+  glm::vec3 lean;     ///< the leaf's direction before the world-space droop term, scaled by cos(droop)
+  glm::vec3 across;   ///< first axis of the centreline frame: the leaf's side when it points along the tangent
+};
+
+/// LeafLocal of every leaf of a skeleton, indexed like Skeleton::leaves.
+struct LeafCache {
+  std::vector<LeafLocal> leaves;
+};
+
+/// Fills `out` (resized, capacity reused) for skeleton `s`. Pure apart from writing `out`.
+void cacheLeaves(const Skeleton& s, LeafCache& out);
 
 /// Appends the tree's geometry to `out` (does not clear it: a forest appends many trees).
 /// `frames` come from forwardKinematics with the same `scale`. Pure apart from writing `out`.
@@ -50,5 +71,16 @@ void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float sca
                const MeshCounts& at, Mesh& out);
 void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const MeshDetail& detail,
                const MeshCounts& at, Mesh& out);
+
+/// The forms above with the leaves taken from `leaves` (made by cacheLeaves for `s`): the same
+/// operations on the same values, so the mesh is bit-identical to the uncached forms, only cheaper.
+void buildMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const MeshDetail& detail,
+               const LeafCache& leaves, Mesh& out);
+void buildMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, std::span<const BranchLod> lod,
+               const LeafCache& leaves, Mesh& out);
+void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, std::span<const BranchLod> lod,
+               const LeafCache& leaves, const MeshCounts& at, Mesh& out);
+void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const MeshDetail& detail,
+               const LeafCache& leaves, const MeshCounts& at, Mesh& out);
 
 }  // namespace seedwood::core

@@ -24,12 +24,14 @@ struct BenchTree {
   core::Skeleton skeleton;
   core::Pose pose;
   std::vector<core::BranchFrame> frames;
+  core::LeafCache leaves;  // as the Forest keeps it per tree
   core::LodView view;
 
   BenchTree(const core::SpeciesParams& species, uint32_t seed, float distance) {
     core::generateSkeleton(species, seed, skeleton);
     core::restPose(skeleton, pose);
     core::forwardKinematics(skeleton, pose, core::BranchFrame{}, 1.0f, frames);
+    core::cacheLeaves(skeleton, leaves);
     core::Camera c;
     c.target = glm::vec3(0.0f, 0.0f, 5.0f);
     c.distance = distance;

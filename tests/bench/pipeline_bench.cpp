@@ -67,7 +67,8 @@ void BM_TreeBounds(benchmark::State& state) {
 }
 BENCHMARK(BM_TreeBounds);
 
-// Full detail: 16 sides, 8 rings on every branch, every leaf.
+// Full detail: 16 sides, 8 rings on every branch, every leaf; leaves cached as the Forest caches them
+// (range(0) = 1), or computed on the spot (0).
 void BM_BuildMeshFull(benchmark::State& state) {
   BenchTree t(denseSpecies(), 1, 30.0f);
   MeshDetail detail;
@@ -76,15 +77,20 @@ void BM_BuildMeshFull(benchmark::State& state) {
   Mesh m;
   for (auto _ : state) {
     m.clear();
-    buildMesh(t.skeleton, t.frames, 1.0f, detail, m);
+    if (state.range(0) != 0) {
+      buildMesh(t.skeleton, t.frames, 1.0f, detail, t.leaves, m);
+    } else {
+      buildMesh(t.skeleton, t.frames, 1.0f, detail, m);
+    }
     benchmark::DoNotOptimize(m.bark.vertices.data());
   }
   state.counters["triangles"] = static_cast<double>(m.triangleCount());
   state.SetBytesProcessed(state.iterations() * static_cast<int64_t>(meshBytes(m)));
 }
-BENCHMARK(BM_BuildMeshFull);
+BENCHMARK(BM_BuildMeshFull)->ArgName("cached")->Arg(1)->Arg(0);
 
-// LOD meshing of the same tree seen from range(0) metres (selection excluded; see BM_SelectLod).
+// LOD meshing of the same tree seen from range(0) metres (selection excluded; see BM_SelectLod), leaves
+// cached (range(1) = 1) or not (0).
 void BM_BuildMeshLod(benchmark::State& state) {
   BenchTree t(denseSpecies(), 1, static_cast<float>(state.range(0)));
   std::vector<BranchLod> lod;
@@ -92,13 +98,17 @@ void BM_BuildMeshLod(benchmark::State& state) {
   Mesh m;
   for (auto _ : state) {
     m.clear();
-    buildMesh(t.skeleton, t.frames, 1.0f, lod, m);
+    if (state.range(1) != 0) {
+      buildMesh(t.skeleton, t.frames, 1.0f, lod, t.leaves, m);
+    } else {
+      buildMesh(t.skeleton, t.frames, 1.0f, lod, m);
+    }
     benchmark::DoNotOptimize(m.bark.vertices.data());
   }
   state.counters["triangles"] = static_cast<double>(m.triangleCount());
   state.SetBytesProcessed(state.iterations() * static_cast<int64_t>(meshBytes(m)));
 }
-BENCHMARK(BM_BuildMeshLod)->Arg(10)->Arg(30)->Arg(120);
+BENCHMARK(BM_BuildMeshLod)->ArgNames({"", "cached"})->ArgsProduct({{10, 30, 120}, {1, 0}});
 
 // One frame of a 6 x 6 forest at a fixed budget: FK, cull, LOD, mesh and the budget update.
 void BM_ForestFrame(benchmark::State& state) {

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "lod/leaf_thinning.h"
+#include "skeleton/centerline.h"
 #include "skeleton/generate_skeleton.h"
 #include "test_species.h"
 
@@ -169,6 +170,93 @@ TEST(Mesh, LeafKeyIsTheFmodOfTheGoldenSequenceBitForBit) {
     const float want = std::fmod(static_cast<float>(j) * 0.618034f, 1.0f);
     ASSERT_EQ(leafKey(j), want) << j;
   }
+}
+
+namespace {
+
+std::vector<uint8_t> vertexBits(const MeshPart& p) {
+  return std::vector<uint8_t>(reinterpret_cast<const uint8_t*>(p.vertices.data()),
+                              reinterpret_cast<const uint8_t*>(p.vertices.data() + p.vertices.size()));
+}
+
+void expectSameBits(const Mesh& a, const Mesh& b) {
+  EXPECT_EQ(a.bark.indices, b.bark.indices);
+  EXPECT_EQ(a.leaves.indices, b.leaves.indices);
+  EXPECT_EQ(vertexBits(a.bark), vertexBits(b.bark));
+  EXPECT_EQ(vertexBits(a.leaves), vertexBits(b.leaves));
+}
+
+}  // namespace
+
+TEST(Mesh, CachedLeavesGiveBitIdenticalMeshesInBothForms) {
+  const Skeleton s = generateSkeleton(test::naturalSpecies(), 9);
+  Pose pose;
+  restPose(s, pose);
+  for (size_t i = 0; i < pose.theta.size(); ++i) pose.theta[i] += 0.01f * static_cast<float>(i % 7);
+  std::vector<BranchFrame> frames;
+  forwardKinematics(s, pose, BranchFrame{glm::vec3(1, 2, 0), rotationZ(0.3f)}, 1.3f, frames);
+  LeafCache cache;
+  cacheLeaves(s, cache);
+  ASSERT_EQ(cache.leaves.size(), s.leaves.size());
+  MeshDetail detail;
+  detail.leafDensity = 0.7f;
+  Mesh plain, cached;
+  buildMesh(s, frames, 1.3f, detail, plain);
+  buildMesh(s, frames, 1.3f, detail, cache, cached);
+  expectSameBits(plain, cached);
+  std::vector<BranchLod> lod(s.branches.size());
+  for (size_t i = 0; i < lod.size(); ++i) {
+    lod[i].base = frames[i].origin;
+    lod[i].radial = static_cast<uint8_t>(3 + i % 6);
+    lod[i].rings = static_cast<uint8_t>(1 + i % 5);
+    lod[i].leafDensity = 0.3f + 0.1f * static_cast<float>(i % 8);
+  }
+  plain.clear(), cached.clear();
+  buildMesh(s, frames, 1.3f, lod, plain);
+  buildMesh(s, frames, 1.3f, lod, cache, cached);
+  expectSameBits(plain, cached);
+}
+
+// The leaf quads against the straightforward formula (the centreline frame rotated to the world first,
+// then the leaf's directions in it): the same geometry up to float rounding.
+TEST(Mesh, LeafQuadsMatchTheStraightforwardFormula) {
+  const Skeleton s = generateSkeleton(test::naturalSpecies(), 3);
+  Pose pose;
+  restPose(s, pose);
+  for (size_t i = 0; i < pose.phi.size(); ++i) pose.phi[i] += 0.02f * static_cast<float>(i % 5);
+  std::vector<BranchFrame> frames;
+  const float scale = 1.2f;
+  forwardKinematics(s, pose, BranchFrame{glm::vec3(3, -1, 0), rotationZ(1.1f)}, scale, frames);
+  Mesh m;
+  buildMesh(s, frames, scale, MeshDetail{}, m);
+  ASSERT_EQ(m.leaves.vertices.size(), 4 * s.leaves.size());
+  float worstPosition = 0, worstNormal = 0;
+  for (size_t j = 0; j < s.leaves.size(); ++j) {
+    const Leaf& leaf = s.leaves[j];
+    const Branch& b = s.branches[leaf.branch];
+    const BranchFrame& f = frames[leaf.branch];
+    const glm::vec3 p = f.origin + scale * (f.rotation * centerlinePoint(b, leaf.along));
+    const glm::mat3 frame = f.rotation * centerlineRotation(b, leaf.along);
+    const glm::vec3 t = frame[2];
+    const glm::vec3 radial = frame[0] * std::cos(leaf.azimuth) + frame[1] * std::sin(leaf.azimuth);
+    glm::vec3 dir = std::cos(leaf.pitch) * t + std::sin(leaf.pitch) * radial;
+    dir = glm::normalize(std::cos(s.leafDroop) * dir + std::sin(s.leafDroop) * glm::vec3(0, 0, -1) + 1e-6f * radial);
+    glm::vec3 side = glm::cross(dir, t);
+    side = glm::length(side) > 1e-4f ? glm::normalize(side) : frame[0];
+    glm::vec3 normal = glm::normalize(glm::cross(side, dir));
+    if (normal.z < 0.0f) normal = -normal;
+    const glm::vec3 half = (0.5f * scale * leaf.width) * side;
+    const glm::vec3 tip = p + (scale * leaf.size) * dir;
+    const glm::vec3 want[4] = {p - half, p + half, tip + half, tip - half};
+    for (int k = 0; k < 4; ++k) {
+      const MeshVertex& v = m.leaves.vertices[4 * j + static_cast<size_t>(k)];
+      worstPosition = std::max(worstPosition, glm::length(v.position - want[k]));
+      worstNormal = std::max(worstNormal, glm::length(v.normal - normal));
+      ASSERT_NEAR(glm::length(v.normal), 1.0f, 1e-6f);
+    }
+  }
+  EXPECT_LT(worstPosition, 1e-5f);
+  EXPECT_LT(worstNormal, 1e-5f);
 }
 
 }  // namespace seedwood::core
