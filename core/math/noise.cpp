@@ -32,11 +32,19 @@ const Permutation& perm() {
 float fade(float t) { return t * t * t * (t * (t * 6.0f - 15.0f) + 10.0f); }
 float lerp(float a, float b, float t) { return a + t * (b - a); }
 
-float grad1(uint8_t h, float x) {
-  // Gradients in {±1, ±2, ..., ±8}/8 keep 1D noise from being too regular.
-  const float g = static_cast<float>((h & 7) + 1) * 0.125f;
-  return (h & 8) ? -g * x : g * x;
-}
+// Gradients in {±1, ±2, ..., ±8}/8 keep 1D noise from being too regular. Looked up rather than
+// branched on: the sign bit is random, so a branch on it mispredicts half the time (the mesher calls
+// this per ring). −g·x and (−g)·x are the same float, so the values are those of the branching form.
+constexpr std::array<float, 16> kGradient1 = [] {
+  std::array<float, 16> g{};
+  for (int h = 0; h < 16; ++h) {
+    const float m = static_cast<float>((h & 7) + 1) * 0.125f;
+    g[static_cast<size_t>(h)] = (h & 8) ? -m : m;
+  }
+  return g;
+}();
+
+float grad1(uint8_t h, float x) { return kGradient1[h & 15] * x; }
 
 float grad2(uint8_t h, float x, float y) {
   switch (h & 7) {

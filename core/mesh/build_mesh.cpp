@@ -102,7 +102,9 @@ struct Centerline {
   }
 };
 
-// One ring of a sweep: a flat loop over k, field by field, that the compiler vectorizes across k.
+// One ring of a sweep. Each vertex is assembled whole and stored as one struct, which the compiler
+// writes with a few wide stores; written field by field (vectorized across k) it took nine scalar
+// stores per vertex, and the store port, not the arithmetic, limited the mesher.
 void writeRing(MeshVertex* __restrict ring, const float* __restrict cosA, const float* __restrict sinA,
                const float* __restrict uA, int count, glm::vec3 center, glm::vec3 e0, glm::vec3 e1, float r,
                float vCoord, uint32_t color) {
@@ -110,18 +112,9 @@ void writeRing(MeshVertex* __restrict ring, const float* __restrict cosA, const 
     const float nx = e0.x * cosA[k] + e1.x * sinA[k];
     const float ny = e0.y * cosA[k] + e1.y * sinA[k];
     const float nz = e0.z * cosA[k] + e1.z * sinA[k];
-    MeshVertex& o = ring[k];
-    o.position.x = center.x + r * nx;
-    o.position.y = center.y + r * ny;
-    o.position.z = center.z + r * nz;
-    o.normal.x = nx;
-    o.normal.y = ny;
-    o.normal.z = nz;
-    o.uv.x = uA[k];
-    o.uv.y = vCoord;
+    ring[k] = MeshVertex{glm::vec3(center.x + r * nx, center.y + r * ny, center.z + r * nz), glm::vec3(nx, ny, nz),
+                         glm::vec2(uA[k], vCoord), color};
   }
-  // The integer field in its own loop: mixed with the floats it stops GCC 12 vectorizing the one above.
-  for (int k = 0; k < count; ++k) ring[k].color = color;
 }
 
 /// Vertices and indices writeBranch writes for these segment counts.
@@ -141,10 +134,11 @@ void writeBranch(const Branch& b, const BranchFrame& f, float scale, int radial,
   const Centerline line(b);
   const auto stride = static_cast<uint32_t>(radial + 1);
   const size_t vertexCount = branchVertexCount(radial, rings);
-  glm::vec3 point;
-  glm::mat3 bend;
+  glm::vec3 point(0.0f);
+  glm::mat3 bend(1.0f);
+  float s = 0;
   for (int j = 0; j <= rings; ++j) {
-    const float s = b.length * static_cast<float>(j) / static_cast<float>(rings);
+    s = b.length * static_cast<float>(j) / static_cast<float>(rings);
     line.at(s, point, bend);
     const glm::vec3 center = f.origin + scale * (f.rotation * point);
     const glm::mat3 frame = f.rotation * bend;
@@ -163,8 +157,9 @@ void writeBranch(const Branch& b, const BranchFrame& f, float scale, int radial,
     }
     idx += 6 * radial;
   }
-  // Tip cap: a fan to one point so twigs do not look hollow.
-  line.at(b.length, point, bend);
+  // Tip cap: a fan to one point so twigs do not look hollow. The last ring is almost always at exactly
+  // s = length already, and then its centreline point and rotation are the tip's (the noise is not free).
+  if (s != b.length) line.at(b.length, point, bend);
   const glm::mat3 tipFrame = f.rotation * bend;
   const glm::vec3 tipAxis = tipFrame[2];
   const glm::vec3 tip = f.origin + scale * (f.rotation * point) + (0.5f * scale * b.tipDiameter) * tipAxis;
@@ -291,7 +286,8 @@ MeshCounts meshCounts(const Skeleton& s, std::span<const BranchLod> lod) {
     if (b.leafCount == 0) continue;
     const float t = leafThreshold(l.leafDensity);
     size_t kept = 0;
-    for (uint32_t j = b.firstLeaf; j < b.firstLeaf + b.leafCount; ++j) kept += leafWeight(t, j) > 0.0f ? 1 : 0;
+    // leafWeight(t, j) > 0 without its division: (t - key) / kLeafFade > 0 exactly when key < t.
+    for (uint32_t j = b.firstLeaf; j < b.firstLeaf + b.leafCount; ++j) kept += leafKey(j) < t ? 1 : 0;
     c.leafVertices += 4 * kept;
     c.leafIndices += 6 * kept;
   }
