@@ -47,7 +47,8 @@ const RingTables& ringTables() {
 
 /// centerlinePoint and centerlineRotation of one branch with the per-branch terms hoisted (the bend
 /// azimuth's sine and cosine and rotations, the noise offsets) and the arc's sine and cosine shared by
-/// point and rotation: the same operations on the same values as skeleton/centerline.cpp, so the same bits.
+/// point and rotation: the same operations on the same values as skeleton/centerline.cpp, so the same
+/// values (at s = 0 a zero may differ in sign, the wobble's noise being skipped there).
 struct Centerline {
   const Branch& b;
   float ca, sa;
@@ -65,8 +66,10 @@ struct Centerline {
         phaseX(branch.noisePhase),
         phaseY(branch.noisePhase + 41.7f) {
     if (b.curvature != 0.0f) {
-      bendIn = rotationZ(b.bendAzimuth);
-      bendOut = rotationZ(-b.bendAzimuth);
+      // rotationZ(±az) from the cosine and sine above (cos is even and sin odd, also in libm), so each
+      // branch costs one sine and cosine instead of three.
+      bendIn = glm::mat3(ca, sa, 0, -sa, ca, 0, 0, 0, 1);
+      bendOut = glm::mat3(ca, -sa, 0, sa, ca, 0, 0, 0, 1);
     }
   }
 
@@ -88,7 +91,7 @@ struct Centerline {
       side = (1.0f - cks) / k;
     }
     point = glm::vec3(side * ca, side * sa, along);
-    if (b.wobble > 0.0f) {
+    if (b.wobble > 0.0f && s > 0.0f) {  // the wobble is zero at the base: skip its noise there
       const float u = s / b.length;
       const float w = b.wobble * u;
       point.x += w * noise1(phaseX + 2.3f * u);
@@ -183,13 +186,13 @@ LeafLocal leafLocal(const Centerline& line, const Leaf& leaf, glm::vec2 droop) {
   const glm::vec3 radial = bend[0] * std::cos(leaf.azimuth) + bend[1] * std::sin(leaf.azimuth);
   const glm::vec3 dir = std::cos(leaf.pitch) * t + std::sin(leaf.pitch) * radial;
   // The tiny radial term keeps the side defined when the droop turns the leaf onto the tangent.
-  return LeafLocal{point, t, droop.x * dir + 1e-6f * radial, bend[0]};
+  return LeafLocal{point, t, droop.x * dir + 1e-6f * radial, bend[0], leaf.size, 0.5f * leaf.width, leaf.color};
 }
 
 // Writes one leaf quad at `v` (4 vertices) and `idx` (6 indices), first vertex numbered `base`.
 // `droopSin` is sin of the tree's leaf droop: how far the leaf direction is pulled towards world -z.
-void writeLeaf(const Leaf& leaf, const LeafLocal& local, const BranchFrame& f, float scale, float droopSin,
-               float grow, uint32_t base, MeshVertex* __restrict v, uint32_t* __restrict idx) {
+void writeLeaf(const LeafLocal& local, const BranchFrame& f, float scale, float droopSin, float grow, uint32_t base,
+               MeshVertex* __restrict v, uint32_t* __restrict idx) {
   const glm::mat3& r = f.rotation;
   const glm::vec3 p = f.origin + scale * (r * local.point);
   const glm::vec3 t = r * local.tangent;
@@ -205,13 +208,13 @@ void writeLeaf(const Leaf& leaf, const LeafLocal& local, const BranchFrame& f, f
   // Unit already: side is a unit vector perpendicular to the unit dir (or, in the fallback, within 1e-4 of it).
   glm::vec3 normal = glm::cross(side, dir);
   if (normal.z < 0.0f) normal = -normal;
-  const float len = scale * leaf.size * grow;
-  const glm::vec3 half = (0.5f * scale * leaf.width * grow) * side;
+  const float len = scale * local.length * grow;
+  const glm::vec3 half = (scale * local.halfWidth * grow) * side;
   const glm::vec3 tip = p + len * dir;
-  v[0] = MeshVertex{p - half, normal, glm::vec2(0, 0), leaf.color};
-  v[1] = MeshVertex{p + half, normal, glm::vec2(1, 0), leaf.color};
-  v[2] = MeshVertex{tip + half, normal, glm::vec2(1, 1), leaf.color};
-  v[3] = MeshVertex{tip - half, normal, glm::vec2(0, 1), leaf.color};
+  v[0] = MeshVertex{p - half, normal, glm::vec2(0, 0), local.color};
+  v[1] = MeshVertex{p + half, normal, glm::vec2(1, 0), local.color};
+  v[2] = MeshVertex{tip + half, normal, glm::vec2(1, 1), local.color};
+  v[3] = MeshVertex{tip - half, normal, glm::vec2(0, 1), local.color};
   idx[0] = base, idx[1] = base + 1, idx[2] = base + 2, idx[3] = base, idx[4] = base + 2, idx[5] = base + 3;
 }
 
@@ -332,9 +335,8 @@ void writeLodMesh(const Skeleton& s, std::span<const BranchFrame> frames, float 
     const float grow = leafGrow(l.leafDensity);
     const BranchLeaves local(s, b, cache, droop);
     for (uint32_t j = b.firstLeaf; j < b.firstLeaf + b.leafCount; ++j) {
-      const float w = leafWeight(t, j);
-      if (w <= 0.0f) continue;
-      writeLeaf(s.leaves[j], local[j], f, sc, droop.y, grow * w, leaves.base, leaves.v, leaves.idx);
+      if (!(leafKey(j) < t)) continue;  // leafWeight(t, j) <= 0 (see meshCounts), without its division
+      writeLeaf(local[j], f, sc, droop.y, grow * leafWeight(t, j), leaves.base, leaves.v, leaves.idx);
       leaves.v += 4, leaves.idx += 6, leaves.base += 4;
     }
   }
@@ -362,7 +364,7 @@ void writeDetailMesh(const Skeleton& s, std::span<const BranchFrame> frames, flo
     const BranchLeaves local(s, s.branches[bi], cache, droop);
     for (; j < s.leaves.size() && s.leaves[j].branch == bi; ++j) {
       if (leafKey(j) >= density) continue;
-      writeLeaf(s.leaves[j], local[j], frames[bi], scale, droop.y, grow, leaves.base, leaves.v, leaves.idx);
+      writeLeaf(local[j], frames[bi], scale, droop.y, grow, leaves.base, leaves.v, leaves.idx);
       leaves.v += 4, leaves.idx += 6, leaves.base += 4;
     }
   }

@@ -3,6 +3,7 @@
 /// centrelines, leaves as alpha-tested quads. Runs every frame for every visible tree (the paper
 /// rebuilds geometry at each redraw), so it only appends into caller-owned, reused buffers.
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -32,13 +33,19 @@ struct MeshCounts {
 
 /// The pose-independent part of one leaf quad, in its branch's frame. The centreline (its noise wobble
 /// and arc) and the leaf's azimuth, pitch and the tree's droop are fixed per skeleton, so caching them
-/// leaves a few rotations per leaf and frame instead of the noise and five sines and cosines.
-struct LeafLocal {
+/// leaves a few rotations per leaf and frame instead of the noise and five sines and cosines. It also
+/// holds the rest of what the quad needs, so a leaf reads one cache line: with LOD the kept leaves
+/// are scattered through memory and a second read per leaf (the Leaf itself) was a second miss.
+struct alignas(64) LeafLocal {
   glm::vec3 point;    ///< centreline point at the leaf's arc length
   glm::vec3 tangent;  ///< centreline tangent there
   glm::vec3 lean;     ///< the leaf's direction before the world-space droop term, scaled by cos(droop)
   glm::vec3 across;   ///< first axis of the centreline frame: the leaf's side when it points along the tangent
+  float length;       ///< Leaf::size, m
+  float halfWidth;    ///< half Leaf::width, m
+  uint32_t color;     ///< Leaf::color
 };
+static_assert(sizeof(LeafLocal) == 64);
 
 /// LeafLocal of every leaf of a skeleton, indexed like Skeleton::leaves.
 struct LeafCache {

@@ -137,7 +137,7 @@ void BM_ForestFrame(benchmark::State& state) {
       const BoundingSphere b = treeBounds(t.skeleton, t.frames, 1.0f);
       if (!sphereVisible(view, b.center, b.radius)) continue;
       selectLod(t.skeleton, t.frames, 1.0f, view, budget.factor, LodSettings{}, {}, lod);
-      buildMesh(t.skeleton, t.frames, 1.0f, lod, m);
+      buildMesh(t.skeleton, t.frames, 1.0f, lod, t.leaves, m);
     }
     budget.update(m.triangleCount());
   }
