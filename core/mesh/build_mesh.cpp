@@ -73,11 +73,11 @@ struct Centerline {
     }
   }
 
-  /// Point and rotation at arc length s.
-  void at(float s, glm::vec3& point, glm::mat3& rotation) const {
+  /// Point at arc length s, and the cosine and sine of the arc's angle k s there.
+  void arc(float s, glm::vec3& point, float& cks, float& sks) const {
     const float k = b.curvature;
     const float ks = k * s;
-    float cks = 1.0f, sks = 0.0f;
+    cks = 1.0f, sks = 0.0f;
     if (k != 0.0f) {
       cks = std::cos(ks);
       sks = std::sin(ks);
@@ -97,11 +97,52 @@ struct Centerline {
       point.x += w * noise1(phaseX + 2.3f * u);
       point.y += w * noise1(phaseY + 2.3f * u);
     }
-    if (k == 0.0f) {
+  }
+
+  /// Point and rotation at arc length s.
+  void at(float s, glm::vec3& point, glm::mat3& rotation) const {
+    float cks, sks;
+    arc(s, point, cks, sks);
+    if (b.curvature == 0.0f) {
       rotation = glm::mat3(1.0f);
     } else {
       rotation = bendIn * glm::mat3(cks, 0, -sks, 0, 1, 0, sks, 0, cks) * bendOut;
     }
+  }
+};
+
+/// A branch's centreline in the world, for its sweep: ring centres and axes. The arc's frame at s is
+/// the branch frame turned by k s about the bend plane's normal n = Rz(az) y, which fixes n and turns
+/// the bend direction d = Rz(az) x and the axis z within their plane. With those three in world space
+/// (once per branch), a ring's axes are a few scaled sums instead of three 3x3 matrix products.
+struct Sweep {
+  const Centerline& line;
+  const BranchFrame& f;
+  float scale;
+  glm::vec3 d, n;  // world bend direction and bend-plane normal
+
+  Sweep(const Centerline& centerline, const BranchFrame& frame, float s)
+      : line(centerline),
+        f(frame),
+        scale(s),
+        d(line.ca * frame.rotation[0] + line.sa * frame.rotation[1]),
+        n(line.ca * frame.rotation[1] - line.sa * frame.rotation[0]) {}
+
+  /// Centre, ring axes (the arc frame's x and y) and tangent at arc length s.
+  void at(float s, glm::vec3& center, glm::vec3& e0, glm::vec3& e1, glm::vec3& tangent) const {
+    glm::vec3 point;
+    float cks, sks;
+    line.arc(s, point, cks, sks);
+    center = f.origin + scale * (f.rotation * point);
+    if (line.b.curvature == 0.0f) {
+      e0 = f.rotation[0], e1 = f.rotation[1], tangent = f.rotation[2];
+      return;
+    }
+    const glm::vec3& z = f.rotation[2];
+    const glm::vec3 ds = cks * d - sks * z;  // where the bend direction has turned to
+    e0 = line.ca * ds - line.sa * n;         // x = ca d - sa n, turned
+    e1 = line.sa * ds + line.ca * n;         // y = sa d + ca n, turned
+    tangent = cks * z + sks * d;
   }
 };
 
@@ -135,20 +176,18 @@ void writeBranch(const Branch& b, const BranchFrame& f, float scale, int radial,
   const float* sinA = tables.sinA[radial];
   const float* uA = tables.uA[radial];
   const Centerline line(b);
+  const Sweep sweep(line, f, scale);
   const auto stride = static_cast<uint32_t>(radial + 1);
   const size_t vertexCount = branchVertexCount(radial, rings);
-  glm::vec3 point(0.0f);
-  glm::mat3 bend(1.0f);
+  glm::vec3 center(0.0f), e0(0.0f), e1(0.0f), tangent(0.0f);
   float s = 0;
   for (int j = 0; j <= rings; ++j) {
     s = b.length * static_cast<float>(j) / static_cast<float>(rings);
-    line.at(s, point, bend);
-    const glm::vec3 center = f.origin + scale * (f.rotation * point);
-    const glm::mat3 frame = f.rotation * bend;
+    sweep.at(s, center, e0, e1, tangent);
     const float r = 0.5f * scale * (b.baseDiameter + (b.tipDiameter - b.baseDiameter) * (s / b.length));
     const float vCoord = s * vScale;
     MeshVertex* ring = v + static_cast<size_t>(j) * stride;
-    writeRing(ring, cosA, sinA, uA, radial + 1, center, frame[0], frame[1], r, vCoord, color);
+    writeRing(ring, cosA, sinA, uA, radial + 1, center, e0, e1, r, vCoord, color);
   }
   for (int j = 0; j < rings; ++j) {
     const uint32_t row = base + static_cast<uint32_t>(j) * stride;
@@ -161,13 +200,11 @@ void writeBranch(const Branch& b, const BranchFrame& f, float scale, int radial,
     idx += 6 * radial;
   }
   // Tip cap: a fan to one point so twigs do not look hollow. The last ring is almost always at exactly
-  // s = length already, and then its centreline point and rotation are the tip's (the noise is not free).
-  if (s != b.length) line.at(b.length, point, bend);
-  const glm::mat3 tipFrame = f.rotation * bend;
-  const glm::vec3 tipAxis = tipFrame[2];
-  const glm::vec3 tip = f.origin + scale * (f.rotation * point) + (0.5f * scale * b.tipDiameter) * tipAxis;
+  // s = length already, and then its centre and tangent are the tip's (the noise is not free).
+  if (s != b.length) sweep.at(b.length, center, e0, e1, tangent);
+  const glm::vec3 tip = center + (0.5f * scale * b.tipDiameter) * tangent;
   const auto tipIndex = static_cast<uint32_t>(base + vertexCount - 1);
-  v[vertexCount - 1] = MeshVertex{tip, tipAxis, glm::vec2(0.5f, b.length * vScale), color};
+  v[vertexCount - 1] = MeshVertex{tip, tangent, glm::vec2(0.5f, b.length * vScale), color};
   const uint32_t last = base + static_cast<uint32_t>(rings) * stride;
   for (int k = 0; k < radial; ++k) {
     uint32_t* q = idx + 3 * k;
