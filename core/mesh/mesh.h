@@ -2,6 +2,10 @@
 /// Renderable geometry of trees: the one vertex format shared by the core mesher, the
 /// renderer and any game runtime. Layout is documented in docs/architecture.md.
 #include <cstdint>
+#include <memory>
+#include <new>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include <glm/vec2.hpp>
@@ -22,10 +26,37 @@ struct MeshVertex {
 };
 static_assert(sizeof(MeshVertex) == 36);
 
+/// std::allocator, except that value-initialising an element (what vector::resize(n) does) leaves it
+/// uninitialised. The mesher sizes its buffers and then writes every element; zero-filling them first
+/// wrote every mesh byte twice, the first time serially in the forest. Every other construction
+/// (push_back, resize(n, value), copies) is std::allocator's.
+template <class T>
+struct NoZeroFillAllocator : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = NoZeroFillAllocator<U>;
+  };
+  NoZeroFillAllocator() = default;
+  template <class U>
+  NoZeroFillAllocator(const NoZeroFillAllocator<U>&) noexcept {}  // NOLINT(google-explicit-constructor)
+  template <class U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+
+/// A mesh buffer: a std::vector whose resize(n) does not zero the new elements (they are written next).
+template <class T>
+using MeshBuffer = std::vector<T, NoZeroFillAllocator<T>>;
+
 /// Indexed triangle list (counter-clockwise front faces).
 struct MeshPart {
-  std::vector<MeshVertex> vertices;
-  std::vector<uint32_t> indices;
+  MeshBuffer<MeshVertex> vertices;  ///< resize(n) leaves new vertices uninitialised: write them all
+  MeshBuffer<uint32_t> indices;     ///< likewise
   void clear() { vertices.clear(); indices.clear(); }  ///< keeps capacity: no reallocation next frame
 };
 
