@@ -82,7 +82,13 @@ void Forest::rebuildTree(size_t i) {
 void Forest::buildCaches(TreeRuntime& tree) {
   buildProceduralRest(tree.skeleton, tree.root, tree.scale, settings_.params, tree.rest);
   cacheInsertions(tree.skeleton, tree.insertions);
-  cacheLeaves(tree.skeleton, tree.leaves);
+  // Regenerating every frame, caching would pay for every leaf each frame, where the mesher computes only
+  // the leaves LOD keeps: leave the cache empty then (writeMesh ignores it).
+  if (settings_.regenerateEveryFrame) {
+    tree.leaves.leaves.clear();
+  } else {
+    cacheLeaves(tree.skeleton, tree.leaves);
+  }
 }
 
 void Forest::setThreadPool(ThreadPool* pool) {

@@ -357,6 +357,7 @@ namespace {
 
 void writeLodMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, std::span<const BranchLod> lod,
                   const LeafCache* cache, const MeshCounts& at, Mesh& out) {
+  if (cache != nullptr && cache->leaves.size() != s.leaves.size()) cache = nullptr;  // not this skeleton's
   const glm::vec2 droop(std::cos(s.leafDroop), std::sin(s.leafDroop));
   Cursor bark = cursorAt(out.bark, at.barkVertices, at.barkIndices);
   Cursor leaves = cursorAt(out.leaves, at.leafVertices, at.leafIndices);
@@ -381,6 +382,7 @@ void writeLodMesh(const Skeleton& s, std::span<const BranchFrame> frames, float 
 
 void writeDetailMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const MeshDetail& detail,
                      const LeafCache* cache, const MeshCounts& at, Mesh& out) {
+  if (cache != nullptr && cache->leaves.size() != s.leaves.size()) cache = nullptr;  // not this skeleton's
   const int maxRadial = std::clamp(detail.radialSegments, 3, 32);
   const int rings = std::clamp(detail.lengthSegments, 1, 16);
   const float trunkD = s.branches.empty() ? 1.0f : s.branches[0].baseDiameter;

@@ -81,6 +81,7 @@ void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float sca
 
 /// The forms above with the leaves taken from `leaves` (made by cacheLeaves for `s`): the same
 /// operations on the same values, so the mesh is bit-identical to the uncached forms, only cheaper.
+/// A cache without one entry per leaf of `s` (e.g. empty) is ignored: the leaves are computed as above.
 void buildMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const MeshDetail& detail,
                const LeafCache& leaves, Mesh& out);
 void buildMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, std::span<const BranchLod> lod,
