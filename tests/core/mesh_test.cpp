@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <numbers>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -255,6 +256,45 @@ TEST(Mesh, LeafQuadsMatchTheStraightforwardFormula) {
       ASSERT_NEAR(glm::length(v.normal), 1.0f, 1e-6f);
     }
   }
+  EXPECT_LT(worstPosition, 1e-5f);
+  EXPECT_LT(worstNormal, 1e-5f);
+}
+
+// Bark rings against the straightforward formula (the centreline's point and rotation, rotated to the
+// world): the sweep's bend-plane form gives the same rings up to float rounding.
+TEST(Mesh, BarkRingsMatchTheStraightforwardFormula) {
+  const Skeleton s = generateSkeleton(test::naturalSpecies(), 5);
+  Pose pose;
+  restPose(s, pose);
+  for (size_t i = 0; i < pose.theta.size(); ++i) pose.theta[i] += 0.03f * static_cast<float>(i % 4);
+  std::vector<BranchFrame> frames;
+  const float scale = 0.9f;
+  forwardKinematics(s, pose, BranchFrame{glm::vec3(-2, 4, 0), rotationZ(-0.7f)}, scale, frames);
+  Mesh m;
+  buildMesh(s, frames, scale, MeshDetail{}, m);
+  float worstPosition = 0, worstNormal = 0;
+  size_t v = 0;
+  for (size_t i = 0; i < s.branches.size(); ++i) {
+    const Branch& b = s.branches[i];
+    const BranchFrame& f = frames[i];
+    const float rel = std::sqrt(b.baseDiameter / s.branches[0].baseDiameter);
+    const int radial = std::clamp(static_cast<int>(std::ceil(8.0f * rel)), 3, 8);
+    const int rings = (b.curvature == 0.0f && b.wobble == 0.0f) ? 1 : 4;
+    for (int j = 0; j <= rings; ++j) {
+      const float sj = b.length * static_cast<float>(j) / static_cast<float>(rings);
+      const glm::vec3 c = f.origin + scale * (f.rotation * centerlinePoint(b, sj));
+      const glm::mat3 frame = f.rotation * centerlineRotation(b, sj);
+      const float r = 0.5f * scale * (b.baseDiameter + (b.tipDiameter - b.baseDiameter) * (sj / b.length));
+      for (int k = 0; k <= radial; ++k, ++v) {
+        const float a = 2.0f * std::numbers::pi_v<float> * static_cast<float>(k) / static_cast<float>(radial);
+        const glm::vec3 n = frame[0] * std::cos(a) + frame[1] * std::sin(a);
+        worstPosition = std::max(worstPosition, glm::length(m.bark.vertices[v].position - (c + r * n)));
+        worstNormal = std::max(worstNormal, glm::length(m.bark.vertices[v].normal - n));
+      }
+    }
+    ++v;  // the tip
+  }
+  ASSERT_EQ(v, m.bark.vertices.size());
   EXPECT_LT(worstPosition, 1e-5f);
   EXPECT_LT(worstNormal, 1e-5f);
 }
