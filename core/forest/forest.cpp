@@ -65,6 +65,13 @@ void Forest::rebuildTree(size_t i) {
 void Forest::buildCaches(TreeRuntime& tree) {
   buildProceduralRest(tree.skeleton, tree.root, tree.scale, settings_.params, tree.rest);
   cacheInsertions(tree.skeleton, tree.insertions);
+  // Regenerating every frame, caching would pay for every leaf each frame, where the mesher computes only
+  // the leaves LOD keeps: leave the cache empty then (writeMesh ignores it).
+  if (settings_.regenerateEveryFrame) {
+    tree.leaves.leaves.clear();
+  } else {
+    cacheLeaves(tree.skeleton, tree.leaves);
+  }
 }
 
 void Forest::setThreadPool(ThreadPool* pool) {
@@ -278,7 +285,7 @@ void Forest::restoreState(const ForestState& state) {
 }
 
 void Forest::appendMesh(const MeshDetail& detail, Mesh& out) const {
-  for (const TreeRuntime& t : trees_) buildMesh(t.skeleton, t.frames, t.scale, detail, out);
+  for (const TreeRuntime& t : trees_) buildMesh(t.skeleton, t.frames, t.scale, detail, t.leaves, out);
 }
 
 bool Forest::selectTree(size_t i, const LodView& view, float factor) {
@@ -341,9 +348,9 @@ void Forest::meshTrees(const LodView& view, const MeshDetail* detail, Mesh& out)
     const TreeRuntime& t = trees_[i];
     if (!t.meshed) return;
     if (detail != nullptr) {
-      writeMesh(t.skeleton, t.frames, t.scale, *detail, t.meshAt, out);
+      writeMesh(t.skeleton, t.frames, t.scale, *detail, t.leaves, t.meshAt, out);
     } else {
-      writeMesh(t.skeleton, t.frames, t.scale, t.lod, t.meshAt, out);
+      writeMesh(t.skeleton, t.frames, t.scale, t.lod, t.leaves, t.meshAt, out);
     }
   });
 }

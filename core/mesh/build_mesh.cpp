@@ -1,13 +1,16 @@
 // Generalized cylinders (Bloomenthal 1985 style sweeps) along each branch's centreline arc, with a
 // tapered radius and a tip cap; leaves as single quads oriented by phyllotaxis and droop.
 // Throughput (docs/performance.md): ring tables once per radial count, the centreline's per-branch terms
-// hoisted, every branch and leaf run sized once and written through a pointer; the arithmetic is
-// unchanged operation for operation, so the mesh is bit-identical to the straightforward form.
+// hoisted, every branch and leaf run sized once and written through a pointer. Bark arithmetic is
+// unchanged operation for operation from the straightforward form. Leaves split into a pose-independent
+// part in the branch frame (LeafLocal, cacheable per skeleton) rotated into the world each frame, which
+// rounds differently from rotating the frame first (a few ulps), but cached and uncached agree bit for bit.
 #include "mesh/build_mesh.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "lod/leaf_thinning.h"
 #include "math/noise.h"
@@ -44,7 +47,8 @@ const RingTables& ringTables() {
 
 /// centerlinePoint and centerlineRotation of one branch with the per-branch terms hoisted (the bend
 /// azimuth's sine and cosine and rotations, the noise offsets) and the arc's sine and cosine shared by
-/// point and rotation: the same operations on the same values as skeleton/centerline.cpp, so the same bits.
+/// point and rotation: the same operations on the same values as skeleton/centerline.cpp, so the same
+/// values (at s = 0 a zero may differ in sign, the wobble's noise being skipped there).
 struct Centerline {
   const Branch& b;
   float ca, sa;
@@ -62,16 +66,18 @@ struct Centerline {
         phaseX(branch.noisePhase),
         phaseY(branch.noisePhase + 41.7f) {
     if (b.curvature != 0.0f) {
-      bendIn = rotationZ(b.bendAzimuth);
-      bendOut = rotationZ(-b.bendAzimuth);
+      // rotationZ(±az) from the cosine and sine above (cos is even and sin odd, also in libm), so each
+      // branch costs one sine and cosine instead of three.
+      bendIn = glm::mat3(ca, sa, 0, -sa, ca, 0, 0, 0, 1);
+      bendOut = glm::mat3(ca, -sa, 0, sa, ca, 0, 0, 0, 1);
     }
   }
 
-  /// Point and rotation at arc length s.
-  void at(float s, glm::vec3& point, glm::mat3& rotation) const {
+  /// Point at arc length s, and the cosine and sine of the arc's angle k s there.
+  void arc(float s, glm::vec3& point, float& cks, float& sks) const {
     const float k = b.curvature;
     const float ks = k * s;
-    float cks = 1.0f, sks = 0.0f;
+    cks = 1.0f, sks = 0.0f;
     if (k != 0.0f) {
       cks = std::cos(ks);
       sks = std::sin(ks);
@@ -85,13 +91,19 @@ struct Centerline {
       side = (1.0f - cks) / k;
     }
     point = glm::vec3(side * ca, side * sa, along);
-    if (b.wobble > 0.0f) {
+    if (b.wobble > 0.0f && s > 0.0f) {  // the wobble is zero at the base: skip its noise there
       const float u = s / b.length;
       const float w = b.wobble * u;
       point.x += w * noise1(phaseX + 2.3f * u);
       point.y += w * noise1(phaseY + 2.3f * u);
     }
-    if (k == 0.0f) {
+  }
+
+  /// Point and rotation at arc length s.
+  void at(float s, glm::vec3& point, glm::mat3& rotation) const {
+    float cks, sks;
+    arc(s, point, cks, sks);
+    if (b.curvature == 0.0f) {
       rotation = glm::mat3(1.0f);
     } else {
       rotation = bendIn * glm::mat3(cks, 0, -sks, 0, 1, 0, sks, 0, cks) * bendOut;
@@ -99,7 +111,44 @@ struct Centerline {
   }
 };
 
-// One ring of a sweep: a flat loop over k, field by field, that the compiler vectorizes across k.
+/// A branch's centreline in the world, for its sweep: ring centres and axes. The arc's frame at s is
+/// the branch frame turned by k s about the bend plane's normal n = Rz(az) y, which fixes n and turns
+/// the bend direction d = Rz(az) x and the axis z within their plane. With those three in world space
+/// (once per branch), a ring's axes are a few scaled sums instead of three 3x3 matrix products.
+struct Sweep {
+  const Centerline& line;
+  const BranchFrame& f;
+  float scale;
+  glm::vec3 d, n;  // world bend direction and bend-plane normal
+
+  Sweep(const Centerline& centerline, const BranchFrame& frame, float s)
+      : line(centerline),
+        f(frame),
+        scale(s),
+        d(line.ca * frame.rotation[0] + line.sa * frame.rotation[1]),
+        n(line.ca * frame.rotation[1] - line.sa * frame.rotation[0]) {}
+
+  /// Centre, ring axes (the arc frame's x and y) and tangent at arc length s.
+  void at(float s, glm::vec3& center, glm::vec3& e0, glm::vec3& e1, glm::vec3& tangent) const {
+    glm::vec3 point;
+    float cks, sks;
+    line.arc(s, point, cks, sks);
+    center = f.origin + scale * (f.rotation * point);
+    if (line.b.curvature == 0.0f) {
+      e0 = f.rotation[0], e1 = f.rotation[1], tangent = f.rotation[2];
+      return;
+    }
+    const glm::vec3& z = f.rotation[2];
+    const glm::vec3 ds = cks * d - sks * z;  // where the bend direction has turned to
+    e0 = line.ca * ds - line.sa * n;         // x = ca d - sa n, turned
+    e1 = line.sa * ds + line.ca * n;         // y = sa d + ca n, turned
+    tangent = cks * z + sks * d;
+  }
+};
+
+// One ring of a sweep. Each vertex is assembled whole and stored as one struct, which the compiler
+// writes with a few wide stores; written field by field (vectorized across k) it took nine scalar
+// stores per vertex, and the store port, not the arithmetic, limited the mesher.
 void writeRing(MeshVertex* __restrict ring, const float* __restrict cosA, const float* __restrict sinA,
                const float* __restrict uA, int count, glm::vec3 center, glm::vec3 e0, glm::vec3 e1, float r,
                float vCoord, uint32_t color) {
@@ -107,18 +156,9 @@ void writeRing(MeshVertex* __restrict ring, const float* __restrict cosA, const 
     const float nx = e0.x * cosA[k] + e1.x * sinA[k];
     const float ny = e0.y * cosA[k] + e1.y * sinA[k];
     const float nz = e0.z * cosA[k] + e1.z * sinA[k];
-    MeshVertex& o = ring[k];
-    o.position.x = center.x + r * nx;
-    o.position.y = center.y + r * ny;
-    o.position.z = center.z + r * nz;
-    o.normal.x = nx;
-    o.normal.y = ny;
-    o.normal.z = nz;
-    o.uv.x = uA[k];
-    o.uv.y = vCoord;
+    ring[k] = MeshVertex{glm::vec3(center.x + r * nx, center.y + r * ny, center.z + r * nz), glm::vec3(nx, ny, nz),
+                         glm::vec2(uA[k], vCoord), color};
   }
-  // The integer field in its own loop: mixed with the floats it stops GCC 12 vectorizing the one above.
-  for (int k = 0; k < count; ++k) ring[k].color = color;
 }
 
 /// Vertices and indices writeBranch writes for these segment counts.
@@ -136,19 +176,18 @@ void writeBranch(const Branch& b, const BranchFrame& f, float scale, int radial,
   const float* sinA = tables.sinA[radial];
   const float* uA = tables.uA[radial];
   const Centerline line(b);
+  const Sweep sweep(line, f, scale);
   const auto stride = static_cast<uint32_t>(radial + 1);
   const size_t vertexCount = branchVertexCount(radial, rings);
-  glm::vec3 point;
-  glm::mat3 bend;
+  glm::vec3 center(0.0f), e0(0.0f), e1(0.0f), tangent(0.0f);
+  float s = 0;
   for (int j = 0; j <= rings; ++j) {
-    const float s = b.length * static_cast<float>(j) / static_cast<float>(rings);
-    line.at(s, point, bend);
-    const glm::vec3 center = f.origin + scale * (f.rotation * point);
-    const glm::mat3 frame = f.rotation * bend;
+    s = b.length * static_cast<float>(j) / static_cast<float>(rings);
+    sweep.at(s, center, e0, e1, tangent);
     const float r = 0.5f * scale * (b.baseDiameter + (b.tipDiameter - b.baseDiameter) * (s / b.length));
     const float vCoord = s * vScale;
     MeshVertex* ring = v + static_cast<size_t>(j) * stride;
-    writeRing(ring, cosA, sinA, uA, radial + 1, center, frame[0], frame[1], r, vCoord, color);
+    writeRing(ring, cosA, sinA, uA, radial + 1, center, e0, e1, r, vCoord, color);
   }
   for (int j = 0; j < rings; ++j) {
     const uint32_t row = base + static_cast<uint32_t>(j) * stride;
@@ -160,13 +199,12 @@ void writeBranch(const Branch& b, const BranchFrame& f, float scale, int radial,
     }
     idx += 6 * radial;
   }
-  // Tip cap: a fan to one point so twigs do not look hollow.
-  line.at(b.length, point, bend);
-  const glm::mat3 tipFrame = f.rotation * bend;
-  const glm::vec3 tipAxis = tipFrame[2];
-  const glm::vec3 tip = f.origin + scale * (f.rotation * point) + (0.5f * scale * b.tipDiameter) * tipAxis;
+  // Tip cap: a fan to one point so twigs do not look hollow. The last ring is almost always at exactly
+  // s = length already, and then its centre and tangent are the tip's (the noise is not free).
+  if (s != b.length) sweep.at(b.length, center, e0, e1, tangent);
+  const glm::vec3 tip = center + (0.5f * scale * b.tipDiameter) * tangent;
   const auto tipIndex = static_cast<uint32_t>(base + vertexCount - 1);
-  v[vertexCount - 1] = MeshVertex{tip, tipAxis, glm::vec2(0.5f, b.length * vScale), color};
+  v[vertexCount - 1] = MeshVertex{tip, tangent, glm::vec2(0.5f, b.length * vScale), color};
   const uint32_t last = base + static_cast<uint32_t>(rings) * stride;
   for (int k = 0; k < radial; ++k) {
     uint32_t* q = idx + 3 * k;
@@ -174,33 +212,67 @@ void writeBranch(const Branch& b, const BranchFrame& f, float scale, int radial,
   }
 }
 
-// Writes one leaf quad at `v` (4 vertices) and `idx` (6 indices), first vertex numbered `base`.
-// `droop` is (cos, sin) of the tree's leaf droop, computed once per tree.
-void writeLeaf(const Leaf& leaf, const Centerline& line, const BranchFrame& f, float scale, glm::vec2 droop,
-               float grow, uint32_t base, MeshVertex* __restrict v, uint32_t* __restrict idx) {
+/// The pose-independent terms of `leaf` on the branch whose centreline is `line`; `droop` is (cos, sin)
+/// of the tree's leaf droop. Everything here is in the branch frame, so the per-frame rotation can be
+/// applied afterwards: R (cos(droop) d + 1e-6 r) = cos(droop) (R d) + 1e-6 (R r).
+LeafLocal leafLocal(const Centerline& line, const Leaf& leaf, glm::vec2 droop) {
   glm::vec3 point;
   glm::mat3 bend;
   line.at(leaf.along, point, bend);
-  const glm::vec3 p = f.origin + scale * (f.rotation * point);
-  const glm::mat3 frame = f.rotation * bend;
-  const glm::vec3 t = frame[2];
-  const glm::vec3 radial = frame[0] * std::cos(leaf.azimuth) + frame[1] * std::sin(leaf.azimuth);
-  glm::vec3 dir = std::cos(leaf.pitch) * t + std::sin(leaf.pitch) * radial;
-  dir = glm::normalize(droop.x * dir + droop.y * glm::vec3(0.0f, 0.0f, -1.0f) + 1e-6f * radial);
-  glm::vec3 side = glm::cross(dir, t);
-  const float sideLen = glm::length(side);
-  side = sideLen > 1e-4f ? side / sideLen : frame[0];
-  glm::vec3 normal = glm::normalize(glm::cross(side, dir));
+  const glm::vec3 t = bend[2];
+  const glm::vec3 radial = bend[0] * std::cos(leaf.azimuth) + bend[1] * std::sin(leaf.azimuth);
+  const glm::vec3 dir = std::cos(leaf.pitch) * t + std::sin(leaf.pitch) * radial;
+  // The tiny radial term keeps the side defined when the droop turns the leaf onto the tangent.
+  return LeafLocal{point, t, droop.x * dir + 1e-6f * radial, bend[0], leaf.size, 0.5f * leaf.width, leaf.color};
+}
+
+// Writes one leaf quad at `v` (4 vertices) and `idx` (6 indices), first vertex numbered `base`.
+// `droopSin` is sin of the tree's leaf droop: how far the leaf direction is pulled towards world -z.
+void writeLeaf(const LeafLocal& local, const BranchFrame& f, float scale, float droopSin, float grow, uint32_t base,
+               MeshVertex* __restrict v, uint32_t* __restrict idx) {
+  const glm::mat3& r = f.rotation;
+  const glm::vec3 p = f.origin + scale * (r * local.point);
+  const glm::vec3 t = r * local.tangent;
+  glm::vec3 u = r * local.lean;  // the leaf direction, not yet unit
+  u.z -= droopSin;
+  // side = normalize(cross(dir, t)) with dir = u / |u|: cross(u, t) has the same direction, so both
+  // square roots can run side by side instead of one after the other (a latency chain per leaf).
+  const glm::vec3 c = glm::cross(u, t);
+  const float uu = glm::dot(u, u), cc = glm::dot(c, c);
+  const glm::vec3 dir = u * (1.0f / std::sqrt(uu));
+  // |cross(dir, t)| > 1e-4, squared; else the leaf points along the branch and the frame gives the side.
+  const glm::vec3 side = cc > 1e-8f * uu ? c * (1.0f / std::sqrt(cc)) : r * local.across;
+  // Unit already: side is a unit vector perpendicular to the unit dir (or, in the fallback, within 1e-4 of it).
+  glm::vec3 normal = glm::cross(side, dir);
   if (normal.z < 0.0f) normal = -normal;
-  const float len = scale * leaf.size * grow;
-  const glm::vec3 half = (0.5f * scale * leaf.width * grow) * side;
+  const float len = scale * local.length * grow;
+  const glm::vec3 half = (scale * local.halfWidth * grow) * side;
   const glm::vec3 tip = p + len * dir;
-  v[0] = MeshVertex{p - half, normal, glm::vec2(0, 0), leaf.color};
-  v[1] = MeshVertex{p + half, normal, glm::vec2(1, 0), leaf.color};
-  v[2] = MeshVertex{tip + half, normal, glm::vec2(1, 1), leaf.color};
-  v[3] = MeshVertex{tip - half, normal, glm::vec2(0, 1), leaf.color};
+  v[0] = MeshVertex{p - half, normal, glm::vec2(0, 0), local.color};
+  v[1] = MeshVertex{p + half, normal, glm::vec2(1, 0), local.color};
+  v[2] = MeshVertex{tip + half, normal, glm::vec2(1, 1), local.color};
+  v[3] = MeshVertex{tip - half, normal, glm::vec2(0, 1), local.color};
   idx[0] = base, idx[1] = base + 1, idx[2] = base + 2, idx[3] = base, idx[4] = base + 2, idx[5] = base + 3;
 }
+
+/// The LeafLocal of the leaves of one branch: read from a cache, or computed on the spot with the
+/// function cacheLeaves uses (so both give the same bits).
+class BranchLeaves {
+ public:
+  BranchLeaves(const Skeleton& s, const Branch& b, const LeafCache* cache, glm::vec2 droop)
+      : s_(s), cache_(cache), droop_(droop) {
+    if (cache == nullptr) line_.emplace(b);  // the centreline's per-branch terms, only when needed
+  }
+  [[nodiscard]] LeafLocal operator[](size_t j) const {
+    return cache_ != nullptr ? cache_->leaves[j] : leafLocal(*line_, s_.leaves[j], droop_);
+  }
+
+ private:
+  const Skeleton& s_;
+  const LeafCache* cache_;
+  glm::vec2 droop_;
+  std::optional<Centerline> line_;
+};
 
 /// Where the next branch or leaf of one part goes: pointers into the pre-sized buffers and the index of
 /// the vertex at `v`.
@@ -277,8 +349,11 @@ MeshCounts meshCounts(const Skeleton& s, const MeshDetail& detail) {
   return c;
 }
 
-void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, std::span<const BranchLod> lod,
-               const MeshCounts& at, Mesh& out) {
+namespace {
+
+void writeLodMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, std::span<const BranchLod> lod,
+                  const LeafCache* cache, const MeshCounts& at, Mesh& out) {
+  if (cache != nullptr && cache->leaves.size() != s.leaves.size()) cache = nullptr;  // not this skeleton's
   const glm::vec2 droop(std::cos(s.leafDroop), std::sin(s.leafDroop));
   Cursor bark = cursorAt(out.bark, at.barkVertices, at.barkIndices);
   Cursor leaves = cursorAt(out.leaves, at.leafVertices, at.leafIndices);
@@ -299,18 +374,19 @@ void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float sca
     const LeafOrder order(b.leafCount, i);
     const float t = leafThreshold(l.leafDensity);
     const float grow = crownFade * leafGrow(l.leafDensity);
-    const Centerline line(b);
+    const BranchLeaves local(s, b, cache, droop);
     for (uint32_t m = 0; m < kept; ++m) {
       const float w = std::max(leafWeight(t, order.key(m)), 0.0f);
-      writeLeaf(s.leaves[b.firstLeaf + order.leaf(m)], line, frames[i], scale, droop, grow * w, leaves.base, leaves.v,
+      writeLeaf(local[b.firstLeaf + order.leaf(m)], frames[i], scale, droop.y, grow * w, leaves.base, leaves.v,
                 leaves.idx);
       leaves.v += 4, leaves.idx += 6, leaves.base += 4;
     }
   }
 }
 
-void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const MeshDetail& detail,
-               const MeshCounts& at, Mesh& out) {
+void writeDetailMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const MeshDetail& detail,
+                     const LeafCache* cache, const MeshCounts& at, Mesh& out) {
+  if (cache != nullptr && cache->leaves.size() != s.leaves.size()) cache = nullptr;  // not this skeleton's
   const int maxRadial = std::clamp(detail.radialSegments, 3, 32);
   const int rings = std::clamp(detail.lengthSegments, 1, 16);
   const float trunkD = s.branches.empty() ? 1.0f : s.branches[0].baseDiameter;
@@ -328,27 +404,73 @@ void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float sca
     // Leaves are grouped by branch: one hoisted centreline per run. Low-discrepancy thinning: the kept
     // set only grows as density rises, so leaves never swap.
     const BranchIndex bi = s.leaves[j].branch;
-    const Centerline line(s.branches[bi]);
+    const BranchLeaves local(s, s.branches[bi], cache, droop);
     for (; j < s.leaves.size() && s.leaves[j].branch == bi; ++j) {
       if (leafKey(j) >= density) continue;
-      writeLeaf(s.leaves[j], line, frames[bi], scale, droop, grow, leaves.base, leaves.v, leaves.idx);
+      writeLeaf(local[j], frames[bi], scale, droop.y, grow, leaves.base, leaves.v, leaves.idx);
       leaves.v += 4, leaves.idx += 6, leaves.base += 4;
     }
   }
+}
+
+}  // namespace
+
+void cacheLeaves(const Skeleton& s, LeafCache& out) {
+  out.leaves.resize(s.leaves.size());
+  const glm::vec2 droop(std::cos(s.leafDroop), std::sin(s.leafDroop));
+  for (const Branch& b : s.branches) {
+    if (b.leafCount == 0) continue;
+    const Centerline line(b);
+    for (uint32_t j = b.firstLeaf; j < b.firstLeaf + b.leafCount; ++j) out.leaves[j] = leafLocal(line, s.leaves[j], droop);
+  }
+}
+
+void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, std::span<const BranchLod> lod,
+               const MeshCounts& at, Mesh& out) {
+  writeLodMesh(s, frames, scale, lod, nullptr, at, out);
+}
+
+void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const MeshDetail& detail,
+               const MeshCounts& at, Mesh& out) {
+  writeDetailMesh(s, frames, scale, detail, nullptr, at, out);
+}
+
+void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, std::span<const BranchLod> lod,
+               const LeafCache& leaves, const MeshCounts& at, Mesh& out) {
+  writeLodMesh(s, frames, scale, lod, &leaves, at, out);
+}
+
+void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const MeshDetail& detail,
+               const LeafCache& leaves, const MeshCounts& at, Mesh& out) {
+  writeDetailMesh(s, frames, scale, detail, &leaves, at, out);
 }
 
 void buildMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, std::span<const BranchLod> lod,
                Mesh& out) {
   const MeshCounts at = countsOf(out);
   resizeFor(out, at, meshCounts(s, lod));
-  writeMesh(s, frames, scale, lod, at, out);
+  writeLodMesh(s, frames, scale, lod, nullptr, at, out);
 }
 
 void buildMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const MeshDetail& detail,
                Mesh& out) {
   const MeshCounts at = countsOf(out);
   resizeFor(out, at, meshCounts(s, detail));
-  writeMesh(s, frames, scale, detail, at, out);
+  writeDetailMesh(s, frames, scale, detail, nullptr, at, out);
+}
+
+void buildMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, std::span<const BranchLod> lod,
+               const LeafCache& leaves, Mesh& out) {
+  const MeshCounts at = countsOf(out);
+  resizeFor(out, at, meshCounts(s, lod));
+  writeLodMesh(s, frames, scale, lod, &leaves, at, out);
+}
+
+void buildMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const MeshDetail& detail,
+               const LeafCache& leaves, Mesh& out) {
+  const MeshCounts at = countsOf(out);
+  resizeFor(out, at, meshCounts(s, detail));
+  writeDetailMesh(s, frames, scale, detail, &leaves, at, out);
 }
 
 }  // namespace seedwood::core

@@ -361,7 +361,9 @@ TEST(Lod, FoliageOutlivesItsTwigsWithItsAreaKept) {
     Mesh m;
     buildMesh(s, frames, 1.0f, lod, m);
     EXPECT_LT(m.leaves.vertices.size(), full.leaves.vertices.size()) << "thinned at " << distance;
-    if (distance >= 120.0f) EXPECT_LT(m.leaves.vertices.size() * 4, full.leaves.vertices.size()) << distance;
+    if (distance >= 120.0f) {
+      EXPECT_LT(m.leaves.vertices.size() * 4, full.leaves.vertices.size()) << distance;
+    }
     // The leaves of dropped twigs stay, grown: the foliage area holds within 15 %.
     EXPECT_NEAR(leafArea(m) / fullArea, 1.0, 0.15) << distance << " m, " << dropped << " of " << leafBearing
                                                      << " leaf-bearing twigs dropped";
