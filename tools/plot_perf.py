@@ -21,15 +21,19 @@ def main():
     with open(args.bench) as f:
         b = json.load(f)
     p = b["plot"]
-    trees, lod, nolod = p["trees"], p["withLodMs"], p["withoutLodMs"]
+    trees, lod, cull, nolod = p["trees"], p["withLodMs"], p["cullingOnlyMs"], p["withoutLodMs"]
 
     fig, ax = plt.subplots(figsize=(7, 4.5), dpi=110)
-    ax.plot(trees, nolod, "o-", color="#b5523b", label="without LOD (full detail, every depth animated)")
-    ax.plot(trees, lod, "o-", color="#2f6f4f", label=f"with LOD (budget {b['budget']:,} triangles)")
-    for x, y in zip(trees, nolod):
-        ax.annotate(f"{y:.0f} ms", (x, y), textcoords="offset points", xytext=(6, -4), fontsize=8)
-    for x, y in zip(trees, lod):
-        ax.annotate(f"{y:.1f} ms", (x, y), textcoords="offset points", xytext=(6, -4), fontsize=8)
+    series = [
+        (nolod, "#b5523b", "without LOD (every tree at full detail, every depth animated)", "{:.0f} ms"),
+        (cull, "#c9a227", "culling only (visible trees at full detail)", "{:.0f} ms"),
+        (lod, "#2f6f4f", f"with LOD (budget {b['budget']:,} triangles)", "{:.1f} ms"),
+    ]
+    for ys, color, label, fmt in series:
+        xs = trees[: len(ys)]  # without LOD stops where its mesh would not fit in memory
+        ax.plot(xs, ys, "o-", color=color, label=label)
+        for x, y in zip(xs, ys):
+            ax.annotate(fmt.format(y), (x, y), textcoords="offset points", xytext=(6, -4), fontsize=8)
     ax.set_xscale("log", base=2)
     ax.set_yscale("log")
     ax.set_xticks(trees)

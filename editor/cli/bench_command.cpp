@@ -148,6 +148,7 @@ core::ForestDesc tileForest(const core::ForestDesc& base, int side) {
 
 struct WalkOptions {
   bool lod = true;               // geometric LOD + budget + animation LOD; false: full detail, all depths mobile
+  bool cull = true;              // frustum culling; false: every tree animated and meshed (the paper's no LOD)
   bool regenerate = false;       // ForestSettings::regenerateEveryFrame
   size_t budget = 200000;        // triangles
   bool hash = false;             // hash poses and meshes of every frame (identity check)
@@ -213,7 +214,11 @@ WalkResult runWalk(const core::ForestDesc& desc, const Walk& walk, const WalkOpt
     const core::LodView view = core::makeLodView(cam, kViewWidth, kViewHeight);
     mesh.clear();
     const auto t0 = Clock::now();
-    forest.update(time, kFrameStep, view);
+    if (opt.cull) {
+      forest.update(time, kFrameStep, view);
+    } else {
+      forest.update(time, kFrameStep, cam);
+    }
     const double updateMs = msSince(t0);
     // The budget in its same-frame form: G corrected on this frame's exact count before meshing.
     const auto t1 = Clock::now();
@@ -222,8 +227,10 @@ WalkResult runWalk(const core::ForestDesc& desc, const Walk& walk, const WalkOpt
     const auto t2 = Clock::now();
     if (opt.lod) {
       forest.appendChosenMesh(view, mesh);
-    } else {
+    } else if (opt.cull) {
       forest.appendMesh(view, core::MeshDetail{}, mesh);
+    } else {
+      forest.appendMesh(core::MeshDetail{}, mesh);
     }
     const double meshMs = msSince(t2);
     r.updateMs.push_back(updateMs);
@@ -503,8 +510,10 @@ int runBenchCommand(int argc, char** argv) {
 
   WalkOptions lod;
   lod.budget = budget;
-  WalkOptions noLod = lod;
-  noLod.lod = false;
+  WalkOptions cullOnly = lod;  // no geometric or animation LOD, frustum culling kept
+  cullOnly.lod = false;
+  WalkOptions noLod = cullOnly;  // the paper's "without LOD": every tree, full detail, every depth animated
+  noLod.cull = false;
   WalkOptions regen = lod;
   regen.regenerate = true;
   WalkOptions hashed = lod;
@@ -514,6 +523,8 @@ int runBenchCommand(int argc, char** argv) {
   const WalkResult withLod = runWalk(base, walk, lod, &pool);
   say("256-tree walk without LOD");
   const WalkResult withoutLod = runWalk(base, coarseWalk, noLod, &pool);
+  say("256-tree walk with culling only");
+  const WalkResult cullingOnly = runWalk(base, coarseWalk, cullOnly, &pool);
   say("256-tree walk regenerating skeletons every frame");
   const WalkResult regenerated = runWalk(base, walk, regen, &pool);
   say("256-tree walk on 1 thread, and hashed on 1 and N threads");
@@ -526,20 +537,28 @@ int runBenchCommand(int argc, char** argv) {
   const PhysicsCost physics = physicsCost(base);
 
   Json scaling = Json::array();
-  std::vector<double> lodMs{median(withLod.frameMs)}, noLodMs{median(withoutLod.frameMs)};
+  std::vector<double> lodMs{median(withLod.frameMs)}, cullMs{median(cullingOnly.frameMs)},
+      noLodMs{median(withoutLod.frameMs)};
   std::vector<size_t> counts{base.trees.size()};
   for (int side : {2, 4}) {
     const core::ForestDesc tiled = tileForest(base, side);
     say(side == 2 ? "1,024-tree walks" : "4,096-tree walks");
     const WalkResult a = runWalk(tiled, walk, lod, &pool);
-    const WalkResult b = runWalk(tiled, coarseWalk, noLod, &pool);
+    const WalkResult b = runWalk(tiled, coarseWalk, cullOnly, &pool);
     counts.push_back(tiled.trees.size());
     lodMs.push_back(median(a.frameMs));
-    noLodMs.push_back(median(b.frameMs));
+    cullMs.push_back(median(b.frameMs));
     Json row;
     row["trees"] = tiled.trees.size();
     row["withLod"] = walkSummary(a);
-    row["withoutLod"] = walkSummary(b);
+    row["cullingOnly"] = walkSummary(b);
+    // Every tree at full detail holds 12 M triangles per 256 trees: run to 1,024 trees (2.5 GB of mesh),
+    // not 4,096 (10 GB).
+    if (side == 2) {
+      const WalkResult c = runWalk(tiled, coarseWalk, noLod, &pool);
+      noLodMs.push_back(median(c.frameMs));
+      row["withoutLod"] = walkSummary(c);
+    }
     row["lodFrameCostRatioTo256"] = median(a.frameMs) / median(withLod.frameMs);
     row["budget"] = budgetSummary(a, budget);
     scaling.push_back(row);
@@ -556,12 +575,15 @@ int runBenchCommand(int argc, char** argv) {
   j["withLod"] = walkSummary(withLod);
   j["withLod"]["budget"] = budgetSummary(withLod, budget);
   j["withoutLod"] = walkSummary(withoutLod);
+  j["cullingOnly"] = walkSummary(cullingOnly);
   j["lodSpeedup"] = median(withoutLod.frameMs) / median(withLod.frameMs);
+  j["lodSpeedupOverCullingOnly"] = median(cullingOnly.frameMs) / median(withLod.frameMs);
   j["regenerateEveryFrame"] = walkSummary(regenerated);
   j["regenerateCostRatio"] = median(regenerated.frameMs) / median(withLod.frameMs);
   j["memcpyBytesPerSecond"] = copyBytesPerSecond;
   j["meshToCopyBandwidth"] = median(withLod.bytesPerSecond) / copyBytesPerSecond;
   j["meshToCopyBandwidthWithoutLod"] = median(withoutLod.bytesPerSecond) / copyBytesPerSecond;
+  j["meshToCopyBandwidthCullingOnly"] = median(cullingOnly.bytesPerSecond) / copyBytesPerSecond;
   j["physics"] = {{"branches", physics.branches},
                   {"stepNsPerBranch", physics.stepNsPerBranch},
                   {"stepMsFor10000Branches", physics.stepNsPerBranch * 1e-2},
@@ -572,7 +594,7 @@ int runBenchCommand(int argc, char** argv) {
                         {"nThreadFrameMs", median(withLod.frameMs)},
                         {"speedup", median(oneThread.frameMs) / median(withLod.frameMs)},
                         {"identicalOutput", hashOne.hash == hashN.hash}};
-  j["plot"] = {{"trees", counts}, {"withLodMs", lodMs}, {"withoutLodMs", noLodMs}};
+  j["plot"] = {{"trees", counts}, {"withLodMs", lodMs}, {"cullingOnlyMs", cullMs}, {"withoutLodMs", noLodMs}};
 
   if (json) {
     std::printf("%s\n", j.dump(2).c_str());
@@ -580,6 +602,7 @@ int runBenchCommand(int argc, char** argv) {
   }
   const Json& wl = j["withLod"];
   const Json& wo = j["withoutLod"];
+  const Json& wc = j["cullingOnly"];
   std::printf("seedwood bench %s: %d frames, %u threads, budget %zu triangles\n", file.c_str(), frames, n, budget);
   std::printf("256 trees   with LOD: %.2f ms/frame (update %.2f, LOD %.2f, mesh %.2f), %.0f triangles, %.0f vertices\n",
               wl["frameMs"].get<double>(), wl["updateMs"].get<double>(), wl["lodMs"].get<double>(), wl["meshMs"].get<double>(),
@@ -587,7 +610,11 @@ int runBenchCommand(int argc, char** argv) {
   std::printf("         without LOD: %.2f ms/frame (update %.2f, mesh %.2f), %.0f triangles, %.0f vertices\n",
               wo["frameMs"].get<double>(), wo["updateMs"].get<double>(), wo["meshMs"].get<double>(),
               wo["triangles"].get<double>(), wo["vertices"].get<double>());
-  std::printf("         LOD speed-up: %.1fx\n", j["lodSpeedup"].get<double>());
+  std::printf("       culling only: %.2f ms/frame (update %.2f, mesh %.2f), %.0f triangles, %.0f vertices\n",
+              wc["frameMs"].get<double>(), wc["updateMs"].get<double>(), wc["meshMs"].get<double>(),
+              wc["triangles"].get<double>(), wc["vertices"].get<double>());
+  std::printf("         LOD speed-up: %.1fx over no LOD, %.1fx over culling only\n", j["lodSpeedup"].get<double>(),
+              j["lodSpeedupOverCullingOnly"].get<double>());
   std::printf("         budget: within 10%% from frame %d, worst deviation after frame 5: %.1f%%\n",
               wl["budget"]["withinTenPercentFromFrame"].get<int>(),
               100.0 * wl["budget"]["maxDeviationAfterFrame5"].get<double>());
@@ -606,10 +633,12 @@ int runBenchCommand(int argc, char** argv) {
               "10,000); %.1f ns with the whole forest update\n",
               physics.stepNsPerBranch, physics.branches, physics.stepNsPerBranch * 1e-2, physics.forestNsPerBranch);
   for (const Json& row : scaling) {
-    std::printf("%zu trees with LOD: %.2f ms/frame (%.2fx the 256-tree cost), %.0f triangles; without LOD %.2f ms\n",
+    std::printf("%zu trees with LOD: %.2f ms/frame (%.2fx the 256-tree cost), %.0f triangles; culling only %.2f ms",
                 row["trees"].get<size_t>(), row["withLod"]["frameMs"].get<double>(),
                 row["lodFrameCostRatioTo256"].get<double>(), row["withLod"]["triangles"].get<double>(),
-                row["withoutLod"]["frameMs"].get<double>());
+                row["cullingOnly"]["frameMs"].get<double>());
+    if (row.contains("withoutLod")) std::printf("; without LOD %.2f ms", row["withoutLod"]["frameMs"].get<double>());
+    std::printf("\n");
   }
   std::printf("threads: 1 -> %u: %.2f -> %.2f ms/frame, speed-up %.2fx, identical output: %s\n", n,
               j["threadSpeedup"]["oneThreadFrameMs"].get<double>(), j["threadSpeedup"]["nThreadFrameMs"].get<double>(),
