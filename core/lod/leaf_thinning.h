@@ -63,7 +63,10 @@ struct LeafOrder {
       : count(leafCount), offset(offsetOf(leafCount, branch)), stride(strideOf(leafCount)) {}
 
   /// Key of rank m.
-  [[nodiscard]] float key(uint32_t m) const { return offset + static_cast<float>(m) / static_cast<float>(count); }
+  [[nodiscard]] float key(uint32_t m) const { return keyOf(offset, count, m); }
+  [[nodiscard]] static float keyOf(float offset, uint32_t count, uint32_t m) {
+    return offset + static_cast<float>(m) / static_cast<float>(count);
+  }
   /// Local index (from Branch::firstLeaf) of the leaf of rank m.
   [[nodiscard]] uint32_t leaf(uint32_t m) const {
     return static_cast<uint32_t>(static_cast<uint64_t>(m) * stride % count);
@@ -74,11 +77,12 @@ struct LeafOrder {
     if (!(x > 0.0f)) return 0;
     return std::min(count, static_cast<uint32_t>(std::ceil(x)));
   }
-
- private:
-  static float offsetOf(uint32_t count, size_t branch) {
+  /// The golden offset of a branch's keys (without the stride's search, for callers that need keys only).
+  [[nodiscard]] static float offsetOf(uint32_t count, size_t branch) {
     return count == 0 ? 0.0f : leafKey(branch) / static_cast<float>(count);
   }
+
+ private:
   static uint32_t strideOf(uint32_t count) {
     const auto gcd = [](uint32_t a, uint32_t b) {
       while (b != 0) a = std::exchange(b, a % b);

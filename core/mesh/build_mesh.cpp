@@ -215,7 +215,7 @@ void writeBranch(const Branch& b, const BranchFrame& f, float scale, int radial,
 /// The pose-independent terms of `leaf` on the branch whose centreline is `line`; `droop` is (cos, sin)
 /// of the tree's leaf droop. Everything here is in the branch frame, so the per-frame rotation can be
 /// applied afterwards: R (cos(droop) d + 1e-6 r) = cos(droop) (R d) + 1e-6 (R r).
-LeafLocal leafLocal(const Centerline& line, const Leaf& leaf, glm::vec2 droop) {
+LeafLocal leafLocal(const Centerline& line, const Leaf& leaf, size_t index, glm::vec2 droop) {
   glm::vec3 point;
   glm::mat3 bend;
   line.at(leaf.along, point, bend);
@@ -223,7 +223,8 @@ LeafLocal leafLocal(const Centerline& line, const Leaf& leaf, glm::vec2 droop) {
   const glm::vec3 radial = bend[0] * std::cos(leaf.azimuth) + bend[1] * std::sin(leaf.azimuth);
   const glm::vec3 dir = std::cos(leaf.pitch) * t + std::sin(leaf.pitch) * radial;
   // The tiny radial term keeps the side defined when the droop turns the leaf onto the tangent.
-  return LeafLocal{point, t, droop.x * dir + 1e-6f * radial, bend[0], leaf.size, 0.5f * leaf.width, leaf.color};
+  return LeafLocal{point, t, droop.x * dir + 1e-6f * radial, bend[0], leaf.size, 0.5f * leaf.width, leaf.color,
+                   leafKey(index)};
 }
 
 // Writes one leaf quad at `v` (4 vertices) and `idx` (6 indices), first vertex numbered `base`.
@@ -255,23 +256,31 @@ void writeLeaf(const LeafLocal& local, const BranchFrame& f, float scale, float 
   idx[0] = base, idx[1] = base + 1, idx[2] = base + 2, idx[3] = base, idx[4] = base + 2, idx[5] = base + 3;
 }
 
-/// The LeafLocal of the leaves of one branch: read from a cache, or computed on the spot with the
-/// function cacheLeaves uses (so both give the same bits).
+/// The LeafLocal of the leaves of one branch by thinning rank (LeafOrder): read from a cache, or computed
+/// on the spot with the function cacheLeaves uses (so both give the same bits).
 class BranchLeaves {
  public:
-  BranchLeaves(const Skeleton& s, const Branch& b, const LeafCache* cache, glm::vec2 droop)
-      : s_(s), cache_(cache), droop_(droop) {
-    if (cache == nullptr) line_.emplace(b);  // the centreline's per-branch terms, only when needed
+  BranchLeaves(const Skeleton& s, size_t branch, const LeafCache* cache, glm::vec2 droop)
+      : s_(s), first_(s.branches[branch].firstLeaf), cache_(cache), droop_(droop) {
+    if (cache == nullptr) {  // the centreline's per-branch terms and the order, only when needed
+      line_.emplace(s.branches[branch]);
+      order_.emplace(s.branches[branch].leafCount, branch);
+    }
   }
-  [[nodiscard]] LeafLocal operator[](size_t j) const {
-    return cache_ != nullptr ? cache_->leaves[j] : leafLocal(*line_, s_.leaves[j], droop_);
+  /// The leaf of rank m.
+  [[nodiscard]] LeafLocal operator[](uint32_t m) const {
+    if (cache_ != nullptr) return cache_->leaves[first_ + m];
+    const size_t j = first_ + order_->leaf(m);
+    return leafLocal(*line_, s_.leaves[j], j, droop_);
   }
 
  private:
   const Skeleton& s_;
+  uint32_t first_;
   const LeafCache* cache_;
   glm::vec2 droop_;
   std::optional<Centerline> line_;
+  std::optional<LeafOrder> order_;
 };
 
 /// Where the next branch or leaf of one part goes: pointers into the pre-sized buffers and the index of
@@ -371,14 +380,13 @@ void writeLodMesh(const Skeleton& s, std::span<const BranchFrame> frames, float 
     // to), thinned by the branch's density, so a far crown keeps its area after its twigs are dropped.
     const uint32_t kept = lodLeavesDrawn(s, lod, i);
     if (kept == 0) continue;
-    const LeafOrder order(b.leafCount, i);
+    const float offset = LeafOrder::offsetOf(b.leafCount, i);  // keys only: BranchLeaves maps ranks to leaves
     const float t = leafThreshold(l.leafDensity);
     const float grow = crownFade * leafGrow(l.leafDensity);
-    const BranchLeaves local(s, b, cache, droop);
+    const BranchLeaves local(s, i, cache, droop);
     for (uint32_t m = 0; m < kept; ++m) {
-      const float w = std::max(leafWeight(t, order.key(m)), 0.0f);
-      writeLeaf(local[b.firstLeaf + order.leaf(m)], frames[i], scale, droop.y, grow * w, leaves.base, leaves.v,
-                leaves.idx);
+      const float w = std::max(leafWeight(t, LeafOrder::keyOf(offset, b.leafCount, m)), 0.0f);
+      writeLeaf(local[m], frames[i], scale, droop.y, grow * w, leaves.base, leaves.v, leaves.idx);
       leaves.v += 4, leaves.idx += 6, leaves.base += 4;
     }
   }
@@ -400,14 +408,15 @@ void writeDetailMesh(const Skeleton& s, std::span<const BranchFrame> frames, flo
   const float grow = 1.0f / std::sqrt(density);  // keep the total leaf area
   const glm::vec2 droop(std::cos(s.leafDroop), std::sin(s.leafDroop));
   Cursor leaves = cursorAt(out.leaves, at.leafVertices, at.leafIndices);
-  for (size_t j = 0; j < s.leaves.size();) {
-    // Leaves are grouped by branch: one hoisted centreline per run. Low-discrepancy thinning: the kept
-    // set only grows as density rises, so leaves never swap.
-    const BranchIndex bi = s.leaves[j].branch;
-    const BranchLeaves local(s, s.branches[bi], cache, droop);
-    for (; j < s.leaves.size() && s.leaves[j].branch == bi; ++j) {
-      if (leafKey(j) >= density) continue;
-      writeLeaf(local[j], frames[bi], scale, droop.y, grow, leaves.base, leaves.v, leaves.idx);
+  for (size_t i = 0; i < s.branches.size(); ++i) {
+    // Low-discrepancy thinning by leaf index: the kept set only grows as density rises, so leaves never swap.
+    const Branch& b = s.branches[i];
+    if (b.leafCount == 0) continue;
+    const BranchLeaves local(s, i, cache, droop);
+    for (uint32_t m = 0; m < b.leafCount; ++m) {
+      const LeafLocal leaf = local[m];
+      if (leaf.detailKey >= density) continue;
+      writeLeaf(leaf, frames[i], scale, droop.y, grow, leaves.base, leaves.v, leaves.idx);
       leaves.v += 4, leaves.idx += 6, leaves.base += 4;
     }
   }
@@ -418,10 +427,15 @@ void writeDetailMesh(const Skeleton& s, std::span<const BranchFrame> frames, flo
 void cacheLeaves(const Skeleton& s, LeafCache& out) {
   out.leaves.resize(s.leaves.size());
   const glm::vec2 droop(std::cos(s.leafDroop), std::sin(s.leafDroop));
-  for (const Branch& b : s.branches) {
+  for (size_t i = 0; i < s.branches.size(); ++i) {
+    const Branch& b = s.branches[i];
     if (b.leafCount == 0) continue;
     const Centerline line(b);
-    for (uint32_t j = b.firstLeaf; j < b.firstLeaf + b.leafCount; ++j) out.leaves[j] = leafLocal(line, s.leaves[j], droop);
+    const LeafOrder order(b.leafCount, i);
+    for (uint32_t m = 0; m < b.leafCount; ++m) {
+      const size_t j = b.firstLeaf + order.leaf(m);
+      out.leaves[b.firstLeaf + m] = leafLocal(line, s.leaves[j], j, droop);
+    }
   }
 }
 

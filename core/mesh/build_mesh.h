@@ -44,10 +44,13 @@ struct alignas(64) LeafLocal {
   float length;       ///< Leaf::size, m
   float halfWidth;    ///< half Leaf::width, m
   uint32_t color;     ///< Leaf::color
+  float detailKey;    ///< leafKey of the leaf's index: MeshDetail::leafDensity keeps it iff below
 };
 static_assert(sizeof(LeafLocal) == 64);
 
-/// LeafLocal of every leaf of a skeleton, indexed like Skeleton::leaves.
+/// LeafLocal of every leaf of a skeleton, each branch's range (Branch::firstLeaf, leafCount) in the
+/// branch's thinning order (LeafOrder, lod/leaf_thinning.h): the leaves a LOD keeps are the first of their
+/// branch's range, read in one sweep.
 struct LeafCache {
   std::vector<LeafLocal> leaves;
 };

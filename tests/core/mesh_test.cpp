@@ -241,9 +241,19 @@ TEST(Mesh, LeafQuadsMatchTheStraightforwardFormula) {
   Mesh m;
   buildMesh(s, frames, scale, MeshDetail{}, m);
   ASSERT_EQ(m.leaves.vertices.size(), 4 * s.leaves.size());
+  // Each branch's leaves come out in its thinning order (LeafOrder): quad q is leaf slot[q].
+  std::vector<size_t> slot;
+  for (size_t i = 0; i < s.branches.size(); ++i) {
+    const LeafOrder order(s.branches[i].leafCount, i);
+    for (uint32_t m = 0; m < s.branches[i].leafCount; ++m) slot.push_back(s.branches[i].firstLeaf + order.leaf(m));
+  }
+  ASSERT_EQ(slot.size(), s.leaves.size());
+  std::vector<size_t> sorted = slot;
+  std::sort(sorted.begin(), sorted.end());
+  for (size_t j = 0; j < sorted.size(); ++j) ASSERT_EQ(sorted[j], j) << "every leaf has exactly one rank";
   float worstPosition = 0, worstNormal = 0;
-  for (size_t j = 0; j < s.leaves.size(); ++j) {
-    const Leaf& leaf = s.leaves[j];
+  for (size_t q = 0; q < slot.size(); ++q) {
+    const Leaf& leaf = s.leaves[slot[q]];
     const Branch& b = s.branches[leaf.branch];
     const BranchFrame& f = frames[leaf.branch];
     const glm::vec3 p = f.origin + scale * (f.rotation * centerlinePoint(b, leaf.along));
@@ -260,7 +270,7 @@ TEST(Mesh, LeafQuadsMatchTheStraightforwardFormula) {
     const glm::vec3 tip = p + (scale * leaf.size) * dir;
     const glm::vec3 want[4] = {p - half, p + half, tip + half, tip - half};
     for (int k = 0; k < 4; ++k) {
-      const MeshVertex& v = m.leaves.vertices[4 * j + static_cast<size_t>(k)];
+      const MeshVertex& v = m.leaves.vertices[4 * q + static_cast<size_t>(k)];
       worstPosition = std::max(worstPosition, glm::length(v.position - want[k]));
       worstNormal = std::max(worstNormal, glm::length(v.normal - normal));
       ASSERT_NEAR(glm::length(v.normal), 1.0f, 1e-6f);
