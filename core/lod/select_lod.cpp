@@ -55,10 +55,13 @@ void selectLod(const Skeleton& s, std::span<const BranchFrame> frames, float sca
   // Foliage density is computed for every leaf-bearing branch, dropped ones too: foliage outlives its twigs.
   auto pxAt = [&](const Branch& b, const BranchFrame& f) { return pxAtMiddle(b, f, scale, view, pxPerMetre); };
   // Density ∝ (projected leaf size)²: kept leaves grow to about leafFullPx on screen, keeping the area.
+  // The size is the tree's first leaf's (the species' leaf size up to its jitter): reading each branch's
+  // own first leaf was a cache miss per branch, most of this function's time.
+  const float leafSizeOverFull = s.leaves.empty() ? 0.0f : s.leaves.front().size / settings.leafFullPx;
   auto setFoliage = [&](const Branch& b, float pxAtBranch, BranchLod& o) {
     o.leafDensity = 1.0f;
     if (b.leafCount == 0) return;
-    const float rel = pxAtBranch * s.leaves[b.firstLeaf].size / settings.leafFullPx;
+    const float rel = pxAtBranch * leafSizeOverFull;
     o.leafDensity = std::clamp(rel * rel, settings.minLeafDensity, 1.0f);
   };
 

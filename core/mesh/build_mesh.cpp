@@ -368,9 +368,16 @@ void writeLodMesh(const Skeleton& s, std::span<const BranchFrame> frames, float 
   Cursor leaves = cursorAt(out.leaves, at.leafVertices, at.leafIndices);
   // The whole crown fades with the trunk, so a tree about to be dropped does not lose its foliage at once.
   const float crownFade = lod.empty() ? 0.0f : lod[0].scale;
+  // A thinned branch reads the first few lines of its cache range, one range per branch: fetch a few
+  // branches ahead so those reads do not each wait on memory.
+  constexpr size_t kPrefetchAhead = 8;
   for (size_t i = 0; i < s.branches.size(); ++i) {
     const BranchLod& l = lod[i];
     const Branch& b = s.branches[i];
+    if (cache != nullptr && i + kPrefetchAhead < s.branches.size()) {
+      const Branch& ahead = s.branches[i + kPrefetchAhead];
+      if (ahead.leafCount > 0) __builtin_prefetch(&cache->leaves[ahead.firstLeaf]);
+    }
     if (l.scale > 0.0f) {
       const BranchFrame f{l.base, frames[i].rotation};
       putBranch(b, f, scale * l.scale, std::clamp<int>(l.radial, 3, kMaxRadial), std::clamp<int>(l.rings, 1, 16),
