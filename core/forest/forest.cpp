@@ -65,6 +65,7 @@ void Forest::rebuildTree(size_t i) {
 void Forest::buildCaches(TreeRuntime& tree) {
   buildProceduralRest(tree.skeleton, tree.root, tree.scale, settings_.params, tree.rest);
   cacheInsertions(tree.skeleton, tree.insertions);
+  tree.leafReach = maxLeafReach(tree.skeleton);
   // Regenerating every frame, caching would pay for every leaf each frame, where the mesher computes only
   // the leaves LOD keeps: leave the cache empty then (writeMesh ignores it).
   if (settings_.regenerateEveryFrame) {
@@ -104,7 +105,7 @@ void Forest::updateFrames(TreeRuntime& tree) {
   float radius = 0;
   for (const BranchFrame& f : tree.frames) radius = std::max(radius, glm::length(f.origin - tree.bounds.center));
   tree.bounds.radius = radius + reach;
-  tree.cullBounds = treeBounds(tree.skeleton, tree.frames, tree.scale);
+  tree.cullBounds = treeBounds(tree.skeleton, tree.frames, tree.scale, tree.leafReach);
 }
 
 void Forest::update(double time, double dt, const Camera& camera) {

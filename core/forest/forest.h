@@ -169,6 +169,7 @@ class Forest {
     std::vector<BranchFrame> frames;
     InsertionCache insertions;              // where each branch sits on its mother (pose-independent)
     LeafCache leaves;                       // each leaf's place and directions on its branch (pose-independent)
+    float leafReach = 0;                    // maxLeafReach of the skeleton
     BoundingSphere bounds;
     BoundingSphere cullBounds;              // treeBounds of the current frames (leaves and wobble included)
     TreeAnimation animation;

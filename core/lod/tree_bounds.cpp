@@ -9,10 +9,18 @@
 
 namespace seedwood::core {
 
-BoundingSphere treeBounds(const Skeleton& s, std::span<const BranchFrame> frames, float scale) {
-  if (s.branches.empty()) return {};
+float maxLeafReach(const Skeleton& s) {
   float leafReach = 0;
   for (const Leaf& leaf : s.leaves) leafReach = std::max(leafReach, leaf.size + leaf.width);
+  return leafReach;
+}
+
+BoundingSphere treeBounds(const Skeleton& s, std::span<const BranchFrame> frames, float scale) {
+  return treeBounds(s, frames, scale, maxLeafReach(s));
+}
+
+BoundingSphere treeBounds(const Skeleton& s, std::span<const BranchFrame> frames, float scale, float leafReach) {
+  if (s.branches.empty()) return {};
   auto reach = [&](const Branch& b) {
     return scale * (b.length + 1.5f * b.wobble + b.baseDiameter + (b.leafCount > 0 ? leafReach : 0.0f));
   };

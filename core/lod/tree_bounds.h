@@ -21,4 +21,11 @@ struct BoundingSphere {
 /// ball of radius (length + wobble + diameter + largest leaf) around its base point.
 [[nodiscard]] BoundingSphere treeBounds(const Skeleton& s, std::span<const BranchFrame> frames, float scale);
 
+/// The largest leaf length + width of a skeleton, m: pose-independent, so a runtime computes it once per
+/// skeleton rather than walking every leaf each frame.
+[[nodiscard]] float maxLeafReach(const Skeleton& s);
+/// treeBounds with maxLeafReach(s) given.
+[[nodiscard]] BoundingSphere treeBounds(const Skeleton& s, std::span<const BranchFrame> frames, float scale,
+                                        float leafReach);
+
 }  // namespace seedwood::core
