@@ -10,6 +10,8 @@
 #include <stb/stb_image.h>
 
 #include "forest/forest.h"
+#include "lod/lod_budget.h"
+#include "lod/lod_view.h"
 #include "io/load_scene.h"
 #include "render/image_io.h"
 #include "render/offscreen_context.h"
@@ -131,6 +133,78 @@ TEST(Render, OakMatchesTheReferenceImage) {
   const double mean = sum / (kSize * kSize * 3.0);
   EXPECT_LT(mean, 2.0) << "mean channel difference to the reference";
   EXPECT_LT(static_cast<double>(far) / (kSize * kSize * 3.0), 0.01) << "share of very different channels";
+}
+
+// "At an unchanged look from the camera": the grove drawn under a budget of a fifteenth of its full-detail
+// triangles against the full-detail image, compared at the scale a viewer judges a forest by (8 x 8 pixel
+// blocks), and by its share of leaf-green pixels. Far twigs go, their foliage stays (MODEL.md §2.7).
+TEST(Render, LodUnderATightBudgetLooksLikeFullDetail) {
+  constexpr int kW = 480, kH = 270, kBlock = 8;
+  const auto scene = core::loadSceneFile(std::string(SEEDWOOD_PRESETS_DIR) + "/forests/grove.json");
+  ASSERT_TRUE(scene.ok()) << core::formatErrors(scene.errors());
+  const core::ForestDesc& desc = scene.value().forest;
+  core::Forest forest(desc);
+  const core::LodView view = core::makeLodView(desc.camera, kW, kH);
+  forest.update(0.0, 0.0, view);
+  core::Mesh full, lod;
+  forest.appendMesh(view, core::MeshDetail{}, full);
+  core::LodBudget budget;
+  budget.targetTriangles = full.triangleCount() / 15;
+  for (int frame = 0; frame < 4; ++frame) {
+    lod.clear();
+    forest.appendMesh(view, budget, lod);
+  }
+  ASSERT_LT(lod.triangleCount() * 12, full.triangleCount()) << "the budget must bite";
+
+  OffscreenContext ctx;
+  std::string error;
+  ASSERT_TRUE(ctx.create(kW, kH, &error)) << error;
+  Renderer renderer;
+  ASSERT_TRUE(renderer.init(&error)) << error;
+  RenderSettings settings;
+  renderer.draw(full, desc.camera, kW, kH, settings);
+  const std::vector<uint8_t> a = ctx.readRgba();
+  renderer.draw(lod, desc.camera, kW, kH, settings);
+  const std::vector<uint8_t> b = ctx.readRgba();
+  renderer.draw(core::Mesh{}, desc.camera, kW, kH, settings);
+  const std::vector<uint8_t> ground = ctx.readRgba();
+  renderer.shutdown();
+
+  double blockDiff = 0;
+  for (int by = 0; by < kH / kBlock; ++by) {
+    for (int bx = 0; bx < kW / kBlock; ++bx) {
+      for (int k = 0; k < 3; ++k) {
+        double sa = 0, sb = 0;
+        for (int y = by * kBlock; y < (by + 1) * kBlock; ++y) {
+          for (int x = bx * kBlock; x < (bx + 1) * kBlock; ++x) {
+            const size_t i = 4 * (static_cast<size_t>(y) * kW + static_cast<size_t>(x)) + static_cast<size_t>(k);
+            sa += a[i], sb += b[i];
+          }
+        }
+        blockDiff += std::fabs(sa - sb) / (kBlock * kBlock);
+      }
+    }
+  }
+  blockDiff /= (kW / kBlock) * (kH / kBlock) * 3.0;
+  auto leafShare = [&ground](const std::vector<uint8_t>& img) {  // of the image, leaf-green pixels the trees made
+    size_t leaf = 0;
+    for (size_t i = 0; i + 3 < img.size(); i += 4) {
+      int diff = 0;
+      for (int k = 0; k < 3; ++k) diff += std::abs(int(img[i + k]) - int(ground[i + k]));
+      const int red = img[i], green = img[i + 1], blue = img[i + 2];
+      leaf += diff >= 24 && green * 4 > red * 5 + 24 && green * 4 > blue * 5 + 24 ? 1 : 0;
+    }
+    return static_cast<double>(leaf) / static_cast<double>(img.size() / 4);
+  };
+  RecordProperty("blockDifference", std::to_string(blockDiff));
+  RecordProperty("leafShareFull", std::to_string(leafShare(a)));
+  RecordProperty("leafShareLod", std::to_string(leafShare(b)));
+  EXPECT_LT(blockDiff, 6.0) << "mean channel difference of 8 x 8 block means (of 255)";
+  // The foliage stays (dropping far twigs with their leaves left bare trees: a share near 0). At this
+  // budget the kept leaves grow to keep their area and overlap less than the full crown's: the crowns
+  // read up to about twice as leafy (measured 2.1x), bounded here.
+  EXPECT_GT(leafShare(b), 0.6 * leafShare(a)) << "share of leaf-green pixels";
+  EXPECT_LT(leafShare(b), 2.5 * leafShare(a)) << "share of leaf-green pixels";
 }
 
 }  // namespace seedwood::editor
