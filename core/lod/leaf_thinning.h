@@ -73,7 +73,7 @@ struct LeafOrder {
   }
   /// Ranks drawn at threshold t: 0..kept−1 (the last may have weight 0 by rounding: drawn at size 0).
   [[nodiscard]] static uint32_t kept(float t, uint32_t count, size_t branch) {
-    const float x = (t - offsetOf(count, branch)) * static_cast<float>(count);
+    const float x = t * static_cast<float>(count) - leafKey(branch);  // (t − offset) · count, no division
     if (!(x > 0.0f)) return 0;
     return std::min(count, static_cast<uint32_t>(std::ceil(x)));
   }
