@@ -343,8 +343,8 @@ void Forest::meshTrees(const LodView& view, const MeshDetail* detail, Mesh& out)
     at.leafVertices += t.meshSize.leafVertices, at.leafIndices += t.meshSize.leafIndices;
     meshedTrees_ += t.meshed ? 1 : 0;
   }
-  out.bark.vertices.resize(at.barkVertices), out.bark.indices.resize(at.barkIndices);
-  out.leaves.vertices.resize(at.leafVertices), out.leaves.indices.resize(at.leafIndices);
+  out.bark.resizeForWrite(at.barkVertices, at.barkIndices);
+  out.leaves.resizeForWrite(at.leafVertices, at.leafIndices);
   forEachTree([&](size_t i, unsigned) {
     const TreeRuntime& t = trees_[i];
     if (!t.meshed) return;

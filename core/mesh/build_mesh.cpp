@@ -311,10 +311,8 @@ void detailSegments(const Branch& b, int maxRadial, int rings, float trunkD, int
 }
 
 void resizeFor(Mesh& out, const MeshCounts& at, const MeshCounts& add) {
-  out.bark.vertices.resize(at.barkVertices + add.barkVertices);
-  out.bark.indices.resize(at.barkIndices + add.barkIndices);
-  out.leaves.vertices.resize(at.leafVertices + add.leafVertices);
-  out.leaves.indices.resize(at.leafIndices + add.leafIndices);
+  out.bark.resizeForWrite(at.barkVertices + add.barkVertices, at.barkIndices + add.barkIndices);
+  out.leaves.resizeForWrite(at.leafVertices + add.leafVertices, at.leafIndices + add.leafIndices);
 }
 
 MeshCounts countsOf(const Mesh& m) {

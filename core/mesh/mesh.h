@@ -58,6 +58,16 @@ struct MeshPart {
   MeshBuffer<MeshVertex> vertices;  ///< resize(n) leaves new vertices uninitialised: write them all
   MeshBuffer<uint32_t> indices;     ///< likewise
   void clear() { vertices.clear(); indices.clear(); }  ///< keeps capacity: no reallocation next frame
+  /// Sizes both buffers for a mesher to write, keeping a quarter of headroom when they must grow: a frame
+  /// slightly larger than the last then does not reallocate (and fault in) the whole mesh again.
+  void resizeForWrite(size_t vertexCount, size_t indexCount) {
+    auto grow = [](auto& buffer, size_t n) {
+      if (n > buffer.capacity()) buffer.reserve(n + n / 4);
+      buffer.resize(n);
+    };
+    grow(vertices, vertexCount);
+    grow(indices, indexCount);
+  }
 };
 
 /// A tree's (or a whole forest's) geometry: opaque bark and alpha-tested leaves, drawn separately.
