@@ -42,7 +42,7 @@ def main():
     ax.set_ylabel("CPU ms per frame (median over the walk)")
     ax.set_title(f"seedwood bench: camera walk, {b['threads']} threads")
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8, loc="upper left")
+    ax.legend(fontsize=8, loc="center right")
     fig.tight_layout()
     fig.savefig(args.output)
 
