@@ -62,8 +62,7 @@ struct LeafOrder {
   LeafOrder(uint32_t leafCount, size_t branch)
       : count(leafCount), offset(offsetOf(leafCount, branch)), stride(strideOf(leafCount)) {}
 
-  /// Key of rank m.
-  [[nodiscard]] float key(uint32_t m) const { return keyOf(offset, count, m); }
+  /// Key of rank m of a branch whose keys start at `offset`.
   [[nodiscard]] static float keyOf(float offset, uint32_t count, uint32_t m) {
     return offset + static_cast<float>(m) / static_cast<float>(count);
   }
@@ -71,7 +70,8 @@ struct LeafOrder {
   [[nodiscard]] uint32_t leaf(uint32_t m) const {
     return static_cast<uint32_t>(static_cast<uint64_t>(m) * stride % count);
   }
-  /// Ranks drawn at threshold t: 0..kept−1 (the last may have weight 0 by rounding: drawn at size 0).
+  /// Ranks drawn at threshold t: 0..kept−1. At the boundary rounding may draw a rank at size 0 or leave
+  /// out one whose weight is within rounding of 0: nothing visible either way.
   [[nodiscard]] static uint32_t kept(float t, uint32_t count, size_t branch) {
     const float x = t * static_cast<float>(count) - leafKey(branch);  // (t − offset) · count, no division
     if (!(x > 0.0f)) return 0;
