@@ -27,9 +27,22 @@ void drawRenderSettings(App& app) {
     ImGui::SliderFloat("Leaf translucency", &s.leafTranslucency, 0.0f, 1.0f, "%.2f");
     ImGui::SliderFloat("Fog distance (m)", &s.fogDistance, 20.0f, 3000.0f, "%.0f", ImGuiSliderFlags_Logarithmic);
     ImGui::Separator();
+    ImGui::BeginDisabled(app.view.lod.enabled);
     ImGui::SliderInt("Radial segments", &d.radialSegments, 3, 32);
     ImGui::SliderInt("Length segments", &d.lengthSegments, 1, 16);
     ImGui::SliderFloat("Leaf density", &d.leafDensity, 0.05f, 1.0f, "%.2f");
+    ImGui::EndDisabled();
+    ImGui::Checkbox("Levels of detail", &app.view.lod.enabled);
+    if (ImGui::IsItemHovered()) {
+      ImGui::SetTooltip("Draw as the game runtime does: culled, with levels of detail held to the triangle budget");
+    }
+    ImGui::BeginDisabled(!app.view.lod.enabled);
+    ImGui::SliderInt("Triangle budget", &app.view.lod.triangleBudget, 10000, 2000000, "%d", ImGuiSliderFlags_Logarithmic);
+    ImGui::EndDisabled();
+    if (app.view.lod.enabled) {
+      ImGui::TextDisabled("%zu triangles, LOD factor %.2f", app.scene.mesh.triangleCount(),
+                          static_cast<double>(app.scene.budget.factor));
+    }
     ImGui::Separator();
     ImGui::TextDisabled("Physics (runtime settings, not saved)");
     core::AnimationParams& p = app.view.physics.params;
@@ -44,6 +57,7 @@ void drawRenderSettings(App& app) {
     if (ImGui::Button("Defaults")) {
       s = RenderSettings{};
       d = core::MeshDetail{};
+      app.view.lod = ViewportLod{};
       app.view.physics = core::ForestSettings{};
     }
   }

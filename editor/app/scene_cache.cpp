@@ -4,6 +4,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "lod/lod_view.h"
+
 namespace seedwood::editor {
 namespace {
 
@@ -48,11 +50,18 @@ void rebuildScene(SceneCache& cache, const core::ForestDesc& doc) {
 }
 
 void animateScene(SceneCache& cache, double time, double dt, const core::Camera& camera,
-                  const core::MeshDetail& detail) {
-  cache.forest.update(time, dt, camera);
+                  const core::MeshDetail& detail, size_t lodBudget, glm::vec2 viewport) {
   cache.lastTime = time;
   cache.mesh.clear();
-  cache.forest.appendMesh(detail, cache.mesh);
+  if (lodBudget > 0) {
+    const core::LodView view = core::makeLodView(camera, std::max(viewport.x, 1.0f), std::max(viewport.y, 1.0f));
+    cache.forest.update(time, dt, view);
+    cache.budget.targetTriangles = lodBudget;
+    cache.forest.appendMesh(view, cache.budget, cache.mesh);
+  } else {
+    cache.forest.update(time, dt, camera);
+    cache.forest.appendMesh(detail, cache.mesh);
+  }
   cache.crowns.resize(cache.forest.treeCount());
   for (size_t i = 0; i < cache.crowns.size(); ++i) {
     const auto frames = cache.forest.frames(core::TreeId{static_cast<uint32_t>(i)});

@@ -5,6 +5,7 @@
 
 #include "forest/forest.h"
 #include "forest/forest_desc.h"
+#include "lod/lod_budget.h"
 #include "mesh/mesh.h"
 #include "render/line_vertex.h"
 #include "species/validate_species.h"
@@ -21,6 +22,7 @@ struct SceneCache {
   core::Mesh mesh;                                   ///< this frame's forest mesh (capacity kept)
   std::vector<LineVertex> lines;                     ///< this frame's overlay lines (capacity kept)
   std::vector<float> crowns;                         ///< m, horizontal reach of each tree's branches this frame
+  core::LodBudget budget;                            ///< the LOD loop's state when the viewport draws with LOD
   bool built = false;
   double lastTime = 0;                               ///< s, time of the last animate
 };
@@ -33,9 +35,11 @@ bool syncScene(SceneCache& cache, const core::ForestDesc& doc);
 /// Drops the Forest and rebuilds it from `doc` (after New / Open: no state survives).
 void rebuildScene(SceneCache& cache, const core::ForestDesc& doc);
 
-/// Animates the forest at `time` (s), `dt` (s) after the last frame, and rebuilds `cache.mesh` and `crowns`.
+/// Animates the forest at `time` (s), `dt` (s) after the last frame, and rebuilds `cache.mesh` and `crowns`:
+/// every tree at `detail`, or, when `lodBudget` > 0, culled and with levels of detail held to that many
+/// triangles for a viewport of `viewport` pixels.
 void animateScene(SceneCache& cache, double time, double dt, const core::Camera& camera,
-                  const core::MeshDetail& detail);
+                  const core::MeshDetail& detail, size_t lodBudget = 0, glm::vec2 viewport = glm::vec2(1.0f));
 
 /// Whether every species of the document is valid (nothing is being held back).
 [[nodiscard]] bool sceneValid(const SceneCache& cache);

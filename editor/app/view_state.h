@@ -49,11 +49,19 @@ struct FileDialog {
   std::string path;        ///< edited path
 };
 
+/// The viewport drawn as a game would draw it: culled, with geometric and animation LOD held to a
+/// triangle budget (the paper's feedback loop), for the viewport's size.
+struct ViewportLod {
+  bool enabled = false;
+  int triangleBudget = 150000;         ///< C*, triangles per frame
+};
+
 /// Everything about the view, owned by the App.
 struct ViewState {
   core::Camera camera;                 ///< live camera (the document's camera is only its initial value)
   RenderSettings render;
   core::MeshDetail detail;
+  ViewportLod lod;                     ///< draw with the runtime's levels of detail instead of `detail`
   core::ForestSettings physics;        ///< runtime settings of the Forest (integrator, grab strength, ...)
   PanelVisibility panels;
   ViewportTool tool = ViewportTool::Select;

@@ -36,7 +36,14 @@ struct EditorArgs {
   bool demoGrab = false;
   std::string select;  ///< "tree:N" or "wind:N"
   float uiScale = 1.0f;
+  int lodBudget = 0;   ///< > 0: the viewport starts with levels of detail held to this many triangles
 };
+
+void applyViewArgs(const EditorArgs& args, App& app) {
+  if (args.lodBudget <= 0) return;
+  app.view.lod.enabled = true;
+  app.view.lod.triangleBudget = args.lodBudget;
+}
 
 /// A screen point on a branch of depth 2 (else 1) nearest the middle of the viewport, for the grab demo.
 bool findGrabPoint(const App& app, glm::vec2& out) {
@@ -75,6 +82,7 @@ int runHeadless(const EditorArgs& args) {
     std::fputs(app.messages.modalText.c_str(), stderr);
     return kExitInvalidInput;
   }
+  applyViewArgs(args, app);
   if (!args.select.empty()) {
     const bool tree = args.select.rfind("tree:", 0) == 0, wind = args.select.rfind("wind:", 0) == 0;
     const auto index = static_cast<uint32_t>(std::strtoul(args.select.c_str() + 5, nullptr, 10));
@@ -121,6 +129,8 @@ int runEditorCommand(int argc, char** argv) {
   cli.add_flag("--headless", args.headless, "no window: run the frames offscreen (OSMesa); needs --frames");
   cli.add_option("--select", args.select, "headless: select tree:N or wind:N first (screenshots)");
   cli.add_flag("--demo-grab", args.demoGrab, "headless: grab a branch half-way and drag it (for screenshots)");
+  cli.add_option("--lod", args.lodBudget, "start the viewport with levels of detail held to this many triangles")
+      ->check(CLI::Range(1000, 100000000));
   if (argc > 0) {
     if (auto code = parseArgs(cli, argc, argv)) return *code;
   }
@@ -143,6 +153,7 @@ int runEditorCommand(int argc, char** argv) {
   options.screenshotPath = args.screenshot;
   options.uiScale = args.uiScale;
   App app;
+  applyViewArgs(args, app);
   const int code = runWindow(options, app, args.file);
   if (code == kWindowExitNoDisplay && args.frames > 0) return runHeadless(args);
   if (code == kWindowExitNoDisplay) {

@@ -254,4 +254,19 @@ TEST_F(EditorUi, SavingRefusesDuplicateSpeciesIds) {
 }
 
 }  // namespace
+TEST_F(EditorUi, LevelsOfDetailHoldTheViewportToItsBudgetAndKeepTheFoliage) {
+  const size_t full = app().scene.mesh.triangleCount();
+  const size_t fullLeaves = app().scene.mesh.leaves.indices.size() / 3;
+  ASSERT_GT(full, 60000u);
+  app().view.lod.enabled = true;
+  app().view.lod.triangleBudget = 30000;
+  frames(6);
+  const core::Mesh& m = app().scene.mesh;
+  EXPECT_NEAR(static_cast<double>(m.triangleCount()), 30000.0, 3000.0) << "within 10 % of the budget";
+  EXPECT_GT(m.leaves.indices.size() / 3, fullLeaves / 40) << "far twigs go, their leaves stay";
+  app().view.lod.enabled = false;
+  frames(1);
+  EXPECT_EQ(app().scene.mesh.triangleCount(), full) << "back to every tree at the panel's detail";
+}
+
 }  // namespace seedwood::editor
