@@ -91,21 +91,7 @@ void Forest::forEachTree(Job&& job) {
 
 void Forest::updateFrames(TreeRuntime& tree) {
   forwardKinematics(tree.skeleton, tree.pose, tree.root, tree.scale, tree.insertions, tree.frames);
-  // Bounds from the branch bases only, grown by the longest branch: every tip lies within its length
-  // of its base, and this costs no centreline evaluation per frame.
-  glm::vec3 lo(tree.root.origin), hi(tree.root.origin);
-  float reach = 0;
-  for (size_t i = 0; i < tree.frames.size(); ++i) {
-    lo = glm::min(lo, tree.frames[i].origin);
-    hi = glm::max(hi, tree.frames[i].origin);
-    const Branch& b = tree.skeleton.branches[i];
-    reach = std::max(reach, tree.scale * (b.length + 0.5f * b.baseDiameter));
-  }
-  tree.bounds.center = 0.5f * (lo + hi);
-  float radius = 0;
-  for (const BranchFrame& f : tree.frames) radius = std::max(radius, glm::length(f.origin - tree.bounds.center));
-  tree.bounds.radius = radius + reach;
-  tree.cullBounds = treeBounds(tree.skeleton, tree.frames, tree.scale, tree.leafReach);
+  tree.bounds = treeBounds(tree.skeleton, tree.frames, tree.scale, tree.leafReach);
 }
 
 void Forest::update(double time, double dt, const Camera& camera) {
@@ -146,7 +132,7 @@ void Forest::animateOne(size_t i, unsigned thread, double time, float dt, glm::v
   tree.result = TreeAnimationResult{};
   // Physics never pauses: a grabbed tree, or one with records, animates even out of view.
   const bool physical = tree.animation.grab != GrabPhase::None || tree.store.size() > 0;
-  tree.updated = view == nullptr || physical || sphereVisible(*view, tree.cullBounds.center, tree.cullBounds.radius);
+  tree.updated = view == nullptr || physical || sphereVisible(*view, tree.bounds.center, tree.bounds.radius);
   // A tree too small to be drawn even at twice the last LOD factor is not visible either.
   if (tree.updated && view != nullptr && !physical && lodFactor_ > 0.0f) {
     tree.updated = !trunkDropped(tree.skeleton, tree.frames, tree.scale, *view, 2.0f * lodFactor_, settings_.lod);
@@ -292,7 +278,7 @@ void Forest::appendMesh(const MeshDetail& detail, Mesh& out) const {
 bool Forest::selectTree(size_t i, const LodView& view, float factor) {
   TreeRuntime& tree = trees_[i];
   tree.predictedTriangles = 0;
-  tree.meshed = tree.updated && sphereVisible(view, tree.cullBounds.center, tree.cullBounds.radius);
+  tree.meshed = tree.updated && sphereVisible(view, tree.bounds.center, tree.bounds.radius);
   if (!tree.meshed) {
     tree.lod.clear();
     return false;
@@ -327,7 +313,7 @@ void Forest::meshTrees(const LodView& view, const MeshDetail* detail, Mesh& out)
   forEachTree([&](size_t i, unsigned) {
     TreeRuntime& t = trees_[i];
     if (detail != nullptr) {
-      t.meshed = t.updated && sphereVisible(view, t.cullBounds.center, t.cullBounds.radius);
+      t.meshed = t.updated && sphereVisible(view, t.bounds.center, t.bounds.radius);
       t.lod.clear();
     }
     t.meshSize = !t.meshed              ? MeshCounts{}

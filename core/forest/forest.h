@@ -96,6 +96,7 @@ class Forest {
   [[nodiscard]] const Pose& pose(TreeId t) const { return trees_[t.value].pose; }
   [[nodiscard]] std::span<const BranchFrame> frames(TreeId t) const { return trees_[t.value].frames; }
   [[nodiscard]] float scale(TreeId t) const { return trees_[t.value].scale; }
+  /// A sphere holding every branch and leaf of tree t in its current pose (treeBounds: culling, picking).
   [[nodiscard]] BoundingSphere bounds(TreeId t) const { return trees_[t.value].bounds; }
   [[nodiscard]] const TreeAnimation& animation(TreeId t) const { return trees_[t.value].animation; }
   /// How a branch is animated now (fixed / procedural / physical / blending).
@@ -170,8 +171,7 @@ class Forest {
     InsertionCache insertions;              // where each branch sits on its mother (pose-independent)
     LeafCache leaves;                       // each leaf's place and directions on its branch (pose-independent)
     float leafReach = 0;                    // maxLeafReach of the skeleton
-    BoundingSphere bounds;
-    BoundingSphere cullBounds;              // treeBounds of the current frames (leaves and wobble included)
+    BoundingSphere bounds;                  // treeBounds of the current frames (leaves and wobble included)
     TreeAnimation animation;
     PhysicalStore store;                    // this tree's records: trees animate in parallel
     TreeAnimationResult result;             // of the last update
