@@ -22,6 +22,7 @@
 #include "mesh/build_mesh.h"
 #include "skeleton/generate_skeleton.h"
 #include "alloc_counter.h"
+#include "mesh_measures.h"
 #include "test_species.h"
 
 // Counting allocator for the whole test binary: forwards to malloc/free and counts only while enabled.
@@ -333,15 +334,7 @@ TEST(Lod, FoliageOutlivesItsTwigsWithItsAreaKept) {
   restPose(s, pose);
   std::vector<BranchFrame> frames;
   forwardKinematics(s, pose, BranchFrame{}, 1.0f, frames);
-  auto leafArea = [](const Mesh& m) {
-    double a = 0;
-    const MeshPart& p = m.leaves;
-    for (size_t i = 0; i < p.indices.size(); i += 3) {
-      a += 0.5 * glm::length(glm::cross(p.vertices[p.indices[i + 1]].position - p.vertices[p.indices[i]].position,
-                                        p.vertices[p.indices[i + 2]].position - p.vertices[p.indices[i]].position));
-    }
-    return a;
-  };
+  auto leafArea = [](const Mesh& m) { return test::surfaceArea(m.leaves); };
   Mesh full;
   buildMesh(s, frames, 1.0f, MeshDetail{}, full);
   const double fullArea = leafArea(full);

@@ -14,17 +14,37 @@
 #include "lod/leaf_thinning.h"
 #include "skeleton/centerline.h"
 #include "skeleton/generate_skeleton.h"
+#include "mesh_measures.h"
 #include "test_species.h"
 
 namespace seedwood::core {
 namespace {
 
-Mesh meshOf(const SpeciesParams& sp, uint32_t seed, const MeshDetail& detail) {
-  const Skeleton s = generateSkeleton(sp, seed);
+/// World frames of `s` in its rest pose, at the origin, scale 1.
+std::vector<BranchFrame> restFrames(const Skeleton& s) {
   Pose pose;
   restPose(s, pose);
   std::vector<BranchFrame> frames;
   forwardKinematics(s, pose, BranchFrame{}, 1.0f, frames);
+  return frames;
+}
+
+/// World frames of `s` posed away from rest (θ, or φ, of branch i moved by step · (i % period)),
+/// placed by `root` at `scale`: the geometric checks should not see only the rest pose.
+std::vector<BranchFrame> posedFrames(const Skeleton& s, bool theta, float step, int period, const BranchFrame& root,
+                                     float scale) {
+  Pose pose;
+  restPose(s, pose);
+  std::vector<float>& angles = theta ? pose.theta : pose.phi;
+  for (size_t i = 0; i < angles.size(); ++i) angles[i] += step * static_cast<float>(i % static_cast<size_t>(period));
+  std::vector<BranchFrame> frames;
+  forwardKinematics(s, pose, root, scale, frames);
+  return frames;
+}
+
+Mesh meshOf(const SpeciesParams& sp, uint32_t seed, const MeshDetail& detail) {
+  const Skeleton s = generateSkeleton(sp, seed);
+  const std::vector<BranchFrame> frames = restFrames(s);
   Mesh m;
   buildMesh(s, frames, 1.0f, detail, m);
   return m;
@@ -91,10 +111,7 @@ TEST(Mesh, AppendsSoAForestSharesOneMesh) {
   const SpeciesParams sp = test::regularSpecies();
   const Mesh one = meshOf(sp, 1, MeshDetail{});
   const Skeleton s = generateSkeleton(sp, 1);
-  Pose pose;
-  restPose(s, pose);
-  std::vector<BranchFrame> frames;
-  forwardKinematics(s, pose, BranchFrame{}, 1.0f, frames);
+  const std::vector<BranchFrame> frames = restFrames(s);
   Mesh two;
   buildMesh(s, frames, 1.0f, MeshDetail{}, two);
   buildMesh(s, frames, 1.0f, MeshDetail{}, two);
@@ -105,10 +122,7 @@ TEST(Mesh, AppendsSoAForestSharesOneMesh) {
 
 TEST(Mesh, LodOverloadAtFullSizeMatchesTheDetailOverloadBitForBit) {
   const Skeleton s = generateSkeleton(test::naturalSpecies(), 4);
-  Pose pose;
-  restPose(s, pose);
-  std::vector<BranchFrame> frames;
-  forwardKinematics(s, pose, BranchFrame{}, 1.0f, frames);
+  const std::vector<BranchFrame> frames = restFrames(s);
   const MeshDetail detail;
   Mesh want;
   buildMesh(s, frames, 1.0f, detail, want);
@@ -145,10 +159,7 @@ TEST(Mesh, LodOverloadAtFullSizeMatchesTheDetailOverloadBitForBit) {
 
 TEST(Mesh, LodLeafThinningKeepsAreaAndOnlyAddsLeavesAsDensityRises) {
   const Skeleton s = generateSkeleton(test::naturalSpecies(), 1);
-  Pose pose;
-  restPose(s, pose);
-  std::vector<BranchFrame> frames;
-  forwardKinematics(s, pose, BranchFrame{}, 1.0f, frames);
+  const std::vector<BranchFrame> frames = restFrames(s);
   std::vector<BranchLod> lod(s.branches.size());
   for (size_t i = 0; i < s.branches.size(); ++i) lod[i].base = frames[i].origin;
   auto leafArea = [&](float density, size_t& quads) {
@@ -156,13 +167,7 @@ TEST(Mesh, LodLeafThinningKeepsAreaAndOnlyAddsLeavesAsDensityRises) {
     Mesh m;
     buildMesh(s, frames, 1.0f, lod, m);
     quads = m.leaves.vertices.size() / 4;
-    double a = 0;
-    for (size_t i = 0; i < m.leaves.indices.size(); i += 3) {
-      const MeshPart& p = m.leaves;
-      a += 0.5 * glm::length(glm::cross(p.vertices[p.indices[i + 1]].position - p.vertices[p.indices[i]].position,
-                                        p.vertices[p.indices[i + 2]].position - p.vertices[p.indices[i]].position));
-    }
-    return a;
+    return test::surfaceArea(m.leaves);
   };
   size_t fullQuads = 0, quads = 0, lastQuads = 0;
   const double full = leafArea(1.0f, fullQuads);
@@ -201,11 +206,8 @@ void expectSameBits(const Mesh& a, const Mesh& b) {
 
 TEST(Mesh, CachedLeavesGiveBitIdenticalMeshesInBothForms) {
   const Skeleton s = generateSkeleton(test::naturalSpecies(), 9);
-  Pose pose;
-  restPose(s, pose);
-  for (size_t i = 0; i < pose.theta.size(); ++i) pose.theta[i] += 0.01f * static_cast<float>(i % 7);
-  std::vector<BranchFrame> frames;
-  forwardKinematics(s, pose, BranchFrame{glm::vec3(1, 2, 0), rotationZ(0.3f)}, 1.3f, frames);
+  const std::vector<BranchFrame> frames =
+      posedFrames(s, true, 0.01f, 7, BranchFrame{glm::vec3(1, 2, 0), rotationZ(0.3f)}, 1.3f);
   LeafCache cache;
   cacheLeaves(s, cache);
   ASSERT_EQ(cache.leaves.size(), s.leaves.size());
@@ -232,12 +234,9 @@ TEST(Mesh, CachedLeavesGiveBitIdenticalMeshesInBothForms) {
 // then the leaf's directions in it): the same geometry up to float rounding.
 TEST(Mesh, LeafQuadsMatchTheStraightforwardFormula) {
   const Skeleton s = generateSkeleton(test::naturalSpecies(), 3);
-  Pose pose;
-  restPose(s, pose);
-  for (size_t i = 0; i < pose.phi.size(); ++i) pose.phi[i] += 0.02f * static_cast<float>(i % 5);
-  std::vector<BranchFrame> frames;
   const float scale = 1.2f;
-  forwardKinematics(s, pose, BranchFrame{glm::vec3(3, -1, 0), rotationZ(1.1f)}, scale, frames);
+  const std::vector<BranchFrame> frames =
+      posedFrames(s, false, 0.02f, 5, BranchFrame{glm::vec3(3, -1, 0), rotationZ(1.1f)}, scale);
   Mesh m;
   buildMesh(s, frames, scale, MeshDetail{}, m);
   ASSERT_EQ(m.leaves.vertices.size(), 4 * s.leaves.size());
@@ -284,12 +283,9 @@ TEST(Mesh, LeafQuadsMatchTheStraightforwardFormula) {
 // world): the sweep's bend-plane form gives the same rings up to float rounding.
 TEST(Mesh, BarkRingsMatchTheStraightforwardFormula) {
   const Skeleton s = generateSkeleton(test::naturalSpecies(), 5);
-  Pose pose;
-  restPose(s, pose);
-  for (size_t i = 0; i < pose.theta.size(); ++i) pose.theta[i] += 0.03f * static_cast<float>(i % 4);
-  std::vector<BranchFrame> frames;
   const float scale = 0.9f;
-  forwardKinematics(s, pose, BranchFrame{glm::vec3(-2, 4, 0), rotationZ(-0.7f)}, scale, frames);
+  const std::vector<BranchFrame> frames =
+      posedFrames(s, true, 0.03f, 4, BranchFrame{glm::vec3(-2, 4, 0), rotationZ(-0.7f)}, scale);
   Mesh m;
   buildMesh(s, frames, scale, MeshDetail{}, m);
   float worstPosition = 0, worstNormal = 0;
