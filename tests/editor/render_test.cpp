@@ -3,7 +3,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <initializer_list>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -32,25 +34,33 @@ core::Mesh restMesh(const core::ForestDesc& forest) {
   return mesh;
 }
 
+/// Draws each mesh from `cam` in one offscreen context and returns their RGBA images, in order.
+std::vector<std::vector<uint8_t>> renderImages(std::initializer_list<const core::Mesh*> meshes, const core::Camera& cam,
+                                               int width, int height, const RenderSettings& settings) {
+  OffscreenContext ctx;
+  std::string error;
+  EXPECT_TRUE(ctx.create(width, height, &error)) << error;
+  Renderer renderer;
+  EXPECT_TRUE(renderer.init(&error)) << error;
+  std::vector<std::vector<uint8_t>> out;
+  for (const core::Mesh* mesh : meshes) {
+    renderer.draw(*mesh, cam, width, height, settings);
+    out.push_back(ctx.readRgba());
+  }
+  renderer.shutdown();
+  return out;
+}
+
 /// Renders the preset species with and without its tree (shadows off, so only the silhouette differs).
 Rendered renderPreset(const std::string& name) {
   const auto scene = core::loadSceneFile(std::string(SEEDWOOD_PRESETS_DIR) + "/species/" + name + ".json");
   EXPECT_TRUE(scene.ok()) << core::formatErrors(scene.errors());
   if (!scene) return {};
-  OffscreenContext ctx;
-  std::string error;
-  EXPECT_TRUE(ctx.create(kSize, kSize, &error)) << error;
-  Renderer renderer;
-  EXPECT_TRUE(renderer.init(&error)) << error;
   RenderSettings settings;
   settings.shadows = false;
-  Rendered out;
-  renderer.draw(restMesh(scene.value().forest), scene.value().forest.camera, kSize, kSize, settings);
-  out.withTree = ctx.readRgba();
-  renderer.draw(core::Mesh{}, scene.value().forest.camera, kSize, kSize, settings);
-  out.background = ctx.readRgba();
-  renderer.shutdown();
-  return out;
+  const core::Mesh tree = restMesh(scene.value().forest), empty;
+  auto images = renderImages({&tree, &empty}, scene.value().forest.camera, kSize, kSize, settings);
+  return Rendered{std::move(images[0]), std::move(images[1])};
 }
 
 struct Census {
@@ -156,19 +166,12 @@ TEST(Render, LodUnderATightBudgetLooksLikeFullDetail) {
   }
   ASSERT_LT(lod.triangleCount() * 12, full.triangleCount()) << "the budget must bite";
 
-  OffscreenContext ctx;
-  std::string error;
-  ASSERT_TRUE(ctx.create(kW, kH, &error)) << error;
-  Renderer renderer;
-  ASSERT_TRUE(renderer.init(&error)) << error;
-  RenderSettings settings;
-  renderer.draw(full, desc.camera, kW, kH, settings);
-  const std::vector<uint8_t> a = ctx.readRgba();
-  renderer.draw(lod, desc.camera, kW, kH, settings);
-  const std::vector<uint8_t> b = ctx.readRgba();
-  renderer.draw(core::Mesh{}, desc.camera, kW, kH, settings);
-  const std::vector<uint8_t> ground = ctx.readRgba();
-  renderer.shutdown();
+  const core::Mesh empty;
+  const auto images = renderImages({&full, &lod, &empty}, desc.camera, kW, kH, RenderSettings{});
+  ASSERT_EQ(images.size(), 3u);
+  const std::vector<uint8_t>& a = images[0];
+  const std::vector<uint8_t>& b = images[1];
+  const std::vector<uint8_t>& ground = images[2];
 
   double blockDiff = 0;
   for (int by = 0; by < kH / kBlock; ++by) {
