@@ -45,6 +45,19 @@ float depthBlend(const TreeAnimation& st, int depth) {
   return st.recorded[depth] != 0 ? blendAlpha(st.blend[depth]) : st.lod.alpha[depth];
 }
 
+void reserveScratch(AnimationScratch& scratch, size_t branches, size_t winds) {
+  scratch.active.reserve(winds);
+  scratch.stepCenters.reserve(winds);
+  for (auto* v : {&scratch.motion, &scratch.stepMotion}) v->reserve(branches);
+  scratch.state.reserve(branches);
+  scratch.physical.reserve(branches);
+  PhysicsScratch& p = scratch.physics;
+  p.frames.reserve(branches);
+  p.axes.reserve(branches);
+  p.constants.reserve(branches);
+  for (auto* v : {&p.jointTorque, &p.targetJointTorque, &p.targetAccel, &p.angularAccel}) v->reserve(branches);
+}
+
 TreeAnimationResult animateTree(const TreeAnimationInput& in, TreeAnimation& st, PhysicalStore& store,
                                 AnimationScratch& sc, Pose& out) {
   const Skeleton& s = *in.skeleton;

@@ -76,6 +76,10 @@ struct AnimationScratch {
   PhysicsScratch physics;
 };
 
+/// Gives every buffer of `scratch` room for a tree of `branches` branches in a field of `winds` primitives,
+/// so that animating any such tree allocates nothing, whichever thread's scratch it gets.
+void reserveScratch(AnimationScratch& scratch, size_t branches, size_t winds);
+
 /// Result of one tree's frame.
 struct TreeAnimationResult {
   uint32_t evaluatedJoints = 0;  ///< joints where eq. (1)-(2) ran (0 for a tree without wind)

@@ -38,6 +38,15 @@ void Forest::setDesc(const ForestDesc& desc) {
   }
   for (size_t i = trees_.size(); i < old; ++i) store_.eraseTree(static_cast<uint32_t>(i));
   if (grabbed_ && grabbed_->value >= trees_.size()) grabbed_.reset();
+  reserveScratches();
+}
+
+void Forest::reserveScratches() {
+  // Which thread animates which tree changes from frame to frame: size every thread's scratch for the
+  // largest tree, so that no frame allocates because a thread met a larger tree than before.
+  size_t branches = 0;
+  for (const TreeRuntime& t : trees_) branches = std::max(branches, t.skeleton.branches.size());
+  for (AnimationScratch& s : scratch_) reserveScratch(s, branches, desc_.winds.size());
 }
 
 void Forest::rebuildTree(size_t i) {
@@ -78,6 +87,7 @@ void Forest::buildCaches(TreeRuntime& tree) {
 void Forest::setThreadPool(ThreadPool* pool) {
   pool_ = pool;
   scratch_.resize(pool_ != nullptr ? pool_->threadCount() : 1);
+  reserveScratches();
 }
 
 template <class Job>

@@ -185,6 +185,7 @@ class Forest {
     bool meshed = false;                    // meshed by the last LodView appendMesh
   };
   void rebuildTree(size_t i);
+  void reserveScratches();
   void buildCaches(TreeRuntime& tree);
   void updateFrames(TreeRuntime& tree);
   void updateTrees(double time, double dt, glm::vec3 eye, const LodView* view);
