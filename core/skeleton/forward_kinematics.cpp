@@ -3,6 +3,8 @@
 // local frame there; with zero curvature this is exactly o_i = o_p + h R_p e_z, R_i = R_p Rz(θ) Ry(φ).
 #include "skeleton/forward_kinematics.h"
 
+#include <bit>
+#include <cstdint>
 #include <utility>
 
 #include <glm/trigonometric.hpp>
@@ -33,15 +35,16 @@ BranchFrame instanceFrame(const Transform& t) {
 
 namespace {
 
-/// The one FK loop; `insertion(i)` gives branch i's point and rotation on its mother's centreline.
-template <class Insertion>
-void posedFrames(const Skeleton& s, const Pose& pose, const BranchFrame& root, float scale, Insertion insertion,
+/// The one FK loop; `insertion(i)` gives branch i's point and rotation on its mother's centreline, and
+/// `joint(i)` its joint rotation in the pose.
+template <class Insertion, class Joint>
+void posedFrames(const Skeleton& s, const BranchFrame& root, float scale, Insertion insertion, Joint jointOf,
                  std::vector<BranchFrame>& out) {
   const size_t n = s.branches.size();
   out.resize(n);
   for (size_t i = 0; i < n; ++i) {
     const Branch& b = s.branches[i];
-    const glm::mat3 joint = jointRotation(b, pose.theta[i], pose.phi[i]);
+    const glm::mat3 joint = jointOf(i);
     if (b.parent == kNoBranch) {
       out[i].origin = root.origin;
       out[i].rotation = root.rotation * joint;
@@ -58,19 +61,26 @@ void posedFrames(const Skeleton& s, const Pose& pose, const BranchFrame& root, f
 
 void forwardKinematics(const Skeleton& s, const Pose& pose, const BranchFrame& root, float scale,
                        std::vector<BranchFrame>& out) {
-  posedFrames(s, pose, root, scale, [&s](size_t i) {
-    const Branch& b = s.branches[i];
-    const Branch& m = s.branches[b.parent];
-    return std::pair{centerlinePoint(m, b.offset), centerlineRotation(m, b.offset)};
-  }, out);
+  posedFrames(
+      s, root, scale,
+      [&s](size_t i) {
+        const Branch& b = s.branches[i];
+        const Branch& m = s.branches[b.parent];
+        return std::pair{centerlinePoint(m, b.offset), centerlineRotation(m, b.offset)};
+      },
+      [&](size_t i) { return jointRotation(s.branches[i], pose.theta[i], pose.phi[i]); }, out);
 }
 
 void cacheInsertions(const Skeleton& s, InsertionCache& out) {
   const size_t n = s.branches.size();
   out.point.resize(n);
   out.rotation.resize(n);
+  out.restAngles.resize(n);
+  out.restJoint.resize(n);
   for (size_t i = 0; i < n; ++i) {
     const Branch& b = s.branches[i];
+    out.restAngles[i] = glm::vec2(restTheta(b), b.phi0);
+    out.restJoint[i] = jointRotation(b, out.restAngles[i].x, out.restAngles[i].y);
     if (b.parent == kNoBranch) {
       out.point[i] = glm::vec3(0.0f);
       out.rotation[i] = glm::mat3(1.0f);
@@ -83,9 +93,19 @@ void cacheInsertions(const Skeleton& s, InsertionCache& out) {
 
 void forwardKinematics(const Skeleton& s, const Pose& pose, const BranchFrame& root, float scale,
                        const InsertionCache& cache, std::vector<BranchFrame>& out) {
-  posedFrames(s, pose, root, scale, [&cache](size_t i) {
-    return std::pair<const glm::vec3&, const glm::mat3&>{cache.point[i], cache.rotation[i]};
-  }, out);
+  posedFrames(
+      s, root, scale,
+      [&cache](size_t i) { return std::pair<const glm::vec3&, const glm::mat3&>{cache.point[i], cache.rotation[i]}; },
+      [&](size_t i) {
+        // The same function of the same bits gives the same rotation: compare bits, not values (−0 ≠ +0).
+        const glm::vec2 rest = cache.restAngles[i];
+        if (std::bit_cast<uint32_t>(pose.theta[i]) == std::bit_cast<uint32_t>(rest.x) &&
+            std::bit_cast<uint32_t>(pose.phi[i]) == std::bit_cast<uint32_t>(rest.y)) {
+          return cache.restJoint[i];
+        }
+        return jointRotation(s.branches[i], pose.theta[i], pose.phi[i]);
+      },
+      out);
 }
 
 }  // namespace seedwood::core

@@ -187,7 +187,9 @@ TEST(ForwardKinematics, CachedInsertionsGiveBitIdenticalFrames) {
   const Skeleton s = generateSkeleton(test::naturalSpecies(), 9);
   Pose pose;
   restPose(s, pose);
+  // Every seventh joint stays at rest (the cached rest joints), the others move; one rest angle is −0.
   for (size_t i = 0; i < pose.theta.size(); ++i) pose.theta[i] += 0.01f * static_cast<float>(i % 7);
+  if (pose.phi.size() > 7 && pose.phi[7] == 0.0f) pose.phi[7] = -0.0f;
   InsertionCache cache;
   cacheInsertions(s, cache);
   std::vector<BranchFrame> plain, cached;
