@@ -13,7 +13,6 @@
 
 #include <glm/geometric.hpp>
 
-#include "lod/lod_triangle_count.h"
 #include "parallel/thread_pool.h"
 #include "skeleton/centerline.h"
 #include "skeleton/generate_skeleton.h"
@@ -26,6 +25,7 @@ void Forest::setDesc(const ForestDesc& desc) {
   const size_t old = trees_.size();
   desc_ = desc;
   trees_.resize(desc_.trees.size());
+  cull_.resize(desc_.trees.size());
   for (size_t i = 0; i < trees_.size(); ++i) {
     const TreeInstance& inst = desc_.trees[i];
     const SpeciesParams species = inst.species < desc_.species.size() ? desc_.species[inst.species].params
@@ -38,6 +38,10 @@ void Forest::setDesc(const ForestDesc& desc) {
   }
   for (size_t i = trees_.size(); i < old; ++i) store_.eraseTree(static_cast<uint32_t>(i));
   if (grabbed_ && grabbed_->value >= trees_.size()) grabbed_.reset();
+  // New trees count as animated (their frames are fresh); nothing is meshed for the new list yet.
+  listUpdated();
+  meshed_.clear();
+  for (TreeCull& c : cull_) c.meshed = 0;
   reserveScratches();
 }
 
@@ -62,13 +66,30 @@ void Forest::rebuildTree(size_t i) {
   restMassCoeff_ = settings_.params.massCoeff;
   restLeafDrag_ = settings_.params.leafDrag;
   restPose(tree.skeleton, tree.pose);
-  updateFrames(tree);
+  updateFrames(i);
   tree.framesAtRest = true;
-  tree.updated = true;
   tree.animation = TreeAnimation{};
   tree.store.clear();
   store_.eraseTree(static_cast<uint32_t>(i));
   if (grabbed_ && grabbed_->value == i) grabbed_.reset();
+  TreeCull& c = cull_[i];
+  c.scale = tree.scale;
+  c.hasTrunk = !tree.skeleton.branches.empty();
+  c.trunk = c.hasTrunk ? tree.skeleton.branches[0] : Branch{};
+  c.updated = 1;
+  setPhysical(i);
+}
+
+void Forest::listUpdated() {
+  active_.clear();
+  for (size_t i = 0; i < cull_.size(); ++i) {
+    if (cull_[i].updated != 0) active_.push_back(static_cast<uint32_t>(i));
+  }
+}
+
+void Forest::setPhysical(size_t i) {
+  const TreeRuntime& tree = trees_[i];
+  cull_[i].physical = tree.animation.grab != GrabPhase::None || tree.store.size() > 0 ? 1 : 0;
 }
 
 void Forest::buildCaches(TreeRuntime& tree) {
@@ -91,17 +112,26 @@ void Forest::setThreadPool(ThreadPool* pool) {
 }
 
 template <class Job>
-void Forest::forEachTree(Job&& job) {
+void Forest::forEach(std::span<const uint32_t> trees, Job&& job) {
+  // Over a list of trees, not every tree: a culled tree costs nothing, not even a turn of the pool's counter.
   if (pool_ == nullptr) {
-    for (size_t i = 0; i < trees_.size(); ++i) job(i, 0u);
+    for (const uint32_t i : trees) job(i, 0u);
     return;
   }
-  pool_->parallelFor(trees_.size(), job);
+  pool_->parallelFor(trees.size(), [&](size_t k, unsigned thread) { job(trees[k], thread); });
 }
 
-void Forest::updateFrames(TreeRuntime& tree) {
+void Forest::updateFrames(size_t i) {
+  TreeRuntime& tree = trees_[i];
   forwardKinematics(tree.skeleton, tree.pose, tree.root, tree.scale, tree.insertions, tree.frames);
-  tree.bounds = treeBounds(tree.skeleton, tree.frames, tree.scale, tree.leafReach);
+  TreeCull& c = cull_[i];
+  c.bounds = treeBounds(tree.skeleton, tree.frames, tree.scale, tree.leafReach);
+  if (!tree.frames.empty()) c.trunkMiddle = branchMiddle(tree.skeleton.branches[0], tree.frames[0], tree.scale);
+}
+
+bool Forest::trunkTooSmall(size_t i, const LodView& view, float factor) const {
+  const TreeCull& c = cull_[i];
+  return !c.hasTrunk || trunkDropped(c.trunk, c.trunkMiddle, c.scale, view, factor, settings_.lod);
 }
 
 void Forest::update(double time, double dt, const Camera& camera) {
@@ -122,32 +152,33 @@ void Forest::updateTrees(double time, double dt, glm::vec3 eye, const LodView* v
   const WindField field{desc_.winds, &desc_.globalWind, desc_.animationMode};
   centers_.resize(desc_.winds.size());
   windCenters(field, time, centers_);
-  forEachTree([&](size_t i, unsigned thread) { animateOne(i, thread, time, static_cast<float>(dt), eye, view, field); });
+  // Which trees to animate, from the compact cull records: those in view (and, after a LOD meshing, not
+  // so small that LOD would drop them even at twice its last factor), and every physical tree (physics
+  // never pauses, even out of view).
+  active_.clear();
+  for (size_t i = 0; i < cull_.size(); ++i) {
+    TreeCull& c = cull_[i];
+    bool on = view == nullptr || c.physical != 0 || sphereVisible(*view, c.bounds.center, c.bounds.radius);
+    if (on && view != nullptr && c.physical == 0 && lodFactor_ > 0.0f) on = !trunkTooSmall(i, *view, 2.0f * lodFactor_);
+    c.updated = on ? 1 : 0;
+    if (on) active_.push_back(static_cast<uint32_t>(i));
+  }
+  forEach(active_, [&](size_t i, unsigned thread) { animateOne(i, thread, time, static_cast<float>(dt), eye, field); });
   evaluatedJoints_ = 0;
   physicsSteps_ = 0;
-  animatedTrees_ = 0;
-  for (const TreeRuntime& tree : trees_) {
-    evaluatedJoints_ += tree.result.evaluatedJoints;
-    physicsSteps_ += tree.result.physicsSteps;
-    animatedTrees_ += tree.updated ? 1 : 0;
+  animatedTrees_ = active_.size();
+  for (const uint32_t i : active_) {
+    evaluatedJoints_ += trees_[i].result.evaluatedJoints;
+    physicsSteps_ += trees_[i].result.physicsSteps;
   }
   gatherStore();
   if (grabbed_ && trees_[grabbed_->value].animation.grab != GrabPhase::Held) grabbed_.reset();
   lastTime_ = time;
 }
 
-void Forest::animateOne(size_t i, unsigned thread, double time, float dt, glm::vec3 eye, const LodView* view,
-                        const WindField& field) {
+void Forest::animateOne(size_t i, unsigned thread, double time, float dt, glm::vec3 eye, const WindField& field) {
   TreeRuntime& tree = trees_[i];
   tree.result = TreeAnimationResult{};
-  // Physics never pauses: a grabbed tree, or one with records, animates even out of view.
-  const bool physical = tree.animation.grab != GrabPhase::None || tree.store.size() > 0;
-  tree.updated = view == nullptr || physical || sphereVisible(*view, tree.bounds.center, tree.bounds.radius);
-  // A tree too small to be drawn even at twice the last LOD factor is not visible either.
-  if (tree.updated && view != nullptr && !physical && lodFactor_ > 0.0f) {
-    tree.updated = !trunkDropped(tree.skeleton, tree.frames, tree.scale, *view, 2.0f * lodFactor_, settings_.lod);
-  }
-  if (!tree.updated) return;
   const bool regenerate = settings_.regenerateEveryFrame && tree.instance.species < desc_.species.size();
   if (regenerate) {
     generateSkeleton(tree.species, tree.instance.seed, tree.skeleton);
@@ -170,16 +201,19 @@ void Forest::animateOne(size_t i, unsigned thread, double time, float dt, glm::v
   in.snapLodOnStart = settings_.snapLodOnStart;
   in.animationLod = settings_.animationLod;
   tree.result = animateTree(in, tree.animation, tree.store, scratch_[thread], tree.pose);
+  setPhysical(i);
   if (tree.result.atRest && tree.framesAtRest && !regenerate) return;  // still tree: frames already at rest
-  updateFrames(tree);
+  updateFrames(i);
   tree.framesAtRest = tree.result.atRest;
 }
 
 void Forest::gatherStore() {
-  // Tree-major key order: appending the trees' sorted ranges in tree order keeps store_ sorted.
+  // Tree-major key order: appending the trees' sorted ranges in tree order keeps store_ sorted. Only a
+  // physical tree holds records.
   store_.clear();
-  for (const TreeRuntime& tree : trees_) {
-    for (const PhysicalEntry& e : tree.store.entries()) store_.set(e.key, e.record);
+  for (size_t i = 0; i < trees_.size(); ++i) {
+    if (cull_[i].physical == 0) continue;
+    for (const PhysicalEntry& e : trees_[i].store.entries()) store_.set(e.key, e.record);
   }
 }
 
@@ -208,6 +242,7 @@ bool Forest::grab(TreeId t, BranchIndex b, glm::vec3 target) {
   tree.animation.pull = pull;
   tree.animation.grab = GrabPhase::Held;
   grabbed_ = t;
+  setPhysical(t.value);
   return true;
 }
 
@@ -223,6 +258,7 @@ bool Forest::pull(TreeId t, BranchIndex b, glm::vec3 force) {
   tree.animation.pull = pull;
   tree.animation.grab = GrabPhase::Held;
   grabbed_ = t;
+  setPhysical(t.value);
   return true;
 }
 
@@ -265,9 +301,9 @@ void Forest::restoreState(const ForestState& state) {
     } else {
       trees_[i].animation.poseAtRest = false;  // the next update rewrites the pose
     }
-    updateFrames(trees_[i]);
+    updateFrames(i);
     trees_[i].framesAtRest = false;
-    trees_[i].updated = true;
+    cull_[i].updated = 1;
   }
   store_.restore(state.records);
   for (TreeRuntime& tree : trees_) tree.store.clear();
@@ -278,7 +314,9 @@ void Forest::restoreState(const ForestState& state) {
   grabbed_.reset();
   for (size_t i = 0; i < trees_.size(); ++i) {
     if (trees_[i].animation.grab == GrabPhase::Held) grabbed_ = TreeId{static_cast<uint32_t>(i)};
+    setPhysical(i);
   }
+  listUpdated();
 }
 
 void Forest::appendMesh(const MeshDetail& detail, Mesh& out) const {
@@ -287,12 +325,9 @@ void Forest::appendMesh(const MeshDetail& detail, Mesh& out) const {
 
 bool Forest::selectTree(size_t i, const LodView& view, float factor) {
   TreeRuntime& tree = trees_[i];
-  tree.predictedTriangles = 0;
-  tree.meshed = tree.updated && sphereVisible(view, tree.bounds.center, tree.bounds.radius);
-  if (!tree.meshed) {
-    tree.lod.clear();
-    return false;
-  }
+  tree.meshSize = MeshCounts{};
+  const TreeCull& c = cull_[i];
+  if (!sphereVisible(view, c.bounds.center, c.bounds.radius)) return false;  // animated for its physics only
   // Physical and blending depths are pinned (MODEL.md §2.6); selectLod pins their ancestors too.
   std::array<uint8_t, kDepthCount> keepDepth{};
   bool any = false;
@@ -301,49 +336,60 @@ bool Forest::selectTree(size_t i, const LodView& view, float factor) {
     keepDepth[d] = m == BranchMode::Physical || m == BranchMode::Blending ? 1 : 0;
     any = any || keepDepth[d] != 0;
   }
+  // Exactly what selectLod would give (nothing), at the cost of one branch.
+  if (!any && trunkTooSmall(i, view, factor)) return false;
   const size_t n = tree.skeleton.branches.size();
   tree.mustKeep.resize(any ? n : 0);
   for (size_t b = 0; b < tree.mustKeep.size(); ++b) {
     const int d = tree.skeleton.branches[b].depth;
     tree.mustKeep[b] = d < kDepthCount ? keepDepth[d] : 0;
   }
-  if (!any && trunkDropped(tree.skeleton, tree.frames, tree.scale, view, factor, settings_.lod)) {
-    tree.meshed = false;  // exactly what selectLod would give (nothing), at the cost of one branch
-    tree.lod.clear();
-    return false;
-  }
   selectLod(tree.skeleton, tree.frames, tree.scale, view, factor, settings_.lod, tree.mustKeep, tree.lod);
+  // What the mesher will write, counted once here: the budget's count and the mesh layout both use it.
+  tree.meshSize = meshCounts(tree.skeleton, tree.lod);
   return true;
 }
 
+void Forest::selectTrees(const LodView& view, float factor) {
+  lodFactor_ = factor;
+  for (const uint32_t i : meshed_) cull_[i].meshed = 0;
+  forEach(active_, [&](size_t i, unsigned) { cull_[i].meshed = selectTree(i, view, factor) ? 1 : 0; });
+  meshed_.clear();
+  for (const uint32_t i : active_) {
+    if (cull_[i].meshed != 0) meshed_.push_back(i);
+  }
+}
+
 void Forest::meshTrees(const LodView& view, const MeshDetail* detail, Mesh& out) {
-  // With a detail: culling only, every visible tree at that detail. Without: the LOD already selected.
-  // Pass 1 (parallel): what each tree will write. Then its place in `out`, in tree order. Pass 2
-  // (parallel): every tree writes its own range, so the bytes are those of appending tree by tree.
-  forEachTree([&](size_t i, unsigned) {
-    TreeRuntime& t = trees_[i];
-    if (detail != nullptr) {
-      t.meshed = t.updated && sphereVisible(view, t.bounds.center, t.bounds.radius);
-      t.lod.clear();
+  // With a detail: culling only, every visible tree at that detail. Without: what selectTrees chose and
+  // counted. Then each tree's place in `out`, in tree order, and (in parallel) every tree writes its own
+  // range, so the bytes are those of appending tree by tree.
+  if (detail != nullptr) {
+    lodFactor_ = 0.0f;
+    for (const uint32_t i : meshed_) cull_[i].meshed = 0;
+    meshed_.clear();
+    for (const uint32_t i : active_) {
+      const TreeCull& c = cull_[i];
+      if (sphereVisible(view, c.bounds.center, c.bounds.radius)) meshed_.push_back(i);
     }
-    t.meshSize = !t.meshed              ? MeshCounts{}
-                 : detail != nullptr ? meshCounts(t.skeleton, *detail)
-                                     : meshCounts(t.skeleton, t.lod);
-  });
+    forEach(meshed_, [&](size_t i, unsigned) {
+      cull_[i].meshed = 1;
+      trees_[i].meshSize = meshCounts(trees_[i].skeleton, *detail);
+    });
+  }
   MeshCounts at{out.bark.vertices.size(), out.bark.indices.size(), out.leaves.vertices.size(),
                 out.leaves.indices.size()};
-  meshedTrees_ = 0;
-  for (TreeRuntime& t : trees_) {
+  for (const uint32_t i : meshed_) {
+    TreeRuntime& t = trees_[i];
     t.meshAt = at;
     at.barkVertices += t.meshSize.barkVertices, at.barkIndices += t.meshSize.barkIndices;
     at.leafVertices += t.meshSize.leafVertices, at.leafIndices += t.meshSize.leafIndices;
-    meshedTrees_ += t.meshed ? 1 : 0;
   }
+  meshedTrees_ = meshed_.size();
   out.bark.resizeForWrite(at.barkVertices, at.barkIndices);
   out.leaves.resizeForWrite(at.leafVertices, at.leafIndices);
-  forEachTree([&](size_t i, unsigned) {
+  forEach(meshed_, [&](size_t i, unsigned) {
     const TreeRuntime& t = trees_[i];
-    if (!t.meshed) return;
     if (detail != nullptr) {
       writeMesh(t.skeleton, t.frames, t.scale, *detail, t.leaves, t.meshAt, out);
     } else {
@@ -352,20 +398,14 @@ void Forest::meshTrees(const LodView& view, const MeshDetail* detail, Mesh& out)
   });
 }
 
-void Forest::appendMesh(const LodView& view, const MeshDetail& detail, Mesh& out) {
-  lodFactor_ = 0.0f;
-  meshTrees(view, &detail, out);
-}
+void Forest::appendMesh(const LodView& view, const MeshDetail& detail, Mesh& out) { meshTrees(view, &detail, out); }
 
 void Forest::appendMesh(const LodView& view, float globalFactor, Mesh& out) {
   chooseLod(view, globalFactor);
   appendChosenMesh(view, out);
 }
 
-void Forest::chooseLod(const LodView& view, float globalFactor) {
-  lodFactor_ = globalFactor;
-  forEachTree([&](size_t i, unsigned) { selectTree(i, view, globalFactor); });
-}
+void Forest::chooseLod(const LodView& view, float globalFactor) { selectTrees(view, globalFactor); }
 
 void Forest::appendChosenMesh(const LodView& view, Mesh& out) { meshTrees(view, nullptr, out); }
 
@@ -383,17 +423,14 @@ void Forest::chooseLod(const LodView& view, LodBudget& budget) {
   constexpr int kBudgetPasses = 3;
   for (int pass = 0; pass < kBudgetPasses; ++pass) {
     const float factor = budget.factor;
-    forEachTree([&](size_t i, unsigned) {
-      if (selectTree(i, view, factor)) trees_[i].predictedTriangles = lodTriangleCount(trees_[i].skeleton, trees_[i].lod);
-    });
+    selectTrees(view, factor);
     size_t predicted = 0;
-    for (const TreeRuntime& t : trees_) predicted += t.predictedTriangles;
-    lodFactor_ = factor;
-    if (budget.update(predicted) == factor) break;  // within the dead band (or clamped): draw this selection
-    if (pass + 1 == kBudgetPasses) {
-      lodFactor_ = budget.factor;
-      forEachTree([&](size_t i, unsigned) { selectTree(i, view, budget.factor); });
+    for (const uint32_t i : meshed_) {
+      const MeshCounts& c = trees_[i].meshSize;
+      predicted += (c.barkIndices + c.leafIndices) / 3;
     }
+    if (budget.update(predicted) == factor) break;  // within the dead band (or clamped): draw this selection
+    if (pass + 1 == kBudgetPasses) selectTrees(view, budget.factor);
   }
 }
 

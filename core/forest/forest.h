@@ -97,7 +97,7 @@ class Forest {
   [[nodiscard]] std::span<const BranchFrame> frames(TreeId t) const { return trees_[t.value].frames; }
   [[nodiscard]] float scale(TreeId t) const { return trees_[t.value].scale; }
   /// A sphere holding every branch and leaf of tree t in its current pose (treeBounds: culling, picking).
-  [[nodiscard]] BoundingSphere bounds(TreeId t) const { return trees_[t.value].bounds; }
+  [[nodiscard]] BoundingSphere bounds(TreeId t) const { return cull_[t.value].bounds; }
   [[nodiscard]] const TreeAnimation& animation(TreeId t) const { return trees_[t.value].animation; }
   /// How a branch is animated now (fixed / procedural / physical / blending).
   [[nodiscard]] BranchMode branchMode(TreeId t, BranchIndex b) const;
@@ -154,9 +154,11 @@ class Forest {
   /// Trees meshed by the last appendMesh taking a LodView (culled trees cost nothing).
   [[nodiscard]] size_t meshedTrees() const { return meshedTrees_; }
   /// Whether tree `t` was animated by the last update (false: culled, state untouched).
-  [[nodiscard]] bool treeAnimated(TreeId t) const { return trees_[t.value].updated; }
+  [[nodiscard]] bool treeAnimated(TreeId t) const { return cull_[t.value].updated != 0; }
   /// The LOD chosen for each branch of tree `t` by the last LOD appendMesh (empty if it was culled).
-  [[nodiscard]] std::span<const BranchLod> branchLod(TreeId t) const { return trees_[t.value].lod; }
+  [[nodiscard]] std::span<const BranchLod> branchLod(TreeId t) const {
+    return cull_[t.value].meshed != 0 ? std::span<const BranchLod>(trees_[t.value].lod) : std::span<const BranchLod>();
+  }
 
  private:
   struct TreeRuntime {
@@ -171,7 +173,6 @@ class Forest {
     InsertionCache insertions;              // where each branch sits on its mother (pose-independent)
     LeafCache leaves;                       // each leaf's place and directions on its branch (pose-independent)
     float leafReach = 0;                    // maxLeafReach of the skeleton
-    BoundingSphere bounds;                  // treeBounds of the current frames (leaves and wobble included)
     TreeAnimation animation;
     PhysicalStore store;                    // this tree's records: trees animate in parallel
     TreeAnimationResult result;             // of the last update
@@ -179,27 +180,42 @@ class Forest {
     std::vector<uint8_t> mustKeep;          // physical or blending branches (MODEL.md §2.6)
     MeshCounts meshSize;                    // what this tree appends to the mesh this frame
     MeshCounts meshAt;                      // where in the mesh it writes
-    size_t predictedTriangles = 0;
     bool framesAtRest = false;
-    bool updated = true;                    // animated by the last update (false: culled)
-    bool meshed = false;                    // meshed by the last LodView appendMesh
+  };
+  /// What culling reads of a tree, kept apart from TreeRuntime so that testing thousands of trees a frame
+  /// reads a small array rather than one cold TreeRuntime each.
+  struct TreeCull {
+    BoundingSphere bounds;    // treeBounds of the current frames (leaves and wobble included)
+    glm::vec3 trunkMiddle{0.0f};  // branchMiddle of the trunk in the current frames
+    float scale = 1;
+    Branch trunk;             // a copy of the skeleton's branch 0 (trunkDropped)
+    bool hasTrunk = false;
+    uint8_t physical = 0;     // grabbed or holding physical records: animated even out of view
+    uint8_t updated = 1;      // animated by the last update (0: culled, state untouched)
+    uint8_t meshed = 0;       // meshed by the last LodView appendMesh
   };
   void rebuildTree(size_t i);
   void reserveScratches();
   void buildCaches(TreeRuntime& tree);
-  void updateFrames(TreeRuntime& tree);
+  void updateFrames(size_t i);
+  void setPhysical(size_t i);
+  void listUpdated();
+  bool trunkTooSmall(size_t i, const LodView& view, float factor) const;
   void updateTrees(double time, double dt, glm::vec3 eye, const LodView* view);
-  void animateOne(size_t i, unsigned thread, double time, float dt, glm::vec3 eye, const LodView* view,
-                  const WindField& field);
+  void animateOne(size_t i, unsigned thread, double time, float dt, glm::vec3 eye, const WindField& field);
   void gatherStore();
   bool selectTree(size_t i, const LodView& view, float factor);
+  void selectTrees(const LodView& view, float factor);
   void meshTrees(const LodView& view, const MeshDetail* detail, Mesh& out);
   template <class Job>
-  void forEachTree(Job&& job);
+  void forEach(std::span<const uint32_t> trees, Job&& job);
 
   ForestDesc desc_;
   ForestSettings settings_;
   std::vector<TreeRuntime> trees_;
+  std::vector<TreeCull> cull_;               // one per tree
+  std::vector<uint32_t> active_;             // the trees the last update animated, in tree order
+  std::vector<uint32_t> meshed_;             // the trees the last LodView appendMesh meshes, in tree order
   PhysicalStore store_;                      // every tree's records, gathered after each update
   std::vector<AnimationScratch> scratch_{1};  // one per pool thread
   ThreadPool* pool_ = nullptr;

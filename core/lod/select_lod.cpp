@@ -20,9 +20,12 @@ float smoothstep(float e0, float e1, float x) {
 }
 
 /// Projected pixels per metre at the middle of branch b: G κ scale / distance.
+float pxAt(glm::vec3 point, const LodView& view, float pxPerMetre) {
+  return pxPerMetre / std::max(glm::length(point - view.eye), 1e-3f);
+}
+
 float pxAtMiddle(const Branch& b, const BranchFrame& f, float scale, const LodView& view, float pxPerMetre) {
-  const glm::vec3 mid = f.origin + (0.5f * scale * b.length) * f.rotation[2];
-  return pxPerMetre / std::max(glm::length(mid - view.eye), 1e-3f);
+  return pxAt(branchMiddle(b, f, scale), view, pxPerMetre);
 }
 
 /// A tree whose trunk is dropped is dropped whole, foliage included (leafDensity 0).
@@ -36,8 +39,12 @@ void dropFoliageWithTrunk(std::vector<BranchLod>& out) {
 bool trunkDropped(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const LodView& view,
                   float factor, const LodSettings& settings) {
   if (s.branches.empty()) return true;
-  const Branch& b = s.branches[0];
-  return keepSizePx(b, pxAtMiddle(b, frames[0], scale, view, factor * view.kappa * scale), settings) <= settings.keepPx;
+  return trunkDropped(s.branches[0], branchMiddle(s.branches[0], frames[0], scale), scale, view, factor, settings);
+}
+
+bool trunkDropped(const Branch& trunk, glm::vec3 middle, float scale, const LodView& view, float factor,
+                  const LodSettings& settings) {
+  return keepSizePx(trunk, pxAt(middle, view, factor * view.kappa * scale), settings) <= settings.keepPx;
 }
 
 void selectLod(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const LodView& view,

@@ -39,6 +39,14 @@ struct LodSettings {
 /// Whether selectLod would drop the trunk, hence the whole tree, without pins: one branch's work. Pure.
 [[nodiscard]] bool trunkDropped(const Skeleton& s, std::span<const BranchFrame> frames, float scale,
                                 const LodView& view, float factor, const LodSettings& settings);
+/// The same from the trunk and its world middle point (branchMiddle of its frame): a forest can test
+/// thousands of trees from a compact per-tree record without reading their skeletons and frames.
+[[nodiscard]] bool trunkDropped(const Branch& trunk, glm::vec3 middle, float scale, const LodView& view, float factor,
+                                const LodSettings& settings);
+/// The world point halfway along branch b's straightened axis, where its projected size is measured. Pure.
+[[nodiscard]] inline glm::vec3 branchMiddle(const Branch& b, const BranchFrame& f, float scale) {
+  return f.origin + (0.5f * scale * b.length) * f.rotation[2];
+}
 
 /// Chooses the LOD of every branch of one posed tree into `out` (resized, capacity reused; no other
 /// allocation). `frames` come from forwardKinematics with the same `scale`; `factor` is G (> 0).
