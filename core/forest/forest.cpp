@@ -344,9 +344,9 @@ bool Forest::selectTree(size_t i, const LodView& view, float factor) {
     const int d = tree.skeleton.branches[b].depth;
     tree.mustKeep[b] = d < kDepthCount ? keepDepth[d] : 0;
   }
-  selectLod(tree.skeleton, tree.frames, tree.scale, view, factor, settings_.lod, tree.mustKeep, tree.lod);
+  selectLod(tree.skeleton, tree.frames, tree.scale, view, factor, settings_.lod, tree.mustKeep, tree.lod, tree.drawn);
   // What the mesher will write, counted once here: the budget's count and the mesh layout both use it.
-  tree.meshSize = meshCounts(tree.skeleton, tree.lod);
+  tree.meshSize = meshCounts(tree.skeleton, tree.lod, tree.drawn);
   return true;
 }
 
@@ -393,7 +393,7 @@ void Forest::meshTrees(const LodView& view, const MeshDetail* detail, Mesh& out)
     if (detail != nullptr) {
       writeMesh(t.skeleton, t.frames, t.scale, *detail, t.leaves, t.meshAt, out);
     } else {
-      writeMesh(t.skeleton, t.frames, t.scale, t.lod, t.leaves, t.meshAt, out);
+      writeMesh(t.skeleton, t.frames, t.scale, t.lod, t.drawn, t.leaves, t.meshAt, out);
     }
   });
 }

@@ -177,6 +177,7 @@ class Forest {
     PhysicalStore store;                    // this tree's records: trees animate in parallel
     TreeAnimationResult result;             // of the last update
     std::vector<BranchLod> lod;             // of the last LOD meshing
+    std::vector<BranchIndex> drawn;         // the branches of `lod` that draw something (selectLod)
     std::vector<uint8_t> mustKeep;          // physical or blending branches (MODEL.md §2.6)
     MeshCounts meshSize;                    // what this tree appends to the mesh this frame
     MeshCounts meshAt;                      // where in the mesh it writes

@@ -4,6 +4,8 @@
 // projected size and bend, and foliage thinned with its area kept. Pinning follows MODEL.md §2.6.
 #include "lod/select_lod.h"
 
+#include "lod/leaf_thinning.h"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -47,9 +49,17 @@ bool trunkDropped(const Branch& trunk, glm::vec3 middle, float scale, const LodV
   return keepSizePx(trunk, pxAt(middle, view, factor * view.kappa * scale), settings) <= settings.keepPx;
 }
 
-void selectLod(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const LodView& view,
-               float factor, const LodSettings& settings, std::span<const uint8_t> mustKeep,
-               std::vector<BranchLod>& out) {
+namespace {
+
+void chooseLod(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const LodView& view, float factor,
+               const LodSettings& settings, std::span<const uint8_t> mustKeep, std::vector<BranchLod>& out,
+               std::vector<BranchIndex>* drawn) {
+  if (drawn != nullptr) drawn->clear();
+  auto list = [&](size_t i) {
+    if (drawn != nullptr && (out[i].scale > 0.0f || lodLeavesDrawn(s, out, i) > 0)) {
+      drawn->push_back(static_cast<BranchIndex>(i));
+    }
+  };
   const size_t n = s.branches.size();
   assert(frames.size() >= n);
   assert(mustKeep.empty() || mustKeep.size() >= n);
@@ -92,6 +102,7 @@ void selectLod(const Skeleton& s, std::span<const BranchFrame> frames, float sca
       const BranchLod& m = out[parent];
       const glm::vec3 offset = frames[i].origin - frames[parent].origin;
       o.base = frames[i].origin + (m.base - frames[parent].origin) + (m.scale - 1.0f) * offset;
+      if (o.leafDensity > 0.0f && b.leafCount > 0) list(i);
       continue;
     }
     const BranchFrame& f = frames[i];
@@ -108,16 +119,19 @@ void selectLod(const Skeleton& s, std::span<const BranchFrame> frames, float sca
     if (fused) {  // pass 3 for this branch, its mother being final already
       if (parent == kNoBranch) {
         o.base = f.origin;
+        list(i);
         continue;
       }
       const BranchLod& m = out[parent];
       o.scale = std::min(o.scale, m.scale);
       const glm::vec3 offset = f.origin - frames[parent].origin;
       o.base = f.origin + (m.base - frames[parent].origin) + (m.scale - 1.0f) * offset;
+      list(i);
     }
   }
   if (fused) {
     dropFoliageWithTrunk(out);
+    if (drawn != nullptr && !out.empty() && out[0].scale <= 0.0f) drawn->clear();  // the whole tree is dropped
     return;
   }
 
@@ -146,6 +160,21 @@ void selectLod(const Skeleton& s, std::span<const BranchFrame> frames, float sca
     o.base = frames[i].origin + (m.base - frames[p].origin) + (m.scale - 1.0f) * offset;
   }
   dropFoliageWithTrunk(out);
+  for (size_t i = 0; i < n; ++i) list(i);
+}
+
+}  // namespace
+
+void selectLod(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const LodView& view,
+               float factor, const LodSettings& settings, std::span<const uint8_t> mustKeep,
+               std::vector<BranchLod>& out) {
+  chooseLod(s, frames, scale, view, factor, settings, mustKeep, out, nullptr);
+}
+
+void selectLod(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const LodView& view,
+               float factor, const LodSettings& settings, std::span<const uint8_t> mustKeep,
+               std::vector<BranchLod>& out, std::vector<BranchIndex>& drawn) {
+  chooseLod(s, frames, scale, view, factor, settings, mustKeep, out, &drawn);
 }
 
 }  // namespace seedwood::core

@@ -57,5 +57,11 @@ struct LodSettings {
 void selectLod(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const LodView& view,
                float factor, const LodSettings& settings, std::span<const uint8_t> mustKeep,
                std::vector<BranchLod>& out);
+/// The same, also listing in `drawn` (cleared, capacity reused) the branches that draw something, bark
+/// (scale > 0) or at least one leaf (lodLeavesDrawn > 0), in index order: a far tree draws a few dozen of
+/// its hundreds of branches, and the mesher's forms taking `drawn` visit only those.
+void selectLod(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const LodView& view,
+               float factor, const LodSettings& settings, std::span<const uint8_t> mustKeep,
+               std::vector<BranchLod>& out, std::vector<BranchIndex>& drawn);
 
 }  // namespace seedwood::core

@@ -321,9 +321,25 @@ MeshCounts countsOf(const Mesh& m) {
 
 }  // namespace
 
-MeshCounts meshCounts(const Skeleton& s, std::span<const BranchLod> lod) {
+namespace {
+
+/// Calls visit(i, ahead) for every branch i, or for those of `drawn` when given, in order; `ahead` is the
+/// branch visited kAhead calls later (or the last one), for prefetching.
+template <class Visit>
+void forBranches(const Skeleton& s, const std::span<const BranchIndex>* drawn, Visit&& visit) {
+  constexpr size_t kAhead = 8;
+  if (drawn == nullptr) {
+    const size_t n = s.branches.size();
+    for (size_t i = 0; i < n; ++i) visit(i, std::min(i + kAhead, n - 1));
+    return;
+  }
+  const size_t n = drawn->size();
+  for (size_t k = 0; k < n; ++k) visit((*drawn)[k], (*drawn)[std::min(k + kAhead, n - 1)]);
+}
+
+MeshCounts lodCounts(const Skeleton& s, std::span<const BranchLod> lod, const std::span<const BranchIndex>* drawn) {
   MeshCounts c;
-  for (size_t i = 0; i < s.branches.size(); ++i) {
+  forBranches(s, drawn, [&](size_t i, size_t) {
     const BranchLod& l = lod[i];
     if (l.scale > 0.0f) {
       const int radial = std::clamp<int>(l.radial, 3, kMaxRadial), rings = std::clamp<int>(l.rings, 1, 16);
@@ -333,8 +349,16 @@ MeshCounts meshCounts(const Skeleton& s, std::span<const BranchLod> lod) {
     const size_t kept = lodLeavesDrawn(s, lod, i);
     c.leafVertices += 4 * kept;
     c.leafIndices += 6 * kept;
-  }
+  });
   return c;
+}
+
+}  // namespace
+
+MeshCounts meshCounts(const Skeleton& s, std::span<const BranchLod> lod) { return lodCounts(s, lod, nullptr); }
+
+MeshCounts meshCounts(const Skeleton& s, std::span<const BranchLod> lod, std::span<const BranchIndex> drawn) {
+  return lodCounts(s, lod, &drawn);
 }
 
 MeshCounts meshCounts(const Skeleton& s, const MeshDetail& detail) {
@@ -359,7 +383,7 @@ MeshCounts meshCounts(const Skeleton& s, const MeshDetail& detail) {
 namespace {
 
 void writeLodMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, std::span<const BranchLod> lod,
-                  const LeafCache* cache, const MeshCounts& at, Mesh& out) {
+                  const std::span<const BranchIndex>* drawn, const LeafCache* cache, const MeshCounts& at, Mesh& out) {
   if (cache != nullptr && cache->leaves.size() != s.leaves.size()) cache = nullptr;  // not this skeleton's
   const glm::vec2 droop(std::cos(s.leafDroop), std::sin(s.leafDroop));
   Cursor bark = cursorAt(out.bark, at.barkVertices, at.barkIndices);
@@ -368,13 +392,12 @@ void writeLodMesh(const Skeleton& s, std::span<const BranchFrame> frames, float 
   const float crownFade = lod.empty() ? 0.0f : lod[0].scale;
   // A thinned branch reads the first few lines of its cache range, one range per branch: fetch a few
   // branches ahead so those reads do not each wait on memory.
-  constexpr size_t kPrefetchAhead = 8;
-  for (size_t i = 0; i < s.branches.size(); ++i) {
+  forBranches(s, drawn, [&](size_t i, size_t ahead) {
     const BranchLod& l = lod[i];
     const Branch& b = s.branches[i];
-    if (cache != nullptr && i + kPrefetchAhead < s.branches.size()) {
-      const Branch& ahead = s.branches[i + kPrefetchAhead];
-      if (ahead.leafCount > 0) __builtin_prefetch(&cache->leaves[ahead.firstLeaf]);
+    if (cache != nullptr) {
+      const Branch& later = s.branches[ahead];
+      if (later.leafCount > 0) __builtin_prefetch(&cache->leaves[later.firstLeaf]);
     }
     if (l.scale > 0.0f) {
       const BranchFrame f{l.base, frames[i].rotation};
@@ -384,7 +407,7 @@ void writeLodMesh(const Skeleton& s, std::span<const BranchFrame> frames, float 
     // Foliage outlives its twig: the leaves stay where the branch is (not where its fading bark shrinks
     // to), thinned by the branch's density, so a far crown keeps its area after its twigs are dropped.
     const uint32_t kept = lodLeavesDrawn(s, lod, i);
-    if (kept == 0) continue;
+    if (kept == 0) return;
     const float offset = LeafOrder::offsetOf(b.leafCount, i);  // keys only: BranchLeaves maps ranks to leaves
     const float t = leafThreshold(l.leafDensity);
     const float grow = crownFade * leafGrow(l.leafDensity);
@@ -394,7 +417,7 @@ void writeLodMesh(const Skeleton& s, std::span<const BranchFrame> frames, float 
       writeLeaf(local[m], frames[i], scale, droop.y, grow * w, leaves.base, leaves.v, leaves.idx);
       leaves.v += 4, leaves.idx += 6, leaves.base += 4;
     }
-  }
+  });
 }
 
 void writeDetailMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const MeshDetail& detail,
@@ -446,7 +469,12 @@ void cacheLeaves(const Skeleton& s, LeafCache& out) {
 
 void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, std::span<const BranchLod> lod,
                const MeshCounts& at, Mesh& out) {
-  writeLodMesh(s, frames, scale, lod, nullptr, at, out);
+  writeLodMesh(s, frames, scale, lod, nullptr, nullptr, at, out);
+}
+
+void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, std::span<const BranchLod> lod,
+               std::span<const BranchIndex> drawn, const LeafCache& leaves, const MeshCounts& at, Mesh& out) {
+  writeLodMesh(s, frames, scale, lod, &drawn, &leaves, at, out);
 }
 
 void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const MeshDetail& detail,
@@ -456,7 +484,7 @@ void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float sca
 
 void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, std::span<const BranchLod> lod,
                const LeafCache& leaves, const MeshCounts& at, Mesh& out) {
-  writeLodMesh(s, frames, scale, lod, &leaves, at, out);
+  writeLodMesh(s, frames, scale, lod, nullptr, &leaves, at, out);
 }
 
 void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const MeshDetail& detail,
@@ -468,7 +496,7 @@ void buildMesh(const Skeleton& s, std::span<const BranchFrame> frames, float sca
                Mesh& out) {
   const MeshCounts at = countsOf(out);
   resizeFor(out, at, meshCounts(s, lod));
-  writeLodMesh(s, frames, scale, lod, nullptr, at, out);
+  writeLodMesh(s, frames, scale, lod, nullptr, nullptr, at, out);
 }
 
 void buildMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const MeshDetail& detail,
@@ -482,7 +510,7 @@ void buildMesh(const Skeleton& s, std::span<const BranchFrame> frames, float sca
                const LeafCache& leaves, Mesh& out) {
   const MeshCounts at = countsOf(out);
   resizeFor(out, at, meshCounts(s, lod));
-  writeLodMesh(s, frames, scale, lod, &leaves, at, out);
+  writeLodMesh(s, frames, scale, lod, nullptr, &leaves, at, out);
 }
 
 void buildMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const MeshDetail& detail,

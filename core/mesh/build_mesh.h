@@ -94,4 +94,12 @@ void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float sca
 void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const MeshDetail& detail,
                const LeafCache& leaves, const MeshCounts& at, Mesh& out);
 
+/// The LOD forms visiting only the branches in `drawn` (selectLod's list for the same lod: every branch
+/// that draws something, in index order). The others emit nothing, so the counts and bytes are those of
+/// the forms above; a far tree costs its drawn branches, not all of them.
+[[nodiscard]] MeshCounts meshCounts(const Skeleton& s, std::span<const BranchLod> lod,
+                                    std::span<const BranchIndex> drawn);
+void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, std::span<const BranchLod> lod,
+               std::span<const BranchIndex> drawn, const LeafCache& leaves, const MeshCounts& at, Mesh& out);
+
 }  // namespace seedwood::core

@@ -5,13 +5,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <vector>
 
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
 
 #include "alloc_counter.h"
+#include "mesh_measures.h"
 #include "forest/forest.h"
 #include "io/load_scene.h"
 #include "lod/lod_budget.h"
@@ -112,13 +112,7 @@ TEST(ForestPerf, OneAndTwoThreads_GiveIdenticalPosesRecordsAndMeshBytes) {
     ASSERT_EQ(ba.factor, bb.factor);
     for (uint32_t t = 0; t < a.treeCount(); ++t) ASSERT_EQ(a.pose(TreeId{t}), b.pose(TreeId{t})) << t;
     ASSERT_EQ(a.physicalStore().entries(), b.physicalStore().entries());
-    ASSERT_EQ(ma.bark.vertices.size(), mb.bark.vertices.size());
-    ASSERT_EQ(ma.leaves.vertices.size(), mb.leaves.vertices.size());
-    ASSERT_EQ(0, std::memcmp(ma.bark.vertices.data(), mb.bark.vertices.data(), ma.bark.vertices.size() * sizeof(MeshVertex)));
-    ASSERT_EQ(0, std::memcmp(ma.leaves.vertices.data(), mb.leaves.vertices.data(),
-                             ma.leaves.vertices.size() * sizeof(MeshVertex)));
-    ASSERT_EQ(ma.bark.indices, mb.bark.indices);
-    ASSERT_EQ(ma.leaves.indices, mb.leaves.indices);
+    ASSERT_TRUE(test::sameMeshBytes(ma, mb)) << "frame " << k;
   }
   EXPECT_GT(a.physicalStore().size() + a.physicsSteps(), 0u) << "the grab ran physics";
 }

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "forest/forest_desc.h"
+#include "lod/leaf_thinning.h"
 #include "lod/lod_budget.h"
 #include "lod/lod_triangle_count.h"
 #include "lod/lod_view.h"
@@ -227,6 +228,49 @@ TEST(Lod, TriangleCountIsExactlyWhatTheMesherEmits) {
       EXPECT_EQ(counted, drawn) << "G " << g << " frame " << k;
     }
   }
+}
+
+TEST(Lod, DrawnListHoldsExactlyTheBranchesThatEmitAndMeshesTheSameBytes) {
+  // Near (everything kept), mid, far (foliage on dropped twigs), too far (nothing), and with a pinned twig.
+  const Skeleton s = generateSkeleton(test::naturalSpecies(), 4);
+  Pose pose;
+  restPose(s, pose);
+  std::vector<BranchFrame> frames;
+  forwardKinematics(s, pose, BranchFrame{}, 1.0f, frames);
+  LeafCache cache;
+  cacheLeaves(s, cache);
+  std::vector<uint8_t> pinned(s.branches.size(), 0);
+  pinned.back() = 1;
+  size_t partial = 0;
+  for (const float distance : {8.0f, 40.0f, 150.0f, 400.0f, 3000.0f}) {
+    for (const bool pin : {false, true}) {
+      Camera cam;
+      cam.distance = distance;
+      cam.farPlane = 10000;
+      const LodView view = makeLodView(cam, kWidth, kHeight);
+      std::vector<BranchLod> plain, listed;
+      std::vector<BranchIndex> drawn{7, 7, 7};  // stale content: must be cleared
+      const std::span<const uint8_t> keep = pin ? std::span<const uint8_t>(pinned) : std::span<const uint8_t>();
+      selectLod(s, frames, 1.0f, view, 1.0f, LodSettings{}, keep, plain);
+      selectLod(s, frames, 1.0f, view, 1.0f, LodSettings{}, keep, listed, drawn);
+      ASSERT_EQ(plain, listed) << distance;
+      std::vector<BranchIndex> expected;
+      for (size_t i = 0; i < s.branches.size(); ++i) {
+        if (plain[i].scale > 0.0f || lodLeavesDrawn(s, plain, i) > 0) expected.push_back(static_cast<BranchIndex>(i));
+      }
+      EXPECT_EQ(drawn, expected) << "distance " << distance << " pinned " << pin;
+      partial += !drawn.empty() && drawn.size() < s.branches.size() ? 1 : 0;
+      const MeshCounts counts = meshCounts(s, plain);
+      ASSERT_EQ(meshCounts(s, plain, drawn), counts) << distance;
+      Mesh a, b;
+      buildMesh(s, frames, 1.0f, plain, cache, a);
+      b.bark.resizeForWrite(counts.barkVertices, counts.barkIndices);
+      b.leaves.resizeForWrite(counts.leafVertices, counts.leafIndices);
+      writeMesh(s, frames, 1.0f, plain, drawn, cache, MeshCounts{}, b);
+      EXPECT_TRUE(test::sameMeshBytes(a, b)) << distance;
+    }
+  }
+  EXPECT_GE(partial, 4u) << "the distances should include views where only some branches draw";
 }
 
 TEST(LodBudget, FactorStaysInItsRangeAndTheDeadBandHolds) {

@@ -1,6 +1,7 @@
 #pragma once
 // Measures of a mesh for core tests.
 #include <cstddef>
+#include <cstring>
 
 #include <glm/geometric.hpp>
 
@@ -17,6 +18,16 @@ inline double surfaceArea(const MeshPart& part) {
                                       part.vertices[part.indices[i + 2]].position - p0));
   }
   return a;
+}
+
+/// Whether two meshes hold the same bytes: vertices (every field, bit for bit) and indices.
+inline bool sameMeshBytes(const Mesh& a, const Mesh& b) {
+  auto same = [](const MeshPart& p, const MeshPart& q) {
+    return p.vertices.size() == q.vertices.size() && p.indices.size() == q.indices.size() &&
+           std::memcmp(p.vertices.data(), q.vertices.data(), p.vertices.size() * sizeof(MeshVertex)) == 0 &&
+           std::memcmp(p.indices.data(), q.indices.data(), p.indices.size() * sizeof(uint32_t)) == 0;
+  };
+  return same(a.bark, b.bark) && same(a.leaves, b.leaves);
 }
 
 }  // namespace seedwood::core::test
