@@ -417,10 +417,12 @@ size_t Forest::appendMesh(const LodView& view, LodBudget& budget, Mesh& out) {
 }
 
 void Forest::chooseLod(const LodView& view, LodBudget& budget) {
-  // Up to kBudgetPasses count-and-correct passes on this frame's view: each budget update then also
-  // measures the slope of C(G) on the view being drawn, so trees entering the view are corrected
-  // before they are drawn rather than a frame later.
+  // Count-and-correct passes on this frame's view: each budget update also measures the slope of C(G) on
+  // the view being drawn, so trees entering the view are corrected before they are drawn rather than a
+  // frame later. A selection within kRedrawTolerance of the target is drawn as it is (G still moves for
+  // the next frame): a walk then selects about once a frame, not twice.
   constexpr int kBudgetPasses = 3;
+  constexpr double kRedrawTolerance = 0.05;
   for (int pass = 0; pass < kBudgetPasses; ++pass) {
     const float factor = budget.factor;
     selectTrees(view, factor);
@@ -429,7 +431,8 @@ void Forest::chooseLod(const LodView& view, LodBudget& budget) {
       const MeshCounts& c = trees_[i].meshSize;
       predicted += (c.barkIndices + c.leafIndices) / 3;
     }
-    if (budget.update(predicted) == factor) break;  // within the dead band (or clamped): draw this selection
+    const double error = std::fabs(static_cast<double>(predicted) / static_cast<double>(budget.targetTriangles) - 1.0);
+    if (budget.update(predicted) == factor || error <= kRedrawTolerance) break;  // draw this selection
     if (pass + 1 == kBudgetPasses) selectTrees(view, budget.factor);
   }
 }

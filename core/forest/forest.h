@@ -145,8 +145,8 @@ class Forest {
   /// The selection half of appendMesh(view, budget, out); mesh with appendChosenMesh.
   void chooseLod(const LodView& view, LodBudget& budget);
   /// The budget loop in its same-frame form: selects LOD at budget.factor, counts the triangles exactly
-  /// (lodTriangleCount) and advances `budget` with that count, up to three times while G moves, then
-  /// meshes the last selection. Returns the triangles appended.
+  /// (lodTriangleCount) and advances `budget` with that count, up to three times while the count is more
+  /// than 5 % off the target, then meshes the last selection. Returns the triangles appended.
   size_t appendMesh(const LodView& view, LodBudget& budget, Mesh& out);
 
   /// Trees animated by the last update (all of them for update(…, Camera)).
