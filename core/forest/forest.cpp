@@ -99,7 +99,7 @@ void Forest::buildCaches(TreeRuntime& tree) {
   // Regenerating every frame, caching would pay for every leaf each frame, where the mesher computes only
   // the leaves LOD keeps: leave the cache empty then (writeMesh ignores it).
   if (settings_.regenerateEveryFrame) {
-    tree.leaves.leaves.clear();
+    tree.leaves = LeafCache{};
   } else {
     cacheLeaves(tree.skeleton, tree.leaves);
   }

@@ -261,7 +261,7 @@ void writeLeaf(const LeafLocal& local, const BranchFrame& f, float scale, float 
 class BranchLeaves {
  public:
   BranchLeaves(const Skeleton& s, size_t branch, const LeafCache* cache, glm::vec2 droop)
-      : s_(s), first_(s.branches[branch].firstLeaf), cache_(cache), droop_(droop) {
+      : s_(s), branch_(branch), first_(s.branches[branch].firstLeaf), cache_(cache), droop_(droop) {
     if (cache == nullptr) {  // the centreline's per-branch terms and the order, only when needed
       line_.emplace(s.branches[branch]);
       order_.emplace(s.branches[branch].leafCount, branch);
@@ -269,13 +269,14 @@ class BranchLeaves {
   }
   /// The leaf of rank m.
   [[nodiscard]] LeafLocal operator[](uint32_t m) const {
-    if (cache_ != nullptr) return cache_->leaves[first_ + m];
+    if (cache_ != nullptr) return cache_->at(branch_, m);
     const size_t j = first_ + order_->leaf(m);
     return leafLocal(*line_, s_.leaves[j], j, droop_);
   }
 
  private:
   const Skeleton& s_;
+  size_t branch_;
   uint32_t first_;
   const LeafCache* cache_;
   glm::vec2 droop_;
@@ -322,6 +323,11 @@ MeshCounts countsOf(const Mesh& m) {
 }  // namespace
 
 namespace {
+
+bool cacheFits(const LeafCache& cache, const Skeleton& s) {
+  return cache.leaves.size() == s.leaves.size() && cache.head.size() == s.branches.size() &&
+         cache.tail.size() == s.branches.size();
+}
 
 /// Calls visit(i, ahead) for every branch i, or for those of `drawn` when given, in order; `ahead` is the
 /// branch visited kAhead calls later (or the last one), for prefetching.
@@ -384,7 +390,7 @@ namespace {
 
 void writeLodMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, std::span<const BranchLod> lod,
                   const std::span<const BranchIndex>* drawn, const LeafCache* cache, const MeshCounts& at, Mesh& out) {
-  if (cache != nullptr && cache->leaves.size() != s.leaves.size()) cache = nullptr;  // not this skeleton's
+  if (cache != nullptr && !cacheFits(*cache, s)) cache = nullptr;  // not this skeleton's
   const glm::vec2 droop(std::cos(s.leafDroop), std::sin(s.leafDroop));
   Cursor bark = cursorAt(out.bark, at.barkVertices, at.barkIndices);
   Cursor leaves = cursorAt(out.leaves, at.leafVertices, at.leafIndices);
@@ -395,10 +401,8 @@ void writeLodMesh(const Skeleton& s, std::span<const BranchFrame> frames, float 
   forBranches(s, drawn, [&](size_t i, size_t ahead) {
     const BranchLod& l = lod[i];
     const Branch& b = s.branches[i];
-    if (cache != nullptr) {
-      const Branch& later = s.branches[ahead];
-      if (later.leafCount > 0) __builtin_prefetch(&cache->leaves[later.firstLeaf]);
-    }
+    // The head index is in a small array read in order: no dependent miss on the Branch ahead.
+    if (cache != nullptr) __builtin_prefetch(cache->leaves.data() + cache->head[ahead]);
     if (l.scale > 0.0f) {
       const BranchFrame f{l.base, frames[i].rotation};
       putBranch(b, f, scale * l.scale, std::clamp<int>(l.radial, 3, kMaxRadial), std::clamp<int>(l.rings, 1, 16),
@@ -422,7 +426,7 @@ void writeLodMesh(const Skeleton& s, std::span<const BranchFrame> frames, float 
 
 void writeDetailMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const MeshDetail& detail,
                      const LeafCache* cache, const MeshCounts& at, Mesh& out) {
-  if (cache != nullptr && cache->leaves.size() != s.leaves.size()) cache = nullptr;  // not this skeleton's
+  if (cache != nullptr && !cacheFits(*cache, s)) cache = nullptr;  // not this skeleton's
   const int maxRadial = std::clamp(detail.radialSegments, 3, 32);
   const int rings = std::clamp(detail.lengthSegments, 1, 16);
   const float trunkD = s.branches.empty() ? 1.0f : s.branches[0].baseDiameter;
@@ -453,16 +457,29 @@ void writeDetailMesh(const Skeleton& s, std::span<const BranchFrame> frames, flo
 }  // namespace
 
 void cacheLeaves(const Skeleton& s, LeafCache& out) {
+  constexpr uint32_t kHead = LeafCache::kHeadRanks;
+  const size_t n = s.branches.size();
   out.leaves.resize(s.leaves.size());
+  out.head.resize(n);
+  out.tail.resize(n);
+  uint32_t at = 0;
+  for (size_t i = 0; i < n; ++i) {
+    out.head[i] = at;
+    at += std::min(s.branches[i].leafCount, kHead);
+  }
+  for (size_t i = 0; i < n; ++i) {
+    out.tail[i] = at;
+    at += s.branches[i].leafCount - std::min(s.branches[i].leafCount, kHead);
+  }
   const glm::vec2 droop(std::cos(s.leafDroop), std::sin(s.leafDroop));
-  for (size_t i = 0; i < s.branches.size(); ++i) {
+  for (size_t i = 0; i < n; ++i) {
     const Branch& b = s.branches[i];
     if (b.leafCount == 0) continue;
     const Centerline line(b);
     const LeafOrder order(b.leafCount, i);
     for (uint32_t m = 0; m < b.leafCount; ++m) {
       const size_t j = b.firstLeaf + order.leaf(m);
-      out.leaves[b.firstLeaf + m] = leafLocal(line, s.leaves[j], j, droop);
+      out.leaves[m < kHead ? out.head[i] + m : out.tail[i] + (m - kHead)] = leafLocal(line, s.leaves[j], j, droop);
     }
   }
 }

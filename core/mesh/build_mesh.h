@@ -48,11 +48,20 @@ struct alignas(64) LeafLocal {
 };
 static_assert(sizeof(LeafLocal) == 64);
 
-/// LeafLocal of every leaf of a skeleton, each branch's range (Branch::firstLeaf, leafCount) in the
-/// branch's thinning order (LeafOrder, lod/leaf_thinning.h): the leaves a LOD keeps are the first of their
-/// branch's range, read in one sweep.
+/// LeafLocal of every leaf of a skeleton, each branch's in its thinning order (LeafOrder,
+/// lod/leaf_thinning.h): the leaves a LOD keeps are a branch's first ranks. The first kHeadRanks ranks of
+/// every branch come first, branch after branch (the head), then the other ranks, branch after branch
+/// (the tail): a far tree keeps a leaf or two per twig, and those are then read from one compact block
+/// instead of one line on a different page per twig.
 struct LeafCache {
+  static constexpr uint32_t kHeadRanks = 4;
   std::vector<LeafLocal> leaves;
+  std::vector<uint32_t> head;  ///< per branch: where its rank 0 is; ranks m < kHeadRanks at head + m
+  std::vector<uint32_t> tail;  ///< per branch: where its rank kHeadRanks is; rank m ≥ kHeadRanks at tail + m − kHeadRanks
+  /// The leaf of rank m of branch b.
+  [[nodiscard]] const LeafLocal& at(size_t b, uint32_t m) const {
+    return leaves[m < kHeadRanks ? head[b] + m : tail[b] + (m - kHeadRanks)];
+  }
 };
 
 /// Fills `out` (resized, capacity reused) for skeleton `s`. Pure apart from writing `out`.
