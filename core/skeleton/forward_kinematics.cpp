@@ -5,7 +5,6 @@
 
 #include <bit>
 #include <cstdint>
-#include <utility>
 
 #include <glm/trigonometric.hpp>
 
@@ -35,25 +34,24 @@ BranchFrame instanceFrame(const Transform& t) {
 
 namespace {
 
-/// The one FK loop; `insertion(i)` gives branch i's point and rotation on its mother's centreline, and
-/// `joint(i)` its joint rotation in the pose.
-template <class Insertion, class Joint>
-void posedFrames(const Skeleton& s, const BranchFrame& root, float scale, Insertion insertion, Joint jointOf,
+/// The one FK loop; `point(i)` gives branch i's insertion point on its mother's centreline, and `local(i)`
+/// its rotation relative to its mother's frame, B(h) J(θ, φ) (the trunk's: J alone, relative to the root).
+/// R_i = R_mother (B J): the product in brackets is pose-independent for a joint at rest, so it is cached.
+template <class Point, class Local>
+void posedFrames(const Skeleton& s, const BranchFrame& root, float scale, Point point, Local local,
                  std::vector<BranchFrame>& out) {
   const size_t n = s.branches.size();
   out.resize(n);
   for (size_t i = 0; i < n; ++i) {
     const Branch& b = s.branches[i];
-    const glm::mat3 joint = jointOf(i);
     if (b.parent == kNoBranch) {
       out[i].origin = root.origin;
-      out[i].rotation = root.rotation * joint;
+      out[i].rotation = root.rotation * local(i);
       continue;
     }
     const BranchFrame& mf = out[b.parent];
-    const auto [point, rotation] = insertion(i);
-    out[i].origin = mf.origin + scale * (mf.rotation * point);
-    out[i].rotation = mf.rotation * rotation * joint;
+    out[i].origin = mf.origin + scale * (mf.rotation * point(i));
+    out[i].rotation = mf.rotation * local(i);
   }
 }
 
@@ -63,12 +61,13 @@ void forwardKinematics(const Skeleton& s, const Pose& pose, const BranchFrame& r
                        std::vector<BranchFrame>& out) {
   posedFrames(
       s, root, scale,
-      [&s](size_t i) {
+      [&s](size_t i) { return centerlinePoint(s.branches[s.branches[i].parent], s.branches[i].offset); },
+      [&](size_t i) {
         const Branch& b = s.branches[i];
-        const Branch& m = s.branches[b.parent];
-        return std::pair{centerlinePoint(m, b.offset), centerlineRotation(m, b.offset)};
+        const glm::mat3 joint = jointRotation(b, pose.theta[i], pose.phi[i]);
+        return b.parent == kNoBranch ? joint : centerlineRotation(s.branches[b.parent], b.offset) * joint;
       },
-      [&](size_t i) { return jointRotation(s.branches[i], pose.theta[i], pose.phi[i]); }, out);
+      out);
 }
 
 void cacheInsertions(const Skeleton& s, InsertionCache& out) {
@@ -76,34 +75,37 @@ void cacheInsertions(const Skeleton& s, InsertionCache& out) {
   out.point.resize(n);
   out.rotation.resize(n);
   out.restAngles.resize(n);
-  out.restJoint.resize(n);
+  out.restLocal.resize(n);
   for (size_t i = 0; i < n; ++i) {
     const Branch& b = s.branches[i];
     out.restAngles[i] = glm::vec2(restTheta(b), b.phi0);
-    out.restJoint[i] = jointRotation(b, out.restAngles[i].x, out.restAngles[i].y);
+    const glm::mat3 joint = jointRotation(b, out.restAngles[i].x, out.restAngles[i].y);
     if (b.parent == kNoBranch) {
       out.point[i] = glm::vec3(0.0f);
       out.rotation[i] = glm::mat3(1.0f);
+      out.restLocal[i] = joint;
       continue;
     }
     out.point[i] = centerlinePoint(s.branches[b.parent], b.offset);
     out.rotation[i] = centerlineRotation(s.branches[b.parent], b.offset);
+    out.restLocal[i] = out.rotation[i] * joint;
   }
 }
 
 void forwardKinematics(const Skeleton& s, const Pose& pose, const BranchFrame& root, float scale,
                        const InsertionCache& cache, std::vector<BranchFrame>& out) {
   posedFrames(
-      s, root, scale,
-      [&cache](size_t i) { return std::pair<const glm::vec3&, const glm::mat3&>{cache.point[i], cache.rotation[i]}; },
+      s, root, scale, [&cache](size_t i) -> const glm::vec3& { return cache.point[i]; },
       [&](size_t i) {
-        // The same function of the same bits gives the same rotation: compare bits, not values (−0 ≠ +0).
+        // The same operations on the same bits give the same rotation: compare bits, not values (−0 ≠ +0).
         const glm::vec2 rest = cache.restAngles[i];
         if (std::bit_cast<uint32_t>(pose.theta[i]) == std::bit_cast<uint32_t>(rest.x) &&
             std::bit_cast<uint32_t>(pose.phi[i]) == std::bit_cast<uint32_t>(rest.y)) {
-          return cache.restJoint[i];
+          return cache.restLocal[i];
         }
-        return jointRotation(s.branches[i], pose.theta[i], pose.phi[i]);
+        const Branch& b = s.branches[i];
+        const glm::mat3 joint = jointRotation(b, pose.theta[i], pose.phi[i]);
+        return b.parent == kNoBranch ? joint : cache.rotation[i] * joint;
       },
       out);
 }

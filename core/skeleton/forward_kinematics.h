@@ -30,14 +30,14 @@ void forwardKinematics(const Skeleton& s, const Pose& pose, const BranchFrame& r
 
 /// Where each branch sits on its mother, which does not depend on the pose: the mother's centreline point
 /// and rotation at the branch's offset (identity for the trunk). Cache it per skeleton to skip the
-/// centreline noise in every frame's forward kinematics. It also holds each branch's joint rotation at its
-/// rest angles: with animation LOD most branches of most trees are at rest (fixed), and their joints then
-/// cost a comparison instead of two sines and cosines and a product.
+/// centreline noise in every frame's forward kinematics. It also holds each branch's rotation relative to its
+/// mother at its rest angles: with animation LOD most branches of most trees are at rest (fixed), and their
+/// frames then cost a comparison and one product instead of two sines and cosines and three products.
 struct InsertionCache {
   std::vector<glm::vec3> point;
   std::vector<glm::mat3> rotation;
   std::vector<glm::vec2> restAngles;  ///< (restTheta, phi0)
-  std::vector<glm::mat3> restJoint;   ///< jointRotation(b, restTheta, phi0)
+  std::vector<glm::mat3> restLocal;   ///< rotation · jointRotation(b, restTheta, phi0) (the trunk: the joint alone)
 };
 
 /// Fills `out` (resized, capacity reused) for skeleton `s`. Pure apart from writing `out`.
