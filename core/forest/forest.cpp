@@ -121,6 +121,19 @@ void Forest::forEach(std::span<const uint32_t> trees, Job&& job) {
   pool_->parallelFor(trees.size(), [&](size_t k, unsigned thread) { job(trees[k], thread); });
 }
 
+template <class Cost>
+std::span<const uint32_t> Forest::heaviestFirst(std::span<const uint32_t> trees, Cost cost) {
+  // The pool hands trees out in list order: starting with the heaviest (longest processing time first)
+  // keeps one near tree at full detail from being the last job while the other threads wait. Each tree
+  // writes its own outputs, so the order changes no result.
+  order_.assign(trees.begin(), trees.end());
+  std::sort(order_.begin(), order_.end(), [&](uint32_t a, uint32_t b) {
+    const auto ca = cost(a), cb = cost(b);
+    return ca != cb ? ca > cb : a < b;
+  });
+  return order_;
+}
+
 void Forest::updateFrames(size_t i) {
   TreeRuntime& tree = trees_[i];
   forwardKinematics(tree.skeleton, tree.pose, tree.root, tree.scale, tree.insertions, tree.frames);
@@ -163,7 +176,8 @@ void Forest::updateTrees(double time, double dt, glm::vec3 eye, const LodView* v
     c.updated = on ? 1 : 0;
     if (on) active_.push_back(static_cast<uint32_t>(i));
   }
-  forEach(active_, [&](size_t i, unsigned thread) { animateOne(i, thread, time, static_cast<float>(dt), eye, field); });
+  forEach(heaviestFirst(active_, [&](uint32_t i) { return cull_[i].animateCost; }),
+          [&](size_t i, unsigned thread) { animateOne(i, thread, time, static_cast<float>(dt), eye, field); });
   evaluatedJoints_ = 0;
   physicsSteps_ = 0;
   animatedTrees_ = active_.size();
@@ -202,6 +216,7 @@ void Forest::animateOne(size_t i, unsigned thread, double time, float dt, glm::v
   in.animationLod = settings_.animationLod;
   tree.result = animateTree(in, tree.animation, tree.store, scratch_[thread], tree.pose);
   setPhysical(i);
+  cull_[i].animateCost = tree.result.evaluatedJoints + static_cast<uint32_t>(tree.skeleton.branches.size());
   if (tree.result.atRest && tree.framesAtRest && !regenerate) return;  // still tree: frames already at rest
   updateFrames(i);
   tree.framesAtRest = tree.result.atRest;
@@ -381,6 +396,7 @@ void Forest::meshTrees(const LodView& view, const MeshDetail* detail, Mesh& out)
                 out.leaves.indices.size()};
   for (const uint32_t i : meshed_) {
     TreeRuntime& t = trees_[i];
+    cull_[i].meshCost = static_cast<uint32_t>(t.meshSize.barkIndices + t.meshSize.leafIndices);
     t.meshAt = at;
     at.barkVertices += t.meshSize.barkVertices, at.barkIndices += t.meshSize.barkIndices;
     at.leafVertices += t.meshSize.leafVertices, at.leafIndices += t.meshSize.leafIndices;
@@ -388,7 +404,7 @@ void Forest::meshTrees(const LodView& view, const MeshDetail* detail, Mesh& out)
   meshedTrees_ = meshed_.size();
   out.bark.resizeForWrite(at.barkVertices, at.barkIndices);
   out.leaves.resizeForWrite(at.leafVertices, at.leafIndices);
-  forEach(meshed_, [&](size_t i, unsigned) {
+  forEach(heaviestFirst(meshed_, [&](uint32_t i) { return cull_[i].meshCost; }), [&](size_t i, unsigned) {
     const TreeRuntime& t = trees_[i];
     if (detail != nullptr) {
       writeMesh(t.skeleton, t.frames, t.scale, *detail, t.leaves, t.meshAt, out);

@@ -194,6 +194,8 @@ class Forest {
     uint8_t physical = 0;     // grabbed or holding physical records: animated even out of view
     uint8_t updated = 1;      // animated by the last update (0: culled, state untouched)
     uint8_t meshed = 0;       // meshed by the last LodView appendMesh
+    uint32_t animateCost = 0; // joints evaluated by its last update: the next one's cost, roughly
+    uint32_t meshCost = 0;    // indices it writes in the current meshing
   };
   void rebuildTree(size_t i);
   void reserveScratches();
@@ -210,6 +212,8 @@ class Forest {
   void meshTrees(const LodView& view, const MeshDetail* detail, Mesh& out);
   template <class Job>
   void forEach(std::span<const uint32_t> trees, Job&& job);
+  template <class Cost>
+  std::span<const uint32_t> heaviestFirst(std::span<const uint32_t> trees, Cost cost);
 
   ForestDesc desc_;
   ForestSettings settings_;
@@ -217,6 +221,7 @@ class Forest {
   std::vector<TreeCull> cull_;               // one per tree
   std::vector<uint32_t> active_;             // the trees the last update animated, in tree order
   std::vector<uint32_t> meshed_;             // the trees the last LodView appendMesh meshes, in tree order
+  std::vector<uint32_t> order_;              // a list of trees, heaviest first (heaviestFirst)
   PhysicalStore store_;                      // every tree's records, gathered after each update
   std::vector<AnimationScratch> scratch_{1};  // one per pool thread
   ThreadPool* pool_ = nullptr;
