@@ -5,8 +5,25 @@
 
 #include <algorithm>
 #include <cassert>
+#include <chrono>
 
 namespace seedwood::core {
+namespace {
+
+/// Polls `done` for up to kSpin, then gives up (the caller then sleeps on its condition variable).
+template <class Done>
+void spinBriefly(Done done) {
+  constexpr auto kSpin = std::chrono::microseconds(50);
+  const auto start = std::chrono::steady_clock::now();
+  for (unsigned k = 1; !done(); ++k) {
+    if (k % 64 == 0 && std::chrono::steady_clock::now() - start > kSpin) return;
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#endif
+  }
+}
+
+}  // namespace
 
 unsigned resolveThreadCount(unsigned threads) {
   if (threads != 0) return threads;
@@ -52,6 +69,7 @@ void ThreadPool::run(size_t count, Trampoline call, void* context) {
   }
   start_.notify_all();
   drain(0);
+  spinBriefly([this] { return busy_.load(std::memory_order_acquire) == 0; });
   std::unique_lock lock(mutex_);
   done_.wait(lock, [this] { return busy_ == 0; });
 }
@@ -59,6 +77,7 @@ void ThreadPool::run(size_t count, Trampoline call, void* context) {
 void ThreadPool::work(unsigned thread) {
   uint64_t seen = 0;
   for (;;) {
+    spinBriefly([&] { return stop_.load(std::memory_order_relaxed) || generation_.load(std::memory_order_acquire) != seen; });
     {
       std::unique_lock lock(mutex_);
       start_.wait(lock, [&] { return stop_ || generation_ != seen; });
