@@ -527,10 +527,21 @@ int runBenchCommand(int argc, char** argv) {
   const WalkResult cullingOnly = runWalk(base, coarseWalk, cullOnly, &pool);
   say("256-tree walk regenerating skeletons every frame");
   const WalkResult regenerated = runWalk(base, walk, regen, &pool);
-  say("256-tree walk on 1 thread, and hashed on 1 and N threads");
-  const WalkResult oneThread = runWalk(base, walk, lod, &single);
-  const WalkResult hashOne = runWalk(base, walk, hashed, &single);
-  const WalkResult hashN = runWalk(base, walk, hashed, &pool);
+  // The thread speed-up from walks on 1 and N threads taken in turn, three pairs: on a shared machine the
+  // load drifts between runs, and a pair run back to back sees about the same machine. Every walk is
+  // hashed (outside the timers) for the identity check.
+  say("256-tree walks on 1 and N threads in turn, hashed");
+  constexpr int kThreadPairs = 3;
+  std::vector<double> pairSpeedups, oneThreadMs, nThreadMs;
+  bool identicalOutput = true;
+  for (int k = 0; k < kThreadPairs; ++k) {
+    const WalkResult one = runWalk(base, walk, hashed, &single);
+    const WalkResult many = runWalk(base, walk, hashed, &pool);
+    oneThreadMs.push_back(median(one.frameMs));
+    nThreadMs.push_back(median(many.frameMs));
+    pairSpeedups.push_back(oneThreadMs.back() / nThreadMs.back());
+    identicalOutput = identicalOutput && one.hash == many.hash;
+  }
   say("memcpy bandwidth");
   const double copyBytesPerSecond = copyBandwidth();
   say("physics");
@@ -590,10 +601,12 @@ int runBenchCommand(int argc, char** argv) {
                   {"forestUpdateNsPerBranchStep", physics.forestNsPerBranch},
                   {"walkPhysicsStepsPerFrame", median(withLod.physicsSteps)}};
   j["scaling"] = scaling;
-  j["threadSpeedup"] = {{"threads", n}, {"oneThreadFrameMs", median(oneThread.frameMs)},
-                        {"nThreadFrameMs", median(withLod.frameMs)},
-                        {"speedup", median(oneThread.frameMs) / median(withLod.frameMs)},
-                        {"identicalOutput", hashOne.hash == hashN.hash}};
+  j["threadSpeedup"] = {{"threads", n},
+                        {"oneThreadFrameMs", median(oneThreadMs)},
+                        {"nThreadFrameMs", median(nThreadMs)},
+                        {"speedup", median(pairSpeedups)},
+                        {"pairSpeedups", pairSpeedups},
+                        {"identicalOutput", identicalOutput}};
   j["plot"] = {{"trees", counts}, {"withLodMs", lodMs}, {"cullingOnlyMs", cullMs}, {"withoutLodMs", noLodMs}};
 
   if (json) {
@@ -640,9 +653,11 @@ int runBenchCommand(int argc, char** argv) {
     if (row.contains("withoutLod")) std::printf("; without LOD %.2f ms", row["withoutLod"]["frameMs"].get<double>());
     std::printf("\n");
   }
-  std::printf("threads: 1 -> %u: %.2f -> %.2f ms/frame, speed-up %.2fx, identical output: %s\n", n,
+  std::printf("threads: 1 -> %u: %.2f -> %.2f ms/frame, speed-up %.2fx (median of %d back-to-back pairs), "
+              "identical output: %s\n", n,
               j["threadSpeedup"]["oneThreadFrameMs"].get<double>(), j["threadSpeedup"]["nThreadFrameMs"].get<double>(),
-              j["threadSpeedup"]["speedup"].get<double>(), j["threadSpeedup"]["identicalOutput"].get<bool>() ? "yes" : "NO");
+              j["threadSpeedup"]["speedup"].get<double>(), kThreadPairs,
+              j["threadSpeedup"]["identicalOutput"].get<bool>() ? "yes" : "NO");
   return kExitOk;
 }
 
