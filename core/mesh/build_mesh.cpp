@@ -401,7 +401,11 @@ void writeLodMesh(const Skeleton& s, std::span<const BranchFrame> frames, float 
   forBranches(s, drawn, [&](size_t i, size_t ahead) {
     const BranchLod& l = lod[i];
     const Branch& b = s.branches[i];
-    // The head index is in a small array read in order: no dependent miss on the Branch ahead.
+    // A far tree's drawn branches are scattered: fetch what a branch ahead will read (its Branch, frame,
+    // LOD and first cached leaf; the head index is in a small array read in order, so no dependent miss).
+    __builtin_prefetch(&s.branches[ahead]);
+    __builtin_prefetch(&frames[ahead]);
+    __builtin_prefetch(&lod[ahead]);
     if (cache != nullptr) __builtin_prefetch(cache->leaves.data() + cache->head[ahead]);
     if (l.scale > 0.0f) {
       const BranchFrame f{l.base, frames[i].rotation};

@@ -528,20 +528,19 @@ int runBenchCommand(int argc, char** argv) {
   say("256-tree walk regenerating skeletons every frame");
   const WalkResult regenerated = runWalk(base, walk, regen, &pool);
   // The thread speed-up from walks on 1 and N threads taken in turn, three pairs: on a shared machine the
-  // load drifts between runs, and a pair run back to back sees about the same machine. Every walk is
-  // hashed (outside the timers) for the identity check.
-  say("256-tree walks on 1 and N threads in turn, hashed");
+  // load drifts between runs, and a pair run back to back sees about the same machine. The identity check
+  // is a separate pair of hashed walks (hashing every frame's mesh evicts the caches the next frame uses).
+  say("256-tree walks on 1 and N threads in turn, then hashed on both");
   constexpr int kThreadPairs = 3;
   std::vector<double> pairSpeedups, oneThreadMs, nThreadMs;
-  bool identicalOutput = true;
   for (int k = 0; k < kThreadPairs; ++k) {
-    const WalkResult one = runWalk(base, walk, hashed, &single);
-    const WalkResult many = runWalk(base, walk, hashed, &pool);
+    const WalkResult one = runWalk(base, walk, lod, &single);
+    const WalkResult many = runWalk(base, walk, lod, &pool);
     oneThreadMs.push_back(median(one.frameMs));
     nThreadMs.push_back(median(many.frameMs));
     pairSpeedups.push_back(oneThreadMs.back() / nThreadMs.back());
-    identicalOutput = identicalOutput && one.hash == many.hash;
   }
+  const bool identicalOutput = runWalk(base, walk, hashed, &single).hash == runWalk(base, walk, hashed, &pool).hash;
   say("memcpy bandwidth");
   const double copyBytesPerSecond = copyBandwidth();
   say("physics");
@@ -554,6 +553,8 @@ int runBenchCommand(int argc, char** argv) {
   for (int side : {2, 4}) {
     const core::ForestDesc tiled = tileForest(base, side);
     say(side == 2 ? "1,024-tree walks" : "4,096-tree walks");
+    // The ratio to 256 trees from a 256-tree walk run just before, for the same reason as the thread pairs.
+    const WalkResult reference = runWalk(base, walk, lod, &pool);
     const WalkResult a = runWalk(tiled, walk, lod, &pool);
     const WalkResult b = runWalk(tiled, coarseWalk, cullOnly, &pool);
     counts.push_back(tiled.trees.size());
@@ -570,7 +571,8 @@ int runBenchCommand(int argc, char** argv) {
       noLodMs.push_back(median(c.frameMs));
       row["withoutLod"] = walkSummary(c);
     }
-    row["lodFrameCostRatioTo256"] = median(a.frameMs) / median(withLod.frameMs);
+    row["reference256FrameMs"] = median(reference.frameMs);
+    row["lodFrameCostRatioTo256"] = median(a.frameMs) / median(reference.frameMs);
     row["budget"] = budgetSummary(a, budget);
     scaling.push_back(row);
   }
