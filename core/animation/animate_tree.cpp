@@ -101,7 +101,10 @@ TreeAnimationResult animateTree(const TreeAnimationInput& in, TreeAnimation& st,
     anyMobile = anyMobile || st.lod.alpha[d] > 0.0f;
   }
   if (!anyRecord && physicalDepth == 0 && (!anyMobile || (coverage <= 0.0f && in.animationLod))) {
-    if (!st.poseAtRest || out.theta.size() != n) restPose(s, out);  // a still tree costs nothing per frame
+    if (!st.poseAtRest || out.theta.size() != n) {  // a still tree costs nothing per frame
+      restPose(s, out);
+      st.restFrom = TreeAnimation::kUnknownRestFrom;  // rest, not rest + zero motion (−0 stays −0)
+    }
     st.poseAtRest = true;
     result.atRest = true;
     st.grab = st.grab == GrabPhase::Releasing ? GrabPhase::None : st.grab;
@@ -110,9 +113,20 @@ TreeAnimationResult animateTree(const TreeAnimationInput& in, TreeAnimation& st,
 
   st.poseAtRest = false;
 
+  // Branches are stored by depth, so the mobile depths (moving, or holding records) are a prefix of them.
+  // The joints after it are fixed: zero motion, their pose rest + 0, written only if the last pose was not.
+  int mobileDepths = 0;
+  for (int d = 0; d < kDepthCount; ++d) {
+    if (st.lod.alpha[d] > 0.0f || st.recorded[d] != 0 || d < physicalDepth) mobileDepths = d + 1;
+  }
+  const size_t mobileEnd = static_cast<size_t>(
+      std::partition_point(s.branches.begin(), s.branches.end(), [&](const Branch& b) { return b.depth < mobileDepths; }) -
+      s.branches.begin());
+
   // Procedural motion at the frame time (display, and the start of new physical records).
   sc.motion.resize(n);
-  result.evaluatedJoints += evaluateProcedural(s, rest, proceduralInput(in, st, in.centers, sc.active, in.time), sc.motion);
+  result.evaluatedJoints += evaluateProcedural(s, rest, proceduralInput(in, st, in.centers, sc.active, in.time),
+                                               std::span(sc.motion).first(mobileEnd));
 
   // Procedural→physical: instantaneous, same angle and velocity (§6.3). A fresh tree clock starts now.
   if (!anyRecord && physicalDepth > 0) st.physicsTime = in.time;
@@ -215,9 +229,17 @@ TreeAnimationResult animateTree(const TreeAnimationInput& in, TreeAnimation& st,
   }
 
   // Displayed pose: procedural, or blended with the physical state.
+  if (out.theta.size() != n || out.phi.size() != n) st.restFrom = TreeAnimation::kUnknownRestFrom;
   out.theta.resize(n);
   out.phi.resize(n);
-  for (size_t i = 0; i < n; ++i) {
+  const size_t restFrom = std::min<size_t>(st.restFrom, n);
+  for (size_t i = mobileEnd; i < restFrom; ++i) {
+    const Branch& b = s.branches[i];
+    out.theta[i] = restTheta(b) + 0.0f;  // JointMotion{} added, as for a mobile joint at rest
+    out.phi[i] = b.phi0 + 0.0f;
+  }
+  st.restFrom = static_cast<uint32_t>(mobileEnd);
+  for (size_t i = 0; i < mobileEnd; ++i) {
     const Branch& b = s.branches[i];
     const float procFirst = restTheta(b) + sc.motion[i].dev[0];
     const float procSecond = b.phi0 + sc.motion[i].dev[1];

@@ -69,7 +69,8 @@ uint32_t evaluateProcedural(const Skeleton& s, const ProceduralRest& rest, const
   const size_t levels = in.levelAlpha.size();
   const bool global = in.field != nullptr && in.field->global != nullptr && in.field->global->enabled;
   const bool windy = in.field != nullptr && (!in.active.empty() || global);
-  for (size_t i = 0; i < s.branches.size(); ++i) {
+  const size_t n = std::min(s.branches.size(), out.size());
+  for (size_t i = 0; i < n; ++i) {
     const size_t depth = s.branches[i].depth;
     const float alpha = depth < levels ? in.levelAlpha[depth] : 0.0f;
     JointMotion& m = out[i];

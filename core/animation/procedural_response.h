@@ -47,9 +47,9 @@ struct ProceduralInput {
   float softClamp = 0;                 ///< Δmax of the tanh clamp; 0 disables it (faithful mode)
 };
 
-/// Writes the applied procedural motion θ0 + α(θ_w − θ0) (as deviations) of every branch into `out`
-/// (size = branch count): zero where α = 0, without evaluating the wind there. Returns the number of
-/// joints evaluated. Pure apart from `out`; no allocation.
+/// Writes the applied procedural motion θ0 + α(θ_w − θ0) (as deviations) of the first out.size() branches
+/// into `out` (at most the branch count; all of them for the whole tree): zero where α = 0, without
+/// evaluating the wind there. Returns the number of joints evaluated. Pure apart from `out`; no allocation.
 uint32_t evaluateProcedural(const Skeleton& s, const ProceduralRest& rest, const ProceduralInput& in,
                             std::span<JointMotion> out);
 

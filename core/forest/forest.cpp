@@ -315,6 +315,7 @@ void Forest::restoreState(const ForestState& state) {
       trees_[i].pose = state.poses[i];
     } else {
       trees_[i].animation.poseAtRest = false;  // the next update rewrites the pose
+      trees_[i].animation.restFrom = TreeAnimation::kUnknownRestFrom;
     }
     updateFrames(i);
     trees_[i].framesAtRest = false;

@@ -1,4 +1,5 @@
 // MODEL.md §7 E4 (hybrid tree: continuity of both switches, consistent forcing) and E5 (grab with wind).
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -249,6 +250,38 @@ TEST(Hybrid, ConstantForcePullMovesTheTipAlongTheForce) {
   Pose rest;
   restPose(s, rest);
   EXPECT_EQ(f.pose(kTree), rest) << "no wind: back to the rest pose exactly once procedural";
+}
+
+}  // namespace seedwood::core
+
+namespace seedwood::core {
+
+// Animation LOD moves the boundary between mobile and fixed depths as the camera comes and goes; the
+// joints past it are written only when the last pose had them moving. Whatever the history, every fixed
+// joint must hold exactly its rest angle (plus zero motion) and the mobile ones must move.
+TEST(Hybrid, FixedJointsHoldTheirRestAnglesExactlyAsTheMobileDepthsChange) {
+  Forest f(windyTree(AnimationMode::Default, glm::vec3(30, 0, 0)));
+  const Skeleton& s = f.skeleton(kTree);
+  Camera cam = f.desc().camera;
+  int mobileMin = kDepthCount, mobileMax = 0;
+  for (int k = 0; k < 480; ++k) {
+    // Near (every depth mobile), far (the trunk only), then near again.
+    cam.distance = k < 160 ? 10.0f : k < 320 ? 140.0f : 10.0f;
+    f.update(k / 30.0, 1 / 30.0, cam);
+    int mobile = 0;
+    for (int d = 0; d < kDepthCount; ++d) mobile += depthMode(f.animation(kTree), d) != BranchMode::Fixed ? 1 : 0;
+    mobileMin = std::min(mobileMin, mobile);
+    mobileMax = std::max(mobileMax, mobile);
+    const Pose& p = f.pose(kTree);
+    for (size_t i = 0; i < s.branches.size(); ++i) {
+      const Branch& b = s.branches[i];
+      if (f.branchMode(kTree, static_cast<BranchIndex>(i)) != BranchMode::Fixed) continue;
+      ASSERT_EQ(std::bit_cast<uint32_t>(p.theta[i]), std::bit_cast<uint32_t>(restTheta(b) + 0.0f)) << "frame " << k << " branch " << i;
+      ASSERT_EQ(std::bit_cast<uint32_t>(p.phi[i]), std::bit_cast<uint32_t>(b.phi0 + 0.0f)) << "frame " << k << " branch " << i;
+    }
+  }
+  EXPECT_GE(mobileMax, 3) << "near, several depths move";
+  EXPECT_LE(mobileMin, 1) << "far, only the trunk moves";
 }
 
 }  // namespace seedwood::core
