@@ -95,7 +95,7 @@ void Forest::setPhysical(size_t i) {
 void Forest::buildCaches(TreeRuntime& tree) {
   buildProceduralRest(tree.skeleton, tree.root, tree.scale, settings_.params, tree.rest);
   cacheInsertions(tree.skeleton, tree.insertions);
-  tree.leafReach = maxLeafReach(tree.skeleton);
+  branchReach(tree.skeleton, tree.scale, maxLeafReach(tree.skeleton), tree.reach);
   // Regenerating every frame, caching would pay for every leaf each frame, where the mesher computes only
   // the leaves LOD keeps: leave the cache empty then (writeMesh ignores it).
   if (settings_.regenerateEveryFrame) {
@@ -138,7 +138,7 @@ void Forest::updateFrames(size_t i) {
   TreeRuntime& tree = trees_[i];
   forwardKinematics(tree.skeleton, tree.pose, tree.root, tree.scale, tree.insertions, tree.frames);
   TreeCull& c = cull_[i];
-  c.bounds = treeBounds(tree.skeleton, tree.frames, tree.scale, tree.leafReach);
+  c.bounds = treeBounds(tree.frames, tree.reach);
   if (!tree.frames.empty()) c.trunkMiddle = branchMiddle(tree.skeleton.branches[0], tree.frames[0], tree.scale);
 }
 

@@ -172,7 +172,7 @@ class Forest {
     std::vector<BranchFrame> frames;
     InsertionCache insertions;              // where each branch sits on its mother (pose-independent)
     LeafCache leaves;                       // each leaf's place and directions on its branch (pose-independent)
-    float leafReach = 0;                    // maxLeafReach of the skeleton
+    std::vector<float> reach;               // branchReach of the skeleton (the bounds' balls, leaves included)
     TreeAnimation animation;
     PhysicalStore store;                    // this tree's records: trees animate in parallel
     TreeAnimationResult result;             // of the last update

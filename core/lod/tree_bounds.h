@@ -1,6 +1,7 @@
 #pragma once
 /// A conservative bounding sphere of one posed tree, from its branch frames, for frustum culling.
 #include <span>
+#include <vector>
 
 #include <glm/vec3.hpp>
 
@@ -27,5 +28,12 @@ struct BoundingSphere {
 /// treeBounds with maxLeafReach(s) given.
 [[nodiscard]] BoundingSphere treeBounds(const Skeleton& s, std::span<const BranchFrame> frames, float scale,
                                         float leafReach);
+
+/// Each branch's radius in treeBounds (scale × (length + wobble + diameter + leafReach if it bears leaves)),
+/// into `out` (resized, capacity reused): pose-independent, so a runtime keeps it per skeleton.
+void branchReach(const Skeleton& s, float scale, float leafReach, std::vector<float>& out);
+/// treeBounds from the branches' reaches (branchReach for the same skeleton and scale): the same sphere,
+/// bit for bit, reading only each frame's origin and one float per branch.
+[[nodiscard]] BoundingSphere treeBounds(std::span<const BranchFrame> frames, std::span<const float> reach);
 
 }  // namespace seedwood::core

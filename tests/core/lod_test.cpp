@@ -446,6 +446,10 @@ TEST(Lod, BoundsHoldEveryVertexOfTheTree) {
   for (const MeshPart* part : {&m.bark, &m.leaves}) {
     for (const MeshVertex& v : part->vertices) ASSERT_LE(glm::length(v.position - b.center), b.radius);
   }
+  // The runtime's form from cached reaches gives the same sphere, bit for bit.
+  std::vector<float> reach;
+  branchReach(s, t.scale, maxLeafReach(s), reach);
+  EXPECT_EQ(treeBounds(frames, reach), b);
 }
 
 TEST(Lod, MustKeepBranchesAndTheirAncestorsAreNeverDropped) {
