@@ -24,6 +24,7 @@
 #include "skeleton/generate_skeleton.h"
 #include "alloc_counter.h"
 #include "mesh_measures.h"
+#include "test_frames.h"
 #include "test_species.h"
 
 // Counting allocator for the whole test binary: forwards to malloc/free and counts only while enabled.
@@ -233,10 +234,7 @@ TEST(Lod, TriangleCountIsExactlyWhatTheMesherEmits) {
 TEST(Lod, DrawnListHoldsExactlyTheBranchesThatEmitAndMeshesTheSameBytes) {
   // Near (everything kept), mid, far (foliage on dropped twigs), too far (nothing), and with a pinned twig.
   const Skeleton s = generateSkeleton(test::naturalSpecies(), 4);
-  Pose pose;
-  restPose(s, pose);
-  std::vector<BranchFrame> frames;
-  forwardKinematics(s, pose, BranchFrame{}, 1.0f, frames);
+  const std::vector<BranchFrame> frames = test::restFrames(s);
   LeafCache cache;
   cacheLeaves(s, cache);
   std::vector<uint8_t> pinned(s.branches.size(), 0);
@@ -374,10 +372,7 @@ TEST(Lod, FoliageOutlivesItsTwigsWithItsAreaKept) {
   const auto oak = loadSpeciesFile(std::string(SEEDWOOD_PRESETS_DIR) + "/species/oak.json");
   ASSERT_TRUE(oak.ok());
   const Skeleton s = generateSkeleton(oak.value(), 1);
-  Pose pose;
-  restPose(s, pose);
-  std::vector<BranchFrame> frames;
-  forwardKinematics(s, pose, BranchFrame{}, 1.0f, frames);
+  const std::vector<BranchFrame> frames = test::restFrames(s);
   auto leafArea = [](const Mesh& m) { return test::surfaceArea(m.leaves); };
   Mesh full;
   buildMesh(s, frames, 1.0f, MeshDetail{}, full);
@@ -454,10 +449,7 @@ TEST(Lod, BoundsHoldEveryVertexOfTheTree) {
 
 TEST(Lod, MustKeepBranchesAndTheirAncestorsAreNeverDropped) {
   const Skeleton s = generateSkeleton(test::naturalSpecies(), 2);
-  Pose pose;
-  restPose(s, pose);
-  std::vector<BranchFrame> frames;
-  forwardKinematics(s, pose, BranchFrame{}, 1.0f, frames);
+  const std::vector<BranchFrame> frames = test::restFrames(s);
   Camera far;
   far.distance = 1500;
   far.farPlane = 5000;

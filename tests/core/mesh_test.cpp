@@ -15,19 +15,13 @@
 #include "skeleton/centerline.h"
 #include "skeleton/generate_skeleton.h"
 #include "mesh_measures.h"
+#include "test_frames.h"
 #include "test_species.h"
 
 namespace seedwood::core {
 namespace {
 
-/// World frames of `s` in its rest pose, at the origin, scale 1.
-std::vector<BranchFrame> restFrames(const Skeleton& s) {
-  Pose pose;
-  restPose(s, pose);
-  std::vector<BranchFrame> frames;
-  forwardKinematics(s, pose, BranchFrame{}, 1.0f, frames);
-  return frames;
-}
+using test::restFrames;
 
 /// World frames of `s` posed away from rest (θ, or φ, of branch i moved by step · (i % period)),
 /// placed by `root` at `scale`: the geometric checks should not see only the rest pose.
