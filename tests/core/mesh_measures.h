@@ -22,10 +22,12 @@ inline double surfaceArea(const MeshPart& part) {
 
 /// Whether two meshes hold the same bytes: vertices (every field, bit for bit) and indices.
 inline bool sameMeshBytes(const Mesh& a, const Mesh& b) {
-  auto same = [](const MeshPart& p, const MeshPart& q) {
+  // memcmp is not given the null data() of an empty buffer (undefined, even for 0 bytes).
+  auto sameBytes = [](const void* a, const void* b, size_t n) { return n == 0 || std::memcmp(a, b, n) == 0; };
+  auto same = [&](const MeshPart& p, const MeshPart& q) {
     return p.vertices.size() == q.vertices.size() && p.indices.size() == q.indices.size() &&
-           std::memcmp(p.vertices.data(), q.vertices.data(), p.vertices.size() * sizeof(MeshVertex)) == 0 &&
-           std::memcmp(p.indices.data(), q.indices.data(), p.indices.size() * sizeof(uint32_t)) == 0;
+           sameBytes(p.vertices.data(), q.vertices.data(), p.vertices.size() * sizeof(MeshVertex)) &&
+           sameBytes(p.indices.data(), q.indices.data(), p.indices.size() * sizeof(uint32_t));
   };
   return same(a.bark, b.bark) && same(a.leaves, b.leaves);
 }
