@@ -40,7 +40,7 @@ void Forest::setDesc(const ForestDesc& desc) {
   if (grabbed_ && grabbed_->value >= trees_.size()) grabbed_.reset();
   // New trees count as animated (their frames are fresh); nothing is meshed for the new list yet.
   listUpdated();
-  meshed_.clear();
+  meshed_.clear();  // the list may name trees that are gone
   for (TreeCull& c : cull_) c.meshed = 0;
   reserveScratches();
 }
@@ -366,14 +366,26 @@ bool Forest::selectTree(size_t i, const LodView& view, float factor) {
   return true;
 }
 
+void Forest::clearMeshed() {
+  for (const uint32_t i : meshed_) cull_[i].meshed = 0;
+  meshed_.clear();
+}
+
+template <class Meshed>
+void Forest::listMeshed(Meshed meshed) {
+  // meshed_ and the trees' flags: the animated trees that meshed(i) keeps, in tree order.
+  for (const uint32_t i : active_) {
+    if (!meshed(i)) continue;
+    cull_[i].meshed = 1;
+    meshed_.push_back(i);
+  }
+}
+
 void Forest::selectTrees(const LodView& view, float factor) {
   lodFactor_ = factor;
-  for (const uint32_t i : meshed_) cull_[i].meshed = 0;
+  clearMeshed();
   forEach(active_, [&](size_t i, unsigned) { cull_[i].meshed = selectTree(i, view, factor) ? 1 : 0; });
-  meshed_.clear();
-  for (const uint32_t i : active_) {
-    if (cull_[i].meshed != 0) meshed_.push_back(i);
-  }
+  listMeshed([&](uint32_t i) { return cull_[i].meshed != 0; });
 }
 
 void Forest::meshTrees(const LodView& view, const MeshDetail* detail, Mesh& out) {
@@ -382,22 +394,14 @@ void Forest::meshTrees(const LodView& view, const MeshDetail* detail, Mesh& out)
   // range, so the bytes are those of appending tree by tree.
   if (detail != nullptr) {
     lodFactor_ = 0.0f;
-    for (const uint32_t i : meshed_) cull_[i].meshed = 0;
-    meshed_.clear();
-    for (const uint32_t i : active_) {
-      const TreeCull& c = cull_[i];
-      if (sphereVisible(view, c.bounds.center, c.bounds.radius)) meshed_.push_back(i);
-    }
-    forEach(meshed_, [&](size_t i, unsigned) {
-      cull_[i].meshed = 1;
-      trees_[i].meshSize = meshCounts(trees_[i].skeleton, *detail);
-    });
+    clearMeshed();
+    listMeshed([&](uint32_t i) { return sphereVisible(view, cull_[i].bounds.center, cull_[i].bounds.radius); });
+    forEach(meshed_, [&](size_t i, unsigned) { trees_[i].meshSize = meshCounts(trees_[i].skeleton, *detail); });
   }
   MeshCounts at{out.bark.vertices.size(), out.bark.indices.size(), out.leaves.vertices.size(),
                 out.leaves.indices.size()};
   for (const uint32_t i : meshed_) {
     TreeRuntime& t = trees_[i];
-    cull_[i].meshCost = static_cast<uint32_t>(t.meshSize.barkIndices + t.meshSize.leafIndices);
     t.meshAt = at;
     at.barkVertices += t.meshSize.barkVertices, at.barkIndices += t.meshSize.barkIndices;
     at.leafVertices += t.meshSize.leafVertices, at.leafIndices += t.meshSize.leafIndices;
@@ -405,7 +409,8 @@ void Forest::meshTrees(const LodView& view, const MeshDetail* detail, Mesh& out)
   meshedTrees_ = meshed_.size();
   out.bark.resizeForWrite(at.barkVertices, at.barkIndices);
   out.leaves.resizeForWrite(at.leafVertices, at.leafIndices);
-  forEach(heaviestFirst(meshed_, [&](uint32_t i) { return cull_[i].meshCost; }), [&](size_t i, unsigned) {
+  auto indices = [&](uint32_t i) { return trees_[i].meshSize.barkIndices + trees_[i].meshSize.leafIndices; };
+  forEach(heaviestFirst(meshed_, indices), [&](size_t i, unsigned) {
     const TreeRuntime& t = trees_[i];
     if (detail != nullptr) {
       writeMesh(t.skeleton, t.frames, t.scale, *detail, t.leaves, t.meshAt, out);

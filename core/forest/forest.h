@@ -145,7 +145,7 @@ class Forest {
   /// The selection half of appendMesh(view, budget, out); mesh with appendChosenMesh.
   void chooseLod(const LodView& view, LodBudget& budget);
   /// The budget loop in its same-frame form: selects LOD at budget.factor, counts the triangles exactly
-  /// (lodTriangleCount) and advances `budget` with that count, up to three times while the count is more
+  /// (meshCounts of what it draws) and advances `budget` with that count, up to three times while the count is more
   /// than 5 % off the target, then meshes the last selection. Returns the triangles appended.
   size_t appendMesh(const LodView& view, LodBudget& budget, Mesh& out);
 
@@ -195,7 +195,6 @@ class Forest {
     uint8_t updated = 1;      // animated by the last update (0: culled, state untouched)
     uint8_t meshed = 0;       // meshed by the last LodView appendMesh
     uint32_t animateCost = 0; // joints evaluated by its last update: the next one's cost, roughly
-    uint32_t meshCost = 0;    // indices it writes in the current meshing
   };
   void rebuildTree(size_t i);
   void reserveScratches();
@@ -209,6 +208,9 @@ class Forest {
   void gatherStore();
   bool selectTree(size_t i, const LodView& view, float factor);
   void selectTrees(const LodView& view, float factor);
+  void clearMeshed();
+  template <class Meshed>
+  void listMeshed(Meshed meshed);
   void meshTrees(const LodView& view, const MeshDetail* detail, Mesh& out);
   template <class Job>
   void forEach(std::span<const uint32_t> trees, Job&& job);
