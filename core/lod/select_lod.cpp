@@ -4,14 +4,13 @@
 // projected size and bend, and foliage thinned with its area kept. Pinning follows MODEL.md §2.6.
 #include "lod/select_lod.h"
 
-#include "lod/leaf_thinning.h"
-
 #include <algorithm>
 #include <cassert>
 #include <cmath>
 
 #include <glm/geometric.hpp>
 
+#include "lod/leaf_thinning.h"
 
 namespace seedwood::core {
 namespace {
@@ -21,11 +20,12 @@ float smoothstep(float e0, float e1, float x) {
   return t * t * (3.0f - 2.0f * t);
 }
 
-/// Projected pixels per metre at the middle of branch b: G κ scale / distance.
+/// Projected pixels per metre at `point`: `pxPerMetre` (G κ scale) / distance.
 float pxAt(glm::vec3 point, const LodView& view, float pxPerMetre) {
   return pxPerMetre / std::max(glm::length(point - view.eye), 1e-3f);
 }
 
+/// The same at the middle of branch b.
 float pxAtMiddle(const Branch& b, const BranchFrame& f, float scale, const LodView& view, float pxPerMetre) {
   return pxAt(branchMiddle(b, f, scale), view, pxPerMetre);
 }

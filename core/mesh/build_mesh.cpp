@@ -320,10 +320,6 @@ MeshCounts countsOf(const Mesh& m) {
   return MeshCounts{m.bark.vertices.size(), m.bark.indices.size(), m.leaves.vertices.size(), m.leaves.indices.size()};
 }
 
-}  // namespace
-
-namespace {
-
 bool cacheFits(const LeafCache& cache, const Skeleton& s) {
   return cache.leaves.size() == s.leaves.size() && cache.head.size() == s.branches.size() &&
          cache.tail.size() == s.branches.size();
@@ -396,13 +392,12 @@ void writeLodMesh(const Skeleton& s, std::span<const BranchFrame> frames, float 
   Cursor leaves = cursorAt(out.leaves, at.leafVertices, at.leafIndices);
   // The whole crown fades with the trunk, so a tree about to be dropped does not lose its foliage at once.
   const float crownFade = lod.empty() ? 0.0f : lod[0].scale;
-  // A thinned branch reads the first few lines of its cache range, one range per branch: fetch a few
-  // branches ahead so those reads do not each wait on memory.
   forBranches(s, drawn, [&](size_t i, size_t ahead) {
     const BranchLod& l = lod[i];
     const Branch& b = s.branches[i];
-    // A far tree's drawn branches are scattered: fetch what a branch ahead will read (its Branch, frame,
-    // LOD and first cached leaf; the head index is in a small array read in order, so no dependent miss).
+    // A far tree's drawn branches are scattered, each read waiting on memory: fetch what a branch ahead
+    // will read (its Branch, frame, LOD and first cached leaf; the head index is in a small array read in
+    // order, so no dependent miss).
     __builtin_prefetch(&s.branches[ahead]);
     __builtin_prefetch(&frames[ahead]);
     __builtin_prefetch(&lod[ahead]);
@@ -483,7 +478,7 @@ void cacheLeaves(const Skeleton& s, LeafCache& out) {
     const LeafOrder order(b.leafCount, i);
     for (uint32_t m = 0; m < b.leafCount; ++m) {
       const size_t j = b.firstLeaf + order.leaf(m);
-      out.leaves[m < kHead ? out.head[i] + m : out.tail[i] + (m - kHead)] = leafLocal(line, s.leaves[j], j, droop);
+      out.leaves[out.slot(i, m)] = leafLocal(line, s.leaves[j], j, droop);
     }
   }
 }

@@ -58,10 +58,12 @@ struct LeafCache {
   std::vector<LeafLocal> leaves;
   std::vector<uint32_t> head;  ///< per branch: where its rank 0 is; ranks m < kHeadRanks at head + m
   std::vector<uint32_t> tail;  ///< per branch: where its rank kHeadRanks is; rank m ≥ kHeadRanks at tail + m − kHeadRanks
-  /// The leaf of rank m of branch b.
-  [[nodiscard]] const LeafLocal& at(size_t b, uint32_t m) const {
-    return leaves[m < kHeadRanks ? head[b] + m : tail[b] + (m - kHeadRanks)];
+  /// Where in `leaves` the leaf of rank m of branch b is.
+  [[nodiscard]] size_t slot(size_t b, uint32_t m) const {
+    return m < kHeadRanks ? head[b] + m : tail[b] + (m - kHeadRanks);
   }
+  /// The leaf of rank m of branch b.
+  [[nodiscard]] const LeafLocal& at(size_t b, uint32_t m) const { return leaves[slot(b, m)]; }
 };
 
 /// Fills `out` (resized, capacity reused) for skeleton `s`. Pure apart from writing `out`.
