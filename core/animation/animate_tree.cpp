@@ -103,7 +103,7 @@ TreeAnimationResult animateTree(const TreeAnimationInput& in, TreeAnimation& st,
   if (!anyRecord && physicalDepth == 0 && (!anyMobile || (coverage <= 0.0f && in.animationLod))) {
     if (!st.poseAtRest || out.theta.size() != n) {  // a still tree costs nothing per frame
       restPose(s, out);
-      st.restFrom = TreeAnimation::kUnknownRestFrom;  // rest, not rest + zero motion (−0 stays −0)
+      st.restFrom = 0;
     }
     st.poseAtRest = true;
     result.atRest = true;
@@ -114,7 +114,7 @@ TreeAnimationResult animateTree(const TreeAnimationInput& in, TreeAnimation& st,
   st.poseAtRest = false;
 
   // Branches are stored by depth, so the mobile depths (moving, or holding records) are a prefix of them.
-  // The joints after it are fixed: zero motion, their pose rest + 0, written only if the last pose was not.
+  // The joints after it are fixed: their pose is the rest pose, written only where the last pose was not.
   int mobileDepths = 0;
   for (int d = 0; d < kDepthCount; ++d) {
     if (st.lod.alpha[d] > 0.0f || st.recorded[d] != 0 || d < physicalDepth) mobileDepths = d + 1;
@@ -235,8 +235,8 @@ TreeAnimationResult animateTree(const TreeAnimationInput& in, TreeAnimation& st,
   const size_t restFrom = std::min<size_t>(st.restFrom, n);
   for (size_t i = mobileEnd; i < restFrom; ++i) {
     const Branch& b = s.branches[i];
-    out.theta[i] = restTheta(b) + 0.0f;  // JointMotion{} added, as for a mobile joint at rest
-    out.phi[i] = b.phi0 + 0.0f;
+    out.theta[i] = restTheta(b);  // as restPose writes them: the forward kinematics' cached rest joints
+    out.phi[i] = b.phi0;
   }
   st.restFrom = static_cast<uint32_t>(mobileEnd);
   for (size_t i = 0; i < mobileEnd; ++i) {

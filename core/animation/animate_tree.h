@@ -44,8 +44,8 @@ struct TreeAnimation {
   double physicsTime = 0;                       ///< time of the physical state, s
   bool started = false;                         ///< false until the first frame
   bool poseAtRest = false;                      ///< the last pose written was the rest pose
-  /// Every joint from this branch index on was at rest (zero motion) in the last pose written
-  /// (kUnknownRestFrom: not known, the next frame writes them all).
+  /// Every joint from this branch index on held exactly its rest angles (restPose) in the last pose
+  /// written (kUnknownRestFrom: not known, the next frame writes them all).
   uint32_t restFrom = kUnknownRestFrom;
   static constexpr uint32_t kUnknownRestFrom = 0xFFFFFFFFu;
   bool operator==(const TreeAnimation&) const = default;

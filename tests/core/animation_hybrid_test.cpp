@@ -258,7 +258,7 @@ namespace seedwood::core {
 
 // Animation LOD moves the boundary between mobile and fixed depths as the camera comes and goes; the
 // joints past it are written only when the last pose had them moving. Whatever the history, every fixed
-// joint must hold exactly its rest angle (plus zero motion) and the mobile ones must move.
+// joint must hold exactly its rest angles, bit for bit, and the mobile ones must move.
 TEST(Hybrid, FixedJointsHoldTheirRestAnglesExactlyAsTheMobileDepthsChange) {
   Forest f(windyTree(AnimationMode::Default, glm::vec3(30, 0, 0)));
   const Skeleton& s = f.skeleton(kTree);
@@ -276,8 +276,8 @@ TEST(Hybrid, FixedJointsHoldTheirRestAnglesExactlyAsTheMobileDepthsChange) {
     for (size_t i = 0; i < s.branches.size(); ++i) {
       const Branch& b = s.branches[i];
       if (f.branchMode(kTree, static_cast<BranchIndex>(i)) != BranchMode::Fixed) continue;
-      ASSERT_EQ(std::bit_cast<uint32_t>(p.theta[i]), std::bit_cast<uint32_t>(restTheta(b) + 0.0f)) << "frame " << k << " branch " << i;
-      ASSERT_EQ(std::bit_cast<uint32_t>(p.phi[i]), std::bit_cast<uint32_t>(b.phi0 + 0.0f)) << "frame " << k << " branch " << i;
+      ASSERT_EQ(std::bit_cast<uint32_t>(p.theta[i]), std::bit_cast<uint32_t>(restTheta(b))) << "frame " << k << " branch " << i;
+      ASSERT_EQ(std::bit_cast<uint32_t>(p.phi[i]), std::bit_cast<uint32_t>(b.phi0)) << "frame " << k << " branch " << i;
     }
   }
   EXPECT_GE(mobileMax, 3) << "near, several depths move";
