@@ -33,7 +33,10 @@ add_library(seedwood_core STATIC
   io/read_text_file.cpp
   io/json_reader.cpp
   io/species_io.cpp
+  io/byte_writer.cpp
+  io/byte_reader.cpp
   io/species_binary.cpp
+  io/seed_pack.cpp
   io/forest_io.cpp
   io/load_scene.cpp
   io/format_docs.cpp
@@ -44,9 +47,10 @@ target_include_directories(seedwood_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:include/seedwood>)
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)  # CRC-32 and deflate of seed packs (core/io/seed_pack.h)
 target_link_libraries(seedwood_core
   PUBLIC glm::glm nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE $<BUILD_INTERFACE:seedwood_warnings>)
+  PRIVATE ZLIB::ZLIB $<BUILD_INTERFACE:seedwood_warnings>)
 # Determinism: results must not depend on whether the compiler fuses a*b+c into an FMA.
 target_compile_options(seedwood_core PRIVATE -ffp-contract=off)
 set_target_properties(seedwood_core PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME core)
@@ -60,7 +64,7 @@ install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLU
         FILES_MATCHING PATTERN "*.h")
 install(EXPORT seedwoodTargets NAMESPACE seedwood:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/seedwood)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/seedwoodConfig.cmake
-     "include(CMakeFindDependencyMacro)\nfind_dependency(glm)\nfind_dependency(nlohmann_json)\nfind_dependency(Threads)\n"
+     "include(CMakeFindDependencyMacro)\nfind_dependency(glm)\nfind_dependency(nlohmann_json)\nfind_dependency(Threads)\nfind_dependency(ZLIB)\n"
      "include(\${CMAKE_CURRENT_LIST_DIR}/seedwoodTargets.cmake)\n")
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/seedwoodConfigVersion.cmake
                                  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)

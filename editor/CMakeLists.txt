@@ -110,6 +110,7 @@ add_executable(seedwood
   cli/validate_command.cpp
   cli/format_command.cpp
   cli/docs_command.cpp
+  cli/pack_command.cpp
   cli/simulate_command.cpp
   cli/bench_command.cpp
   cli/export_gltf_command.cpp

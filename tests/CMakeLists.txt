@@ -23,6 +23,8 @@ add_executable(seedwood_core_tests
   core/loader_mutation_test.cpp
   core/hostile_input_test.cpp
   core/fuzz_regression_test.cpp
+  core/species_binary_test.cpp
+  core/pack_test.cpp
 )
 target_link_libraries(seedwood_core_tests PRIVATE seedwood_core GTest::gtest_main seedwood_warnings)
 target_include_directories(seedwood_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -84,4 +86,5 @@ if(SEEDWOOD_BUILD_FUZZERS)
   seedwood_add_fuzzer(forest_json fuzz/fuzz_forest_json.cpp)
   seedwood_add_fuzzer(species_binary fuzz/fuzz_species_binary.cpp)
   seedwood_add_fuzzer(loaders fuzz/fuzz_loaders.cpp)
+  seedwood_add_fuzzer(pack fuzz/fuzz_pack.cpp)
 endif()

@@ -2,7 +2,7 @@
 # Installs the Debian packages Seedwood builds with, only those missing. Sourced by tools/run and tools/test.
 set -euo pipefail
 SEEDWOOD_PACKAGES=(cmake g++ make pkg-config libimgui-dev libglfw3-dev libglm-dev libosmesa6-dev nlohmann-json3-dev
-  libstb-dev libtinygltf-dev python3-glad libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev xvfb xauth
+  libstb-dev libtinygltf-dev python3-glad libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev xvfb xauth zlib1g-dev
   clang libclang-rt-14-dev)  # clang + libFuzzer runtime: tools/fuzz
 missing=()
 for p in "${SEEDWOOD_PACKAGES[@]}"; do

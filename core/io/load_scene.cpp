@@ -6,6 +6,7 @@
 #include "io/forest_io.h"
 #include "io/json_reader.h"
 #include "io/read_text_file.h"
+#include "io/seed_pack.h"
 #include "io/species_io.h"
 #include "skeleton/generate_skeleton.h"
 #include "view/frame_tree.h"
@@ -41,6 +42,11 @@ Expected<Scene> loadSceneFile(const std::string& path, uint32_t seed, const Spec
   // Read and parse once (a forest's limits, the larger), then read the document its label names.
   Expected<std::string> text = readTextFile(path, kMaxForestFileBytes);
   if (!text) return Expected<Scene>::failure(text.errors());
+  if (const std::string& t = text.value(); isSeedPack(std::span(reinterpret_cast<const std::byte*>(t.data()), t.size()))) {
+    Expected<ForestDesc> pack = loadPack(std::span(reinterpret_cast<const std::byte*>(t.data()), t.size()), path);
+    if (!pack) return Expected<Scene>::failure(pack.errors());
+    return Scene{std::move(pack).value(), DocumentKind::Pack};
+  }
   Expected<Json> doc = parseJsonText(text.value(), path, JsonLimits{.maxValues = kMaxForestJsonValues});
   if (!doc) return Expected<Scene>::failure(doc.errors());
   const Json& top = doc.value();

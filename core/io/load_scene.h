@@ -1,6 +1,7 @@
 #pragma once
-/// Loads what a user points a command at: a forest file as is, or a species file as a one-tree
-/// forest (seed given, camera framing the tree). Decided by the file's "format" field.
+/// Loads what a user points a command at: a forest file as is, a seed pack (core/io/seed_pack.h,
+/// told by its magic bytes) as the forest it holds, or a species file as a one-tree forest (seed
+/// given, camera framing the tree). JSON files are told apart by their "format" field.
 #include <cstdint>
 #include <string>
 
@@ -11,7 +12,7 @@
 namespace seedwood::core {
 
 /// What kind of Seedwood document a file holds.
-enum class DocumentKind { Species, Forest };
+enum class DocumentKind { Species, Forest, Pack };
 
 /// A loaded scene: the forest, and whether it came from a species file.
 struct Scene {
@@ -19,7 +20,7 @@ struct Scene {
   DocumentKind kind = DocumentKind::Forest;
 };
 
-/// Loads a species or forest file (read and parsed once). A species becomes a forest of one tree
+/// Loads a species file, a forest file (read and parsed once) or a seed pack (told by its magic). A species becomes a forest of one tree
 /// with `seed`, framed; a forest's species paths follow `rules` (fileSpeciesResolver). Never throws.
 [[nodiscard]] Expected<Scene> loadSceneFile(const std::string& path, uint32_t seed = 1, const SpeciesPathRules& rules = {});
 

@@ -1,10 +1,13 @@
 #include "io/species_binary.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <type_traits>
 
-#include "io/json_reader.h"
-#include "io/species_io.h"
+#include <zlib.h>
+
+#include "io/byte_reader.h"
+#include "io/byte_writer.h"
 #include "species/param_table.h"
 #include "species/validate_species.h"
 
@@ -12,77 +15,69 @@ namespace seedwood::core {
 
 namespace {
 
-/// A float as a JSON double equal to it, so nlohmann's MessagePack writer picks float32.
-Json exactFloat(float v) { return Json(static_cast<double>(v)); }
+constexpr std::size_t kChecksumBytes = 4;
 
-template <class T>
-void appendValue(Json& out, const T& v) {
-  if constexpr (std::is_same_v<T, float>) {
-    out.push_back(exactFloat(v));
-  } else if constexpr (std::is_same_v<T, Color>) {
-    out.push_back(exactFloat(v.r));
-    out.push_back(exactFloat(v.g));
-    out.push_back(exactFloat(v.b));
-  } else if constexpr (std::is_same_v<T, bool>) {
-    out.push_back(v);
-  } else {
-    static_assert(std::is_same_v<T, std::string>);  // the name, written at index 1 instead
-  }
-}
-
-/// Number of array slots a value of type T takes.
-template <class T>
-constexpr std::size_t slotsOf() {
-  if constexpr (std::is_same_v<T, Color>) return 3;
-  else if constexpr (std::is_same_v<T, std::string>) return 0;
-  else return 1;
-}
-
-/// Reads values from the array in order; `next` is the index of the next slot.
-struct SlotReader {
-  JsonReader& reader;
-  const Json& array;
-  std::size_t next = 0;
-
-  template <class T>
-  void read(T& out) {
-    const std::string p = "/" + std::to_string(next);
-    if constexpr (std::is_same_v<T, float>) {
-      (void)reader.readFloat(array[next], p, out);
-    } else if constexpr (std::is_same_v<T, Color>) {
-      float c[3] = {out.r, out.g, out.b};
-      for (std::size_t i = 0; i < 3; ++i) (void)reader.readFloat(array[next + i], "/" + std::to_string(next + i), c[i]);
-      out = Color{c[0], c[1], c[2]};
-    } else if constexpr (std::is_same_v<T, bool>) {
-      (void)reader.readBool(array[next], p, out);
-    }
-    next += slotsOf<T>();
-  }
-};
-
-std::size_t speciesSlots() {
+/// The name's length bound, from the parameter table.
+std::size_t maxNameChars() {
   std::size_t n = 0;
   SpeciesParams dummy;
-  visitSpeciesFields(dummy, [&](auto& field, const FieldInfo&) { n += slotsOf<std::remove_cvref_t<decltype(field)>>(); });
+  visitSpeciesFields(dummy, [&](auto& field, const FieldInfo& info) {
+    if constexpr (std::is_same_v<std::remove_cvref_t<decltype(field)>, std::string>) n = static_cast<std::size_t>(info.max);
+  });
   return n;
 }
 
-std::size_t levelSlots() {
-  std::size_t n = 0;
-  LevelParams dummy;
-  visitLevelFields(dummy, [&](auto& field, const FieldInfo&) { n += slotsOf<std::remove_cvref_t<decltype(field)>>(); });
-  return n;
+uint32_t crc32Of(std::span<const uint8_t> bytes) {
+  return static_cast<uint32_t>(::crc32(::crc32(0L, Z_NULL, 0), bytes.data(), static_cast<uInt>(bytes.size())));
+}
+
+std::string fieldPointer(const FieldInfo& info, int level) {
+  if (level >= 0) return "/levels/" + std::to_string(level) + "/" + std::string(info.key);
+  return info.group.empty() ? "/" + std::string(info.key) : "/" + std::string(info.group) + "/" + std::string(info.key);
+}
+
+template <class T>
+void writeValue(ByteWriter& w, const T& v) {
+  if constexpr (std::is_same_v<T, float>) {
+    w.decimalFloat(v);
+  } else if constexpr (std::is_same_v<T, Color>) {
+    w.decimalFloat(v.r);
+    w.decimalFloat(v.g);
+    w.decimalFloat(v.b);
+  } else if constexpr (std::is_same_v<T, bool>) {
+    w.u8(v ? 1 : 0);
+  } else {
+    static_assert(std::is_same_v<T, std::string>);  // the name, written first instead
+  }
+}
+
+template <class T>
+void readValue(ByteReader& r, T& out, const std::string& p) {
+  if constexpr (std::is_same_v<T, float>) {
+    (void)r.decimalFloat(out, p);
+  } else if constexpr (std::is_same_v<T, Color>) {
+    (void)r.decimalFloat(out.r, p + "/0");
+    (void)r.decimalFloat(out.g, p + "/1");
+    (void)r.decimalFloat(out.b, p + "/2");
+  } else if constexpr (std::is_same_v<T, bool>) {
+    uint8_t b = 0;
+    if (r.choice(b, 2, p)) out = b != 0;
+  }
 }
 
 }  // namespace
 
 std::vector<uint8_t> encodeSpeciesBinary(const SpeciesParams& s) {
-  Json a = Json::array({kSpeciesBinaryVersion, s.name, s.levels});
-  visitSpeciesFields(s, [&](const auto& field, const FieldInfo&) { appendValue(a, field); });
+  ByteWriter w;
+  w.u8(static_cast<uint8_t>(kSpeciesBinaryVersion));
+  w.string(s.name);
+  w.u8(static_cast<uint8_t>(std::clamp(s.levels, 0, kMaxLevels)));
+  visitSpeciesFields(s, [&](const auto& field, const FieldInfo&) { writeValue(w, field); });
   for (int i = 0; i < std::clamp(s.levels, 0, kMaxLevels); ++i) {
-    visitLevelFields(s.level[static_cast<std::size_t>(i)], [&](const auto& field, const FieldInfo&) { appendValue(a, field); });
+    visitLevelFields(s.level[static_cast<std::size_t>(i)], [&](const auto& field, const FieldInfo&) { writeValue(w, field); });
   }
-  return Json::to_msgpack(a);
+  w.u32(crc32Of(w.data()));
+  return std::move(w.data());
 }
 
 Expected<SpeciesParams> decodeSpeciesBinary(std::span<const uint8_t> bytes, std::string_view name) {
@@ -94,44 +89,43 @@ Expected<SpeciesParams> decodeSpeciesBinary(std::span<const uint8_t> bytes, std:
     return fail("", "binary seed is " + std::to_string(bytes.size()) + " bytes, more than the " +
                         std::to_string(kMaxSpeciesBinaryBytes) + " allowed");
   }
+  if (bytes.size() < 1 + kChecksumBytes) {
+    return fail("", "truncated: a binary seed has at least " + std::to_string(1 + kChecksumBytes) + " bytes, got " +
+                        std::to_string(bytes.size()));
+  }
   try {
-    Json a;
-    try {
-      a = Json::from_msgpack(bytes.begin(), bytes.end());
-    } catch (const Json::parse_error& e) {
-      std::string what = e.what();
-      if (const std::size_t colon = what.find(": "); colon != std::string::npos) what.erase(0, colon + 2);
-      return fail("", "invalid MessagePack at byte " + std::to_string(e.byte) + ": " + what);
+    const std::span<const uint8_t> body = bytes.first(bytes.size() - kChecksumBytes);
+    ByteReader tail(bytes.subspan(body.size()), body.size());
+    uint32_t stored = 0;
+    (void)tail.u32(stored, "");
+    if (const uint32_t computed = crc32Of(body); stored != computed) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "byte %zu: checksum mismatch (stored %08x, computed %08x): corrupted or truncated",
+                    body.size(), stored, computed);
+      return fail("", buf);
     }
-    if (!a.is_array()) return fail("", std::string("expected an array, got ") + a.type_name());
-    if (a.size() < 3) return fail("", "expected at least 3 values, got " + std::to_string(a.size()));
-    if (!a[0].is_number_unsigned() || a[0].get<uint64_t>() != static_cast<uint64_t>(kSpeciesBinaryVersion)) {
-      return fail("/0", "unsupported version " + a[0].dump() + " (this build reads version " +
-                            std::to_string(kSpeciesBinaryVersion) + ")");
+    ByteReader r(body);
+    uint8_t version = 0;
+    (void)r.u8(version, "");
+    if (version != kSpeciesBinaryVersion) {
+      return fail("", "byte 0: unsupported version " + std::to_string(version) + " (this build reads version " +
+                          std::to_string(kSpeciesBinaryVersion) + ")");
     }
-    if (!a[1].is_string()) return fail("/1", std::string("expected a string, got ") + a[1].type_name());
-    if (!a[2].is_number_unsigned() || a[2].get<uint64_t>() > static_cast<uint64_t>(kMaxLevels)) {
-      return fail("/2", "must be an integer in [0, " + std::to_string(kMaxLevels) + "], got " + a[2].dump());
-    }
-    const int levels = static_cast<int>(a[2].get<uint64_t>());
-    const std::size_t expected = 3 + speciesSlots() + static_cast<std::size_t>(levels) * levelSlots();
-    if (a.size() != expected) {
-      return fail("", "expected " + std::to_string(expected) + " values for " + std::to_string(levels) + " levels, got " +
-                          std::to_string(a.size()));
-    }
-
-    JsonReader reader(file);
     SpeciesParams s;
-    s.name = a[1].get<std::string>();
-    s.levels = levels;
-    SlotReader slots{reader, a, 3};
-    visitSpeciesFields(s, [&](auto& field, const FieldInfo&) { slots.read(field); });
-    for (int i = 0; i < levels; ++i) {
-      visitLevelFields(s.level[static_cast<std::size_t>(i)], [&](auto& field, const FieldInfo&) { slots.read(field); });
+    (void)r.string(s.name, maxNameChars(), "/name");
+    uint8_t levels = 0;
+    if (r.choice(levels, kMaxLevels + 1, "/levels")) s.levels = levels;
+    visitSpeciesFields(s, [&](auto& field, const FieldInfo& info) { readValue(r, field, fieldPointer(info, -1)); });
+    for (int i = 0; i < s.levels && r.ok(); ++i) {
+      visitLevelFields(s.level[static_cast<std::size_t>(i)],
+                       [&](auto& field, const FieldInfo& info) { readValue(r, field, fieldPointer(info, i)); });
     }
-    if (!reader.errors().empty()) return Expected<SpeciesParams>::failure(reader.errors());
-    for (const Problem& p : validateSpecies(s)) reader.error(p.pointer, p.message);
-    if (!reader.errors().empty()) return Expected<SpeciesParams>::failure(reader.errors());
+    if (r.ok() && !r.atEnd()) (void)r.fail("", std::to_string(r.remaining()) + " unexpected bytes after the last level");
+    if (const auto& e = r.error()) return fail(e->pointer, "byte " + std::to_string(e->offset) + ": " + e->message);
+
+    std::vector<LoadError> errors;
+    for (const Problem& p : validateSpecies(s)) errors.push_back(LoadError{file, p.pointer, p.message});
+    if (!errors.empty()) return Expected<SpeciesParams>::failure(std::move(errors));
     return s;
   } catch (const std::exception& e) {
     return fail("", std::string("cannot decode: ") + e.what());

@@ -7,6 +7,7 @@
 
 #include "io/forest_io.h"
 #include "io/read_text_file.h"
+#include "io/seed_pack.h"
 #include "io/species_io.h"
 #include "platform/atomic_file.h"
 
@@ -161,6 +162,13 @@ bool saveDocument(Document& doc, const std::string& path, const SaveOptions& opt
     return false;
   }
   const core::DocumentKind kind = options.kind.value_or(doc.kind);
+  if (kind == core::DocumentKind::Pack && path.ends_with(".swpack")) {  // a seed pack saves as a seed pack, whole
+    const std::vector<std::byte> pack = core::writePack(doc.forest);
+    if (!core::saveTextFileAtomic(path, std::string_view(reinterpret_cast<const char*>(pack.data()), pack.size()), error)) return false;
+    doc.path = path;
+    doc.saved = doc.forest;
+    return true;
+  }
   if (kind == core::DocumentKind::Species) {
     if (doc.forest.species.empty()) {
       if (error) *error = "the document has no species to save";

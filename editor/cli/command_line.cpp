@@ -16,13 +16,15 @@ constexpr const char* kUsage =
     "usage: seedwood                      open the editor on the default forest preset\n"
     "       seedwood edit FILE            open the editor on a species or forest file\n"
     "       seedwood render FILE -o OUT.png [--width W] [--height H] [--seed N] [--camera ...]\n"
-    "       seedwood info FILE [--json]   branches, leaves, vertices, triangles, binary size, hashes\n"
+    "       seedwood info FILE... [--json] branches, leaves, vertices, triangles, binary size, hashes\n"
     "       seedwood validate FILE...     one line per problem: FILE: /json/pointer: message\n"
     "       seedwood simulate FILE [...]  run the wind and physics headless (see --help)\n"
     "       seedwood bench [FOREST] [...] measure frame cost with and without LOD (see --help)\n"
     "       seedwood export-gltf FILE -o OUT.glb [...]  glTF trees with their wind data (see --help)\n"
     "       seedwood fmt FILE...          rewrite files in canonical form\n"
     "       seedwood docs                 print the generated seed-format reference\n"
+    "       seedwood pack FILE -o OUT.swpack   a forest as one small seed pack for a game\n"
+    "       seedwood unpack IN.swpack -o DIR   a seed pack back to JSON files\n"
     "\n"
     "Every subcommand takes --help. Exit codes: 0 ok, 1 invalid input, 2 usage.\n";
 
@@ -46,6 +48,8 @@ int runCommandLine(int argc, char** argv) {
   if (cmd == "export-gltf") return runExportGltfCommand(subArgc, subArgv);
   if (cmd == "fmt") return runFormatCommand(subArgc, subArgv);
   if (cmd == "docs") return runDocsCommand(subArgc, subArgv);
+  if (cmd == "pack") return runPackCommand(subArgc, subArgv);
+  if (cmd == "unpack") return runUnpackCommand(subArgc, subArgv);
   std::fprintf(stderr, "seedwood: unknown command '%s'\n\n%s", argv[1], kUsage);
   return kExitUsage;
 }

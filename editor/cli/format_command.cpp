@@ -16,6 +16,7 @@
 #include "io/forest_io.h"
 #include "io/load_scene.h"
 #include "io/read_text_file.h"
+#include "io/seed_pack.h"
 #include "io/species_io.h"
 #include "platform/atomic_file.h"
 
@@ -45,8 +46,12 @@ int runFormatCommand(int argc, char** argv) {
       continue;
     }
     const core::ForestDesc& forest = scene.value().forest;
+    const std::vector<std::byte> pack = scene.value().kind == core::DocumentKind::Pack ? core::writePack(forest)
+                                                                                     : std::vector<std::byte>{};
     const std::string text = scene.value().kind == core::DocumentKind::Species
                                  ? core::writeSpecies(forest.species.front().params)
+                             : scene.value().kind == core::DocumentKind::Pack
+                                 ? std::string(reinterpret_cast<const char*>(pack.data()), pack.size())
                                  : core::writeForest(forest);
     const auto current = core::readTextFile(f, core::kMaxForestFileBytes);
     const bool same = current && current.value() == text;

@@ -282,61 +282,7 @@ TEST(SpeciesIo, DeeplyNestedJunkIsRefusedWhileParsing) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Binary seed
-
-TEST(SpeciesBinary, EncodeThenDecodeGivesTheSameSpecies) {
-  const SpeciesParams s = handmadeSpecies();
-  const std::vector<uint8_t> bytes = encodeSpeciesBinary(s);
-  const Expected<SpeciesParams> r = decodeSpeciesBinary(bytes, "handmade");
-  ASSERT_TRUE(r) << errorsOf(r);
-  EXPECT_EQ(r.value(), s);
-}
-
-TEST(SpeciesBinary, FloatsAreStoredAsFloat32) {
-  SpeciesParams s;
-  s.name = "";
-  s.levels = 0;
-  // array16 header (3) + version (1) + "" (1) + levels (1) + 19 floats × (0xCA + 4 bytes).
-  EXPECT_EQ(encodeSpeciesBinary(s).size(), 3u + 1 + 1 + 1 + 19 * 5);
-}
-
-TEST(SpeciesBinary, WorstCaseValidSpeciesFitsIn1024Bytes) {
-  SpeciesParams s = handmadeSpecies();
-  s.levels = kMaxLevels;
-  s.name.clear();
-  for (int i = 0; i < 64; ++i) s.name += "\xf0\x9f\x8c\xb3";  // 🌳: 64 characters of 4 bytes
-  for (LevelParams& l : s.level) l = {1.5f, 0.5f, 0.1f, 0.9f, 0.5f, 0.5f, 0.5f, 45.5f, 10.5f, 137.5f, 15.5f, 1.5f, true};
-  ASSERT_TRUE(validateSpecies(s).empty());
-  const std::vector<uint8_t> bytes = encodeSpeciesBinary(s);
-  EXPECT_LE(bytes.size(), kMaxSpeciesBinaryBytes);
-  // Array16 header, version, str16 name, levels, 19 float32, 4 × (12 float32 + bool): the bound is loose.
-  EXPECT_EQ(bytes.size(), 3u + 1 + (3 + 256) + 1 + 19 * 5 + 4 * (12 * 5 + 1));
-  const Expected<SpeciesParams> r = decodeSpeciesBinary(bytes, "worst");
-  ASSERT_TRUE(r) << errorsOf(r);
-  EXPECT_EQ(r.value(), s);
-}
-
-TEST(SpeciesBinary, BadInputsGiveExactErrors) {
-  std::vector<uint8_t> good = encodeSpeciesBinary(handmadeSpecies());
-  std::vector<uint8_t> truncated(good.begin(), good.end() - 3);
-  std::vector<uint8_t> tooBig(kMaxSpeciesBinaryBytes + 1, 0);
-  std::vector<uint8_t> version2 = good;
-  version2[3] = 2;  // after the array16 header
-  SpeciesParams exploding;
-  exploding.levels = 4;
-  for (LevelParams& l : exploding.level) l.children = 60;
-  const std::vector<uint8_t> explodingBytes = encodeSpeciesBinary(exploding);
-  const std::vector<uint8_t> notArray = {0x05};
-
-  EXPECT_EQ(errorsOf(decodeSpeciesBinary(truncated, "b")),
-            "b: invalid MessagePack at byte " + std::to_string(truncated.size() + 1) +
-                ": syntax error while parsing MessagePack number: unexpected end of input\n");
-  EXPECT_EQ(errorsOf(decodeSpeciesBinary(tooBig, "b")), "b: binary seed is 1025 bytes, more than the 1024 allowed\n");
-  EXPECT_EQ(errorsOf(decodeSpeciesBinary(version2, "b")), "b: /0: unsupported version 2 (this build reads version 1)\n");
-  EXPECT_EQ(errorsOf(decodeSpeciesBinary(notArray, "b")), "b: expected an array, got number\n");
-  EXPECT_EQ(errorsOf(decodeSpeciesBinary(explodingBytes, "b")).substr(0, 55),
-            "b: /levels: this species would make up to 2.4e7 branche");
-}
+// Binary seed: tests/core/species_binary_test.cpp
 
 // ---------------------------------------------------------------------------------------------
 // Forest JSON

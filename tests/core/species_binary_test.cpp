@@ -1,0 +1,178 @@
+// The binary species (core/io/species_binary.h): exact round trips, its size, and refusal of every
+// corruption (checksum), of names that are not UTF-8 and of invalid species.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <zlib.h>
+
+#include "io/species_binary.h"
+#include "io/species_io.h"
+#include "species/param_table.h"
+#include "species/validate_species.h"
+
+namespace seedwood::core {
+namespace {
+
+template <class T>
+std::string errorsOf(const Expected<T>& r) {
+  return formatErrors(r.errors());
+}
+
+SpeciesParams handmade() {
+  SpeciesParams s;
+  s.name = "Weeping test \"willow\" 🌳";
+  s.trunkLength = 7.25f;
+  s.trunkDiameter = 0.33f;
+  s.taper = 1.0f / 3.0f;  // no decimal form: stored as float bits
+  s.levels = 2;
+  s.level[0] = {5, 1.5f, 0.3f, 0.97f, 0.61f, 0.2f, 0.55f, 62.5f, 12, 137.5f, 7.5f, -12.5f, true};
+  s.level[1] = {7, 2, 0.1f, 1, 0.43f, 0.35f, 0.4f, 40, 9, 90, 20, -30, false};
+  s.leafSize = 0.061f;
+  s.leafColor = {0.1f, 0.52f, 0.07f};
+  return s;
+}
+
+/// `body` (everything but the checksum) with a fresh CRC-32 appended.
+std::vector<uint8_t> sealed(std::vector<uint8_t> body) {
+  const auto crc = static_cast<uint32_t>(crc32(crc32(0L, Z_NULL, 0), body.data(), static_cast<uInt>(body.size())));
+  for (int i = 0; i < 4; ++i) body.push_back(static_cast<uint8_t>(crc >> (8 * i)));
+  return body;
+}
+std::vector<uint8_t> bodyOf(const std::vector<uint8_t>& bytes) { return {bytes.begin(), bytes.end() - 4}; }
+
+std::vector<SpeciesParams> presets() {
+  std::vector<SpeciesParams> out;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(SEEDWOOD_PRESETS_DIR) + "/species")) {
+    if (auto sp = loadSpeciesFile(e.path().string())) out.push_back(sp.value());
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(SpeciesBinary, EncodeThenDecodeGivesTheSameSpeciesBitForBit) {
+  const SpeciesParams s = handmade();
+  ASSERT_TRUE(validateSpecies(s).empty());
+  const Expected<SpeciesParams> r = decodeSpeciesBinary(encodeSpeciesBinary(s), "handmade");
+  ASSERT_TRUE(r) << errorsOf(r);
+  EXPECT_EQ(r.value(), s);
+  EXPECT_EQ(r.value().taper, 1.0f / 3.0f);
+  EXPECT_EQ(encodeSpeciesBinary(r.value()), encodeSpeciesBinary(s));
+}
+
+TEST(SpeciesBinary, ShortDecimalsTakeOneByteAndOtherFloatsFive) {
+  SpeciesParams s;
+  s.name = "";
+  s.levels = 0;
+  visitSpeciesFields(s, [](auto& field, const FieldInfo&) {
+    if constexpr (std::is_same_v<std::remove_cvref_t<decltype(field)>, float>) field = 0;
+    if constexpr (std::is_same_v<std::remove_cvref_t<decltype(field)>, Color>) field = {0, 0, 0};
+  });
+  // version, "" (length 0), levels, 19 numbers of one byte each, CRC-32.
+  EXPECT_EQ(encodeSpeciesBinary(s).size(), 1u + 1 + 1 + 19 + 4);
+  s.leafSize = 0.25f;  // mantissa 25, 2 digits: zigzag(25) × 8 + 2 = 402, a 2-byte varint
+  EXPECT_EQ(encodeSpeciesBinary(s).size(), 1u + 1 + 1 + 19 + 1 + 4);
+  s.leafSize = 1.0f / 3.0f;  // tag 7 + the float's 4 bytes
+  EXPECT_EQ(encodeSpeciesBinary(s).size(), 1u + 1 + 1 + 19 + 4 + 4);
+}
+
+TEST(SpeciesBinary, WorstCaseValidSpeciesFitsIn1024Bytes) {
+  SpeciesParams s = handmade();
+  s.levels = kMaxLevels;
+  s.name.clear();
+  for (int i = 0; i < 64; ++i) s.name += "\xf0\x9f\x8c\xb3";  // 🌳: 64 characters of 4 bytes
+  const float third = 1.0f / 3.0f;  // every number without a decimal form: 5 bytes each
+  visitSpeciesFields(s, [&](auto& field, const FieldInfo&) {
+    if constexpr (std::is_same_v<std::remove_cvref_t<decltype(field)>, float>) field = third;
+    if constexpr (std::is_same_v<std::remove_cvref_t<decltype(field)>, Color>) field = {third, third, third};
+  });
+  s.wobble = third / 2;
+  for (LevelParams& l : s.level) {
+    l = {1.5f, 0.5f, 0.1f, 0.9f, 0.5f, 0.5f, 0.5f, 45.5f, 10.5f, 137.5f, 15.5f, 1.5f, true};
+    visitLevelFields(l, [&](auto& field, const FieldInfo&) {
+      if constexpr (std::is_same_v<std::remove_cvref_t<decltype(field)>, float>) field = field + third;
+    });
+    l.insertMin = 0.1f + third;
+    l.insertMax = 0.5f + third;
+  }
+  ASSERT_TRUE(validateSpecies(s).empty()) << validateSpecies(s)[0].pointer << " " << validateSpecies(s)[0].message;
+  const std::vector<uint8_t> bytes = encodeSpeciesBinary(s);
+  // version, name (2-byte length + 256), levels, 19 numbers, 4 × (12 numbers + bool), CRC: the bound is loose.
+  EXPECT_LE(bytes.size(), 1u + 2 + 256 + 1 + 19 * 5 + 4 * (12 * 5 + 1) + 4);
+  EXPECT_LE(bytes.size(), kMaxSpeciesBinaryBytes);
+  const Expected<SpeciesParams> r = decodeSpeciesBinary(bytes, "worst");
+  ASSERT_TRUE(r) << errorsOf(r);
+  EXPECT_EQ(r.value(), s);
+}
+
+TEST(SpeciesBinary, EveryBitFlipAndTruncationOfEveryPresetIsRefused) {
+  const std::vector<SpeciesParams> species = presets();
+  ASSERT_GE(species.size(), 6u);
+  for (const SpeciesParams& s : species) {
+    const std::vector<uint8_t> good = encodeSpeciesBinary(s);
+    ASSERT_TRUE(decodeSpeciesBinary(good, s.name));
+    for (std::size_t n = 0; n < good.size(); ++n) {
+      const std::vector<uint8_t> cut(good.begin(), good.begin() + static_cast<std::ptrdiff_t>(n));
+      EXPECT_FALSE(decodeSpeciesBinary(cut, s.name)) << s.name << " cut at " << n;
+    }
+    for (std::size_t i = 0; i < good.size() * 8; ++i) {
+      std::vector<uint8_t> bad = good;
+      bad[i / 8] ^= static_cast<uint8_t>(1u << (i % 8));
+      const Expected<SpeciesParams> r = decodeSpeciesBinary(bad, s.name);
+      ASSERT_FALSE(r) << s.name << " bit " << i;
+      EXPECT_NE(errorsOf(r).find("checksum mismatch"), std::string::npos) << errorsOf(r);
+    }
+  }
+}
+
+TEST(SpeciesBinary, BadInputsGiveExactErrors) {
+  const std::vector<uint8_t> good = encodeSpeciesBinary(handmade());
+  std::vector<uint8_t> version3 = bodyOf(good);
+  version3[0] = 3;
+  SpeciesParams badName = handmade();
+  badName.name = "bad \xc3\x28 name";  // an invalid 2-byte sequence
+  SpeciesParams overlong = handmade();
+  overlong.name = "\xc0\xaf";  // overlong '/'
+  SpeciesParams exploding;
+  exploding.levels = 4;
+  for (LevelParams& l : exploding.level) l.children = 60;
+  std::vector<uint8_t> trailing = bodyOf(good);
+  trailing.push_back(0);
+  std::vector<uint8_t> badBool = bodyOf(good);
+  // The last level's leader flag is the last byte before the checksum.
+  badBool.back() = 2;
+
+  EXPECT_EQ(errorsOf(decodeSpeciesBinary(std::vector<uint8_t>(kMaxSpeciesBinaryBytes + 1, 0), "b")),
+            "b: binary seed is 1025 bytes, more than the 1024 allowed\n");
+  EXPECT_EQ(errorsOf(decodeSpeciesBinary(std::vector<uint8_t>{2, 0, 0}, "b")),
+            "b: truncated: a binary seed has at least 5 bytes, got 3\n");
+  EXPECT_EQ(errorsOf(decodeSpeciesBinary(sealed(version3), "b")), "b: byte 0: unsupported version 3 (this build reads version 2)\n");
+  EXPECT_EQ(errorsOf(decodeSpeciesBinary(encodeSpeciesBinary(badName), "b")), "b: /name: byte 1: string is not valid UTF-8\n");
+  EXPECT_EQ(errorsOf(decodeSpeciesBinary(encodeSpeciesBinary(overlong), "b")), "b: /name: byte 1: string is not valid UTF-8\n");
+  EXPECT_EQ(errorsOf(decodeSpeciesBinary(sealed(trailing), "b")),
+            "b: byte " + std::to_string(good.size() - 4) + ": 1 unexpected bytes after the last level\n");
+  EXPECT_EQ(errorsOf(decodeSpeciesBinary(sealed(badBool), "b")),
+            "b: /levels/1/leader: byte " + std::to_string(good.size() - 5) + ": must be in [0, 1], got 2\n");
+  EXPECT_EQ(errorsOf(decodeSpeciesBinary(encodeSpeciesBinary(exploding), "b")).substr(0, 55),
+            "b: /levels: this species would make up to 2.4e7 branche");
+  // A MessagePack seed of earlier builds (an array header) is refused by its version byte.
+  std::vector<uint8_t> msgpack = {0xdc, 0x00, 0x2a, 0x01};
+  EXPECT_EQ(errorsOf(decodeSpeciesBinary(sealed(msgpack), "b")), "b: byte 0: unsupported version 220 (this build reads version 2)\n");
+}
+
+TEST(SpeciesBinary, Utf8ValidationFollowsTheStandard) {
+  for (const std::string ok : {"", "oak", "é", "€", "🌳", "\xf4\x8f\xbf\xbf"}) {
+    SpeciesParams s = handmade();
+    s.name = ok;
+    EXPECT_TRUE(decodeSpeciesBinary(encodeSpeciesBinary(s), "b")) << ok;
+  }
+  for (const std::string bad : {"\x80", "\xc2", "\xe0\x80\x80", "\xed\xa0\x80", "\xf4\x90\x80\x80", "\xf5\x80\x80\x80", "a\xffz"}) {
+    SpeciesParams s = handmade();
+    s.name = bad;
+    EXPECT_FALSE(decodeSpeciesBinary(encodeSpeciesBinary(s), "b"));
+  }
+}
+
+}  // namespace seedwood::core
