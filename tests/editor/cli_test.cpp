@@ -132,3 +132,50 @@ TEST(Cli, SimulateRejectsAMalformedGrab) {
   const Outcome r = seedwood("simulate '" + preset("species/oak.json") + "' --grab nonsense");
   EXPECT_NE(r.code, 0);
 }
+
+TEST(Cli, PackUnpackPackGivesTheSameBytesAndEveryCommandTakesPacks) {
+  const auto dir = tempDir() / "pack";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const auto pack = dir / "grove.swpack", again = dir / "again.swpack", png = dir / "grove.png";
+  Outcome r = seedwood("pack '" + preset("forests/grove.json") + "' -o '" + pack.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.out;
+  r = seedwood("unpack '" + pack.string() + "' -o '" + (dir / "out").string() + "'");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "species" / "oak.json")) << r.out;
+  r = seedwood("pack '" + (dir / "out" / "grove.json").string() + "' -o '" + again.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto bytes = [](const std::filesystem::path& p) {
+    std::ifstream f(p, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  };
+  EXPECT_EQ(bytes(pack), bytes(again));
+
+  // info takes several files, packs among them, and reports the same skeletons for the pack.
+  r = seedwood("info '" + preset("forests/grove.json") + "' '" + pack.string() + "' --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j.size(), 2u);
+  EXPECT_EQ(j[1]["kind"], "pack");
+  EXPECT_EQ(j[1]["fileBytes"], std::filesystem::file_size(pack));
+  EXPECT_EQ(j[0]["packBytes"], j[1]["fileBytes"]);
+  EXPECT_EQ(j[0]["trees"], j[1]["trees"]);
+  EXPECT_EQ(seedwood("validate '" + pack.string() + "'").code, 0);
+  EXPECT_EQ(seedwood("fmt --check '" + pack.string() + "'").code, 0);
+  r = seedwood("simulate '" + pack.string() + "' --duration 0.2 --json");
+  EXPECT_EQ(r.code, 0) << r.out;
+  r = seedwood("render '" + pack.string() + "' -o '" + png.string() + "' --width 96 --height 64");
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_TRUE(std::filesystem::exists(png));
+
+  // A corrupted pack: one clear error with the byte offset, exit 1, nothing written.
+  std::string bad = bytes(pack);
+  bad[bad.size() / 2] ^= 0x10;
+  std::ofstream(dir / "bad.swpack", std::ios::binary) << bad;
+  r = seedwood("info '" + (dir / "bad.swpack").string() + "'");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.out.find("bad.swpack: byte 14: checksum mismatch"), std::string::npos) << r.out;
+  r = seedwood("unpack '" + (dir / "bad.swpack").string() + "' -o '" + (dir / "bad").string() + "'");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_FALSE(std::filesystem::exists(dir / "bad"));
+}
