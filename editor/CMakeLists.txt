@@ -64,6 +64,7 @@ add_library(seedwood_editor_lib STATIC
   render/render_to_png.cpp
   app/camera_controls.cpp
   app/document.cpp
+  app/export_pack.cpp
   app/history.cpp
   app/clock.cpp
   app/scene_cache.cpp

@@ -54,6 +54,7 @@ if(TARGET seedwood_editor_lib)
     editor/authoring_test.cpp
     editor/gltf_export_test.cpp
     editor/gltf_shader_test.cpp
+    editor/export_pack_test.cpp
   )
   target_link_libraries(seedwood_editor_tests PRIVATE seedwood_editor_lib GTest::gtest_main seedwood_warnings)
   target_compile_definitions(seedwood_editor_tests PRIVATE

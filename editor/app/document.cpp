@@ -164,7 +164,7 @@ bool saveDocument(Document& doc, const std::string& path, const SaveOptions& opt
   const core::DocumentKind kind = options.kind.value_or(doc.kind);
   if (kind == core::DocumentKind::Pack && path.ends_with(".swpack")) {  // a seed pack saves as a seed pack, whole
     const std::vector<std::byte> pack = core::writePack(doc.forest);
-    if (!core::saveTextFileAtomic(path, std::string_view(reinterpret_cast<const char*>(pack.data()), pack.size()), error)) return false;
+    if (!saveTextFileAtomic(path, std::string_view(reinterpret_cast<const char*>(pack.data()), pack.size()), error)) return false;
     doc.path = path;
     doc.saved = doc.forest;
     return true;

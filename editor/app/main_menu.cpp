@@ -5,6 +5,7 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include "app/export_pack.h"
 #include "app/panels.h"
 #include "app/script/tracked_items.h"
 #include "export/export_gltf_window.h"
@@ -134,6 +135,7 @@ void drawMainMenu(App& app) {
       }
       if (tracked::MenuItem("Save As...", "Ctrl+Shift+S")) requestFileDialog(app, true);
       if (tracked::MenuItem("Export glTF...")) openExportGltfWindow(app);  // export/export_gltf_window.h
+      if (tracked::MenuItem("Export Seed Pack")) exportSeedPackFromMenu(app);
       ImGui::Separator();
       if (tracked::MenuItem("Quit", "Ctrl+Q")) requestLeave(app, {EditAction::Kind::Quit, 0, 0, {}});
       ImGui::EndMenu();

@@ -29,7 +29,7 @@ int runPackCommand(int argc, char** argv) {
   const std::vector<std::byte> pack =
       core::writePack(scene->forest, noDeflate ? core::PackCompression::None : core::PackCompression::Auto);
   std::string error;
-  if (!core::saveTextFileAtomic(out, std::string_view(reinterpret_cast<const char*>(pack.data()), pack.size()), &error)) {
+  if (!saveTextFileAtomic(out, std::string_view(reinterpret_cast<const char*>(pack.data()), pack.size()), &error)) {
     std::fprintf(stderr, "%s: %s\n", out.c_str(), error.c_str());
     return kExitInvalidInput;
   }
@@ -67,7 +67,7 @@ int runUnpackCommand(int argc, char** argv) {
     std::filesystem::create_directories(path.parent_path(), ec);
     std::string error;
     if (ec) error = ec.message();
-    if (!ec && !core::saveTextFileAtomic(path.string(), f.text, &error)) ec = std::make_error_code(std::errc::io_error);
+    if (!ec && !saveTextFileAtomic(path.string(), f.text, &error)) ec = std::make_error_code(std::errc::io_error);
     if (ec) {
       std::fprintf(stderr, "%s: %s\n", path.string().c_str(), error.c_str());
       return kExitInvalidInput;
