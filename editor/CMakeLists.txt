@@ -76,6 +76,9 @@ add_library(seedwood_editor_lib STATIC
   app/main_menu.cpp
   app/outliner_panel.cpp
   app/species_window.cpp
+  app/apply_authoring_edits.cpp
+  app/scatter_trees.cpp
+  app/species_menu.cpp
   app/inspector_panel.cpp
   app/viewport_panel.cpp
   app/map_panel.cpp

@@ -10,6 +10,7 @@ add_library(seedwood_widgets STATIC
   species_panel.cpp
   tree_editor.cpp
   wind_editor.cpp
+  label_placer.cpp
   map_view.cpp
   ui_probe.cpp
 )

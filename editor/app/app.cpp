@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
 
+#include "app/apply_authoring_edits.h"
 #include "app/panels.h"
 #include "app/scene_lines.h"
 #include "app/script/item_registry.h"
@@ -376,6 +377,7 @@ void runAppFrame(App& app, double realDt) {
     // A failed open or save, or a save waiting for an answer, cancels what was queued after it.
     if (!app.messages.modalTitle.empty() || app.messages.savePrompt) break;
   }
+  applyAuthoringEdits(app);
   clampSelection(app);
 
   // 3. One history step per finished gesture.

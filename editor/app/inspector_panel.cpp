@@ -1,8 +1,10 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include "app/apply_authoring_edits.h"
 #include "app/panels.h"
 #include "app/script/tracked_items.h"
+#include "widgets/ui_probe.h"
 #include "widgets/tree_editor.h"
 #include "widgets/wind_editor.h"
 
@@ -30,6 +32,28 @@ widgets::EditResult treeInspector(App& app, uint32_t index) {
   ImGui::SameLine();
   if (tracked::Button("Delete")) app.actions.push_back({EditAction::Kind::RemoveTree, index, 0, {}});
   return r;
+}
+
+/// Several trees selected on the map (Shift/Ctrl+click, box select): change species or delete them all,
+/// one undo step each. Moving them is a drag on the map.
+void multiTreeInspector(App& app) {
+  const core::ForestDesc& f = app.document.forest;
+  const std::vector<uint32_t>& trees = app.view.map.trees;
+  ImGui::Text("%zu trees selected", trees.size());
+  ImGui::TextDisabled("Drag one of them on the map to move them all.");
+  if (ImGui::BeginCombo("Species", "change to...")) {
+    for (size_t i = 0; i < f.species.size(); ++i) {
+      if (ImGui::Selectable(f.species[i].id.c_str())) {
+        app.view.authoring.edits.push_back({AuthoringEdit::Kind::SetSpecies, static_cast<uint32_t>(i), 0, {}, trees, {}, {}});
+      }
+    }
+    ImGui::EndCombo();
+  }
+  widgets::probeLastItem("inspector.multi.species");
+  if (ImGui::Button("Delete selected trees")) {
+    app.view.authoring.edits.push_back({AuthoringEdit::Kind::DeleteTrees, 0, 0, {}, trees, {}, {}});
+  }
+  widgets::probeLastItem("inspector.multi.delete");
 }
 
 widgets::EditResult windInspector(App& app, uint32_t index) {
@@ -71,7 +95,13 @@ widgets::EditResult drawInspector(App& app, const PanelLayout& layout) {
     const Selection sel = app.selection;
     core::ForestDesc& f = app.document.forest;
     switch (sel.kind) {
-      case Selection::Kind::Tree: result = treeInspector(app, sel.index); break;
+      case Selection::Kind::Tree:
+        if (app.view.map.trees.size() > 1) {
+          multiTreeInspector(app);
+        } else {
+          result = treeInspector(app, sel.index);
+        }
+        break;
       case Selection::Kind::Wind: result = windInspector(app, sel.index); break;
       case Selection::Kind::GlobalWind:
         ImGui::TextUnformatted("Global wind");
@@ -83,6 +113,14 @@ widgets::EditResult drawInspector(App& app, const PanelLayout& layout) {
         ImGui::TextDisabled("%s", s.path.empty() ? "embedded in the forest file" : s.path.c_str());
         ImGui::TextWrapped("Its parameters are in the Species panel. Save writes them to its species file.");
         if (tracked::Button("Add a tree of this species")) app.actions.push_back({EditAction::Kind::AddTree, sel.index, 0, {}});
+        const std::string inUse = speciesInUse(f, sel.index);
+        ImGui::BeginDisabled(!inUse.empty());
+        if (ImGui::Button("Delete species")) {
+          app.view.authoring.edits.push_back({AuthoringEdit::Kind::RemoveSpecies, sel.index, 0, {}, {}, {}, {}});
+        }
+        ImGui::EndDisabled();
+        widgets::probeLastItem("inspector.species.delete");
+        if (!inUse.empty()) ImGui::TextDisabled("Cannot delete: %s.", inUse.c_str());
         break;
       }
       case Selection::Kind::None: {

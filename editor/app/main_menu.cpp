@@ -8,6 +8,7 @@
 #include "app/export_pack.h"
 #include "app/panels.h"
 #include "app/script/tracked_items.h"
+#include "app/species_menu.h"
 #include "export/export_gltf_window.h"
 
 namespace seedwood::editor {
@@ -31,7 +32,11 @@ void handleShortcuts(App& app) {
   const ImGuiIO& io = ImGui::GetIO();
   if (io.WantTextInput || !io.KeyCtrl) {
     if (!io.WantTextInput && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Delete), false)) {
-      if (app.selection.kind == Selection::Kind::Tree) queue(app, EditAction::Kind::RemoveTree, app.selection.index);
+      if (app.selection.kind == Selection::Kind::Tree && app.view.map.trees.size() > 1) {
+        app.view.authoring.edits.push_back({AuthoringEdit::Kind::DeleteTrees, 0, 0, {}, app.view.map.trees, {}, {}});
+      } else if (app.selection.kind == Selection::Kind::Tree) {
+        queue(app, EditAction::Kind::RemoveTree, app.selection.index);
+      }
       if (app.selection.kind == Selection::Kind::Wind) queue(app, EditAction::Kind::RemoveWind, app.selection.index);
     }
     if (!io.WantTextInput && !io.KeyCtrl && pressed('F')) queue(app, EditAction::Kind::FrameAll);
@@ -136,6 +141,8 @@ void drawMainMenu(App& app) {
       if (tracked::MenuItem("Save As...", "Ctrl+Shift+S")) requestFileDialog(app, true);
       if (tracked::MenuItem("Export glTF...")) openExportGltfWindow(app);  // export/export_gltf_window.h
       if (tracked::MenuItem("Export Seed Pack")) exportSeedPackFromMenu(app);
+      ImGui::Separator();
+      drawNewSpeciesMenu(app);
       ImGui::Separator();
       if (tracked::MenuItem("Quit", "Ctrl+Q")) requestLeave(app, {EditAction::Kind::Quit, 0, 0, {}});
       ImGui::EndMenu();

@@ -1,5 +1,6 @@
 // The authoring tools driven headless through the real UI (buttons found with widgets/ui_probe.h):
 // soft-range sliders, reset, randomize with locks, the size meter, and the document they leave behind.
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <type_traits>
@@ -8,6 +9,8 @@
 
 #include "app/app.h"
 #include "app/headless_host.h"
+#include "app/scatter_trees.h"
+#include "wind/trajectory.h"
 #include "io/species_binary.h"
 #include "species/param_table.h"
 #include "species/validate_species.h"
@@ -27,10 +30,10 @@ class Authoring : public ::testing::Test {
  protected:
   void SetUp() override {
     std::string error;
-    ASSERT_TRUE(host.create(1280, 1000, &error)) << error;
+    ASSERT_TRUE(host.create(1100, 820, &error)) << error;
     ASSERT_TRUE(openInApp(app(), kOak)) << app().messages.modalText;
     app().view.render.shadows = false;
-    app().view.detail.leafDensity = 0.2f;
+    app().view.detail.leafDensity = 0.05f;
     app().clock.playing = false;
     frames(2);
   }
@@ -204,6 +207,220 @@ TEST_F(Authoring, SizeMeterBytesAreTheBinarySeed) {
   EXPECT_GT(bytes, 50u);
   EXPECT_LE(bytes, core::kMaxSpeciesBinaryBytes);
   ASSERT_TRUE(widgets::findProbe("species.size").has_value()) << "the meter is drawn in the Species panel";
+}
+
+}  // namespace
+}  // namespace seedwood::editor
+
+namespace seedwood::editor {
+namespace {
+
+/// Drags the left button from screen point `a` to `b` in `steps` frames, with modifiers.
+void drag(HeadlessHost& host, glm::vec2 a, glm::vec2 b, int steps = 8, bool shift = false) {
+  HeadlessInput in;
+  in.shift = shift;
+  in.mouse = a;
+  host.frame(in);
+  in.buttons[0] = true;
+  host.frame(in);
+  for (int i = 1; i <= steps; ++i) {
+    in.mouse = a + (b - a) * (static_cast<float>(i) / static_cast<float>(steps));
+    host.frame(in);
+  }
+  in.buttons[0] = false;
+  host.frame(in);
+}
+
+bool onCanvas(const widgets::MapView& v, glm::vec2 s) {
+  return s.x > v.canvasOrigin.x + 2 && s.y > v.canvasOrigin.y + 2 && s.x < v.canvasOrigin.x + v.canvasSize.x - 2 &&
+         s.y < v.canvasOrigin.y + v.canvasSize.y - 2;
+}
+
+TEST_F(Authoring, NewSpeciesFromDefaultsAndDeleteIsRefusedWhileTreesUseIt) {
+  ASSERT_EQ(app().document.forest.species.size(), 1u);
+  AuthoringEdit fresh;
+  fresh.kind = AuthoringEdit::Kind::NewSpecies;
+  app().view.authoring.edits.push_back(fresh);
+  frames(1);
+  ASSERT_EQ(app().document.forest.species.size(), 2u);
+  EXPECT_EQ(app().document.forest.species[1].params, core::SpeciesParams{}) << "the table's defaults";
+  EXPECT_NE(app().document.forest.species[1].id, app().document.forest.species[0].id);
+  EXPECT_EQ(app().history.undo.size(), 1u);
+
+  // The oak has a tree: its Delete button is disabled, and a scripted delete is refused with the reason.
+  app().selection = {Selection::Kind::Species, 0, 0};
+  frames(1);
+  ASSERT_TRUE(click("inspector.species.delete"));
+  EXPECT_EQ(app().document.forest.species.size(), 2u);
+  AuthoringEdit remove;
+  remove.kind = AuthoringEdit::Kind::RemoveSpecies;
+  remove.index = 0;
+  app().view.authoring.edits.push_back(remove);
+  frames(1);
+  EXPECT_EQ(app().document.forest.species.size(), 2u);
+  EXPECT_NE(app().messages.status.find("1 tree uses it: #0"), std::string::npos) << app().messages.status;
+
+  // The new one is unused: deleted, one undo step, undone.
+  app().selection = {Selection::Kind::Species, 1, 1};
+  frames(1);
+  ASSERT_TRUE(click("inspector.species.delete"));
+  frames(1);
+  EXPECT_EQ(app().document.forest.species.size(), 1u);
+  EXPECT_EQ(app().history.undo.size(), 2u);
+  undoEdit(app());
+  EXPECT_EQ(app().document.forest.species.size(), 2u);
+}
+
+TEST_F(Authoring, ScatterOf50TreesFillsTheRectangleWithTheSpacingKept) {
+  ASSERT_TRUE(click("map.tool.scatter-rect"));
+  ASSERT_EQ(app().view.map.tool, widgets::MapTool::ScatterRect);
+  app().view.authoring.scatter.count = 50;
+  app().view.authoring.scatter.spacing = 1.2f;
+  app().view.authoring.scatter.seed = 77;
+  const core::ForestDesc before = app().document.forest;
+  const glm::vec2 lo{-8.0f, -6.0f}, hi{8.0f, 6.0f};
+  const glm::vec2 a = widgets::mapToScreen(app().view.map, lo), b = widgets::mapToScreen(app().view.map, hi);
+  ASSERT_TRUE(onCanvas(app().view.map, a) && onCanvas(app().view.map, b)) << "zoom the map to fit the region";
+  // The corners land on whole pixels: the region is what the cursor dragged.
+  const glm::vec2 wa = widgets::mapToWorld(app().view.map, glm::floor(a)), wb = widgets::mapToWorld(app().view.map, glm::floor(b));
+  drag(host, a, b);
+  frames(1);
+  const auto& trees = app().document.forest.trees;
+  ASSERT_EQ(trees.size(), before.trees.size() + 50) << app().messages.status;
+  EXPECT_EQ(app().history.undo.size(), 1u) << "one scatter, one undo step";
+  const glm::vec2 rlo = glm::min(wa, wb), rhi = glm::max(wa, wb);
+  for (size_t i = before.trees.size(); i < trees.size(); ++i) {
+    const glm::vec2 p(trees[i].transform.position);
+    EXPECT_TRUE(p.x >= rlo.x && p.x <= rhi.x && p.y >= rlo.y && p.y <= rhi.y) << i << ": " << p.x << ", " << p.y;
+    EXPECT_EQ(trees[i].species, app().selection.species);
+    for (size_t j = 0; j < i; ++j) {
+      EXPECT_GE(glm::distance(p, glm::vec2(trees[j].transform.position)), 1.2f) << i << " vs " << j;
+    }
+  }
+  // Deterministic from the scatter seed.
+  ScatterRequest again = app().view.authoring.scatter;
+  again.a = wa;
+  again.b = wb;
+  again.species = {app().selection.species};
+  const ScatterResult r = scatterTrees(before, again);
+  ASSERT_EQ(r.trees.size(), 50u);
+  EXPECT_TRUE(std::equal(r.trees.begin(), r.trees.end(), trees.begin() + static_cast<long>(before.trees.size())));
+  undoEdit(app());
+  EXPECT_EQ(app().document.forest, before);
+}
+
+TEST_F(Authoring, BoxSelectThenDeleteRemovesTheTreesInsideAsOneStep) {
+  ScatterRequest s;
+  s.a = {-8.0f, -6.0f};
+  s.b = {8.0f, 6.0f};
+  s.count = 12;
+  s.spacing = 2.0f;
+  s.species = {0};
+  AuthoringEdit e;
+  e.kind = AuthoringEdit::Kind::Scatter;
+  e.scatter = s;
+  app().view.authoring.edits.push_back(e);
+  frames(2);
+  ASSERT_EQ(app().document.forest.trees.size(), 13u);
+  const size_t steps = app().history.undo.size();
+  // Frame ±17 m, and start the box well clear of every crown (a press on a tree would drag it).
+  widgets::MapView& view = app().view.map;
+  view.center = {0.0f, 0.0f};
+  view.pixelsPerMetre = std::min(view.canvasSize.x, view.canvasSize.y) / 34.0f;
+  frames(1);
+  const glm::vec2 lo{-15.0f, -12.0f}, hi{0.0f, 12.0f};  // the left half
+  const glm::vec2 a = widgets::mapToScreen(app().view.map, glm::vec2(lo.x, hi.y));
+  const glm::vec2 b = widgets::mapToScreen(app().view.map, glm::vec2(hi.x, lo.y));
+  ASSERT_TRUE(onCanvas(app().view.map, a) && onCanvas(app().view.map, b));
+  size_t inside = 0;
+  for (const core::TreeInstance& t : app().document.forest.trees) {
+    const glm::vec2 p(t.transform.position);
+    if (p.x > lo.x + 0.3f && p.x < hi.x - 0.3f && p.y > lo.y && p.y < hi.y) ++inside;
+  }
+  ASSERT_GE(inside, 2u);
+  drag(host, a, b);
+  EXPECT_GE(app().view.map.trees.size(), inside);
+  EXPECT_LE(app().view.map.trees.size(), inside + 2) << "boundary trees may go either way";
+  const size_t selected = app().view.map.trees.size();
+  HeadlessInput in;
+  in.key = 261;  // GLFW_KEY_DELETE
+  host.frame(in);
+  frames(1);
+  EXPECT_EQ(app().document.forest.trees.size(), 13u - selected);
+  EXPECT_EQ(app().history.undo.size(), steps + 1) << "one delete of the selection, one undo step";
+}
+
+TEST_F(Authoring, DraggingAWindRadiusHandleChangesTheRadiusAsOneUndoStep) {
+  app().actions.push_back({EditAction::Kind::AddWind, 0, 0, {}});
+  frames(1);
+  app().view.map.fitted = false;
+  frames(2);
+  ASSERT_EQ(app().selection.kind, Selection::Kind::Wind);
+  const core::WindPrimitive w = app().document.forest.winds[0];
+  const size_t steps = app().history.undo.size();
+  const glm::vec2 centre = core::trajectoryCenter(w.trajectory, app().clock.time);
+  const glm::vec2 grip = widgets::mapToScreen(app().view.map, centre + glm::vec2(w.radius, 0.0f));
+  ASSERT_TRUE(onCanvas(app().view.map, grip));
+  drag(host, grip, grip + glm::vec2(25.0f, 0.0f));
+  const float expected = w.radius + 25.0f / app().view.map.pixelsPerMetre;
+  EXPECT_NEAR(app().document.forest.winds[0].radius, expected, 2.0f / app().view.map.pixelsPerMetre);
+  EXPECT_EQ(app().document.forest.winds[0].force, w.force) << "only the radius";
+  EXPECT_EQ(app().document.forest.winds[0].trajectory, w.trajectory);
+  EXPECT_EQ(app().history.undo.size(), steps + 1) << "one drag, one undo step";
+  undoEdit(app());
+  EXPECT_EQ(app().document.forest.winds[0].radius, w.radius);
+}
+
+TEST_F(Authoring, ClickingAWindPathInsertsAKeyAndRightClickDeletesIt) {
+  app().actions.push_back({EditAction::Kind::AddWind, 0, 0, {}});
+  frames(1);
+  app().view.map.fitted = false;
+  frames(2);
+  const core::Trajectory path = app().document.forest.winds[0].trajectory;
+  ASSERT_EQ(path.keys.size(), 2u);
+  // A third of the way along the straight path, off the disk's centre and handles.
+  const glm::vec2 p = glm::mix(path.keys[0].center, path.keys[1].center, 0.7f);
+  const glm::vec2 s = widgets::mapToScreen(app().view.map, p);
+  ASSERT_TRUE(onCanvas(app().view.map, s));
+  app().clock.time = 0.0;
+  HeadlessInput in;
+  in.mouse = s;
+  host.frame(in);
+  in.buttons[0] = true;
+  host.frame(in);
+  in.buttons[0] = false;
+  host.frame(in);
+  const core::Trajectory& now = app().document.forest.winds[0].trajectory;
+  ASSERT_EQ(now.keys.size(), 3u);
+  EXPECT_GT(now.keys[1].time, now.keys[0].time);
+  EXPECT_LT(now.keys[1].time, now.keys[2].time);
+  EXPECT_NEAR(glm::distance(now.keys[1].center, p), 0.0f, 2.0f / app().view.map.pixelsPerMetre);
+  const size_t steps = app().history.undo.size();
+  in.buttons[1] = true;
+  host.frame(in);
+  in.buttons[1] = false;
+  host.frame(in);
+  EXPECT_EQ(app().document.forest.winds[0].trajectory.keys.size(), 2u) << "right-click deletes the key";
+  EXPECT_EQ(app().history.undo.size(), steps + 1);
+}
+
+TEST_F(Authoring, PlaceToolPutsATreeWhereClicked) {
+  ASSERT_TRUE(click("map.tool.place"));
+  const glm::vec2 target{5.0f, -3.0f};
+  const glm::vec2 s = glm::floor(widgets::mapToScreen(app().view.map, target));
+  ASSERT_TRUE(onCanvas(app().view.map, s));
+  const size_t n = app().document.forest.trees.size();
+  HeadlessInput in;
+  in.mouse = s;
+  host.frame(in);
+  in.buttons[0] = true;
+  host.frame(in);
+  in.buttons[0] = false;
+  host.frame(in);
+  ASSERT_EQ(app().document.forest.trees.size(), n + 1);
+  const glm::vec2 at(app().document.forest.trees.back().transform.position);
+  EXPECT_NEAR(glm::distance(at, widgets::mapToWorld(app().view.map, s)), 0.0f, 1e-3f);
+  EXPECT_EQ(app().selection.kind, Selection::Kind::Tree);
 }
 
 }  // namespace
