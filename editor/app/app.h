@@ -63,6 +63,17 @@ struct Messages {
   std::optional<EditAction> afterSave;       ///< "Save first": the New / Open / Quit to resume once saved
 };
 
+/// Wall-clock cost of the frames, for the status bar and `seedwood edit --bench-json`.
+struct FrameStats {
+  double frameMs = 0;      ///< wall time from the previous runAppFrame start to this one's
+  double shownMs = 0;      ///< smoothed frameMs, as the status bar shows it
+  double updateMs = 0;     ///< the forest's update: animation, culling, LOD selection
+  double meshMs = 0;       ///< building this frame's mesh
+  double viewportMs = 0;   ///< the viewport image: upload + GL (finished when `finishGl`)
+  bool finishGl = false;   ///< glFinish after the viewport so viewportMs holds its GL work (benchmarks)
+  double lastStart = -1;   ///< s, steady clock at the last frame's start
+};
+
 /// The editor. Members are independent; functions below take the App and do one thing each.
 struct App {
   Document document;
@@ -75,6 +86,7 @@ struct App {
   ViewportTarget viewport;
   EditQueue actions;   ///< structural edits of this frame, applied after the panels
   Messages messages;
+  FrameStats stats;
   bool quit = false;   ///< File > Quit was chosen; the host closes
   bool pendingCommit = false;  ///< some panel finished a gesture this frame
 };
@@ -82,6 +94,9 @@ struct App {
 /// Initialises `app` on a new document and creates its GL objects. Needs a current GL 3.3 context and an
 /// ImGui context. Returns false with `*error` set when the renderer cannot be created.
 [[nodiscard]] bool initApp(App& app, std::string* error);
+/// The interactive defaults of the editor command: levels of detail on, the budget adapting to hold the
+/// frame-time target (40 ms on a software renderer, 16 ms otherwise), the shadow map at 1024 on software.
+void useInteractiveDefaults(App& app);
 /// Frees GL objects; the context must be current.
 void shutdownApp(App& app);
 

@@ -1,6 +1,7 @@
 #include "app/scene_cache.h"
 
 #include <algorithm>
+#include <chrono>
 
 #include <glm/geometric.hpp>
 
@@ -53,13 +54,19 @@ void animateScene(SceneCache& cache, double time, double dt, const core::Camera&
                   const core::MeshDetail& detail, size_t lodBudget, glm::vec2 viewport) {
   cache.lastTime = time;
   cache.mesh.clear();
+  const auto start = std::chrono::steady_clock::now();
+  const auto updated = [&] {
+    cache.updateMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  };
   if (lodBudget > 0) {
     const core::LodView view = core::makeLodView(camera, std::max(viewport.x, 1.0f), std::max(viewport.y, 1.0f));
     cache.forest.update(time, dt, view);
+    updated();
     cache.budget.targetTriangles = lodBudget;
     cache.forest.appendMesh(view, cache.budget, cache.mesh);
   } else {
     cache.forest.update(time, dt, camera);
+    updated();
     cache.forest.appendMesh(detail, cache.mesh);
   }
   cache.crowns.resize(cache.forest.treeCount());

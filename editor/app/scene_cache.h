@@ -25,6 +25,7 @@ struct SceneCache {
   core::LodBudget budget;                            ///< the LOD loop's state when the viewport draws with LOD
   bool built = false;
   double lastTime = 0;                               ///< s, time of the last animate
+  double updateMs = 0;                               ///< wall time of the last animate's Forest::update
 };
 
 /// Brings the cache up to date with `doc`: validates species and calls Forest::setDesc only when the

@@ -12,16 +12,17 @@ void drawStatusBar(App& app, const PanelLayout& layout) {
   ImGui::PopStyleColor();
   ImGui::PopStyleVar();
   if (open) {
-    const ImGuiIO& io = ImGui::GetIO();
     const core::Forest& forest = app.scene.forest;
     const std::string file = app.document.path.empty() ? std::string("untitled") : app.document.path;
     ImGui::Text("%s%s", file.c_str(), isDirty(app.document) ? " *" : "");
     ImGui::SameLine(0.0f, 24.0f);
     ImGui::TextDisabled("%s", app.messages.status.c_str());
     char stats[192];
-    std::snprintf(stats, sizeof stats, "%zu trees   %zu triangles   %zu physical records   %.0f fps",
-                  forest.treeCount(), app.scene.mesh.triangleCount(), forest.physicalStore().size(),
-                  static_cast<double>(io.Framerate));
+    // Wall-clock frame time (app.stats), not ImGui's delta-time average: true headless and windowed.
+    const double ms = app.stats.shownMs;
+    std::snprintf(stats, sizeof stats, "%zu trees   %zu triangles%s   %zu physical records   %.1f ms (%.0f fps)",
+                  forest.treeCount(), app.scene.mesh.triangleCount(), app.view.lod.enabled ? " (LOD)" : "",
+                  forest.physicalStore().size(), ms, ms > 0.0 ? 1000.0 / ms : 0.0);
     ImGui::SameLine(ImGui::GetWindowContentRegionMax().x - ImGui::CalcTextSize(stats).x);
     ImGui::TextUnformatted(stats);
   }

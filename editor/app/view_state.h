@@ -56,6 +56,19 @@ struct FileDialog {
 struct ViewportLod {
   bool enabled = false;
   int triangleBudget = 150000;         ///< C*, triangles per frame
+  bool adaptive = false;               ///< the budget follows the frame cost to hold `targetMs` (the paper's
+                                       ///< feedback loop, on time instead of triangles)
+  float targetMs = 40.0f;              ///< frame cost (update + mesh + viewport), ms, the adaptive budget holds
+  int minBudget = 40000;               ///< adaptive budget bounds: near trees keep their twigs and small leaves
+  int maxBudget = 1000000;
+};
+
+/// How costly the viewport image is: multisampling, and the cheap mode of software renderers.
+struct ViewportQuality {
+  bool softwareRenderer = false;       ///< GL_RENDERER is llvmpipe / softpipe / swrast (set at start)
+  int samples = 4;                     ///< MSAA samples when still
+  bool cheapWhileMoving = true;        ///< software renderer: no MSAA while anything moves (camera, wind, grab)
+  int samplesUsed = 4;                 ///< what the last frame used
 };
 
 /// Everything about the view, owned by the App.
@@ -64,6 +77,7 @@ struct ViewState {
   RenderSettings render;
   core::MeshDetail detail;
   ViewportLod lod;                     ///< draw with the runtime's levels of detail instead of `detail`
+  ViewportQuality quality;
   core::ForestSettings physics;        ///< runtime settings of the Forest (integrator, grab strength, ...)
   PanelVisibility panels;
   ViewportTool tool = ViewportTool::Select;

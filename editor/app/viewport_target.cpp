@@ -8,22 +8,27 @@ namespace seedwood::editor {
 
 ViewportTarget::~ViewportTarget() { shutdown(); }
 
-void ViewportTarget::begin(int width, int height) {
+void ViewportTarget::begin(int width, int height, int samples) {
   width = std::max(width, 1);
   height = std::max(height, 1);
   GLint previous = 0;
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous);
   previousFbo_ = static_cast<GLuint>(previous);
   if (texture_ == 0) {
-    GLint maxSamples = 0;
-    glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
-    samples_ = std::min(4, static_cast<int>(maxSamples));
     glGenTextures(1, &texture_);
     glGenFramebuffers(1, &resolveFbo_);
     glGenFramebuffers(1, &msFbo_);
     glGenRenderbuffers(1, &msColor_);
     glGenRenderbuffers(1, &msDepth_);
   }
+  GLint maxSamples = 0;
+  glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
+  samples = std::clamp(samples, 0, static_cast<int>(maxSamples));
+  if (samples != samples_ && width == width_ && height == height_) {
+    samples_ = samples;
+    attachMultisampleStorage(msFbo_, msColor_, msDepth_, samples_, width, height);
+  }
+  samples_ = samples;
   if (width != width_ || height != height_) {
     width_ = width;
     height_ = height;

@@ -15,7 +15,7 @@ class ViewportTarget {
 
   /// (Re)allocates storage for width x height pixels (> 0) when the size changed; the texture id is kept,
   /// so ImGui draw lists recorded this frame stay valid. Binds the multisampled framebuffer for drawing.
-  void begin(int width, int height);
+  void begin(int width, int height, int samples = 4);
   /// Resolves what was drawn into the texture and binds again the framebuffer bound before begin().
   void end();
   /// The resolved colour texture (0 before the first begin()).

@@ -3,7 +3,13 @@
 #include <cstdio>
 #include <algorithm>
 #include <cstdlib>
+#include <chrono>
+#include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <vector>
+
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
@@ -16,6 +22,7 @@
 #include <glm/common.hpp>
 
 #include "forest/picking.h"
+#include "render/gl.h"
 #include "render/image_io.h"
 
 namespace seedwood::editor {
@@ -40,7 +47,18 @@ struct EditorArgs {
   float uiScale = 1.0f;
   int lodBudget = 0;   ///< > 0: the viewport starts with levels of detail held to this many triangles
   std::string script;  ///< a script of steps to run (docs/scripting.md)
+  std::string benchJson;  ///< headless: write per-frame timings (median, p95) here
+  bool fullDetail = false;  ///< no levels of detail: every tree at full detail (reference images)
 };
+
+/// Median and 95th percentile of `v` (sorted in place).
+nlohmann::json percentiles(std::vector<double>& v) {
+  if (v.empty()) return {{"median", 0.0}, {"p95", 0.0}};
+  std::sort(v.begin(), v.end());
+  const auto at = [&](double q) { return v[std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size() - 1) + 0.5))]; };
+  const auto round1 = [](double x) { return std::round(x * 100.0) / 100.0; };
+  return {{"median", round1(at(0.5))}, {"p95", round1(at(0.95))}};
+}
 
 /// Loads the script of `args`, or reports its errors; nullopt when there is none or it failed (`*code`).
 std::optional<ScriptRunner> loadScript(const EditorArgs& args, int* code) {
@@ -63,8 +81,13 @@ int scriptExit(const ScriptRunner& script) {
 }
 
 void applyViewArgs(const EditorArgs& args, App& app) {
+  if (args.fullDetail) {
+    app.view.lod.enabled = false;
+    return;
+  }
+  useInteractiveDefaults(app);
   if (args.lodBudget <= 0) return;
-  app.view.lod.enabled = true;
+  app.view.lod.adaptive = false;  // a fixed budget, as asked
   app.view.lod.triangleBudget = args.lodBudget;
 }
 
@@ -131,6 +154,52 @@ int runHeadless(const EditorArgs& args) {
     }
     return scriptExit(*script);
   }
+  if (!args.benchJson.empty()) {
+    app.stats.finishGl = true;
+    const int budgetStart = app.view.lod.triangleBudget;
+    std::vector<double> frame, update, mesh, viewport;
+    const int warmup = std::min(10, args.frames / 5);
+    for (int k = 0; k < args.frames; ++k) {
+      const auto t0 = std::chrono::steady_clock::now();
+      host.frame();
+      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      if (k < warmup) continue;
+      frame.push_back(ms);
+      update.push_back(app.stats.updateMs);
+      mesh.push_back(app.stats.meshMs);
+      viewport.push_back(app.stats.viewportMs);
+    }
+    nlohmann::json out;
+    out["file"] = args.file;
+    out["width"] = args.width;
+    out["height"] = args.height;
+    out["frames"] = frame.size();
+    out["warmupFrames"] = warmup;
+    const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    out["renderer"] = renderer ? renderer : "";
+    out["lod"] = {{"enabled", app.view.lod.enabled}, {"adaptive", app.view.lod.adaptive},
+                  {"targetMs", app.view.lod.targetMs}, {"budgetStart", budgetStart},
+                  {"budgetEnd", app.view.lod.triangleBudget}};
+    out["triangles"] = app.scene.mesh.triangleCount();
+    out["samples"] = app.view.quality.samplesUsed;
+    out["shadowMapSize"] = app.view.render.shadows ? app.view.render.shadowMapSize : 0;
+    out["uploadedBytes"] = app.renderer.stats().uploadedBytes;
+    std::vector<double> fps;
+    for (double ms : frame) fps.push_back(1000.0 / ms);
+    out["frame_ms"] = percentiles(frame);
+    out["fps_median"] = std::round(percentiles(fps)["median"].get<double>() * 10.0) / 10.0;
+    out["update_ms"] = percentiles(update);
+    out["mesh_ms"] = percentiles(mesh);
+    out["upload_gl_ms"] = percentiles(viewport);
+    std::ofstream file(args.benchJson);
+    file << out.dump(2) << "\n";
+    if (!file) {
+      std::fprintf(stderr, "seedwood: cannot write %s\n", args.benchJson.c_str());
+      return kExitInvalidInput;
+    }
+    std::printf("%s\n", out.dump().c_str());
+    return kExitOk;
+  }
   const int frames = std::max(args.frames, 1);
   const int grabStart = frames / 2;
   glm::vec2 press{0.0f};
@@ -168,6 +237,9 @@ int runEditorCommand(int argc, char** argv) {
   cli.add_option("--height", args.height, "window height in pixels")->check(CLI::Range(240, 8192));
   cli.add_option("--ui-scale", args.uiScale, "font and spacing scale")->check(CLI::Range(0.5f, 3.0f));
   cli.add_flag("--headless", args.headless, "no window: run the frames offscreen (OSMesa); needs --frames or --script");
+  cli.add_option("--bench-json", args.benchJson, "headless: run --frames N and write the frame times (median, p95 ms of "
+                 "the frame, update, mesh, upload + GL) to this JSON file");
+  cli.add_flag("--full-detail", args.fullDetail, "every tree at full detail (no levels of detail)");
   cli.add_option("--script", args.script, "run this JSON list of steps (docs/scripting.md); exits 1 at a failing step");
   cli.add_option("--select", args.select, "headless: select tree:N or wind:N first (screenshots)");
   cli.add_flag("--demo-grab", args.demoGrab, "headless: grab a branch half-way and drag it (for screenshots)");
