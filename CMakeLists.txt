@@ -14,7 +14,11 @@ option(SEEDWOOD_BUILD_TESTS "Build the GoogleTest suites and benchmarks" ON)
 
 # Every target of ours gets the same warnings.
 add_library(seedwood_warnings INTERFACE)
-target_compile_options(seedwood_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(MSVC)
+  target_compile_options(seedwood_warnings INTERFACE /W4)
+else()
+  target_compile_options(seedwood_warnings INTERFACE -Wall -Wextra -Wpedantic)
+endif()
 # GCC 12 reports false -Wrestrict positives inside libstdc++'s std::string concatenation at -O2
 # (GCC bug 105329); they point at <bits/char_traits.h>, not at our code.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)

@@ -1,6 +1,7 @@
 # seedwood_core: the runtime library. No GL, no ImGui, no GLFW: a game links this alone.
 # The source list is the table of contents of the runtime.
 add_library(seedwood_core STATIC
+  version.cpp
   math/noise.cpp
   species/validate_species.cpp
   skeleton/generate_skeleton.cpp
@@ -43,30 +44,88 @@ add_library(seedwood_core STATIC
 )
 add_library(seedwood::core ALIAS seedwood_core)
 
+# The public face: what `cmake --install` puts under include/seedwood/, included as <seedwood/…>. Public
+# headers include only each other, as <seedwood/…>, and no third-party header but GLM's. Every other
+# header of core/ is internal (caches, hot/cold layouts, the JSON reader) and may change in any release.
+set(SEEDWOOD_PUBLIC_HEADERS
+  seedwood.h
+  version.h
+  math/color.h
+  math/transform.h
+  species/species_params.h
+  skeleton/skeleton.h
+  skeleton/pose.h
+  skeleton/forward_kinematics.h
+  skeleton/generate_skeleton.h
+  view/camera.h
+  view/up_axis.h
+  lod/branch_lod.h
+  lod/lod_view.h
+  lod/lod_budget.h
+  lod/select_lod.h
+  lod/tree_bounds.h
+  mesh/mesh.h
+  mesh/mesh_detail.h
+  wind/animation_mode.h
+  wind/wind_primitive.h
+  animation/animation_params.h
+  parallel/job_system.h
+  parallel/thread_pool.h
+  forest/forest_desc.h
+  forest/forest.h
+  forest/picking.h
+  io/load_result.h
+  io/species_io.h
+  io/forest_io.h
+  io/seed_pack.h
+)
+# In the source tree, <seedwood/…> names core/ itself, through a link in the build tree: the public
+# headers are where they are documented, next to their sources, and read the same installed or not.
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/include)
+file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/include/seedwood SYMBOLIC)
 target_include_directories(seedwood_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:include/seedwood>)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
 find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)  # CRC-32 and deflate of seed packs (core/io/seed_pack.h)
+# nlohmann-json is used inside the library only (io/json_reader.h is not installed): a consumer needs GLM
+# and threads (and zlib at link time, for the static library), nothing else.
 target_link_libraries(seedwood_core
-  PUBLIC glm::glm nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE ZLIB::ZLIB $<BUILD_INTERFACE:seedwood_warnings>)
-# Determinism: results must not depend on whether the compiler fuses a*b+c into an FMA.
-target_compile_options(seedwood_core PRIVATE -ffp-contract=off)
+  PUBLIC glm::glm Threads::Threads
+  PRIVATE ZLIB::ZLIB $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:seedwood_warnings>)
+# Determinism: results must not depend on whether the compiler fuses a*b+c into an FMA (GCC and Clang
+# spell it -ffp-contract=off; MSVC does not contract under its default /fp:precise).
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(seedwood_core PRIVATE -ffp-contract=off)
+endif()
 set_target_properties(seedwood_core PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME core)
 
-# Installable SDK: `cmake --install` puts libseedwood_core.a, its headers under include/seedwood/
-# and a CMake package (find_package(seedwood) → seedwood::core) for game runtimes.
+# The version lives in version.h (semantic versioning, docs/runtime.md); the project's must agree.
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/version.h _seedwood_version_lines REGEX "#define SEEDWOOD_VERSION_(MAJOR|MINOR|PATCH) ")
+string(REGEX REPLACE ".*MAJOR ([0-9]+).*MINOR ([0-9]+).*PATCH ([0-9]+).*" "\\1.\\2.\\3" _seedwood_header_version "${_seedwood_version_lines}")
+if(NOT _seedwood_header_version STREQUAL PROJECT_VERSION)
+  message(FATAL_ERROR "core/version.h says ${_seedwood_header_version}, the project ${PROJECT_VERSION}")
+endif()
+
+# Installable SDK: `cmake --install` puts libseedwood_core.a, the public headers under include/seedwood/,
+# a CMake package (find_package(seedwood) → seedwood::core) and a pkg-config file for game runtimes.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS seedwood_core EXPORT seedwoodTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/seedwood
-        FILES_MATCHING PATTERN "*.h")
+foreach(header IN LISTS SEEDWOOD_PUBLIC_HEADERS)
+  get_filename_component(dir ${header} DIRECTORY)
+  install(FILES ${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/seedwood/${dir})
+endforeach()
 install(EXPORT seedwoodTargets NAMESPACE seedwood:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/seedwood)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/seedwoodConfig.cmake
-     "include(CMakeFindDependencyMacro)\nfind_dependency(glm)\nfind_dependency(nlohmann_json)\nfind_dependency(Threads)\nfind_dependency(ZLIB)\n"
+     "include(CMakeFindDependencyMacro)\nfind_dependency(glm)\nfind_dependency(Threads)\nfind_dependency(ZLIB)\n"
      "include(\${CMAKE_CURRENT_LIST_DIR}/seedwoodTargets.cmake)\n")
+# 0.x: a minor release may break the API, so a consumer asking for 0.1 accepts 0.1.z only.
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/seedwoodConfigVersion.cmake
                                  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/seedwoodConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/seedwoodConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/seedwood)
+file(RELATIVE_PATH SEEDWOOD_PC_TO_PREFIX ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/seedwood.pc.in ${CMAKE_CURRENT_BINARY_DIR}/seedwood.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/seedwood.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -25,6 +25,7 @@ add_executable(seedwood_core_tests
   core/fuzz_regression_test.cpp
   core/species_binary_test.cpp
   core/pack_test.cpp
+  core/runtime_api_test.cpp
 )
 target_link_libraries(seedwood_core_tests PRIVATE seedwood_core GTest::gtest_main seedwood_warnings)
 target_include_directories(seedwood_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -67,11 +68,23 @@ endif()
 
 # The installed SDK builds a consumer that generates the golden oak (tests/core/preset_test.cpp).
 add_test(NAME Sdk.InstalledCoreGeneratesTheGoldenOak
-  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/sdk_check
           "-DCONSUMER_CXX_FLAGS=${CMAKE_CXX_FLAGS}" "-DCONSUMER_LINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/sdk/check_sdk.cmake)
 
+# examples/forest_walk, built against the installed package, draws the forest `seedwood render` draws.
+if(TARGET seedwood)
+  add_executable(seedwood_image_coverage sdk/image_coverage.cpp)
+  target_link_libraries(seedwood_image_coverage PRIVATE stb)  # libstb-dev: stb_image
+  add_test(NAME Sdk.ForestWalkExampleDrawsWhatRenderDraws
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/example_check -DSEEDWOOD=$<TARGET_FILE:seedwood>
+            -DCOVERAGE=$<TARGET_FILE:seedwood_image_coverage> -DFOREST=${PROJECT_SOURCE_DIR}/presets/forests/grove.json
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/sdk/check_example.cmake)
+endif()
+
+# libFuzzer target over every loader (needs clang): -DSEEDWOOD_BUILD_FUZZERS=ON.
 # libFuzzer targets, one per loader (clang only): -DSEEDWOOD_BUILD_FUZZERS=ON; tools/fuzz builds
 # and runs every seedwood_add_fuzzer line below (what each checks: fuzz/fuzz_checks.h).
 option(SEEDWOOD_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)

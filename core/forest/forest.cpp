@@ -1,199 +1,248 @@
 // The runtime forest: per-tree skeleton cache (the paper regenerates from seeds every frame, an option
-// here; by default we regenerate only when the desc changes), the hybrid animation of docs/model.md §4-6 per
-// tree, grabbing (§6.5), per-tree frustum culling and geometric LOD (§2.6-2.7) and meshing.
+// here; by default we regenerate only when the desc changes), the hybrid animation of docs/animation.md
+// (paper §4-6) per tree, grabbing, per-tree frustum culling and geometric LOD (paper §3) and meshing.
 // Parallel by tree: each tree writes its own pose, frames, records, LOD and mesh by index; shared
 // results (the record store, the concatenated mesh, the counters) are gathered afterwards in tree
 // order, and each tree writes its own range of the one output mesh, so the output bits do not depend on
-// the thread count.
+// the job system or its thread count.
 #include "forest/forest.h"
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
+#include <utility>
 
 #include <glm/geometric.hpp>
 
-#include "parallel/thread_pool.h"
+#include "forest/forest_impl.h"
+#include "forest/forest_state.h"
+#include "parallel/job_system.h"
 #include "skeleton/centerline.h"
 #include "skeleton/generate_skeleton.h"
 
 namespace seedwood::core {
 
-Forest::Forest(const ForestDesc& desc, const ForestSettings& settings) : settings_(settings) { setDesc(desc); }
+// --- The forest's trees: built, matched to a new desc, kept in step with their instance. ---
 
-void Forest::setDesc(const ForestDesc& desc) {
-  const size_t old = trees_.size();
-  desc_ = desc;
-  trees_.resize(desc_.trees.size());
-  cull_.resize(desc_.trees.size());
-  for (size_t i = 0; i < trees_.size(); ++i) {
-    const TreeInstance& inst = desc_.trees[i];
-    const SpeciesParams species = inst.species < desc_.species.size() ? desc_.species[inst.species].params
-                                                                      : SpeciesParams{};
-    TreeRuntime& tree = trees_[i];
-    if (i < old && tree.instance == inst && tree.species == species) continue;
+void ForestImpl::setDesc(const ForestDesc& d) {
+  desc = d;
+  syncTrees();
+}
+
+void ForestImpl::syncTrees() {
+  // Match the runtime trees to desc.trees by content around the edit: the common prefix and suffix keep
+  // their trees (a suffix tree moves to its new index with everything it has), the middle is matched by
+  // position and rebuilt where its instance or species changed. One added, removed or edited tree thus
+  // rebuilds that tree only, and nothing when nothing changed.
+  const size_t oldCount = trees.size(), newCount = desc.trees.size();
+  auto speciesOf = [&](const TreeInstance& inst) {
+    return inst.species < desc.species.size() ? desc.species[inst.species].params : SpeciesParams{};
+  };
+  auto same = [&](size_t o, size_t n) {
+    return trees[o].instance == desc.trees[n] && trees[o].species == speciesOf(desc.trees[n]);
+  };
+  const size_t shorter = std::min(oldCount, newCount);
+  size_t prefix = 0;
+  while (prefix < shorter && same(prefix, prefix)) ++prefix;
+  size_t suffix = 0;
+  while (prefix + suffix < shorter && same(oldCount - 1 - suffix, newCount - 1 - suffix)) ++suffix;
+  std::vector<TreeRuntime> oldTrees = std::move(trees);
+  std::vector<TreeCull> oldCull = std::move(cull);
+  trees.clear();
+  cull.clear();
+  trees.resize(newCount);
+  cull.resize(newCount);
+  auto keep = [&](size_t from, size_t to) {
+    trees[to] = std::move(oldTrees[from]);
+    cull[to] = oldCull[from];
+  };
+  for (size_t i = 0; i < prefix; ++i) keep(i, i);
+  for (size_t k = 0; k < suffix; ++k) keep(oldCount - 1 - k, newCount - 1 - k);
+  const size_t oldMiddle = oldCount - suffix;
+  std::optional<TreeId> held;
+  if (grabbed) {
+    const size_t g = grabbed->value;
+    if (g < prefix) held = grabbed;
+    if (g >= oldMiddle) held = TreeId{static_cast<uint32_t>(g - oldMiddle + (newCount - suffix))};
+  }
+  for (size_t j = prefix; j < newCount - suffix; ++j) {
+    const size_t o = j;  // the middle is matched by position
+    const bool reuse = o < oldMiddle;
+    const TreeInstance& inst = desc.trees[j];
+    const SpeciesParams species = speciesOf(inst);
+    if (reuse) {
+      keep(o, j);
+      const bool unchanged = trees[j].instance == inst && trees[j].species == species;
+      if (unchanged) {
+        if (grabbed && grabbed->value == o) held = TreeId{static_cast<uint32_t>(j)};
+        continue;
+      }
+    }
+    TreeRuntime& tree = trees[j];
+    const bool sameShape = reuse && tree.instance.species == inst.species && tree.instance.seed == inst.seed &&
+                           tree.species == species && !settings.regenerateEveryFrame;
     tree.instance = inst;
     tree.species = species;
-    rebuildTree(i);
+    rebuildTree(j, !sameShape);
   }
-  for (size_t i = trees_.size(); i < old; ++i) store_.eraseTree(static_cast<uint32_t>(i));
-  if (grabbed_ && grabbed_->value >= trees_.size()) grabbed_.reset();
+  grabbed = held;
+  for (size_t i = 0; i < trees.size(); ++i) renumberTree(i);
+  gatherStore();
   // New trees count as animated (their frames are fresh); nothing is meshed for the new list yet.
   listUpdated();
-  meshed_.clear();  // the list may name trees that are gone
-  for (TreeCull& c : cull_) c.meshed = 0;
+  meshed.clear();
+  draws.clear();
+  for (TreeCull& c : cull) c.meshed = 0;
+  all.resize(trees.size());
+  for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<uint32_t>(i);
   reserveScratches();
 }
 
-void Forest::reserveScratches() {
+void ForestImpl::renumberTree(size_t i) {
+  // A tree's physical records are keyed by its index: a tree that moved to a new index takes them along.
+  TreeRuntime& tree = trees[i];
+  const auto& entries = tree.store.entries();
+  if (entries.empty() || entries.front().key.tree == i) return;
+  std::vector<PhysicalEntry> moved = entries;
+  for (PhysicalEntry& e : moved) e.key.tree = static_cast<uint32_t>(i);
+  tree.store.restore(moved);
+}
+
+void ForestImpl::reserveScratches() {
   // Which thread animates which tree changes from frame to frame: size every thread's scratch for the
   // largest tree, so that no frame allocates because a thread met a larger tree than before.
   size_t branches = 0;
-  for (const TreeRuntime& t : trees_) branches = std::max(branches, t.skeleton.branches.size());
-  for (AnimationScratch& s : scratch_) reserveScratch(s, branches, desc_.winds.size());
+  for (const TreeRuntime& t : trees) branches = std::max(branches, t.skeleton.branches.size());
+  for (AnimationScratch& s : scratch) reserveScratch(s, branches, desc.winds.size());
 }
 
-void Forest::rebuildTree(size_t i) {
-  TreeRuntime& tree = trees_[i];
-  if (tree.instance.species < desc_.species.size()) {
-    generateSkeleton(tree.species, tree.instance.seed, tree.skeleton);
-  } else {
+void ForestImpl::rebuildTree(size_t i, bool regenerate) {
+  TreeRuntime& tree = trees[i];
+  if (tree.instance.species >= desc.species.size()) {
     tree.skeleton.clear();  // an invalid species index gives an empty tree
+  } else if (regenerate) {
+    generateSkeleton(tree.species, tree.instance.seed, tree.skeleton);
   }
   tree.root = instanceFrame(tree.instance.transform);
   tree.scale = tree.instance.transform.scale;
   buildCaches(tree);
-  restMassCoeff_ = settings_.params.massCoeff;
-  restLeafDrag_ = settings_.params.leafDrag;
+  restMassCoeff = settings.params.massCoeff;
+  restLeafDrag = settings.params.leafDrag;
   restPose(tree.skeleton, tree.pose);
   updateFrames(i);
   tree.framesAtRest = true;
   tree.animation = TreeAnimation{};
   tree.store.clear();
-  store_.eraseTree(static_cast<uint32_t>(i));
-  if (grabbed_ && grabbed_->value == i) grabbed_.reset();
-  TreeCull& c = cull_[i];
+  TreeCull& c = cull[i];
   c.scale = tree.scale;
   c.hasTrunk = !tree.skeleton.branches.empty();
   c.trunk = c.hasTrunk ? tree.skeleton.branches[0] : Branch{};
   c.updated = 1;
+  c.meshed = 0;
+  c.animateCost = 0;
   setPhysical(i);
 }
 
-void Forest::listUpdated() {
-  active_.clear();
-  for (size_t i = 0; i < cull_.size(); ++i) {
-    if (cull_[i].updated != 0) active_.push_back(static_cast<uint32_t>(i));
+void ForestImpl::listUpdated() {
+  active.clear();
+  for (size_t i = 0; i < cull.size(); ++i) {
+    if (cull[i].updated != 0) active.push_back(static_cast<uint32_t>(i));
   }
 }
 
-void Forest::setPhysical(size_t i) {
-  const TreeRuntime& tree = trees_[i];
-  cull_[i].physical = tree.animation.grab != GrabPhase::None || tree.store.size() > 0 ? 1 : 0;
+void ForestImpl::setPhysical(size_t i) {
+  const TreeRuntime& tree = trees[i];
+  cull[i].physical = tree.animation.grab != GrabPhase::None || tree.store.size() > 0 ? 1 : 0;
 }
 
-void Forest::buildCaches(TreeRuntime& tree) {
-  buildProceduralRest(tree.skeleton, tree.root, tree.scale, settings_.params, tree.rest);
+void ForestImpl::buildCaches(TreeRuntime& tree) {
+  buildProceduralRest(tree.skeleton, tree.root, tree.scale, settings.params, tree.rest);
   cacheInsertions(tree.skeleton, tree.insertions);
   branchReach(tree.skeleton, tree.scale, maxLeafReach(tree.skeleton), tree.reach);
   // Regenerating every frame, caching would pay for every leaf each frame, where the mesher computes only
   // the leaves LOD keeps: leave the cache empty then (writeMesh ignores it).
-  if (settings_.regenerateEveryFrame) {
+  if (settings.regenerateEveryFrame) {
     tree.leaves = LeafCache{};
   } else {
     cacheLeaves(tree.skeleton, tree.leaves);
   }
 }
 
-void Forest::setThreadPool(ThreadPool* pool) {
-  pool_ = pool;
-  scratch_.resize(pool_ != nullptr ? pool_->threadCount() : 1);
-  reserveScratches();
-}
-
 template <class Job>
-void Forest::forEach(std::span<const uint32_t> trees, Job&& job) {
-  // Over a list of trees, not every tree: a culled tree costs nothing, not even a turn of the pool's counter.
-  if (pool_ == nullptr) {
-    for (const uint32_t i : trees) job(i, 0u);
-    return;
-  }
-  pool_->parallelFor(trees.size(), [&](size_t k, unsigned thread) { job(trees[k], thread); });
+void ForestImpl::forEach(std::span<const uint32_t> list, Job&& job) {
+  // Over a list of trees, not every tree: a culled tree costs nothing, not even a turn of the job counter.
+  parallelFor(jobs, list.size(), [&](size_t k, unsigned thread) { job(list[k], thread); });
 }
 
 template <class Cost>
-std::span<const uint32_t> Forest::heaviestFirst(std::span<const uint32_t> trees, Cost cost) {
-  // The pool hands trees out in list order: starting with the heaviest (longest processing time first)
-  // keeps one near tree at full detail from being the last job while the other threads wait. Each tree
-  // writes its own outputs, so the order changes no result.
-  order_.assign(trees.begin(), trees.end());
-  std::sort(order_.begin(), order_.end(), [&](uint32_t a, uint32_t b) {
+std::span<const uint32_t> ForestImpl::heaviestFirst(std::span<const uint32_t> list, Cost cost) {
+  // Jobs are handed out in list order: starting with the heaviest (longest processing time first) keeps
+  // one near tree at full detail from being the last job while the other threads wait. Each tree writes
+  // its own outputs, so the order changes no result.
+  order.assign(list.begin(), list.end());
+  std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
     const auto ca = cost(a), cb = cost(b);
     return ca != cb ? ca > cb : a < b;
   });
-  return order_;
+  return order;
 }
 
-void Forest::updateFrames(size_t i) {
-  TreeRuntime& tree = trees_[i];
+void ForestImpl::updateFrames(size_t i) {
+  TreeRuntime& tree = trees[i];
   forwardKinematics(tree.skeleton, tree.pose, tree.root, tree.scale, tree.insertions, tree.frames);
-  TreeCull& c = cull_[i];
+  TreeCull& c = cull[i];
   c.bounds = treeBounds(tree.frames, tree.reach);
   if (!tree.frames.empty()) c.trunkMiddle = branchMiddle(tree.skeleton.branches[0], tree.frames[0], tree.scale);
 }
 
-bool Forest::trunkTooSmall(size_t i, const LodView& view, float factor) const {
-  const TreeCull& c = cull_[i];
-  return !c.hasTrunk || trunkDropped(c.trunk, c.trunkMiddle, c.scale, view, factor, settings_.lod);
+bool ForestImpl::trunkTooSmall(size_t i, const LodView& view, float factor) const {
+  const TreeCull& c = cull[i];
+  return !c.hasTrunk || trunkDropped(c.trunk, c.trunkMiddle, c.scale, view, factor, settings.lod);
 }
 
-void Forest::update(double time, double dt, const Camera& camera) {
-  updateTrees(time, dt, cameraEye(camera), nullptr);
-}
+// --- The frame: animation, then LOD selection and meshing. ---
 
-void Forest::update(double time, double dt, const LodView& view) { updateTrees(time, dt, view.eye, &view); }
-
-void Forest::updateTrees(double time, double dt, glm::vec3 eye, const LodView* view) {
-  if (settings_.params.massCoeff != restMassCoeff_ || settings_.params.leafDrag != restLeafDrag_) {
+void ForestImpl::update(double time, double dt, const LodView& view) {
+  if (settings.params.massCoeff != restMassCoeff || settings.params.leafDrag != restLeafDrag) {
     // The procedural gains depend on m and the frontal area: rebuild them for the new constants.
-    for (TreeRuntime& tree : trees_) {
-      buildProceduralRest(tree.skeleton, tree.root, tree.scale, settings_.params, tree.rest);
-    }
-    restMassCoeff_ = settings_.params.massCoeff;
-    restLeafDrag_ = settings_.params.leafDrag;
+    for (TreeRuntime& tree : trees) buildProceduralRest(tree.skeleton, tree.root, tree.scale, settings.params, tree.rest);
+    restMassCoeff = settings.params.massCoeff;
+    restLeafDrag = settings.params.leafDrag;
   }
-  const WindField field{desc_.winds, &desc_.globalWind, desc_.animationMode};
-  centers_.resize(desc_.winds.size());
-  windCenters(field, time, centers_);
+  const WindField field{desc.winds, &desc.globalWind, desc.animationMode};
+  centers.resize(desc.winds.size());
+  windCenters(field, time, centers);
   // Which trees to animate, from the compact cull records: those in view (and, after a LOD meshing, not
   // so small that LOD would drop them even at twice its last factor), and every physical tree (physics
-  // never pauses, even out of view).
-  active_.clear();
-  for (size_t i = 0; i < cull_.size(); ++i) {
-    TreeCull& c = cull_[i];
-    bool on = view == nullptr || c.physical != 0 || sphereVisible(*view, c.bounds.center, c.bounds.radius);
-    if (on && view != nullptr && c.physical == 0 && lodFactor_ > 0.0f) on = !trunkTooSmall(i, *view, 2.0f * lodFactor_);
+  // never pauses, even out of view). An unculled view animates them all.
+  active.clear();
+  for (size_t i = 0; i < cull.size(); ++i) {
+    TreeCull& c = cull[i];
+    bool on = !view.cull || c.physical != 0 || sphereVisible(view, c.bounds.center, c.bounds.radius);
+    if (on && view.cull && c.physical == 0 && lodFactor > 0.0f) on = !trunkTooSmall(i, view, 2.0f * lodFactor);
     c.updated = on ? 1 : 0;
-    if (on) active_.push_back(static_cast<uint32_t>(i));
+    if (on) active.push_back(static_cast<uint32_t>(i));
   }
-  forEach(heaviestFirst(active_, [&](uint32_t i) { return cull_[i].animateCost; }),
+  const glm::vec3 eye = view.eye;
+  forEach(heaviestFirst(active, [&](uint32_t i) { return cull[i].animateCost; }),
           [&](size_t i, unsigned thread) { animateOne(i, thread, time, static_cast<float>(dt), eye, field); });
-  evaluatedJoints_ = 0;
-  physicsSteps_ = 0;
-  animatedTrees_ = active_.size();
-  for (const uint32_t i : active_) {
-    evaluatedJoints_ += trees_[i].result.evaluatedJoints;
-    physicsSteps_ += trees_[i].result.physicsSteps;
+  evaluatedJoints = 0;
+  physicsSteps = 0;
+  animatedTrees = active.size();
+  for (const uint32_t i : active) {
+    evaluatedJoints += trees[i].result.evaluatedJoints;
+    physicsSteps += trees[i].result.physicsSteps;
   }
   gatherStore();
-  if (grabbed_ && trees_[grabbed_->value].animation.grab != GrabPhase::Held) grabbed_.reset();
-  lastTime_ = time;
+  if (grabbed && trees[grabbed->value].animation.grab != GrabPhase::Held) grabbed.reset();
+  lastTime = time;
 }
 
-void Forest::animateOne(size_t i, unsigned thread, double time, float dt, glm::vec3 eye, const WindField& field) {
-  TreeRuntime& tree = trees_[i];
+void ForestImpl::animateOne(size_t i, unsigned thread, double time, float dt, glm::vec3 eye, const WindField& field) {
+  TreeRuntime& tree = trees[i];
   tree.result = TreeAnimationResult{};
-  const bool regenerate = settings_.regenerateEveryFrame && tree.instance.species < desc_.species.size();
+  const bool regenerate = settings.regenerateEveryFrame && tree.instance.species < desc.species.size();
   if (regenerate) {
     generateSkeleton(tree.species, tree.instance.seed, tree.skeleton);
     buildCaches(tree);
@@ -205,47 +254,47 @@ void Forest::animateOne(size_t i, unsigned thread, double time, float dt, glm::v
   in.root = tree.root;
   in.scale = tree.scale;
   in.treeIndex = static_cast<uint32_t>(i);
-  in.params = &settings_.params;
+  in.params = &settings.params;
   in.field = &field;
-  in.centers = centers_;
+  in.centers = centers;
   in.time = time;
   in.dt = dt;
   in.eyeDistance = glm::length(eye - tree.root.origin);
-  in.basePhysicalDepth = settings_.physicalDepth;
-  in.snapLodOnStart = settings_.snapLodOnStart;
-  in.animationLod = settings_.animationLod;
-  tree.result = animateTree(in, tree.animation, tree.store, scratch_[thread], tree.pose);
+  in.basePhysicalDepth = settings.physicalDepth;
+  in.snapLodOnStart = settings.snapLodOnStart;
+  in.animationLod = settings.animationLod;
+  tree.result = animateTree(in, tree.animation, tree.store, scratch[thread], tree.pose);
   setPhysical(i);
-  cull_[i].animateCost = tree.result.evaluatedJoints + static_cast<uint32_t>(tree.skeleton.branches.size());
+  cull[i].animateCost = tree.result.evaluatedJoints + static_cast<uint32_t>(tree.skeleton.branches.size());
   if (tree.result.atRest && tree.framesAtRest && !regenerate) return;  // still tree: frames already at rest
   updateFrames(i);
   tree.framesAtRest = tree.result.atRest;
 }
 
-void Forest::gatherStore() {
-  // Tree-major key order: appending the trees' sorted ranges in tree order keeps store_ sorted. Only a
+void ForestImpl::gatherStore() {
+  // Tree-major key order: appending the trees' sorted ranges in tree order keeps store sorted. Only a
   // physical tree holds records.
-  store_.clear();
-  for (size_t i = 0; i < trees_.size(); ++i) {
-    if (cull_[i].physical == 0) continue;
-    for (const PhysicalEntry& e : trees_[i].store.entries()) store_.set(e.key, e.record);
+  store.clear();
+  for (size_t i = 0; i < trees.size(); ++i) {
+    if (cull[i].physical == 0) continue;
+    for (const PhysicalEntry& e : trees[i].store.entries()) store.set(e.key, e.record);
   }
 }
 
-BranchMode Forest::branchMode(TreeId t, BranchIndex b) const {
-  const TreeRuntime& tree = trees_[t.value];
+BranchMode ForestImpl::branchMode(TreeId t, BranchIndex b) const {
+  const TreeRuntime& tree = trees[t.value];
   return depthMode(tree.animation, tree.skeleton.branches[b].depth);
 }
 
-float Forest::branchBlend(TreeId t, BranchIndex b) const {
-  const TreeRuntime& tree = trees_[t.value];
+float ForestImpl::branchBlend(TreeId t, BranchIndex b) const {
+  const TreeRuntime& tree = trees[t.value];
   return depthBlend(tree.animation, tree.skeleton.branches[b].depth);
 }
 
-bool Forest::grab(TreeId t, BranchIndex b, glm::vec3 target) {
-  if (t.value >= trees_.size() || b >= trees_[t.value].skeleton.branches.size()) return false;
-  if (grabbed_ && *grabbed_ != t) release();
-  TreeRuntime& tree = trees_[t.value];
+bool ForestImpl::grab(TreeId t, BranchIndex b, glm::vec3 target) {
+  if (t.value >= trees.size() || b >= trees[t.value].skeleton.branches.size()) return false;
+  if (grabbed && *grabbed != t) release();
+  TreeRuntime& tree = trees[t.value];
   const Branch& br = tree.skeleton.branches[b];
   const BranchFrame& f = tree.frames[b];
   // Grab point: the point of the (straightened) axis nearest the target.
@@ -256,15 +305,15 @@ bool Forest::grab(TreeId t, BranchIndex b, glm::vec3 target) {
   pull.target = target;
   tree.animation.pull = pull;
   tree.animation.grab = GrabPhase::Held;
-  grabbed_ = t;
+  grabbed = t;
   setPhysical(t.value);
   return true;
 }
 
-bool Forest::pull(TreeId t, BranchIndex b, glm::vec3 force) {
-  if (t.value >= trees_.size() || b >= trees_[t.value].skeleton.branches.size()) return false;
-  if (grabbed_ && *grabbed_ != t) release();
-  TreeRuntime& tree = trees_[t.value];
+bool ForestImpl::pull(TreeId t, BranchIndex b, glm::vec3 force) {
+  if (t.value >= trees.size() || b >= trees[t.value].skeleton.branches.size()) return false;
+  if (grabbed && *grabbed != t) release();
+  TreeRuntime& tree = trees[t.value];
   Pull pull;
   pull.branch = b;
   pull.along = tree.skeleton.branches[b].length;
@@ -272,14 +321,14 @@ bool Forest::pull(TreeId t, BranchIndex b, glm::vec3 force) {
   pull.force = force;
   tree.animation.pull = pull;
   tree.animation.grab = GrabPhase::Held;
-  grabbed_ = t;
+  grabbed = t;
   setPhysical(t.value);
   return true;
 }
 
-void Forest::moveGrab(glm::vec3 target) {
-  if (!grabbed_) return;
-  Pull& p = trees_[grabbed_->value].animation.pull;
+void ForestImpl::moveGrab(glm::vec3 target) {
+  if (!grabbed) return;
+  Pull& p = trees[grabbed->value].animation.pull;
   if (p.constantForce) {
     p.force = target;
   } else {
@@ -287,63 +336,60 @@ void Forest::moveGrab(glm::vec3 target) {
   }
 }
 
-void Forest::release() {
-  if (!grabbed_) return;
-  TreeAnimation& a = trees_[grabbed_->value].animation;
+void ForestImpl::release() {
+  if (!grabbed) return;
+  TreeAnimation& a = trees[grabbed->value].animation;
   a.grab = GrabPhase::Settling;
-  a.releaseTime = lastTime_;
-  grabbed_.reset();
+  a.releaseTime = lastTime;
+  grabbed.reset();
 }
 
-ForestState Forest::saveState() const {
+ForestState ForestImpl::saveState() const {
   ForestState s;
-  s.trees.reserve(trees_.size());
-  s.poses.reserve(trees_.size());
-  for (const TreeRuntime& t : trees_) {
+  s.trees.reserve(trees.size());
+  s.poses.reserve(trees.size());
+  for (const TreeRuntime& t : trees) {
     s.trees.push_back(t.animation);
     s.poses.push_back(t.pose);
   }
-  s.records = store_.entries();
-  s.lastTime = lastTime_;
+  s.records = store.entries();
+  s.lastTime = lastTime;
   return s;
 }
 
-void Forest::restoreState(const ForestState& state) {
-  for (size_t i = 0; i < trees_.size() && i < state.trees.size(); ++i) {
-    trees_[i].animation = state.trees[i];
-    if (i < state.poses.size() && state.poses[i].theta.size() == trees_[i].skeleton.branches.size()) {
-      trees_[i].pose = state.poses[i];
+void ForestImpl::restoreState(const ForestState& state) {
+  for (size_t i = 0; i < trees.size() && i < state.trees.size(); ++i) {
+    trees[i].animation = state.trees[i];
+    if (i < state.poses.size() && state.poses[i].theta.size() == trees[i].skeleton.branches.size()) {
+      trees[i].pose = state.poses[i];
     } else {
-      trees_[i].animation.poseAtRest = false;  // the next update rewrites the pose
-      trees_[i].animation.restFrom = TreeAnimation::kUnknownRestFrom;
+      trees[i].animation.poseAtRest = false;  // the next update rewrites the pose
+      trees[i].animation.restFrom = TreeAnimation::kUnknownRestFrom;
     }
     updateFrames(i);
-    trees_[i].framesAtRest = false;
-    cull_[i].updated = 1;
+    trees[i].framesAtRest = false;
+    cull[i].updated = 1;
   }
-  store_.restore(state.records);
-  for (TreeRuntime& tree : trees_) tree.store.clear();
+  store.restore(state.records);
+  for (TreeRuntime& tree : trees) tree.store.clear();
   for (const PhysicalEntry& e : state.records) {
-    if (e.key.tree < trees_.size()) trees_[e.key.tree].store.set(e.key, e.record);
+    if (e.key.tree < trees.size()) trees[e.key.tree].store.set(e.key, e.record);
   }
-  lastTime_ = state.lastTime;
-  grabbed_.reset();
-  for (size_t i = 0; i < trees_.size(); ++i) {
-    if (trees_[i].animation.grab == GrabPhase::Held) grabbed_ = TreeId{static_cast<uint32_t>(i)};
+  lastTime = state.lastTime;
+  grabbed.reset();
+  for (size_t i = 0; i < trees.size(); ++i) {
+    if (trees[i].animation.grab == GrabPhase::Held) grabbed = TreeId{static_cast<uint32_t>(i)};
     setPhysical(i);
   }
   listUpdated();
 }
 
-void Forest::appendMesh(const MeshDetail& detail, Mesh& out) const {
-  for (const TreeRuntime& t : trees_) buildMesh(t.skeleton, t.frames, t.scale, detail, t.leaves, out);
-}
 
-bool Forest::selectTree(size_t i, const LodView& view, float factor) {
-  TreeRuntime& tree = trees_[i];
+bool ForestImpl::selectTree(size_t i, const LodView& view, float factor) {
+  TreeRuntime& tree = trees[i];
   tree.meshSize = MeshCounts{};
-  const TreeCull& c = cull_[i];
-  if (!sphereVisible(view, c.bounds.center, c.bounds.radius)) return false;  // animated for its physics only
+  const TreeCull& c = cull[i];
+  if (view.cull && !sphereVisible(view, c.bounds.center, c.bounds.radius)) return false;  // animated for its physics only
   // Physical and blending depths are pinned (docs/model.md §2.6); selectLod pins their ancestors too.
   std::array<uint8_t, kDepthCount> keepDepth{};
   bool any = false;
@@ -360,85 +406,36 @@ bool Forest::selectTree(size_t i, const LodView& view, float factor) {
     const int d = tree.skeleton.branches[b].depth;
     tree.mustKeep[b] = d < kDepthCount ? keepDepth[d] : 0;
   }
-  selectLod(tree.skeleton, tree.frames, tree.scale, view, factor, settings_.lod, tree.mustKeep, tree.lod, tree.drawn);
+  selectLod(tree.skeleton, tree.frames, tree.scale, view, factor, settings.lod, tree.mustKeep, tree.lod, tree.drawn);
   // What the mesher will write, counted once here: the budget's count and the mesh layout both use it.
   tree.meshSize = meshCounts(tree.skeleton, tree.lod, tree.drawn);
   return true;
 }
 
-void Forest::clearMeshed() {
-  for (const uint32_t i : meshed_) cull_[i].meshed = 0;
-  meshed_.clear();
+void ForestImpl::clearMeshed() {
+  for (const uint32_t i : meshed) cull[i].meshed = 0;
+  meshed.clear();
 }
 
 template <class Meshed>
-void Forest::listMeshed(Meshed meshed) {
-  // meshed_ and the trees' flags: the animated trees that meshed(i) keeps, in tree order.
-  for (const uint32_t i : active_) {
-    if (!meshed(i)) continue;
-    cull_[i].meshed = 1;
-    meshed_.push_back(i);
+void ForestImpl::listMeshed(const LodView& view, Meshed keep) {
+  // `meshed` and the trees' flags: the animated trees (every tree, unculled) that keep(i) keeps, in tree order.
+  for (const uint32_t i : view.cull ? std::span<const uint32_t>(active) : std::span<const uint32_t>(all)) {
+    if (!keep(i)) continue;
+    cull[i].meshed = 1;
+    meshed.push_back(i);
   }
 }
 
-void Forest::selectTrees(const LodView& view, float factor) {
-  lodFactor_ = factor;
+void ForestImpl::selectTrees(const LodView& view, float factor) {
+  lodFactor = factor;
   clearMeshed();
-  forEach(active_, [&](size_t i, unsigned) { cull_[i].meshed = selectTree(i, view, factor) ? 1 : 0; });
-  listMeshed([&](uint32_t i) { return cull_[i].meshed != 0; });
+  const std::span<const uint32_t> list = view.cull ? std::span<const uint32_t>(active) : std::span<const uint32_t>(all);
+  forEach(list, [&](size_t i, unsigned) { cull[i].meshed = selectTree(i, view, factor) ? 1 : 0; });
+  listMeshed(view, [&](uint32_t i) { return cull[i].meshed != 0; });
 }
 
-void Forest::meshTrees(const LodView& view, const MeshDetail* detail, Mesh& out) {
-  // With a detail: culling only, every visible tree at that detail. Without: what selectTrees chose and
-  // counted. Then each tree's place in `out`, in tree order, and (in parallel) every tree writes its own
-  // range, so the bytes are those of appending tree by tree.
-  if (detail != nullptr) {
-    lodFactor_ = 0.0f;
-    clearMeshed();
-    listMeshed([&](uint32_t i) { return sphereVisible(view, cull_[i].bounds.center, cull_[i].bounds.radius); });
-    forEach(meshed_, [&](size_t i, unsigned) { trees_[i].meshSize = meshCounts(trees_[i].skeleton, *detail); });
-  }
-  MeshCounts at{out.bark.vertices.size(), out.bark.indices.size(), out.leaves.vertices.size(),
-                out.leaves.indices.size()};
-  for (const uint32_t i : meshed_) {
-    TreeRuntime& t = trees_[i];
-    t.meshAt = at;
-    at.barkVertices += t.meshSize.barkVertices, at.barkIndices += t.meshSize.barkIndices;
-    at.leafVertices += t.meshSize.leafVertices, at.leafIndices += t.meshSize.leafIndices;
-  }
-  meshedTrees_ = meshed_.size();
-  out.bark.resizeForWrite(at.barkVertices, at.barkIndices);
-  out.leaves.resizeForWrite(at.leafVertices, at.leafIndices);
-  auto indices = [&](uint32_t i) { return trees_[i].meshSize.barkIndices + trees_[i].meshSize.leafIndices; };
-  forEach(heaviestFirst(meshed_, indices), [&](size_t i, unsigned) {
-    const TreeRuntime& t = trees_[i];
-    if (detail != nullptr) {
-      writeMesh(t.skeleton, t.frames, t.scale, *detail, t.leaves, t.meshAt, out);
-    } else {
-      writeMesh(t.skeleton, t.frames, t.scale, t.lod, t.drawn, t.leaves, t.meshAt, out);
-    }
-  });
-}
-
-void Forest::appendMesh(const LodView& view, const MeshDetail& detail, Mesh& out) { meshTrees(view, &detail, out); }
-
-void Forest::appendMesh(const LodView& view, float globalFactor, Mesh& out) {
-  chooseLod(view, globalFactor);
-  appendChosenMesh(view, out);
-}
-
-void Forest::chooseLod(const LodView& view, float globalFactor) { selectTrees(view, globalFactor); }
-
-void Forest::appendChosenMesh(const LodView& view, Mesh& out) { meshTrees(view, nullptr, out); }
-
-size_t Forest::appendMesh(const LodView& view, LodBudget& budget, Mesh& out) {
-  chooseLod(view, budget);
-  const size_t first = out.triangleCount();
-  meshTrees(view, nullptr, out);
-  return out.triangleCount() - first;
-}
-
-void Forest::chooseLod(const LodView& view, LodBudget& budget) {
+void ForestImpl::selectWithBudget(const LodView& view, LodBudget& budget) {
   // Count-and-correct passes on this frame's view: each budget update also measures the slope of C(G) on
   // the view being drawn, so trees entering the view are corrected before they are drawn rather than a
   // frame later. A selection within kRedrawTolerance of the target is drawn as it is (G still moves for
@@ -449,14 +446,145 @@ void Forest::chooseLod(const LodView& view, LodBudget& budget) {
     const float factor = budget.factor;
     selectTrees(view, factor);
     size_t predicted = 0;
-    for (const uint32_t i : meshed_) {
-      const MeshCounts& c = trees_[i].meshSize;
+    for (const uint32_t i : meshed) {
+      const MeshCounts& c = trees[i].meshSize;
       predicted += (c.barkIndices + c.leafIndices) / 3;
     }
     const double error = std::fabs(static_cast<double>(predicted) / static_cast<double>(budget.targetTriangles) - 1.0);
     if (budget.update(predicted) == factor || error <= kRedrawTolerance) break;  // draw this selection
     if (pass + 1 == kBudgetPasses) selectTrees(view, budget.factor);
   }
+}
+
+void ForestImpl::meshTrees(const LodView& view, const MeshDetail* detail, Mesh& out) {
+  // With a detail: culling only, every visible tree at that detail. Without: what selectTrees chose and
+  // counted. Then each tree's place in `out`, in tree order, and (in parallel) every tree writes its own
+  // range, so the bytes are those of appending tree by tree.
+  if (detail != nullptr) {
+    lodFactor = 0.0f;
+    clearMeshed();
+    listMeshed(view, [&](uint32_t i) {
+      return !view.cull || sphereVisible(view, cull[i].bounds.center, cull[i].bounds.radius);
+    });
+    forEach(meshed, [&](size_t i, unsigned) { trees[i].meshSize = meshCounts(trees[i].skeleton, *detail); });
+  }
+  MeshCounts at{out.bark.vertices.size(), out.bark.indices.size(), out.leaves.vertices.size(),
+                out.leaves.indices.size()};
+  draws.clear();
+  for (const uint32_t i : meshed) {
+    TreeRuntime& t = trees[i];
+    const MeshCounts& n = t.meshSize;
+    t.meshAt = at;
+    draws.push_back(TreeDraw{TreeId{i}, {at.barkVertices, n.barkVertices}, {at.barkIndices, n.barkIndices},
+                             {at.leafVertices, n.leafVertices}, {at.leafIndices, n.leafIndices}, lodFactor});
+    at.barkVertices += n.barkVertices, at.barkIndices += n.barkIndices;
+    at.leafVertices += n.leafVertices, at.leafIndices += n.leafIndices;
+  }
+  out.bark.resizeForWrite(at.barkVertices, at.barkIndices);
+  out.leaves.resizeForWrite(at.leafVertices, at.leafIndices);
+  auto indices = [&](uint32_t i) { return trees[i].meshSize.barkIndices + trees[i].meshSize.leafIndices; };
+  forEach(heaviestFirst(meshed, indices), [&](size_t i, unsigned) {
+    const TreeRuntime& t = trees[i];
+    if (detail != nullptr) {
+      writeMesh(t.skeleton, t.frames, t.scale, *detail, t.leaves, t.meshAt, out);
+    } else {
+      writeMesh(t.skeleton, t.frames, t.scale, t.lod, t.drawn, t.leaves, t.meshAt, out);
+    }
+  });
+}
+
+// --- Forest: the public face, forwarding to its ForestImpl. ---
+
+Forest::Forest() : impl_(std::make_unique<ForestImpl>()) {}
+Forest::Forest(const ForestDesc& desc, const ForestSettings& settings) : Forest() {
+  impl_->settings = settings;
+  impl_->setDesc(desc);
+}
+Forest::~Forest() = default;
+Forest::Forest(Forest&&) noexcept = default;
+Forest& Forest::operator=(Forest&&) noexcept = default;
+
+void Forest::setDesc(const ForestDesc& desc) { impl_->setDesc(desc); }
+const ForestDesc& Forest::desc() const { return impl_->desc; }
+ForestSettings& Forest::settings() { return impl_->settings; }
+const ForestSettings& Forest::settings() const { return impl_->settings; }
+AnimationMode Forest::animationMode() const { return impl_->desc.animationMode; }
+void Forest::setAnimationMode(AnimationMode mode) { impl_->desc.animationMode = mode; }
+void Forest::setIntegrator(Integrator integrator) { impl_->settings.params.integrator = integrator; }
+
+TreeId Forest::addTree(const TreeInstance& tree) {
+  impl_->desc.trees.push_back(tree);
+  impl_->syncTrees();
+  return TreeId{static_cast<uint32_t>(impl_->trees.size() - 1)};
+}
+
+void Forest::removeTree(TreeId t) {
+  if (t.value >= impl_->trees.size()) return;
+  impl_->desc.trees.erase(impl_->desc.trees.begin() + t.value);
+  impl_->syncTrees();
+}
+
+void Forest::moveTree(TreeId t, const Transform& transform) {
+  if (t.value >= impl_->trees.size()) return;
+  impl_->desc.trees[t.value].transform = transform;
+  impl_->syncTrees();
+}
+
+void Forest::update(double time, double dt, const LodView& view) { impl_->update(time, dt, view); }
+
+size_t Forest::appendMesh(const LodView& view, const MeshPolicy& policy, Mesh& out, MeshTimings* timings) {
+  using Clock = std::chrono::steady_clock;
+  const size_t first = out.triangleCount();
+  const auto t0 = Clock::now();
+  const MeshDetail* detail = std::get_if<MeshDetail>(&policy);
+  if (const float* factor = std::get_if<float>(&policy)) impl_->selectTrees(view, *factor);
+  if (LodBudget* const* budget = std::get_if<LodBudget*>(&policy)) impl_->selectWithBudget(view, **budget);
+  const auto t1 = Clock::now();
+  impl_->meshTrees(view, detail, out);
+  if (timings != nullptr) {
+    timings->selectMs = std::chrono::duration<double, std::milli>(t1 - t0).count();
+    timings->writeMs = std::chrono::duration<double, std::milli>(Clock::now() - t1).count();
+  }
+  return out.triangleCount() - first;
+}
+
+void Forest::setJobSystem(JobSystem* jobs) {
+  impl_->jobs = jobs;
+  impl_->scratch.resize(jobs != nullptr ? jobs->threadCount() : 1);
+  impl_->reserveScratches();
+}
+
+size_t Forest::treeCount() const { return impl_->trees.size(); }
+const Skeleton& Forest::skeleton(TreeId t) const { return impl_->trees[t.value].skeleton; }
+const Pose& Forest::pose(TreeId t) const { return impl_->trees[t.value].pose; }
+std::span<const BranchFrame> Forest::frames(TreeId t) const { return impl_->trees[t.value].frames; }
+float Forest::scale(TreeId t) const { return impl_->trees[t.value].scale; }
+const LeafCache& Forest::leafCache(TreeId t) const { return impl_->trees[t.value].leaves; }
+const Transform& Forest::transform(TreeId t) const { return impl_->trees[t.value].instance.transform; }
+BoundingSphere Forest::bounds(TreeId t) const { return impl_->cull[t.value].bounds; }
+const TreeAnimation& Forest::animation(TreeId t) const { return impl_->trees[t.value].animation; }
+BranchMode Forest::branchMode(TreeId t, BranchIndex b) const { return impl_->branchMode(t, b); }
+float Forest::branchBlend(TreeId t, BranchIndex b) const { return impl_->branchBlend(t, b); }
+
+bool Forest::grab(TreeId t, BranchIndex b, glm::vec3 target) { return impl_->grab(t, b, target); }
+bool Forest::pull(TreeId t, BranchIndex b, glm::vec3 force) { return impl_->pull(t, b, force); }
+void Forest::moveGrab(glm::vec3 target) { impl_->moveGrab(target); }
+void Forest::release() { impl_->release(); }
+std::optional<TreeId> Forest::grabbedTree() const { return impl_->grabbed; }
+
+const PhysicalStore& Forest::physicalStore() const { return impl_->store; }
+uint64_t Forest::evaluatedJoints() const { return impl_->evaluatedJoints; }
+uint64_t Forest::physicsSteps() const { return impl_->physicsSteps; }
+ForestState Forest::saveState() const { return impl_->saveState(); }
+void Forest::restoreState(const ForestState& state) { impl_->restoreState(state); }
+
+size_t Forest::animatedTrees() const { return impl_->animatedTrees; }
+size_t Forest::meshedTrees() const { return impl_->meshed.size(); }
+std::span<const TreeDraw> Forest::drawnTrees() const { return impl_->draws; }
+bool Forest::treeAnimated(TreeId t) const { return impl_->cull[t.value].updated != 0; }
+std::span<const BranchLod> Forest::branchLod(TreeId t) const {
+  const ForestImpl& f = *impl_;
+  return f.cull[t.value].meshed != 0 ? std::span<const BranchLod>(f.trees[t.value].lod) : std::span<const BranchLod>();
 }
 
 }  // namespace seedwood::core

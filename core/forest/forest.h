@@ -1,32 +1,30 @@
 #pragma once
 /// The runtime forest: skeletons generated from a ForestDesc (cached per tree, regenerated when the
 /// desc changes, or every frame as the paper does), animated every frame by the hybrid model
-/// (docs/model.md §4-6), with grabbing, per-branch display modes, per-tree frustum culling, geometric LOD
-/// (docs/model.md §2.7) and meshing, spread over a ThreadPool. Same inputs → same poses and mesh bytes, bit
-/// for bit, whatever the thread count (docs/performance.md).
-#include <compare>
+/// (docs/animation.md; paper §4-6), with grabbing, per-branch display modes, per-tree frustum culling,
+/// geometric LOD (paper §3) and meshing, spread over a JobSystem. Same inputs → same poses and mesh
+/// bytes, bit for bit, whatever the job system and its thread count (docs/performance.md).
+/// Threading: a Forest is not thread-safe; call it from one thread at a time (docs/runtime.md). Its
+/// const accessors may be called from several threads at once while no non-const call runs.
+#include <cstddef>
 #include <cstdint>
+#include <compare>
+#include <memory>
 #include <optional>
 #include <span>
-#include <vector>
+#include <variant>
 
-#include <glm/vec3.hpp>
-
-#include "animation/animate_tree.h"
-#include "animation/animation_params.h"
-#include "animation/physical_store.h"
-#include "view/camera.h"
-#include "forest/forest_desc.h"
-#include "lod/branch_lod.h"
-#include "lod/lod_budget.h"
-#include "lod/lod_view.h"
-#include "lod/select_lod.h"
-#include "lod/tree_bounds.h"
-#include "mesh/build_mesh.h"
-#include "mesh/mesh.h"
-#include "skeleton/forward_kinematics.h"
-#include "skeleton/pose.h"
-#include "skeleton/skeleton.h"
+#include <seedwood/animation/animation_params.h>
+#include <seedwood/forest/forest_desc.h>
+#include <seedwood/lod/lod_budget.h>
+#include <seedwood/lod/lod_view.h>
+#include <seedwood/lod/select_lod.h>
+#include <seedwood/lod/tree_bounds.h>
+#include <seedwood/mesh/mesh.h>
+#include <seedwood/mesh/mesh_detail.h>
+#include <seedwood/skeleton/forward_kinematics.h>
+#include <seedwood/skeleton/pose.h>
+#include <seedwood/skeleton/skeleton.h>
 
 namespace seedwood::core {
 
@@ -36,7 +34,13 @@ struct TreeId {
   auto operator<=>(const TreeId&) const = default;
 };
 
-class ThreadPool;
+class JobSystem;
+struct LeafCache;  // mesh/build_mesh.h (internal)
+class PhysicalStore;
+struct TreeAnimation;
+struct ForestState;  // forest/forest_state.h (editor and tests; not part of the installed API)
+struct ForestImpl;
+enum class BranchMode : uint8_t;  // animation/animate_tree.h
 
 /// Runtime settings of a Forest (not saved in the desc).
 struct ForestSettings {
@@ -47,60 +51,104 @@ struct ForestSettings {
   /// The paper's way (§2.6): every updated tree regenerates its skeleton from its seed each frame instead
   /// of keeping it from the last desc change. Same output bits, more work (docs/performance.md).
   bool regenerateEveryFrame = false;
-  LodSettings lod;             ///< thresholds of the geometric LOD of appendMesh(view, factor, out)
+  LodSettings lod;             ///< thresholds of the geometric LOD of appendMesh with a factor or a budget
   bool operator==(const ForestSettings&) const = default;
 };
 
-/// Everything a Forest changes while it runs, for save / restore (bitwise round trip).
-struct ForestState {
-  std::vector<TreeAnimation> trees;
-  std::vector<Pose> poses;
-  std::vector<PhysicalEntry> records;
-  double lastTime = 0;
+/// How appendMesh details the trees: every tree at one uniform detail; per-branch geometric LOD at the
+/// global factor G (a float > 0); or the triangle budget's feedback loop, which picks G and advances the
+/// budget (not owned; must stay valid during the call).
+using MeshPolicy = std::variant<MeshDetail, float, LodBudget*>;
+
+/// A contiguous range of one of the merged mesh buffers (MeshPart::vertices or MeshPart::indices).
+struct MeshRange {
+  size_t first = 0;  ///< first element
+  size_t count = 0;  ///< elements
+  bool operator==(const MeshRange&) const = default;
+};
+
+/// One tree drawn by the last appendMesh: where its geometry lies in the merged buffers, for engines that
+/// draw (or cull, sort, instance) per tree. Its indices are absolute: they address the merged vertex buffer.
+struct TreeDraw {
+  TreeId tree;
+  MeshRange barkVertices, barkIndices;  ///< within Mesh::bark
+  MeshRange leafVertices, leafIndices;  ///< within Mesh::leaves
+  float lodFactor = 0;                  ///< G the tree was meshed at (0: a uniform MeshDetail)
+  bool operator==(const TreeDraw&) const = default;
+};
+
+/// Time spent in the two halves of a LOD appendMesh (selection and writing), for benchmarks. Optional.
+struct MeshTimings {
+  double selectMs = 0;  ///< culling, per-branch LOD selection and counting (the budget's passes included)
+  double writeMs = 0;   ///< laying out the buffers and writing the vertices and indices
 };
 
 /// The animated forest. Owns skeletons, poses and frames per tree; update() writes them all.
+/// Movable, not copyable.
 class Forest {
  public:
-  Forest() = default;
+  Forest();
   /// Builds every tree of `desc`.
   explicit Forest(const ForestDesc& desc, const ForestSettings& settings = {});
+  ~Forest();
+  Forest(Forest&&) noexcept;
+  Forest& operator=(Forest&&) noexcept;
+  Forest(const Forest&) = delete;
+  Forest& operator=(const Forest&) = delete;
 
-  /// Applies a new desc: trees whose species, seed or transform changed are regenerated and their
-  /// animation state and physical records dropped; the others keep theirs.
+  /// Applies a new desc. Trees are matched to the old ones by content around the edit (a common prefix
+  /// and suffix of ForestDesc::trees), so adding, removing or changing one tree rebuilds that tree only;
+  /// a changed tree drops its animation state and physical records, the others keep theirs.
   void setDesc(const ForestDesc& desc);
-  [[nodiscard]] const ForestDesc& desc() const { return desc_; }
+  [[nodiscard]] const ForestDesc& desc() const;
   /// Settings may be changed between updates (e.g. the integrator).
-  [[nodiscard]] ForestSettings& settings() { return settings_; }
-  [[nodiscard]] const ForestSettings& settings() const { return settings_; }
+  [[nodiscard]] ForestSettings& settings();
+  [[nodiscard]] const ForestSettings& settings() const;
   /// The animation model (from the desc): paper-faithful or Seedwood's default.
-  [[nodiscard]] AnimationMode animationMode() const { return desc_.animationMode; }
-  void setAnimationMode(AnimationMode mode) { desc_.animationMode = mode; }
+  [[nodiscard]] AnimationMode animationMode() const;
+  void setAnimationMode(AnimationMode mode);
   /// The physics integrator (a runtime setting).
-  void setIntegrator(Integrator integrator) { settings_.params.integrator = integrator; }
+  void setIntegrator(Integrator integrator);
 
-  /// Animates every tree for the frame at absolute time `time` (s), `dt` (s) after the previous one.
-  void update(double time, double dt, const Camera& camera);
-  /// The same, for the visible trees only: a tree whose last bounds lie outside `view`'s frustum, or (after
-  /// a LOD appendMesh) whose trunk would be dropped by LOD even at twice that call's factor, keeps its
-  /// skeleton, pose and state untouched and costs nothing, unless it is grabbed or has physical records
-  /// (physics never pauses). The meshing overloads taking a LodView then skip it too.
+  /// Adds a tree at the end; builds it alone. Returns its id.
+  TreeId addTree(const TreeInstance& tree);
+  /// Removes tree `t`; the trees after it shift down by one id, keeping their skeletons, poses and state.
+  void removeTree(TreeId t);
+  /// Moves tree `t`: its skeleton is kept (same species and seed), its frames and caches follow the
+  /// new transform, its animation state is reset. No other tree is touched.
+  void moveTree(TreeId t, const Transform& transform);
+
+  /// Animates the frame at absolute time `time` (s), `dt` (s) after the previous one. With `view.cull`,
+  /// a tree whose last bounds lie outside the view's frustum, or (after a LOD appendMesh) whose trunk
+  /// would be dropped by LOD even at twice that call's factor, keeps its skeleton, pose and state untouched
+  /// and costs nothing, unless it is grabbed or has physical records (physics never pauses). Without it
+  /// (unculledView), every tree is animated. The view's eye drives animation LOD.
   void update(double time, double dt, const LodView& view);
 
-  /// Runs update and meshing on `pool` (not owned; null = the calling thread only). The output does not
-  /// depend on the pool's thread count. The pool must outlive its use by this forest.
-  void setThreadPool(ThreadPool* pool);
+  /// Appends the trees the last update animated (all of them without `view.cull`), culled by `view`'s
+  /// frustum, in tree order, at `policy`'s detail (MeshPolicy). Physical and blending branches
+  /// (branchMode) and their ancestors are never pruned by LOD (§2.6). Parallel on the job system; no
+  /// allocation once `out` and the per-tree buffers are warm. Returns the triangles appended; drawnTrees()
+  /// lists where each tree went. `timings` (optional) receives the time of its two halves.
+  size_t appendMesh(const LodView& view, const MeshPolicy& policy, Mesh& out, MeshTimings* timings = nullptr);
 
-  [[nodiscard]] size_t treeCount() const { return trees_.size(); }
-  [[nodiscard]] const Skeleton& skeleton(TreeId t) const { return trees_[t.value].skeleton; }
-  [[nodiscard]] const Pose& pose(TreeId t) const { return trees_[t.value].pose; }
-  [[nodiscard]] std::span<const BranchFrame> frames(TreeId t) const { return trees_[t.value].frames; }
-  [[nodiscard]] float scale(TreeId t) const { return trees_[t.value].scale; }
-  /// cacheLeaves of tree t's skeleton (empty when the forest regenerates every frame).
-  [[nodiscard]] const LeafCache& leafCache(TreeId t) const { return trees_[t.value].leaves; }
+  /// Runs update and meshing on `jobs` (not owned; null = the calling thread only). The output does not
+  /// depend on the job system or its thread count. It must outlive its use by this forest.
+  void setJobSystem(JobSystem* jobs);
+
+  [[nodiscard]] size_t treeCount() const;
+  [[nodiscard]] const Skeleton& skeleton(TreeId t) const;
+  [[nodiscard]] const Pose& pose(TreeId t) const;
+  /// The posed skeleton: each branch's world frame (forwardKinematics with scale(t)), parents first.
+  [[nodiscard]] std::span<const BranchFrame> frames(TreeId t) const;
+  [[nodiscard]] float scale(TreeId t) const;
+  /// cacheLeaves of tree t's skeleton (empty when the forest regenerates every frame); mesh/build_mesh.h.
+  [[nodiscard]] const LeafCache& leafCache(TreeId t) const;
+  /// Where tree t stands (its ForestDesc instance's transform).
+  [[nodiscard]] const Transform& transform(TreeId t) const;
   /// A sphere holding every branch and leaf of tree t in its current pose (treeBounds: culling, picking).
-  [[nodiscard]] BoundingSphere bounds(TreeId t) const { return cull_[t.value].bounds; }
-  [[nodiscard]] const TreeAnimation& animation(TreeId t) const { return trees_[t.value].animation; }
+  [[nodiscard]] BoundingSphere bounds(TreeId t) const;
+  [[nodiscard]] const TreeAnimation& animation(TreeId t) const;
   /// How a branch is animated now (fixed / procedural / physical / blending).
   [[nodiscard]] BranchMode branchMode(TreeId t, BranchIndex b) const;
   /// Display blend of a branch: smoothstep(u) of the physical→procedural blend when it has a record,
@@ -108,7 +156,7 @@ class Forest {
   [[nodiscard]] float branchBlend(TreeId t, BranchIndex b) const;
 
   /// Grabs branch `b` of tree `t` at the point of its axis nearest `target`, pulling it towards `target`
-  /// with the grab spring (docs/model.md §5.4). Replaces (releases) any other grab. False if invalid.
+  /// with the grab spring (docs/animation.md). Replaces (releases) any other grab. False if invalid.
   bool grab(TreeId t, BranchIndex b, glm::vec3 target);
   /// Grabs branch `b` at its tip with a constant world force instead of a cursor spring.
   bool pull(TreeId t, BranchIndex b, glm::vec3 force);
@@ -117,127 +165,33 @@ class Forest {
   /// Releases the current grab: the tree settles, blends back and frees its records (§6.5).
   void release();
   /// The tree currently held, if any.
-  [[nodiscard]] std::optional<TreeId> grabbedTree() const { return grabbed_; }
+  [[nodiscard]] std::optional<TreeId> grabbedTree() const;
 
-  /// The physical records of every tree.
-  [[nodiscard]] const PhysicalStore& physicalStore() const { return store_; }
+  /// The physical records of every tree (animation/physical_store.h).
+  [[nodiscard]] const PhysicalStore& physicalStore() const;
   /// Joints where eq. (1)-(2) ran during the last update (E2: 0 for trees without wind).
-  [[nodiscard]] uint64_t evaluatedJoints() const { return evaluatedJoints_; }
+  [[nodiscard]] uint64_t evaluatedJoints() const;
   /// Physics steps taken during the last update, all trees.
-  [[nodiscard]] uint64_t physicsSteps() const { return physicsSteps_; }
+  [[nodiscard]] uint64_t physicsSteps() const;
 
-  /// Copies the running state (animation per tree, physical records).
+  /// Copies the running state (animation per tree, physical records); forest/forest_state.h.
   [[nodiscard]] ForestState saveState() const;
   /// Restores a saved state of the same desc.
   void restoreState(const ForestState& state);
 
-  /// Appends the mesh of every tree in its current pose to `out`.
-  void appendMesh(const MeshDetail& detail, Mesh& out) const;
-  /// Appends the visible trees (frustum-culled by their current bounds, and updated by the last update)
-  /// at full `detail`, in tree order. Parallel on the pool.
-  void appendMesh(const LodView& view, const MeshDetail& detail, Mesh& out);
-  /// Appends the visible trees in tree order with per-branch geometric LOD at global factor G =
-  /// `globalFactor` (docs/model.md §2.7). Physical and blending branches (branchMode) and their ancestors are
-  /// never pruned (§2.6). Parallel on the pool; no allocation once `out` and the per-tree buffers are warm.
-  void appendMesh(const LodView& view, float globalFactor, Mesh& out);
-  /// The two halves of the call above, for timing them apart: per-tree culling and LOD selection ...
-  void chooseLod(const LodView& view, float globalFactor);
-  /// ... then the meshing of what chooseLod kept (`view` must be the one given to chooseLod).
-  void appendChosenMesh(const LodView& view, Mesh& out);
-  /// The selection half of appendMesh(view, budget, out); mesh with appendChosenMesh.
-  void chooseLod(const LodView& view, LodBudget& budget);
-  /// The budget loop in its same-frame form: selects LOD at budget.factor, counts the triangles exactly
-  /// (meshCounts of what it draws) and advances `budget` with that count, up to three times while the count is more
-  /// than 5 % off the target, then meshes the last selection. Returns the triangles appended.
-  size_t appendMesh(const LodView& view, LodBudget& budget, Mesh& out);
-
-  /// Trees animated by the last update (all of them for update(…, Camera)).
-  [[nodiscard]] size_t animatedTrees() const { return animatedTrees_; }
-  /// Trees meshed by the last appendMesh taking a LodView (culled trees cost nothing).
-  [[nodiscard]] size_t meshedTrees() const { return meshedTrees_; }
+  /// Trees animated by the last update.
+  [[nodiscard]] size_t animatedTrees() const;
+  /// Trees meshed by the last appendMesh (culled trees cost nothing).
+  [[nodiscard]] size_t meshedTrees() const;
+  /// The trees of the last appendMesh, in tree order, with their ranges in its output mesh.
+  [[nodiscard]] std::span<const TreeDraw> drawnTrees() const;
   /// Whether tree `t` was animated by the last update (false: culled, state untouched).
-  [[nodiscard]] bool treeAnimated(TreeId t) const { return cull_[t.value].updated != 0; }
+  [[nodiscard]] bool treeAnimated(TreeId t) const;
   /// The LOD chosen for each branch of tree `t` by the last LOD appendMesh (empty if it was culled).
-  [[nodiscard]] std::span<const BranchLod> branchLod(TreeId t) const {
-    return cull_[t.value].meshed != 0 ? std::span<const BranchLod>(trees_[t.value].lod) : std::span<const BranchLod>();
-  }
+  [[nodiscard]] std::span<const BranchLod> branchLod(TreeId t) const;
 
  private:
-  struct TreeRuntime {
-    TreeInstance instance;
-    SpeciesParams species;
-    Skeleton skeleton;
-    ProceduralRest rest;
-    BranchFrame root;
-    float scale = 1;
-    Pose pose;
-    std::vector<BranchFrame> frames;
-    InsertionCache insertions;              // where each branch sits on its mother (pose-independent)
-    LeafCache leaves;                       // each leaf's place and directions on its branch (pose-independent)
-    std::vector<float> reach;               // branchReach of the skeleton (the bounds' balls, leaves included)
-    TreeAnimation animation;
-    PhysicalStore store;                    // this tree's records: trees animate in parallel
-    TreeAnimationResult result;             // of the last update
-    std::vector<BranchLod> lod;             // of the last LOD meshing
-    std::vector<BranchIndex> drawn;         // the branches of `lod` that draw something (selectLod)
-    std::vector<uint8_t> mustKeep;          // physical or blending branches (docs/model.md §2.6)
-    MeshCounts meshSize;                    // what this tree appends to the mesh this frame
-    MeshCounts meshAt;                      // where in the mesh it writes
-    bool framesAtRest = false;
-  };
-  /// What culling reads of a tree, kept apart from TreeRuntime so that testing thousands of trees a frame
-  /// reads a small array rather than one cold TreeRuntime each.
-  struct TreeCull {
-    BoundingSphere bounds;    // treeBounds of the current frames (leaves and wobble included)
-    glm::vec3 trunkMiddle{0.0f};  // branchMiddle of the trunk in the current frames
-    float scale = 1;
-    Branch trunk;             // a copy of the skeleton's branch 0 (trunkDropped)
-    bool hasTrunk = false;
-    uint8_t physical = 0;     // grabbed or holding physical records: animated even out of view
-    uint8_t updated = 1;      // animated by the last update (0: culled, state untouched)
-    uint8_t meshed = 0;       // meshed by the last LodView appendMesh
-    uint32_t animateCost = 0; // joints evaluated by its last update: the next one's cost, roughly
-  };
-  void rebuildTree(size_t i);
-  void reserveScratches();
-  void buildCaches(TreeRuntime& tree);
-  void updateFrames(size_t i);
-  void setPhysical(size_t i);
-  void listUpdated();
-  bool trunkTooSmall(size_t i, const LodView& view, float factor) const;
-  void updateTrees(double time, double dt, glm::vec3 eye, const LodView* view);
-  void animateOne(size_t i, unsigned thread, double time, float dt, glm::vec3 eye, const WindField& field);
-  void gatherStore();
-  bool selectTree(size_t i, const LodView& view, float factor);
-  void selectTrees(const LodView& view, float factor);
-  void clearMeshed();
-  template <class Meshed>
-  void listMeshed(Meshed meshed);
-  void meshTrees(const LodView& view, const MeshDetail* detail, Mesh& out);
-  template <class Job>
-  void forEach(std::span<const uint32_t> trees, Job&& job);
-  template <class Cost>
-  std::span<const uint32_t> heaviestFirst(std::span<const uint32_t> trees, Cost cost);
-
-  ForestDesc desc_;
-  ForestSettings settings_;
-  std::vector<TreeRuntime> trees_;
-  std::vector<TreeCull> cull_;               // one per tree
-  std::vector<uint32_t> active_;             // the trees the last update animated, in tree order
-  std::vector<uint32_t> meshed_;             // the trees the last LodView appendMesh meshes, in tree order
-  std::vector<uint32_t> order_;              // a list of trees, heaviest first (heaviestFirst)
-  PhysicalStore store_;                      // every tree's records, gathered after each update
-  std::vector<AnimationScratch> scratch_{1};  // one per pool thread
-  ThreadPool* pool_ = nullptr;
-  std::vector<glm::vec2> centers_;
-  float restMassCoeff_ = 0, restLeafDrag_ = 0;  // the params the ProceduralRest caches were built with
-  std::optional<TreeId> grabbed_;
-  double lastTime_ = 0;
-  uint64_t evaluatedJoints_ = 0;
-  uint64_t physicsSteps_ = 0;
-  size_t animatedTrees_ = 0;
-  size_t meshedTrees_ = 0;
-  float lodFactor_ = 0;  // G of the last LOD meshing (0: none, or the last meshing was at a fixed detail)
+  std::unique_ptr<ForestImpl> impl_;
 };
 
 }  // namespace seedwood::core

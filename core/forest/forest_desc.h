@@ -5,11 +5,11 @@
 #include <string>
 #include <vector>
 
-#include "math/transform.h"
-#include "species/species_params.h"
-#include "view/camera.h"
-#include "wind/animation_mode.h"
-#include "wind/wind_primitive.h"
+#include <seedwood/math/transform.h>
+#include <seedwood/species/species_params.h>
+#include <seedwood/view/camera.h>
+#include <seedwood/wind/animation_mode.h>
+#include <seedwood/wind/wind_primitive.h>
 
 namespace seedwood::core {
 

@@ -9,7 +9,7 @@
 #include "animation/animate_tree.h"
 #include "lod/leaf_thinning.h"
 #include "lod/select_lod.h"
-#include "parallel/thread_pool.h"
+#include "parallel/job_system.h"
 
 namespace seedwood::core {
 namespace {
@@ -48,11 +48,7 @@ bool sameDrawing(const Skeleton& s, const RestMesh& rest, std::span<const Branch
 
 template <class Job>
 void GpuForest::forEach(std::span<const uint32_t> trees, Job&& job) {
-  if (pool_ == nullptr) {
-    for (const uint32_t i : trees) job(i, 0u);
-    return;
-  }
-  pool_->parallelFor(trees.size(), [&](size_t k, unsigned thread) { job(trees[k], thread); });
+  parallelFor(jobs_, trees.size(), [&](size_t k, unsigned thread) { job(trees[k], thread); });
 }
 
 size_t GpuForest::restMeshBytes() const {
@@ -107,7 +103,7 @@ size_t GpuForest::run(const Forest& forest, const LodView& view, float factor, L
     trees_.clear();  // a new forest: nothing of the old one is kept
     trees_.resize(n);
   }
-  scratch_.resize(pool_ != nullptr ? pool_->threadCount() : 1);
+  scratch_.resize(jobs_ != nullptr ? jobs_->threadCount() : 1);
   if (budget != nullptr) {
     if (!budgetStarted_) {
       // The first frame holds the budget: G is solved on this frame's exact counts before any rest mesh is

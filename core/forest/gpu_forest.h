@@ -15,7 +15,7 @@
 
 namespace seedwood::core {
 
-class ThreadPool;
+class JobSystem;
 
 /// Settings of the GPU path.
 struct GpuForestSettings {
@@ -37,8 +37,8 @@ class GpuForest {
   GpuForest& operator=(const GpuForest&) = delete;
 
   [[nodiscard]] GpuForestSettings& settings() { return settings_; }
-  /// Runs the per-tree work on `pool` (not owned; null = the calling thread). Output independent of it.
-  void setThreadPool(ThreadPool* pool) { pool_ = pool; }
+  /// Runs the per-tree work on `jobs` (not owned; null = the calling thread). Output independent of it.
+  void setJobSystem(JobSystem* jobs) { jobs_ = jobs; }
 
   /// After forest.update(…, view): picks the visible trees, rebuilds the rest meshes whose LOD moved past the
   /// hysteresis (at the budget's G, which is advanced once by the triangles drawn: the previous frame's, or on
@@ -90,7 +90,7 @@ class GpuForest {
   void forEach(std::span<const uint32_t> trees, Job&& job);
 
   GpuForestSettings settings_;
-  ThreadPool* pool_ = nullptr;
+  JobSystem* jobs_ = nullptr;
   std::vector<Tree> trees_;
   std::vector<Scratch> scratch_;
   std::vector<uint32_t> drawn_;

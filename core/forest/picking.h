@@ -5,8 +5,8 @@
 
 #include <glm/vec3.hpp>
 
-#include "view/camera.h"
-#include "forest/forest.h"
+#include <seedwood/forest/forest.h>
+#include <seedwood/view/camera.h>
 
 namespace seedwood::core {
 

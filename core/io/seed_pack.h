@@ -12,8 +12,8 @@
 #include <string_view>
 #include <vector>
 
-#include "forest/forest_desc.h"
-#include "io/load_result.h"
+#include <seedwood/forest/forest_desc.h>
+#include <seedwood/io/load_result.h>
 
 namespace seedwood::core {
 

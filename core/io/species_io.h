@@ -6,8 +6,8 @@
 #include <string>
 #include <string_view>
 
-#include "io/load_result.h"
-#include "species/species_params.h"
+#include <seedwood/io/load_result.h>
+#include <seedwood/species/species_params.h>
 
 namespace seedwood::core {
 

@@ -4,10 +4,10 @@
 #include <span>
 #include <vector>
 
-#include "lod/branch_lod.h"
-#include "lod/lod_view.h"
-#include "skeleton/forward_kinematics.h"
-#include "skeleton/skeleton.h"
+#include <seedwood/lod/branch_lod.h>
+#include <seedwood/lod/lod_view.h>
+#include <seedwood/skeleton/forward_kinematics.h>
+#include <seedwood/skeleton/skeleton.h>
 
 namespace seedwood::core {
 

@@ -5,8 +5,8 @@
 
 #include <glm/vec3.hpp>
 
-#include "skeleton/forward_kinematics.h"
-#include "skeleton/skeleton.h"
+#include <seedwood/skeleton/forward_kinematics.h>
+#include <seedwood/skeleton/skeleton.h>
 
 namespace seedwood::core {
 

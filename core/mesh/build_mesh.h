@@ -11,19 +11,11 @@
 
 #include "lod/branch_lod.h"
 #include "mesh/mesh.h"
+#include "mesh/mesh_detail.h"
 #include "skeleton/forward_kinematics.h"
 #include "skeleton/skeleton.h"
 
 namespace seedwood::core {
-
-/// How much geometry to emit. Levels of detail drive these values per tree.
-struct MeshDetail {
-  int radialSegments = 8;   ///< around each branch, 3..32 (thinner branches get fewer, never below 3)
-  int lengthSegments = 4;   ///< along each branch, 1..16
-  float leafDensity = 1;    ///< fraction of leaves kept, (0, 1]; kept leaves grow to keep the total area
-  float minDiameterPx = 0;  ///< reserved for LOD: 0 keeps every branch
-  bool operator==(const MeshDetail&) const = default;
-};
 
 /// Sizes of the four buffers of a Mesh: what a mesher appends, or where it starts writing.
 struct MeshCounts {

@@ -11,7 +11,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
-#include "math/color.h"
+#include <seedwood/math/color.h>
 
 namespace seedwood::core {
 

@@ -52,7 +52,7 @@ void ThreadPool::drain(unsigned thread) {
   }
 }
 
-void ThreadPool::run(size_t count, Trampoline call, void* context) {
+void ThreadPool::run(size_t count, Job call, void* context) {
   if (count == 0) return;
   if (workers_.empty() || count == 1) {
     for (size_t i = 0; i < count; ++i) call(context, i, 0);

@@ -11,36 +11,33 @@
 #include <cstdint>
 #include <mutex>
 #include <thread>
-#include <type_traits>
 #include <vector>
+
+#include <seedwood/parallel/job_system.h>
 
 namespace seedwood::core {
 
-/// Fixed set of worker threads running index-parallel loops. Not copyable or movable.
-class ThreadPool {
+/// Fixed set of worker threads running index-parallel loops: Seedwood's default JobSystem. Not copyable
+/// or movable.
+class ThreadPool final : public JobSystem {
  public:
   /// `threads` threads in all, counting the caller of parallelFor (≥ 1; 1 = run inline, no worker).
   explicit ThreadPool(unsigned threads);
-  ~ThreadPool();
+  ~ThreadPool() override;
   ThreadPool(const ThreadPool&) = delete;
   ThreadPool& operator=(const ThreadPool&) = delete;
 
   /// Threads a loop runs on, the caller included.
-  [[nodiscard]] unsigned threadCount() const { return static_cast<unsigned>(workers_.size()) + 1; }
+  [[nodiscard]] unsigned threadCount() const override { return static_cast<unsigned>(workers_.size()) + 1; }
 
-  /// Calls job(index, thread) for every index in [0, count), in any order, on up to threadCount()
-  /// threads (`thread` in [0, threadCount()) names the thread, for per-thread scratch), and returns
-  /// when all have finished. Not reentrant: one loop at a time, from one thread.
-  template <class Job>
-  void parallelFor(size_t count, Job&& job) {
-    using Fn = std::remove_reference_t<Job>;
-    auto call = [](void* context, size_t index, unsigned thread) { (*static_cast<Fn*>(context))(index, thread); };
-    run(count, call, const_cast<void*>(static_cast<const void*>(&job)));
-  }
+  /// Calls job(context, index, thread) for every index in [0, count), in any order, on up to
+  /// threadCount() threads (`thread` in [0, threadCount()) names the thread, for per-thread scratch), and
+  /// returns when all have finished. Not reentrant: one loop at a time, from one thread. With a lambda:
+  /// core::parallelFor(&pool, count, fn) (parallel/job_system.h).
+  void parallelFor(size_t count, Job job, void* context) override { run(count, job, context); }
 
  private:
-  using Trampoline = void (*)(void*, size_t, unsigned);
-  void run(size_t count, Trampoline call, void* context);
+  void run(size_t count, Job call, void* context);
   void work(unsigned thread);
   void drain(unsigned thread);
 
@@ -51,7 +48,7 @@ class ThreadPool {
   std::atomic<uint64_t> generation_{0};  // bumped once per loop
   std::atomic<unsigned> busy_{0};        // workers still inside the current loop
   std::atomic<bool> stop_{false};
-  Trampoline call_ = nullptr;
+  Job call_ = nullptr;
   void* context_ = nullptr;
   size_t count_ = 0;
   std::atomic<size_t> next_{0};

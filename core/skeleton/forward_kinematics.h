@@ -6,8 +6,8 @@
 #include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
 
-#include "skeleton/pose.h"
-#include "skeleton/skeleton.h"
+#include <seedwood/skeleton/pose.h>
+#include <seedwood/skeleton/skeleton.h>
 
 namespace seedwood::core {
 

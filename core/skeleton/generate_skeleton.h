@@ -3,8 +3,8 @@
 /// bit-identical skeleton on every run and build.
 #include <cstdint>
 
-#include "skeleton/skeleton.h"
-#include "species/species_params.h"
+#include <seedwood/skeleton/skeleton.h>
+#include <seedwood/species/species_params.h>
 
 namespace seedwood::core {
 

@@ -3,7 +3,7 @@
 /// branch (docs/model.md §2.1). For a Paper joint they are (θ, φ); for a Leader joint (b, φ), rest b = 0.
 #include <vector>
 
-#include "skeleton/skeleton.h"
+#include <seedwood/skeleton/skeleton.h>
 
 namespace seedwood::core {
 

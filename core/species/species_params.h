@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-#include "math/color.h"
+#include <seedwood/math/color.h>
 
 namespace seedwood::core {
 

@@ -63,11 +63,12 @@ void animateScene(SceneCache& cache, double time, double dt, const core::Camera&
     cache.forest.update(time, dt, view);
     updated();
     cache.budget.targetTriangles = lodBudget;
-    cache.forest.appendMesh(view, cache.budget, cache.mesh);
+    cache.forest.appendMesh(view, &cache.budget, cache.mesh);
   } else {
-    cache.forest.update(time, dt, camera);
+    const core::LodView all = core::unculledView(camera);
+    cache.forest.update(time, dt, all);
     updated();
-    cache.forest.appendMesh(detail, cache.mesh);
+    cache.forest.appendMesh(all, detail, cache.mesh);
   }
   cache.crowns.resize(cache.forest.treeCount());
   for (size_t i = 0; i < cache.crowns.size(); ++i) {

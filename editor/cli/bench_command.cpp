@@ -21,6 +21,7 @@
 #include <glm/trigonometric.hpp>
 #include <nlohmann/json.hpp>
 
+#include "animation/animate_tree.h"
 #include "animation/physics_step.h"
 #include "cli/command_line.h"
 #include "cli/parse_args.h"
@@ -174,12 +175,12 @@ WalkResult runWalk(const core::ForestDesc& desc, const Walk& walk, const WalkOpt
   settings.animationLod = opt.lod;
   settings.regenerateEveryFrame = opt.regenerate;
   core::Forest forest(desc, settings);
-  forest.setThreadPool(pool);
+  forest.setJobSystem(pool);
   core::LodBudget budget;
   budget.targetTriangles = opt.budget;
   core::Mesh mesh;
   core::GpuForest gpu;
-  gpu.setThreadPool(pool);
+  gpu.setJobSystem(pool);
   WalkResult r;
   WordHash hash;
   // Branch count per depth of each tree, for the mode census (taken outside the timers).
@@ -221,28 +222,24 @@ WalkResult runWalk(const core::ForestDesc& desc, const Walk& walk, const WalkOpt
     const core::LodView view = core::makeLodView(cam, kViewWidth, kViewHeight);
     mesh.clear();
     const auto t0 = Clock::now();
-    if (opt.cull) {
-      forest.update(time, kFrameStep, view);
-    } else {
-      forest.update(time, kFrameStep, cam);
-    }
+    core::LodView frameView = view;
+    frameView.cull = opt.cull;
+    forest.update(time, kFrameStep, frameView);
     const double updateMs = msSince(t0);
     // The budget in its same-frame form: G corrected on this frame's exact count before meshing.
-    const auto t1 = Clock::now();
-    if (opt.lod && !opt.gpu) forest.chooseLod(view, budget);
-    const double lodMs = msSince(t1);
-    const auto t2 = Clock::now();
+    core::MeshTimings phases;
     size_t gpuTriangles = 0;
     if (opt.gpu) {
+      const auto t2 = Clock::now();
       gpuTriangles = gpu.prepare(forest, view, budget);  // rest-mesh rebuilds past the hysteresis + palettes
+      phases.writeMs = msSince(t2);
     } else if (opt.lod) {
-      forest.appendChosenMesh(view, mesh);
-    } else if (opt.cull) {
-      forest.appendMesh(view, core::MeshDetail{}, mesh);
+      forest.appendMesh(frameView, &budget, mesh, &phases);
     } else {
-      forest.appendMesh(core::MeshDetail{}, mesh);
+      forest.appendMesh(frameView, core::MeshDetail{}, mesh, &phases);
     }
-    const double meshMs = msSince(t2);
+    const double lodMs = phases.selectMs;
+    const double meshMs = phases.writeMs;
     r.updateMs.push_back(updateMs);
     r.lodMs.push_back(lodMs);
     r.meshMs.push_back(meshMs);
@@ -400,7 +397,7 @@ PhysicsCost physicsCost(const core::ForestDesc& desc) {
     std::vector<double> ns;
     for (int k = 0; k < 60; ++k) {
       const auto t0 = Clock::now();
-      forest.update((k + 1) * h, h, cam);
+      forest.update((k + 1) * h, h, core::unculledView(cam));
       const double ms = msSince(t0);
       if (k > 0 && forest.physicsSteps() > 0) {
         ns.push_back(ms * 1e6 / (static_cast<double>(forest.physicalStore().size()) *

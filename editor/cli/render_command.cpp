@@ -62,11 +62,11 @@ int runRenderCommand(int argc, char** argv) {
   core::Forest live(forest);
   constexpr double kStep = 1.0 / 60.0;
   const int steps = static_cast<int>(time / kStep + 0.5);
-  for (int i = 1; i <= steps; ++i) live.update(i * kStep, kStep, cam);
+  for (int i = 1; i <= steps; ++i) live.update(i * kStep, kStep, core::unculledView(cam));
   core::Mesh mesh;
   float factor = 0;
   if (budget == 0) {
-    live.appendMesh(core::MeshDetail{}, mesh);
+    live.appendMesh(core::unculledView(cam), core::MeshDetail{}, mesh);
   } else {
     // The same-frame budget loop settles G within a few passes; a few frames make it exact.
     const core::LodView view = core::makeLodView(cam, static_cast<float>(width), static_cast<float>(height));
@@ -74,7 +74,7 @@ int runRenderCommand(int argc, char** argv) {
     lod.targetTriangles = budget;
     for (int i = 0; i < 4; ++i) {
       mesh.clear();
-      live.appendMesh(view, lod, mesh);
+      live.appendMesh(view, &lod, mesh);
     }
     factor = lod.factor;
   }

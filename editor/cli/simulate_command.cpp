@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "animation/animate_tree.h"
 #include "cli/command_line.h"
 #include "cli/parse_args.h"
 #include "forest/forest.h"
@@ -259,8 +260,8 @@ int runSimulateCommand(int argc, char** argv) {
       }
       held = want;
     }
-    forest.update(t, k == 0 ? 0.0 : dt, desc.camera);
-    reference.update(t, k == 0 ? 0.0 : dt, desc.camera);
+    forest.update(t, k == 0 ? 0.0 : dt, core::unculledView(desc.camera));
+    reference.update(t, k == 0 ? 0.0 : dt, core::unculledView(desc.camera));
     bool grabbing = false;
     for (uint32_t tree = 0; tree < forest.treeCount(); ++tree) {
       const core::TreeId id{tree};

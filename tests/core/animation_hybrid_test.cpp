@@ -7,6 +7,7 @@
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
 
+#include "animation/animate_tree.h"
 #include "forest/forest.h"
 #include "test_species.h"
 #include "skeleton/centerline.h"
@@ -51,8 +52,8 @@ TEST(Hybrid, DefaultModePhysicalFollowsProceduralWithin2e3) {
     float worst = 0, amplitude = 0;
     const double dt = 1.0 / 60.0;
     for (int k = 0; k <= 600; ++k) {
-      a.update(k * dt, k ? dt : 0.0, a.desc().camera);
-      b.update(k * dt, k ? dt : 0.0, b.desc().camera);
+      a.update(k * dt, k ? dt : 0.0, unculledView(a.desc().camera));
+      b.update(k * dt, k ? dt : 0.0, unculledView(b.desc().camera));
       worst = std::max(worst, maxAbsDiff(a.pose(kTree), b.pose(kTree)));
       Pose rest;
       restPose(b.skeleton(kTree), rest);
@@ -81,8 +82,8 @@ TEST(Hybrid, SwitchesAreContinuousAndReversible) {
     int frame = 0;
     auto step = [&](int physicalDepth) {
       f.settings().physicalDepth = physicalDepth;
-      f.update(frame * dt, frame ? dt : 0.0, f.desc().camera);
-      twin.update(frame * dt, frame ? dt : 0.0, twin.desc().camera);
+      f.update(frame * dt, frame ? dt : 0.0, unculledView(f.desc().camera));
+      twin.update(frame * dt, frame ? dt : 0.0, unculledView(twin.desc().camera));
       ++frame;
     };
     for (int k = 0; k < 90; ++k) step(0);
@@ -162,7 +163,7 @@ TEST(Hybrid, GrabbedBranchFollowsThePullAndReleaseFreesRecords) {
     const double dt = 1.0 / 60.0;
     int frame = 0;
     auto update = [&] {
-      f.update(frame * dt, frame ? dt : 0.0, f.desc().camera);
+      f.update(frame * dt, frame ? dt : 0.0, unculledView(f.desc().camera));
       ++frame;
     };
     for (int k = 0; k < 30; ++k) update();
@@ -235,17 +236,17 @@ TEST(Hybrid, ConstantForcePullMovesTheTipAlongTheForce) {
     const BranchFrame& fr = f.frames(kTree)[g];
     return fr.origin + fr.rotation * centerlinePoint(s.branches[g], s.branches[g].length);
   };
-  f.update(0, 0, d.camera);
+  f.update(0, 0, unculledView(d.camera));
   const glm::vec3 tip0 = tip();
   const glm::vec3 force(0, 0, -40);  // pull the limb down
   ASSERT_TRUE(f.pull(kTree, g, force));
-  for (int k = 1; k <= 120; ++k) f.update(k / 60.0, 1 / 60.0, d.camera);
+  for (int k = 1; k <= 120; ++k) f.update(k / 60.0, 1 / 60.0, unculledView(d.camera));
   EXPECT_LT(tip().z, tip0.z - 0.05f);
   EXPECT_EQ(f.branchMode(kTree, 0), BranchMode::Physical);
   EXPECT_EQ(f.branchMode(kTree, g), BranchMode::Physical);
   EXPECT_EQ(f.physicalStore().size(), 1u + s.branches[0].childCount);
   f.release();
-  for (int k = 121; k <= 900 && f.physicalStore().size() > 0; ++k) f.update(k / 60.0, 1 / 60.0, d.camera);
+  for (int k = 121; k <= 900 && f.physicalStore().size() > 0; ++k) f.update(k / 60.0, 1 / 60.0, unculledView(d.camera));
   EXPECT_EQ(f.physicalStore().size(), 0u);
   Pose rest;
   restPose(s, rest);
@@ -267,7 +268,7 @@ TEST(Hybrid, FixedJointsHoldTheirRestAnglesExactlyAsTheMobileDepthsChange) {
   for (int k = 0; k < 480; ++k) {
     // Near (every depth mobile), far (the trunk only), then near again.
     cam.distance = k < 160 ? 10.0f : k < 320 ? 140.0f : 10.0f;
-    f.update(k / 30.0, 1 / 30.0, cam);
+    f.update(k / 30.0, 1 / 30.0, unculledView(cam));
     int mobile = 0;
     for (int d = 0; d < kDepthCount; ++d) mobile += depthMode(f.animation(kTree), d) != BranchMode::Fixed ? 1 : 0;
     mobileMin = std::min(mobileMin, mobile);
@@ -318,7 +319,7 @@ double handBackTime(Forest& f, const std::vector<TestPull>& pulls, double dt, do
       }
       held = want;
     }
-    f.update(t, k == 0 ? 0.0 : dt, f.desc().camera);
+    f.update(t, k == 0 ? 0.0 : dt, unculledView(f.desc().camera));
     if (t < end) continue;
     bool none = f.physicalStore().size() == 0;
     for (uint32_t i = 0; i < f.treeCount(); ++i) none = none && f.animation(TreeId{i}).grab == GrabPhase::None;

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "animation/physical_store.h"
+#include "animation/animate_tree.h"
 #include "forest/forest.h"
 #include "test_species.h"
 
@@ -64,7 +65,7 @@ Decay runGust(AnimationMode mode, Integrator integ, double step, float beta, glm
   double windowStart = 1 + gust;
   for (int k = 0; k * dt <= duration; ++k) {
     const double t = k * dt;
-    f.update(t, k == 0 ? 0.0 : dt, f.desc().camera);
+    f.update(t, k == 0 ? 0.0 : dt, unculledView(f.desc().camera));
     const float d = maxDeviation(f, TreeId{0});
     out.peak = std::max(out.peak, d);
     if (!std::isfinite(d) || d > 50) {
@@ -174,7 +175,7 @@ TEST(Physics, PaperEulerWithoutDampingDivergesAndTheRuntimeFallsBack) {
   float peak = 0;
   const double dt = 1.0 / 60.0;
   for (int k = 0; k * dt <= 20.0; ++k) {
-    f.update(k * dt, k == 0 ? 0.0 : dt, f.desc().camera);
+    f.update(k * dt, k == 0 ? 0.0 : dt, unculledView(f.desc().camera));
     peak = std::max(peak, maxDeviation(f, TreeId{0}));
   }
   std::printf("runtime, beta = 0: peak %.4f rad, %u fallback frames\n", peak, f.animation(TreeId{0}).fallbacks);
@@ -238,7 +239,7 @@ TEST(Physics, IssueReproductionsStayFiniteAndBounded) {
     uint32_t substeps = 1;
     for (int k = 0; k <= 600; ++k) {
       const double dt = k == 300 ? 0.5 : 0.05;  // one 0.5 s hitch
-      f.update(k * 0.05 + (k >= 300 ? 0.45 : 0.0), k == 0 ? 0.0 : dt, f.desc().camera);
+      f.update(k * 0.05 + (k >= 300 ? 0.45 : 0.0), k == 0 ? 0.0 : dt, unculledView(f.desc().camera));
       if (k == 100) f.pull(TreeId{3}, 2, {1e6f, 0, 0});
       if (k == 200) f.release();
       for (uint32_t t = 0; t < f.treeCount(); ++t) {
@@ -258,7 +259,7 @@ TEST(Physics, IssueReproductionsStayFiniteAndBounded) {
     Forest f(d);
     float worst = 0;
     for (int k = 0; k <= 240; ++k) {
-      f.update(k / 30.0, k == 0 ? 0.0 : 1 / 30.0, f.desc().camera);
+      f.update(k / 30.0, k == 0 ? 0.0 : 1 / 30.0, unculledView(f.desc().camera));
       if (k == 30) f.pull(TreeId{0}, 3, {0, 0, 1e6f});
       if (k == 90) f.release();
       worst = std::max(worst, maxDeviation(f, TreeId{0}));

@@ -8,6 +8,7 @@
 
 #include "animation/animation_lod.h"
 #include "animation/procedural_response.h"
+#include "animation/animate_tree.h"
 #include "forest/forest.h"
 #include "test_species.h"
 #include "skeleton/centerline.h"
@@ -54,7 +55,7 @@ TEST(Procedural, NoWindGivesTheRestPoseBitForBit) {
   Forest forest(d);
   const Pose rest = restOf(forest, TreeId{0});
   for (int k = 0; k < 120; ++k) {
-    forest.update(k / 60.0, 1 / 60.0, d.camera);
+    forest.update(k / 60.0, 1 / 60.0, unculledView(d.camera));
     ASSERT_EQ(forest.pose(TreeId{0}), rest);
     ASSERT_EQ(forest.evaluatedJoints(), 0u);
   }
@@ -69,8 +70,8 @@ TEST(Procedural, ResponseIsLinearInTheForce) {
   const TreeId t{0};
   const Pose rest = restOf(one, t);
   for (int k = 1; k < 60; ++k) {
-    one.update(k / 30.0, 1 / 30.0, one.desc().camera);
-    two.update(k / 30.0, 1 / 30.0, two.desc().camera);
+    one.update(k / 30.0, 1 / 30.0, unculledView(one.desc().camera));
+    two.update(k / 30.0, 1 / 30.0, unculledView(two.desc().camera));
     for (size_t i = 0; i < rest.theta.size(); ++i) {
       ASSERT_NEAR(two.pose(t).theta[i] - rest.theta[i], 2.0f * (one.pose(t).theta[i] - rest.theta[i]), 2e-5f);
       ASSERT_NEAR(two.pose(t).phi[i] - rest.phi[i], 2.0f * (one.pose(t).phi[i] - rest.phi[i]), 2e-5f);
@@ -93,7 +94,7 @@ TEST(Procedural, WindAlongTheBranchAxisGivesNoMotion) {
   }
   // A vertical wind does not move the (vertical) trunk at all.
   Forest f(oneTree(AnimationMode::Faithful, {0, 0, 0.5f}));
-  f.update(0.5, 0.5, f.desc().camera);
+  f.update(0.5, 0.5, unculledView(f.desc().camera));
   EXPECT_EQ(f.pose(TreeId{0}).theta[0], 0.0f);
   EXPECT_EQ(f.pose(TreeId{0}).phi[0], 0.0f);
 }
@@ -106,7 +107,7 @@ TEST(Procedural, TipsMoveWithTheForce) {
   const Skeleton& s = f.skeleton(t);
   // At t = 0.5 s the travelling gust sin(πt − κ·x) is positive over the whole crown (|κ x| < 1.3).
   for (double time : {0.5}) {
-    f.update(time, time, f.desc().camera);
+    f.update(time, time, unculledView(f.desc().camera));
     for (size_t i = 0; i < s.branches.size(); ++i) {
       const Branch& b = s.branches[i];
       const glm::vec3 tip = f.frames(t)[i].origin + f.frames(t)[i].rotation * centerlinePoint(b, b.length);
@@ -122,10 +123,10 @@ TEST(Procedural, OutsideTheDiskTheTreeStaysAtRestAndTheDiskFollowsItsKeys) {
   d.winds[0].trajectory.keys = {TrajectoryKey{0, {100, 0}}, TrajectoryKey{4, {0, 0}}};
   Forest f(d);
   const Pose rest = restOf(f, TreeId{0});
-  f.update(0.25, 0.25, d.camera);  // disk at x = 93.75: far away
+  f.update(0.25, 0.25, unculledView(d.camera));  // disk at x = 93.75: far away
   EXPECT_EQ(f.pose(TreeId{0}), rest);
   EXPECT_EQ(f.evaluatedJoints(), 0u);
-  for (int k = 1; k <= 40; ++k) f.update(0.25 + k * 0.1, 0.1, d.camera);  // disk arrives at t = 4
+  for (int k = 1; k <= 40; ++k) f.update(0.25 + k * 0.1, 0.1, unculledView(d.camera));  // disk arrives at t = 4
   EXPECT_GT(maxDeviation(f.pose(TreeId{0}), rest), 1e-3f);
 }
 
@@ -136,7 +137,7 @@ TEST(Procedural, TreesOutsideEveryWindEvaluateZeroJoints) {
   Forest f(d);
   const Pose rest1 = restOf(f, TreeId{1}), rest2 = restOf(f, TreeId{2});
   for (int k = 1; k <= 30; ++k) {
-    f.update(k / 30.0, 1 / 30.0, d.camera);
+    f.update(k / 30.0, 1 / 30.0, unculledView(d.camera));
     ASSERT_EQ(f.pose(TreeId{1}), rest1);
     ASSERT_EQ(f.pose(TreeId{2}), rest2);
     // Only the windy tree counts: at most its 53 joints per update.
@@ -157,7 +158,7 @@ TEST(Procedural, DragScalingGivesComparableAmplitudesAtEveryDepth) {
   const Pose rest = restOf(f, t);
   float amplitude[4] = {0, 0, 0, 0};
   for (int k = 0; k <= 400; ++k) {
-    f.update(k * 0.01, 0.01, f.desc().camera);
+    f.update(k * 0.01, 0.01, unculledView(f.desc().camera));
     for (size_t i = 0; i < s.branches.size(); ++i) {
       const int d = s.branches[i].depth;
       amplitude[d] = std::max(amplitude[d], std::max(std::fabs(f.pose(t).theta[i] - rest.theta[i]),

@@ -13,6 +13,8 @@
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
 
+#include "animation/animate_tree.h"
+#include "animation/physical_store.h"
 #include "forest/forest.h"
 #include "io/load_scene.h"
 #include "math/rng.h"
@@ -147,7 +149,7 @@ Outcome run(const Scenario& sc) {
       held = false;
       release = t;
     }
-    f.update(t, step, f.desc().camera);
+    f.update(t, step, unculledView(f.desc().camera));
     const Pose& pose = f.pose(tree);
     for (size_t i = 0; i < s.branches.size(); ++i) {
       const float a = std::fabs(pose.theta[i] - restTheta(s.branches[i]));
@@ -236,7 +238,7 @@ TEST(PhysicsProperty, TenMinutesOfPlayOnTheForestEndAsItStarted) {
   const double dt = kSanitized ? 0.5 : 0.2, duration = 600;
   const AnimationParams& p = f.settings().params;
   Rng r(0x10A1u);
-  f.update(0, 0, desc.camera);
+  f.update(0, 0, unculledView(desc.camera));
   const uint64_t stepsAtStart = f.physicsSteps();
   const size_t recordsAtStart = f.physicalStore().size();
   double nextGrab = r.uniform(2.0f, 5.0f), releaseAt = -1, lastRelease = 0;
@@ -264,7 +266,7 @@ TEST(PhysicsProperty, TenMinutesOfPlayOnTheForestEndAsItStarted) {
       releaseAt = t + r.uniform(0.3f, 2.0f);
       nextGrab = t + r.uniform(2.0f, 5.0f);
     }
-    f.update(t, dt, desc.camera);
+    f.update(t, dt, unculledView(desc.camera));
     size_t need = 0;
     for (uint32_t i = 0; i < f.treeCount(); ++i) {
       const TreeAnimation& a = f.animation(TreeId{i});
@@ -288,9 +290,9 @@ TEST(PhysicsProperty, TenMinutesOfPlayOnTheForestEndAsItStarted) {
   EXPECT_EQ(f.physicalStore().size(), recordsAtStart);
   EXPECT_EQ(f.physicsSteps(), stepsAtStart);
   Forest fresh(desc);
-  fresh.update(end, 0, desc.camera);
-  f.update(end + dt, dt, desc.camera);
-  fresh.update(end + dt, dt, desc.camera);
+  fresh.update(end, 0, unculledView(desc.camera));
+  f.update(end + dt, dt, unculledView(desc.camera));
+  fresh.update(end + dt, dt, unculledView(desc.camera));
   EXPECT_EQ(f.evaluatedJoints(), fresh.evaluatedJoints());
   for (uint32_t i = 0; i < f.treeCount(); ++i) {
     ASSERT_EQ(f.pose(TreeId{i}), fresh.pose(TreeId{i})) << "tree " << i;

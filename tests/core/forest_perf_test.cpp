@@ -12,7 +12,9 @@
 
 #include "alloc_counter.h"
 #include "mesh_measures.h"
+#include "animation/animate_tree.h"
 #include "forest/forest.h"
+#include "mesh/build_mesh.h"
 #include "io/load_scene.h"
 #include "lod/lod_budget.h"
 #include "lod/lod_view.h"
@@ -65,7 +67,7 @@ size_t frame(Forest& f, int k, double t, LodBudget& budget, Mesh& mesh) {
   const LodView view = makeLodView(walkCamera(k), kWidth, kHeight);
   f.update(t, kStep, view);
   mesh.clear();
-  return f.appendMesh(view, budget, mesh);
+  return f.appendMesh(view, &budget, mesh);
 }
 
 TEST(ForestPerf, BudgetLoop_ConvergesInAFewFramesAndHoldsDuringTheWalk) {
@@ -94,7 +96,7 @@ TEST(ForestPerf, OneAndTwoThreads_GiveIdenticalPosesRecordsAndMeshBytes) {
   const ForestDesc desc = forest256();
   ThreadPool two(2);
   Forest a(desc), b(desc);
-  b.setThreadPool(&two);
+  b.setJobSystem(&two);
   LodBudget ba, bb;
   ba.targetTriangles = bb.targetTriangles = 100000;
   Mesh ma, mb;
@@ -120,7 +122,7 @@ TEST(ForestPerf, OneAndTwoThreads_GiveIdenticalPosesRecordsAndMeshBytes) {
 TEST(ForestPerf, NoHeapAllocationPerFrameAfterWarmUp) {
   ThreadPool two(2);
   Forest f(forest256());
-  f.setThreadPool(&two);
+  f.setJobSystem(&two);
   LodBudget budget;
   budget.targetTriangles = 100000;
   Mesh mesh;

@@ -7,7 +7,10 @@
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
 
+#include "animation/animate_tree.h"
 #include "forest/forest.h"
+#include "forest/forest_state.h"
+#include "mesh/build_mesh.h"
 #include "forest/picking.h"
 #include "math/hash.h"
 #include "skeleton/centerline.h"
@@ -64,7 +67,7 @@ std::vector<uint64_t> scriptedSession(Forest& f, int fromFrame, int toFrame) {
     if (k == 30) f.grab(TreeId{5}, 7, f.frames(TreeId{5})[7].origin + glm::vec3(0.5f, 0.5f, 0));
     if (k > 30 && k < 120) f.moveGrab(f.frames(TreeId{5})[7].origin + glm::vec3(0.5f, 0.5f + 0.01f * (k - 30), 0));
     if (k == 120) f.release();
-    f.update(k * dt, k ? dt : 0.0, f.desc().camera);
+    f.update(k * dt, k ? dt : 0.0, unculledView(f.desc().camera));
     hashes.push_back(hashForest(f));
   }
   return hashes;
@@ -75,7 +78,7 @@ std::vector<uint64_t> scriptedSession(Forest& f, int fromFrame, int toFrame) {
 TEST(Forest, AnyBranchOfA256TreeForestCanBePickedAndGrabbed) {
   Forest f(gridForest(16, 9.0f));
   ASSERT_EQ(f.treeCount(), 256u);
-  f.update(0.5, 0.5, f.desc().camera);
+  f.update(0.5, 0.5, unculledView(f.desc().camera));
   uint32_t tried = 0, exact = 0;
   for (uint32_t t = 0; t < 256; t += 17) {
     const Skeleton& s = f.skeleton(TreeId{t});
@@ -102,7 +105,7 @@ TEST(Forest, AnyBranchOfA256TreeForestCanBePickedAndGrabbed) {
   const auto hit = pickBranch(f, cameraRay(cam, 400, 300, 800, 600));
   ASSERT_TRUE(hit.has_value());
   ASSERT_TRUE(f.grab(hit->tree, hit->branch, hit->point + glm::vec3(0.3f, 0, 0)));
-  for (int k = 1; k <= 30; ++k) f.update(0.5 + k / 60.0, 1 / 60.0, f.desc().camera);
+  for (int k = 1; k <= 30; ++k) f.update(0.5 + k / 60.0, 1 / 60.0, unculledView(f.desc().camera));
   EXPECT_GT(f.physicalStore().size(), 0u);
   EXPECT_EQ(f.physicalStore().countTree(hit->tree.value), f.physicalStore().size());
   EXPECT_EQ(f.branchMode(hit->tree, hit->branch), BranchMode::Physical);
@@ -128,7 +131,7 @@ TEST(Forest, SetDescRegeneratesOnlyChangedTrees) {
   ForestDesc d = gridForest(2, 8.0f);
   Forest f(d);
   f.grab(TreeId{0}, 0, f.frames(TreeId{0})[0].origin + glm::vec3(1, 0, 3));
-  for (int k = 0; k < 10; ++k) f.update(k / 60.0, 1 / 60.0, d.camera);
+  for (int k = 0; k < 10; ++k) f.update(k / 60.0, 1 / 60.0, unculledView(d.camera));
   EXPECT_GT(f.physicalStore().countTree(0), 0u);
   const uint64_t h1 = hashSkeleton(f.skeleton(TreeId{1}));
   const uint64_t h3 = hashSkeleton(f.skeleton(TreeId{3}));
@@ -146,7 +149,7 @@ TEST(Forest, SetDescRegeneratesOnlyChangedTrees) {
 
 TEST(Forest, FramesAreExactlyForwardKinematicsOfThePose) {
   Forest f(gridForest(3, 8.0f));
-  for (int k = 0; k < 40; ++k) f.update(k / 30.0, 1 / 30.0, f.desc().camera);
+  for (int k = 0; k < 40; ++k) f.update(k / 30.0, 1 / 30.0, unculledView(f.desc().camera));
   std::vector<BranchFrame> fk;
   for (uint32_t t = 0; t < f.treeCount(); ++t) {
     const TreeId id{t};
@@ -161,9 +164,9 @@ TEST(Forest, FramesAreExactlyForwardKinematicsOfThePose) {
 
 TEST(Forest, MeshesEveryTreeInItsCurrentPose) {
   Forest f(gridForest(2, 8.0f));
-  f.update(1.0, 1.0, f.desc().camera);
+  f.update(1.0, 1.0, unculledView(f.desc().camera));
   Mesh all;
-  f.appendMesh(MeshDetail{}, all);
+  f.appendMesh(unculledView(f.desc().camera), MeshDetail{}, all);
   size_t vertices = 0;
   for (uint32_t t = 0; t < f.treeCount(); ++t) {
     Mesh one;

@@ -72,8 +72,8 @@ TEST(GpuForest, OneAndTwoThreads_GiveIdenticalRestMeshesAndPalettes) {
   ThreadPool two(2);
   Forest a(desc), b(desc);
   GpuForest ga, gb;
-  b.setThreadPool(&two);
-  gb.setThreadPool(&two);
+  b.setJobSystem(&two);
+  gb.setJobSystem(&two);
   LodBudget ba, bb;
   ba.targetTriangles = bb.targetTriangles = 100000;
   const auto [tree, branch] = nearTreeBranch(a, 10);

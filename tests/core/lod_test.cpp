@@ -113,7 +113,7 @@ struct Forest {
 
   /// Same frame, with the budget fed this frame's own count (lodTriangleCount at the current G) before
   /// meshing, so view changes (trees entering or leaving) are seen without lag: up to three
-  /// count-and-correct passes, as Forest::chooseLod does.
+  /// count-and-correct passes, as Forest::appendMesh does with a budget.
   size_t drawPredicted(const Camera& cam, LodBudget& budget) {
     const LodView view = makeLodView(cam, kWidth, kHeight);
     for (size_t i = 0; i < trees.size(); ++i) poseAndCull(i, view);

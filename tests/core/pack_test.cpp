@@ -208,11 +208,11 @@ TEST(Pack, TheRuntimeDrawsTheSameFramesFromThePack) {
     Forest a(json), b(pack.value());
     for (int frame = 0; frame < 3; ++frame) {
       const double t = 0.5 * frame;
-      a.update(t, 0.5, json.camera);
-      b.update(t, 0.5, pack.value().camera);
+      a.update(t, 0.5, unculledView(json.camera));
+      b.update(t, 0.5, unculledView(pack.value().camera));
       Mesh ma, mb;
-      a.appendMesh(MeshDetail{}, ma);
-      b.appendMesh(MeshDetail{}, mb);
+      a.appendMesh(unculledView(json.camera), MeshDetail{}, ma);
+      b.appendMesh(unculledView(pack.value().camera), MeshDetail{}, mb);
       ASSERT_GT(ma.triangleCount(), 0u);
       EXPECT_TRUE(test::sameMeshBytes(ma, mb)) << name << " frame " << frame;
     }

@@ -427,7 +427,7 @@ TEST(GltfExport, RenderedBackLooksLikeTheTree) {
   ASSERT_TRUE(meshFromGltf(m, back, &error)) << error;
   core::Forest live(f);
   core::Mesh direct;
-  live.appendMesh(core::MeshDetail{}, direct);
+  live.appendMesh(core::unculledView(f.camera), core::MeshDetail{}, direct);
   EXPECT_EQ(back.vertexCount(), direct.vertexCount());
   EXPECT_EQ(back.triangleCount(), direct.triangleCount());
 

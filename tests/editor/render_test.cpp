@@ -31,7 +31,7 @@ struct Rendered {
 
 core::Mesh restMesh(const core::ForestDesc& forest) {
   core::Mesh mesh;
-  core::Forest(forest).appendMesh(core::MeshDetail{}, mesh);  // no update yet: every tree at rest
+  core::Forest(forest).appendMesh(core::unculledView(forest.camera), core::MeshDetail{}, mesh);  // no update yet: every tree at rest
   return mesh;
 }
 
@@ -163,7 +163,7 @@ TEST(Render, LodUnderATightBudgetLooksLikeFullDetail) {
   budget.targetTriangles = full.triangleCount() / 15;
   for (int frame = 0; frame < 4; ++frame) {
     lod.clear();
-    forest.appendMesh(view, budget, lod);
+    forest.appendMesh(view, &budget, lod);
   }
   ASSERT_LT(lod.triangleCount() * 12, full.triangleCount()) << "the budget must bite";
 

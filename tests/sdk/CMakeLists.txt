@@ -1,7 +1,18 @@
-# A game runtime's view of Seedwood: find the installed package, link seedwood::core alone.
+# A game runtime's view of Seedwood: find the installed package at this version, link seedwood::core
+# alone, and compile every installed header (they may include only each other and GLM).
 cmake_minimum_required(VERSION 3.25)
 project(seedwood_sdk_consumer CXX)
 set(CMAKE_CXX_STANDARD 20)
-find_package(seedwood REQUIRED)
-add_executable(sdk_consumer main.cpp)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT DEFINED SEEDWOOD_EXPECTED_VERSION)
+  message(FATAL_ERROR "pass -DSEEDWOOD_EXPECTED_VERSION=x.y.z")
+endif()
+find_package(seedwood ${SEEDWOOD_EXPECTED_VERSION} EXACT REQUIRED)
+file(GLOB_RECURSE installed_headers RELATIVE ${SEEDWOOD_INCLUDE_ROOT} ${SEEDWOOD_INCLUDE_ROOT}/seedwood/*.h)
+set(all_headers "")
+foreach(header IN LISTS installed_headers)
+  string(APPEND all_headers "#include <${header}>\n")
+endforeach()
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/all_headers.cpp "${all_headers}")
+add_executable(sdk_consumer main.cpp ${CMAKE_CURRENT_BINARY_DIR}/all_headers.cpp)
 target_link_libraries(sdk_consumer PRIVATE seedwood::core)

@@ -1,0 +1,112 @@
+#pragma once
+/// The inside of a Forest (forest/forest.h): per-tree runtime records in a hot/cold layout and the
+/// parallel loops over them. Internal: not installed, may change with any release.
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include "animation/animate_tree.h"
+#include "animation/physical_store.h"
+#include "forest/forest.h"
+#include "forest/forest_state.h"
+#include "mesh/build_mesh.h"
+
+namespace seedwood::core {
+
+struct ForestImpl {
+  struct TreeRuntime {
+    TreeInstance instance;
+    SpeciesParams species;
+    Skeleton skeleton;
+    ProceduralRest rest;
+    BranchFrame root;
+    float scale = 1;
+    Pose pose;
+    std::vector<BranchFrame> frames;
+    InsertionCache insertions;              // where each branch sits on its mother (pose-independent)
+    LeafCache leaves;                       // each leaf's place and directions on its branch (pose-independent)
+    std::vector<float> reach;               // branchReach of the skeleton (the bounds' balls, leaves included)
+    TreeAnimation animation;
+    PhysicalStore store;                    // this tree's records: trees animate in parallel
+    TreeAnimationResult result;             // of the last update
+    std::vector<BranchLod> lod;             // of the last LOD meshing
+    std::vector<BranchIndex> drawn;         // the branches of `lod` that draw something (selectLod)
+    std::vector<uint8_t> mustKeep;          // physical or blending branches (docs/model.md §2.6)
+    MeshCounts meshSize;                    // what this tree appends to the mesh this frame
+    MeshCounts meshAt;                      // where in the mesh it writes
+    bool framesAtRest = false;
+  };
+  /// What culling reads of a tree, kept apart from TreeRuntime so that testing thousands of trees a frame
+  /// reads a small array rather than one cold TreeRuntime each.
+  struct TreeCull {
+    BoundingSphere bounds;    // treeBounds of the current frames (leaves and wobble included)
+    glm::vec3 trunkMiddle{0.0f};  // branchMiddle of the trunk in the current frames
+    float scale = 1;
+    Branch trunk;             // a copy of the skeleton's branch 0 (trunkDropped)
+    bool hasTrunk = false;
+    uint8_t physical = 0;     // grabbed or holding physical records: animated even out of view
+    uint8_t updated = 1;      // animated by the last update (0: culled, state untouched)
+    uint8_t meshed = 0;       // meshed by the last appendMesh
+    uint32_t animateCost = 0; // joints evaluated by its last update: the next one's cost, roughly
+  };
+
+  void setDesc(const ForestDesc& desc);
+  void syncTrees();
+  void rebuildTree(size_t i, bool regenerate);
+  void renumberTree(size_t i);
+  void reserveScratches();
+  void buildCaches(TreeRuntime& tree);
+  void updateFrames(size_t i);
+  void setPhysical(size_t i);
+  void listUpdated();
+  bool trunkTooSmall(size_t i, const LodView& view, float factor) const;
+  void update(double time, double dt, const LodView& view);
+  void animateOne(size_t i, unsigned thread, double time, float dt, glm::vec3 eye, const WindField& field);
+  void gatherStore();
+  bool selectTree(size_t i, const LodView& view, float factor);
+  void selectTrees(const LodView& view, float factor);
+  void selectWithBudget(const LodView& view, LodBudget& budget);
+  void clearMeshed();
+  template <class Meshed>
+  void listMeshed(const LodView& view, Meshed meshed);
+  void meshTrees(const LodView& view, const MeshDetail* detail, Mesh& out);
+  template <class Job>
+  void forEach(std::span<const uint32_t> trees, Job&& job);
+  template <class Cost>
+  std::span<const uint32_t> heaviestFirst(std::span<const uint32_t> trees, Cost cost);
+  [[nodiscard]] BranchMode branchMode(TreeId t, BranchIndex b) const;
+  [[nodiscard]] float branchBlend(TreeId t, BranchIndex b) const;
+  bool grab(TreeId t, BranchIndex b, glm::vec3 target);
+  bool pull(TreeId t, BranchIndex b, glm::vec3 force);
+  void moveGrab(glm::vec3 target);
+  void release();
+  [[nodiscard]] ForestState saveState() const;
+  void restoreState(const ForestState& state);
+
+  ForestDesc desc;
+  ForestSettings settings;
+  std::vector<TreeRuntime> trees;
+  std::vector<TreeCull> cull;                // one per tree
+  std::vector<uint32_t> active;              // the trees the last update animated, in tree order
+  std::vector<uint32_t> meshed;              // the trees the last appendMesh meshes, in tree order
+  std::vector<uint32_t> order;               // a list of trees, heaviest first (heaviestFirst)
+  std::vector<uint32_t> all;                 // 0, 1, …, treeCount − 1 (an unculled view's list)
+  std::vector<TreeDraw> draws;               // the last appendMesh's trees and ranges
+  PhysicalStore store;                       // every tree's records, gathered after each update
+  std::vector<AnimationScratch> scratch{1};  // one per job-system thread
+  JobSystem* jobs = nullptr;
+  std::vector<glm::vec2> centers;
+  float restMassCoeff = 0, restLeafDrag = 0;  // the params the ProceduralRest caches were built with
+  std::optional<TreeId> grabbed;
+  double lastTime = 0;
+  uint64_t evaluatedJoints = 0;
+  uint64_t physicsSteps = 0;
+  size_t animatedTrees = 0;
+  float lodFactor = 0;  // G of the last LOD meshing (0: none, or the last meshing was at a fixed detail)
+};
+
+}  // namespace seedwood::core
