@@ -23,7 +23,8 @@
 #include <seedwood/forest/forest.h>       // Forest, ForestSettings, MeshPolicy, TreeDraw, TreeId
 #include <seedwood/forest/forest_desc.h>  // ForestDesc, TreeInstance, SpeciesEntry
 #include <seedwood/forest/picking.h>      // pickBranch: a ray against every tree's branches
-#include <seedwood/io/forest_io.h>        // parseForest, loadForestFile, writeForest
+#include <seedwood/io/forest_io.h>        // parseForest (species through a SpeciesResolver), loadForestFile
+#include <seedwood/io/seed_pack.h>        // loadPack: a .swpack from memory; writePack
 #include <seedwood/io/species_io.h>       // parseSpecies, loadSpeciesFile, writeSpecies
 #include <seedwood/lod/lod_budget.h>      // LodBudget: the triangle budget's feedback loop
 #include <seedwood/lod/lod_view.h>        // LodView, makeLodView (orbit camera or view/projection matrices)

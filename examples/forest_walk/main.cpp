@@ -1,9 +1,10 @@
 // forest_walk: a small game on the installed Seedwood SDK (docs/runtime.md walks through it). It loads
-// a forest from memory (its species through a resolver, as a game's asset system would hand them over),
+// a seed pack from memory (or a JSON forest whose species come through a resolver, as a game's asset
+// system would hand them over),
 // walks a camera through it with a triangle budget, grabs the branch under the screen centre and lets
 // it go, and draws the two merged meshes with plain OpenGL 3.3 and its own shaders. Built twice: with a
 // GLFW window, and headless on OSMesa (FOREST_WALK_HEADLESS), writing the last frame to a PNG.
-//   forest_walk FOREST.json [--frames N] [--budget TRIANGLES] [--size W H] [--png OUT.png]
+//   forest_walk FOREST.swpack|FOREST.json [--frames N] [--budget TRIANGLES] [--size W H] [--png OUT.png]
 // Frame 0 is the forest as loaded, at rest, from its own camera; each frame after walks 0.4 m forward.
 #define GL_GLEXT_PROTOTYPES
 #ifdef FOREST_WALK_HEADLESS
@@ -23,6 +24,7 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <span>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -108,7 +110,8 @@ struct GpuPart {
     for (GLuint a = 0; a < 4; ++a) glEnableVertexAttribArray(a);
   }
   void upload(const sw::MeshPart& part) {
-    glBindVertexArray(vao);
+    glBindVertexArray(vao);                // binds the index buffer (vertex array state) ...
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);    // ... but not the vertex buffer (global state)
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(part.vertices.size() * sizeof(sw::MeshVertex)),
                  part.vertices.data(), GL_STREAM_DRAW);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(part.indices.size() * sizeof(uint32_t)),
@@ -127,7 +130,7 @@ struct GpuPart {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: forest_walk FOREST.json [--frames N] [--budget N] [--size W H] [--png OUT.png]\n");
+    std::fprintf(stderr, "usage: forest_walk FOREST.swpack|FOREST.json [--frames N] [--budget N] [--size W H] [--png OUT.png]\n");
     return 2;
   }
   int frames = 240, width = 960, height = 540;
@@ -141,16 +144,22 @@ int main(int argc, char** argv) {
     else if (a == "--png" && i + 1 < argc) png = argv[++i];
   }
 
-  // The game's asset system, here: every file read into memory once. Seedwood never sees a path.
+  // The game's asset system, here: every file read into memory once. Seedwood never sees a path:
+  // a seed pack is handed over as bytes; a JSON forest's species come through a resolver.
   const std::string forestPath = argv[1];
-  const std::string dir = forestPath.substr(0, forestPath.find_last_of('/') + 1);
+  const std::string bytes = readFile(forestPath);
+  const std::span<const std::byte> memory(reinterpret_cast<const std::byte*>(bytes.data()), bytes.size());
   std::map<std::string, std::string> assets;
-  const sw::SpeciesResolver resolve = [&](const std::string& path) -> sw::Expected<std::string> {
-    if (!assets.count(path)) assets[path] = readFile(dir + path);
-    if (assets[path].empty()) return sw::Expected<std::string>::failure({sw::LoadError{path, "", "no such asset"}});
-    return assets[path];
-  };
-  const auto desc = sw::parseForest(readFile(forestPath), forestPath, resolve);
+  const sw::Expected<sw::ForestDesc> desc = [&] {
+    if (sw::isSeedPack(memory)) return sw::loadPack(memory, forestPath);
+    const std::string dir = forestPath.substr(0, forestPath.find_last_of('/') + 1);
+    const sw::SpeciesResolver resolve = [&](const std::string& path) -> sw::Expected<sw::ResolvedSpecies> {
+      if (!assets.count(path)) assets[path] = readFile(dir + path);
+      if (assets[path].empty()) return sw::Expected<sw::ResolvedSpecies>::failure({sw::LoadError{path, "", "no such asset"}});
+      return sw::ResolvedSpecies{path, assets[path]};
+    };
+    return sw::parseForest(bytes, forestPath, resolve);
+  }();
   if (!desc) {
     std::fputs(sw::formatErrors(desc.errors()).c_str(), stderr);
     return 1;

@@ -1,7 +1,8 @@
-# ctest -P script: builds examples/forest_walk against the INSTALLED package (the game's way), runs its
-# headless build on a forest, and checks that it grows the same trees as `seedwood info` (skeleton
-# hashes) and covers the same pixels as `seedwood render` from the same file and camera (intersection
-# over union of the forest's pixels, against a render of the same forest without trees). Inputs:
+# ctest -P script: builds examples/forest_walk against the INSTALLED package (the game's way), packs a
+# forest with `seedwood pack`, runs the example's headless build on the pack (loaded from memory), and
+# checks that it grows the same trees as `seedwood info` of the pack (skeleton hashes) and covers the
+# same pixels as `seedwood render` of the pack from the same camera (intersection over union of the
+# forest's pixels, against a render of the same forest without trees). Inputs:
 # BUILD_DIR, SOURCE_DIR, WORK_DIR, SEEDWOOD (the executable), COVERAGE (tests/sdk/image_coverage), FOREST.
 file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
@@ -22,14 +23,25 @@ if(NOT rc EQUAL 0)
   message(FATAL_ERROR "building the example failed:\n${out}")
 endif()
 
+# The pack the game ships, and its JSON files (for the tree-less background render below).
+set(pack ${WORK_DIR}/forest.swpack)
+execute_process(COMMAND ${SEEDWOOD} pack ${FOREST} -o ${pack} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "seedwood pack ${FOREST} failed:\n${out}")
+endif()
+execute_process(COMMAND ${SEEDWOOD} unpack ${pack} -o ${WORK_DIR}/unpacked RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "seedwood unpack failed:\n${out}")
+endif()
+
 set(size 480 270)
-execute_process(COMMAND ${WORK_DIR}/build/forest_walk_headless ${FOREST} --frames 1 --budget 0 --size ${size}
+execute_process(COMMAND ${WORK_DIR}/build/forest_walk_headless ${pack} --frames 1 --budget 0 --size ${size}
                         --png ${WORK_DIR}/example.png
                 RESULT_VARIABLE rc OUTPUT_VARIABLE example ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "forest_walk_headless failed (${rc}):\n${example}${err}")
 endif()
-execute_process(COMMAND ${SEEDWOOD} info ${FOREST} RESULT_VARIABLE rc OUTPUT_VARIABLE info)
+execute_process(COMMAND ${SEEDWOOD} info ${pack} RESULT_VARIABLE rc OUTPUT_VARIABLE info)
 string(REGEX MATCHALL "tree +[0-9]+ [^\n]*hash ([0-9a-f]+)" info_lines "${info}")
 set(info_hashes "")
 foreach(line IN LISTS info_lines)
@@ -48,19 +60,11 @@ if(count EQUAL 0 OR NOT info_hashes STREQUAL example_hashes)
 endif()
 
 # The reference, and the same render without trees (its sky and ground), to find the forest's pixels.
-file(READ ${FOREST} empty_text)
-get_filename_component(forest_dir ${FOREST} DIRECTORY)
+# The unpacked forest file's species paths are relative to its folder, so the copy sits beside it.
+file(READ ${WORK_DIR}/unpacked/forest.json empty_text)
 string(JSON empty_text SET "${empty_text}" trees "[]")
-string(JSON species_count LENGTH "${empty_text}" species)
-math(EXPR last "${species_count} - 1")
-foreach(i RANGE ${last})
-  string(JSON path ERROR_VARIABLE no_path GET "${empty_text}" species ${i} path)
-  if(NOT no_path)
-    string(JSON empty_text SET "${empty_text}" species ${i} path "\"${forest_dir}/${path}\"")
-  endif()
-endforeach()
-file(WRITE ${WORK_DIR}/empty.json "${empty_text}")
-foreach(pair "reference;${FOREST}" "background;${WORK_DIR}/empty.json")
+file(WRITE ${WORK_DIR}/unpacked/empty.json "${empty_text}")
+foreach(pair "reference;${pack}" "background;${WORK_DIR}/unpacked/empty.json")
   list(GET pair 0 name)
   list(GET pair 1 file)
   execute_process(COMMAND ${SEEDWOOD} render ${file} -o ${WORK_DIR}/${name}.png --width 480 --height 270 --no-shadows
@@ -69,9 +73,11 @@ foreach(pair "reference;${FOREST}" "background;${WORK_DIR}/empty.json")
     message(FATAL_ERROR "seedwood render ${file} failed:\n${out}")
   endif()
 endforeach()
-# The example clears to (0.56, 0.64, 0.76), the renderer's horizon colour, as bytes.
+# The example clears to (0.56, 0.64, 0.76), the renderer's horizon colour, as bytes. Its leaves are its own
+# shader's blades, not the renderer's leaf textures, so the masks differ along every leaf edge: measured IoU
+# 0.76 on the grove; the tree-less image in place of the example's scores 0.15.
 execute_process(COMMAND ${COVERAGE} ${WORK_DIR}/reference.png ${WORK_DIR}/background.png ${WORK_DIR}/example.png
-                        143 163 194 0.8
+                        143 163 194 0.7
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out)
 message(STATUS "${out}")
 if(NOT rc EQUAL 0)

@@ -10,9 +10,12 @@
 
 namespace {
 
-bool differs(const unsigned char* a, const unsigned char* b) {
+/// True when a channel differs by more than `tolerance`. The two reference renders are the same but for
+/// the trees (same ground, sky and fog), so a small tolerance finds light leaves over green ground too; the
+/// example's sky is flat, so anything but it is forest.
+bool differs(const unsigned char* a, const unsigned char* b, int tolerance) {
   for (int c = 0; c < 3; ++c) {
-    if (std::abs(int(a[c]) - int(b[c])) > 24) return true;
+    if (std::abs(int(a[c]) - int(b[c])) > tolerance) return true;
   }
   return false;
 }
@@ -38,8 +41,8 @@ int main(int argc, char** argv) {
                                 static_cast<unsigned char>(std::atoi(argv[6]))};
   long both = 0, either = 0;
   for (long p = 0; p < long(w[0]) * h[0]; ++p) {
-    const bool ref = differs(img[0] + 4 * p, img[1] + 4 * p);
-    const bool ex = differs(img[2] + 4 * p, sky);
+    const bool ref = differs(img[0] + 4 * p, img[1] + 4 * p, 4);
+    const bool ex = differs(img[2] + 4 * p, sky, 24);
     both += ref && ex;
     either += ref || ex;
   }

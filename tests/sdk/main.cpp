@@ -1,10 +1,12 @@
 // A game runtime's first program against the installed SDK: it includes only the facade, checks that
 // the library it links is the version its headers (and the CMake package) name, grows a species and
 // prints its skeleton hash (the test compares it with the golden hash: an installed build generates the
-// very same trees), then runs a small forest of it through the game-facing calls.
+// very same trees), then ships a small forest of it as a seed pack, loads it from memory and runs it through the
+// game-facing calls.
 #include <cinttypes>
 #include <cstdio>
 #include <cstring>
+#include <vector>
 
 #include <seedwood/seedwood.h>
 
@@ -31,7 +33,14 @@ int main(int argc, char** argv) {
   sw::ForestDesc desc;
   desc.species.push_back(sw::SpeciesEntry{"tree", "", species.value()});
   for (uint32_t i = 0; i < 4; ++i) desc.trees.push_back(sw::TreeInstance{0, 1 + i, sw::Transform{{6.0f * i, 0, 0}, 0, 1}});
-  sw::Forest forest(desc);
+  // Shipped as a seed pack and loaded back from memory: the very same forest.
+  const std::vector<std::byte> pack = sw::writePack(desc);
+  const auto loaded = sw::loadPack(pack, "consumer.swpack");
+  if (!loaded || !(loaded.value() == desc)) {
+    std::fprintf(stderr, "the pack (%zu bytes) did not load back as the forest written\n", pack.size());
+    return 5;
+  }
+  sw::Forest forest(loaded.value());
   sw::ThreadPool pool(2);
   forest.setJobSystem(&pool);
   sw::Camera camera;
