@@ -89,8 +89,8 @@ endif()
 # and runs every seedwood_add_fuzzer line below (what each checks: fuzz/fuzz_checks.h).
 option(SEEDWOOD_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
 if(SEEDWOOD_BUILD_FUZZERS)
-  function(seedwood_add_fuzzer name source)
-    add_executable(seedwood_fuzz_${name} ${source})
+  function(seedwood_add_fuzzer name source)  # further arguments: sources compiled in with it
+    add_executable(seedwood_fuzz_${name} ${source} ${ARGN})
     target_include_directories(seedwood_fuzz_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_options(seedwood_fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
     target_link_options(seedwood_fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
@@ -101,4 +101,8 @@ if(SEEDWOOD_BUILD_FUZZERS)
   seedwood_add_fuzzer(species_binary fuzz/fuzz_species_binary.cpp)
   seedwood_add_fuzzer(loaders fuzz/fuzz_loaders.cpp)
   seedwood_add_fuzzer(pack fuzz/fuzz_pack.cpp)
+  # The editor's script parser alone (the editor is not built here): editor/app/script/script.cpp needs
+  # core and GLFW's key-code header only.
+  seedwood_add_fuzzer(editor_script fuzz/fuzz_editor_script.cpp ${PROJECT_SOURCE_DIR}/editor/app/script/script.cpp)
+  target_include_directories(seedwood_fuzz_editor_script PRIVATE ${PROJECT_SOURCE_DIR}/editor)
 endif()
