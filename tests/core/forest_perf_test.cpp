@@ -126,7 +126,9 @@ TEST(ForestPerf, NoHeapAllocationPerFrameAfterWarmUp) {
   LodBudget budget;
   budget.targetTriangles = 100000;
   Mesh mesh;
-  const auto [tree, branch] = nearTreeBranch(f, 5);
+  const auto near = nearTreeBranch(f, 5);
+  const TreeId tree = near.first;  // named, not a structured binding: clang 14 cannot capture those
+  const BranchIndex branch = near.second;
   // Warm-up: the walk once, with a grab, so every buffer the walk needs has its capacity.
   auto play = [&](double t0, bool count) {
     for (int k = 0; k < 40; ++k) {
