@@ -5,6 +5,7 @@
 // it go, and draws the two merged meshes with plain OpenGL 3.3 and its own shaders. Built twice: with a
 // GLFW window, and headless on OSMesa (FOREST_WALK_HEADLESS), writing the last frame to a PNG.
 //   forest_walk FOREST.swpack|FOREST.json [--frames N] [--budget TRIANGLES] [--size W H] [--png OUT.png]
+//               [--no-ground]
 // Frame 0 is the forest as loaded, at rest, from its own camera; each frame after walks 0.4 m forward.
 #define GL_GLEXT_PROTOTYPES
 #ifdef FOREST_WALK_HEADLESS
@@ -130,18 +131,20 @@ struct GpuPart {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: forest_walk FOREST.swpack|FOREST.json [--frames N] [--budget N] [--size W H] [--png OUT.png]\n");
+    std::fprintf(stderr, "usage: forest_walk FOREST.swpack|FOREST.json [--frames N] [--budget N] [--size W H] [--png OUT.png] [--no-ground]\n");
     return 2;
   }
   int frames = 240, width = 960, height = 540;
   size_t budget = 150000;
   std::string png;
+  bool ground = true;
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--frames" && i + 1 < argc) frames = std::max(1, std::atoi(argv[++i]));
     else if (a == "--budget" && i + 1 < argc) budget = std::strtoull(argv[++i], nullptr, 10);
     else if (a == "--size" && i + 2 < argc) width = std::atoi(argv[++i]), height = std::atoi(argv[++i]);
     else if (a == "--png" && i + 1 < argc) png = argv[++i];
+    else if (a == "--no-ground") ground = false;
   }
 
   // The game's asset system, here: every file read into memory once. Seedwood never sees a path:
@@ -194,9 +197,18 @@ int main(int argc, char** argv) {
   glfwSwapInterval(1);
 #endif
   const GLuint barkProgram = program(kBark), leafProgram = program(kLeaf);
-  GpuPart bark, leaves;
+  GpuPart bark, leaves, floor;
   bark.create();
   leaves.create();
+  floor.create();
+  if (ground) {  // a 2 km square of grass at z = 0, lit like the bark
+    sw::MeshPart quad;
+    for (const glm::vec2 c : {glm::vec2(-1, -1), glm::vec2(1, -1), glm::vec2(1, 1), glm::vec2(-1, 1)}) {
+      quad.vertices.push_back(sw::MeshVertex{glm::vec3(1000.0f * c, 0.0f), glm::vec3(0, 0, 1), c, 0xff509678u});
+    }
+    quad.indices = {0, 1, 2, 0, 2, 3};
+    floor.upload(quad);
+  }
   glEnable(GL_DEPTH_TEST);
 
   sw::LodBudget lod;
@@ -246,6 +258,7 @@ int main(int argc, char** argv) {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     bark.draw(barkProgram, projection * view);
     leaves.draw(leafProgram, projection * view);
+    if (ground) floor.draw(barkProgram, projection * view);
 #ifndef FOREST_WALK_HEADLESS
     glfwSwapBuffers(window);
     glfwPollEvents();

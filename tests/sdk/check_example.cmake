@@ -35,7 +35,7 @@ if(NOT rc EQUAL 0)
 endif()
 
 set(size 480 270)
-execute_process(COMMAND ${WORK_DIR}/build/forest_walk_headless ${pack} --frames 1 --budget 0 --size ${size}
+execute_process(COMMAND ${WORK_DIR}/build/forest_walk_headless ${pack} --frames 1 --budget 0 --size ${size} --no-ground
                         --png ${WORK_DIR}/example.png
                 RESULT_VARIABLE rc OUTPUT_VARIABLE example ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
