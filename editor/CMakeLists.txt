@@ -76,6 +76,8 @@ add_library(seedwood_editor_lib STATIC
   app/main_menu.cpp
   app/outliner_panel.cpp
   app/species_window.cpp
+  app/thumbnail_renderer.cpp
+  app/variation_gallery.cpp
   app/apply_authoring_edits.cpp
   app/scatter_trees.cpp
   app/species_menu.cpp

@@ -5,6 +5,7 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 add_library(seedwood_widgets STATIC
   edit_result.cpp
   param_slider.cpp
+  param_steps.cpp
   reset_species.cpp
   randomize_species.cpp
   species_panel.cpp

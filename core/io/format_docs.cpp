@@ -83,6 +83,10 @@ std::string seedFormatMarkdown() {
                std::string(info.help)});
   });
   if (!levelsDone) md += levelsRow;
+  md += row({"(top)", code(std::string(kCuratedSeedsInfo.key)), "",
+             "0 to " + std::to_string(kMaxCuratedSeeds) + " whole numbers in [" + formatDouble(kCuratedSeedsInfo.min) +
+                 ", " + formatDouble(kCuratedSeedsInfo.max) + "], no duplicates",
+             "gallery stars", "none (omitted)", std::string(kCuratedSeedsInfo.help)});
 
   md += "\n### Level fields (each object of `levels`)\n\n";
   md += row({"Key", "Unit", "Range", "Slider", "Default", "Help"});

@@ -474,7 +474,7 @@ std::vector<std::string_view> levelKeys() {
 /// Keys of group `group` ("" = top level, where the groups themselves are keys too).
 std::vector<std::string_view> speciesKeys(std::string_view group) {
   std::vector<std::string_view> keys;
-  if (group.empty()) keys = {"format", "version", "levels"};
+  if (group.empty()) keys = {"format", "version", "levels", kCuratedSeedsInfo.key};
   SpeciesParams dummy;
   visitSpeciesFields(dummy, [&](auto&, const FieldInfo& info) {
     const std::string_view k = group.empty() ? (info.group.empty() ? info.key : info.group)
@@ -506,6 +506,7 @@ Json speciesToJson(const SpeciesParams& s, bool withHeader) {
     else top[std::string(info.group)][std::string(info.key)] = fieldToJson(field);
   });
   if (!levelsWritten) top["levels"] = levelsToJson(s);
+  if (!s.curatedSeeds.empty()) top[std::string(kCuratedSeedsInfo.key)] = s.curatedSeeds;
   return top;
 }
 
@@ -580,6 +581,20 @@ bool readSpeciesJson(JsonReader& reader, const Json& j, const std::string& point
           visitLevelFields(s.level[i], [&](auto& field, const FieldInfo& info) {
             if (const Json* v = JsonReader::find(level, info.key)) readField(reader, *v, jsonPointerChild(lp, info.key), field);
           });
+        }
+      }
+    }
+  }
+  // The curated seed list: its length is checked before any element is read.
+  if (const Json* seeds = JsonReader::find(j, kCuratedSeedsInfo.key)) {
+    const std::string p = jsonPointerChild(pointer, kCuratedSeedsInfo.key);
+    if (reader.expectArray(*seeds, p)) {
+      if (seeds->size() > kMaxCuratedSeeds) {
+        reader.error(p, "must have at most " + std::to_string(kMaxCuratedSeeds) + " seeds, got " + std::to_string(seeds->size()));
+      } else {
+        for (std::size_t i = 0; i < seeds->size(); ++i) {
+          uint32_t seed = 0;
+          if (reader.readUint32((*seeds)[i], jsonPointerIndex(p, i), seed)) s.curatedSeeds.push_back(seed);
         }
       }
     }

@@ -76,6 +76,11 @@ std::vector<uint8_t> encodeSpeciesBinary(const SpeciesParams& s) {
   for (int i = 0; i < std::clamp(s.levels, 0, kMaxLevels); ++i) {
     visitLevelFields(s.level[static_cast<std::size_t>(i)], [&](const auto& field, const FieldInfo&) { writeValue(w, field); });
   }
+  // The curated seed list, only when non-empty: a species without one has the bytes of earlier builds.
+  if (!s.curatedSeeds.empty()) {
+    w.varint(s.curatedSeeds.size());
+    for (const uint32_t seed : s.curatedSeeds) w.varint(seed);
+  }
   w.u32(crc32Of(w.data()));
   return std::move(w.data());
 }
@@ -120,7 +125,23 @@ Expected<SpeciesParams> decodeSpeciesBinary(std::span<const uint8_t> bytes, std:
       visitLevelFields(s.level[static_cast<std::size_t>(i)],
                        [&](auto& field, const FieldInfo& info) { readValue(r, field, fieldPointer(info, i)); });
     }
-    if (r.ok() && !r.atEnd()) (void)r.fail("", std::to_string(r.remaining()) + " unexpected bytes after the last level");
+    if (r.ok() && !r.atEnd()) {  // the optional curated seed list: a count in [1, kMaxCuratedSeeds], then the seeds
+      const std::string p = "/" + std::string(kCuratedSeedsInfo.key);
+      const std::size_t at = r.offset();
+      std::size_t n = 0;
+      if (r.count(n, kMaxCuratedSeeds, 1, p) && n == 0) {
+        (void)r.failAt(at, p, "a curated seed list of 0 seeds is never written (1 to " + std::to_string(kMaxCuratedSeeds) +
+                                  " seeds follow the last level, or nothing)");
+      }
+      for (std::size_t i = 0; i < n && r.ok(); ++i) {
+        uint64_t seed = 0;
+        const std::size_t seedAt = r.offset();
+        const std::string sp = p + "/" + std::to_string(i);
+        if (r.varint(seed, sp) && seed > 0xFFFFFFFFu) (void)r.failAt(seedAt, sp, "seed " + std::to_string(seed) + " is above 4294967295");
+        if (r.ok()) s.curatedSeeds.push_back(static_cast<uint32_t>(seed));
+      }
+      if (r.ok() && !r.atEnd()) (void)r.fail("", std::to_string(r.remaining()) + " unexpected bytes after the curated seeds");
+    }
     if (const auto& e = r.error()) return fail(e->pointer, "byte " + std::to_string(e->offset) + ": " + e->message);
 
     std::vector<LoadError> errors;

@@ -3,6 +3,7 @@
 /// file may hold: validation), soft range (the useful span the editor's sliders and randomize cover),
 /// help and scale. Defaults are the default member initializers of SpeciesParams / LevelParams.
 /// Adding a parameter is one line here (and one field in species_params.h).
+#include <cstddef>
 #include <cstdint>
 #include <string_view>
 
@@ -69,5 +70,15 @@ void visitSpeciesFields(P& s, V&& v) {
   v(s.leafColorVar, FieldInfo{"leaves", "colorVariation", "Colour ±", "", 0, 1, 0, 0.5, "Per-leaf variation of the leaf colour."});
   v(s.barkColor, FieldInfo{"bark", "color", "Bark colour", "rgb", 0, 1, 0.05, 0.5, "Bark colour (linear RGB)."});
 }
+
+/// Most seeds a species' curated seed list may hold.
+inline constexpr std::size_t kMaxCuratedSeeds = 16;
+/// The curated seed list (SpeciesParams::curatedSeeds): a top-level JSON array of whole numbers, each in
+/// [min, max], at most kMaxCuratedSeeds of them, no duplicates. Not a slider, so it is not visited with the
+/// scalar fields above; written only when non-empty (older files without it load with an empty list).
+inline constexpr FieldInfo kCuratedSeedsInfo{
+    "", "curatedSeeds", "Curated seeds", "", 0, 4294967295.0, 0, 4294967295.0,
+    "Seeds kept from the variation gallery (at most 16, no duplicates); a game may draw its seeds from them.",
+    FieldScale::Integer};
 
 }  // namespace seedwood::core

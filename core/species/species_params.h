@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <seedwood/math/color.h>
 
@@ -54,6 +55,10 @@ struct SpeciesParams {
   Color leafColor{0.22f, 0.42f, 0.12f};
   float leafColorVar = 0.15f;  ///< ± variation of the leaf colour, per leaf
   Color barkColor{0.36f, 0.27f, 0.2f};
+
+  /// Seeds the designer kept (the editor's variation gallery stars them); a game or a scatter may draw its
+  /// trees' seeds from them. Changes no tree. At most kMaxCuratedSeeds, no duplicates (param_table.h).
+  std::vector<uint32_t> curatedSeeds;
 
   bool operator==(const SpeciesParams&) const = default;
 };

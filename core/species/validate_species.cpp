@@ -135,6 +135,28 @@ SpeciesCounts estimateMaxCounts(const SpeciesParams& s) {
   return c;
 }
 
+namespace {
+
+/// At most kMaxCuratedSeeds, no seed twice (values are uint32, the table's whole range).
+void checkCuratedSeeds(const std::vector<uint32_t>& seeds, std::vector<Problem>& out) {
+  const std::string pointer = "/" + std::string(kCuratedSeedsInfo.key);
+  if (seeds.size() > kMaxCuratedSeeds) {
+    out.push_back({pointer, "must have at most " + std::to_string(kMaxCuratedSeeds) + " seeds, got " +
+                                std::to_string(seeds.size())});
+    return;
+  }
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    for (std::size_t k = 0; k < i; ++k) {
+      if (seeds[k] != seeds[i]) continue;
+      out.push_back({pointer + "/" + std::to_string(i), "duplicate seed " + std::to_string(seeds[i]) + " (also at " +
+                                                            pointer + "/" + std::to_string(k) + ")"});
+      break;
+    }
+  }
+}
+
+}  // namespace
+
 std::vector<Problem> validateSpecies(const SpeciesParams& s) {
   std::vector<Problem> out;
   visitSpeciesFields(s, [&](const auto& field, const FieldInfo& info) { checkField(field, info, fieldPointer(info), out); });
@@ -156,6 +178,7 @@ std::vector<Problem> validateSpecies(const SpeciesParams& s) {
       }
     });
   }
+  checkCuratedSeeds(s.curatedSeeds, out);
   if (!out.empty()) return out;  // the bound is only meaningful over valid fields
 
   const SpeciesCounts c = estimateMaxCounts(s);

@@ -12,6 +12,7 @@
 #include "app/apply_authoring_edits.h"
 #include "app/panels.h"
 #include "app/scene_lines.h"
+#include "app/variation_gallery.h"
 #include "app/script/item_registry.h"
 #include "forest/picking.h"
 #include "math/rng.h"
@@ -212,6 +213,7 @@ void useInteractiveDefaults(App& app) {
 }
 
 void shutdownApp(App& app) {
+  shutdownVariationGallery(app);
   app.viewport.shutdown();
   app.renderer.shutdown();
 }
@@ -405,6 +407,7 @@ void runAppFrame(App& app, double realDt) {
   drawMainMenu(app);
   if (app.view.panels.outliner) edits |= drawOutliner(app, layout);
   if (app.view.panels.species) edits |= drawSpeciesWindow(app, layout);
+  edits |= drawVariationGallery(app);  // app/variation_gallery.h
   if (app.view.panels.inspector) edits |= drawInspector(app, layout);
   drawViewport(app, layout);
   if (app.view.panels.map) edits |= drawMap(app, layout);

@@ -1,6 +1,8 @@
 #pragma once
 /// View state of the authoring tools (species locks, gallery, map tools, overlays, plots): not saved in
 /// the document and not undone. One member of ViewState.
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "app/authoring_edit.h"
@@ -8,12 +10,37 @@
 
 namespace seedwood::editor {
 
+class ThumbnailRenderer;
+
+/// One picture of the variation gallery: the tree it shows and the one its texture holds.
+struct GalleryCell {
+  uint32_t seed = 0;     ///< the tree's seed
+  float value = 0;       ///< parameter mode: the stepped parameter's value
+  uint64_t key = 0;      ///< thumbnailKey of what the cell should show
+  uint64_t shown = 0;    ///< thumbnailKey of what its texture holds (0: nothing yet)
+  bool invalid = false;  ///< the stepped species does not validate (e.g. too many branches): nothing drawn
+};
+
+/// The variation gallery (app/variation_gallery.h): a grid of the selected species, with different seeds
+/// or with one parameter stepped across its soft range.
+struct GalleryState {
+  enum class Mode : uint8_t { Seeds, Parameter };
+  bool open = false;
+  Mode mode = Mode::Seeds;
+  uint32_t page = 0;                         ///< which fresh seeds are shown ("More seeds")
+  std::string parameter = "/trunk/length";   ///< parameter mode: pointer of the stepped number
+  std::vector<GalleryCell> cells;
+  uint32_t rendersPerFrame = 1;              ///< thumbnails drawn per frame at most: the UI never stalls
+  std::shared_ptr<ThumbnailRenderer> thumbnails;  ///< created on first use (GL objects)
+};
+
 /// Everything the authoring panels and tools remember between frames.
 struct AuthoringState {
   widgets::SpeciesPanelState speciesPanel;  ///< locks and the randomize counter of the Species panel
   std::vector<AuthoringEdit> edits;         ///< queued this frame, applied after the panels (applyAuthoringEdits)
   ScatterRequest scatter;                   ///< the Scatter tools' settings (region and species set per use)
   uint32_t scatterCount = 0;                ///< scatters so far: each draws from the next scatter seed
+  GalleryState gallery;                     ///< the variation gallery window
 };
 
 }  // namespace seedwood::editor

@@ -169,6 +169,7 @@ void drawMainMenu(App& app) {
       tracked::MenuItem("Map", nullptr, &p.map);
       tracked::MenuItem("Timeline", nullptr, &p.timeline);
       tracked::MenuItem("Render settings", nullptr, &p.renderSettings);
+      tracked::MenuItem("Variation gallery", nullptr, &app.view.authoring.gallery.open);
       ImGui::Separator();
       tracked::MenuItem("Wind disks", nullptr, &app.view.showWinds);
       tracked::MenuItem("Trajectories", nullptr, &app.view.showTrajectories);

@@ -4,6 +4,7 @@
 #include <imgui_stdlib.h>
 
 #include "app/panels.h"
+#include "app/script/item_registry.h"
 #include "io/species_binary.h"
 #include "math/rng.h"
 #include "widgets/map_view.h"
@@ -51,7 +52,6 @@ widgets::EditResult drawSpeciesWindow(App& app, const PanelLayout& layout) {
       ImGui::SameLine();
       ImGui::TextDisabled("%s", entry.path.empty() ? "(embedded)" : entry.path.c_str());
       drawSizeMeter(entry.params);
-      ImGui::SameLine();
       const bool randomize = ImGui::Button("Randomize");
       widgets::probeLastItem("species.randomize");
       if (randomize) {
@@ -64,6 +64,12 @@ widgets::EditResult drawSpeciesWindow(App& app, const PanelLayout& layout) {
         ImGui::SetTooltip("Draw every unlocked parameter from its slider range (one undo step).\n"
                           "Right-click a parameter or a section header to lock it.");
       }
+      ImGui::SameLine();
+      bool& galleryOpen = app.view.authoring.gallery.open;
+      if (ImGui::Button(galleryOpen ? "Gallery *" : "Gallery")) galleryOpen = !galleryOpen;
+      widgets::probeLastItem("species.gallery");
+      registerItem("Gallery");
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("The variation gallery: this species with 16 seeds, or one parameter stepped.");
       if (!state.locks.pointers.empty()) {
         ImGui::SameLine();
         ImGui::TextDisabled("%zu locked", state.locks.pointers.size());

@@ -152,7 +152,8 @@ TEST(SpeciesBinary, BadInputsGiveExactErrors) {
   EXPECT_EQ(errorsOf(decodeSpeciesBinary(encodeSpeciesBinary(badName), "b")), "b: /name: byte 1: string is not valid UTF-8\n");
   EXPECT_EQ(errorsOf(decodeSpeciesBinary(encodeSpeciesBinary(overlong), "b")), "b: /name: byte 1: string is not valid UTF-8\n");
   EXPECT_EQ(errorsOf(decodeSpeciesBinary(sealed(trailing), "b")),
-            "b: byte " + std::to_string(good.size() - 4) + ": 1 unexpected bytes after the last level\n");
+            "b: /curatedSeeds: byte " + std::to_string(good.size() - 4) +
+                ": a curated seed list of 0 seeds is never written (1 to 16 seeds follow the last level, or nothing)\n");
   EXPECT_EQ(errorsOf(decodeSpeciesBinary(sealed(badBool), "b")),
             "b: /levels/1/leader: byte " + std::to_string(good.size() - 5) + ": must be in [0, 1], got 2\n");
   EXPECT_EQ(errorsOf(decodeSpeciesBinary(encodeSpeciesBinary(exploding), "b")).substr(0, 55),

@@ -425,3 +425,180 @@ TEST_F(Authoring, PlaceToolPutsATreeWhereClicked) {
 
 }  // namespace
 }  // namespace seedwood::editor
+
+// ---------------------------------------------------------------------------------------------
+// The variation gallery (app/variation_gallery.h) and the curated seed list.
+
+#include <filesystem>
+
+#include "app/thumbnail_renderer.h"
+#include "app/variation_gallery.h"
+#include "io/species_io.h"
+#include "widgets/param_steps.h"
+
+namespace seedwood::editor {
+namespace {
+
+class Gallery : public Authoring {
+ protected:
+  GalleryState& gallery() { return app().view.authoring.gallery; }
+  uint64_t renders() { return gallery().thumbnails ? gallery().thumbnails->renders() : 0; }
+  bool allShown() {
+    return gallery().cells.size() == static_cast<size_t>(kGalleryCells) &&
+           std::all_of(gallery().cells.begin(), gallery().cells.end(), [](const GalleryCell& c) { return c.shown == c.key; });
+  }
+  /// Opens the gallery with the Species panel's button and runs frames until every thumbnail is drawn,
+  /// checking that no frame draws more than one.
+  void openAndSettle() {
+    ASSERT_TRUE(click("species.gallery"));
+    ASSERT_TRUE(gallery().open);
+    settle();
+  }
+  void settle() {
+    for (int i = 0; i < 40 && !allShown(); ++i) {
+      const uint64_t before = renders();
+      frames(1);
+      ASSERT_LE(renders() - before, 1u) << "at most one thumbnail per frame";
+    }
+    ASSERT_TRUE(allShown());
+    frames(1);
+  }
+};
+
+/// Share of pixels that differ from the top-left one (the sky): a drawn tree covers part of its thumbnail.
+double coverage(const std::vector<uint8_t>& px) {
+  size_t differ = 0;
+  for (size_t i = 0; i + 3 < px.size(); i += 4) {
+    int d = 0;
+    for (int k = 0; k < 3; ++k) d += std::abs(int(px[i + k]) - int(px[px.size() - 4 + k]));
+    differ += d > 30 ? 1 : 0;
+  }
+  return static_cast<double>(differ) / static_cast<double>(px.size() / 4);
+}
+
+TEST_F(Gallery, ShowsSixteenSeedsDrawnOneAFrameAndEachADifferentTree) {
+  ASSERT_NO_FATAL_FAILURE(openAndSettle());
+  EXPECT_EQ(renders(), static_cast<uint64_t>(kGalleryCells));
+  const std::vector<uint32_t> seeds = gallerySeeds(species().params, 0);
+  for (int i = 0; i < kGalleryCells; ++i) EXPECT_EQ(gallery().cells[static_cast<size_t>(i)].seed, seeds[static_cast<size_t>(i)]);
+  const std::vector<uint8_t> a = gallery().thumbnails->readRgba(gallery().cells[0].key);
+  const std::vector<uint8_t> b = gallery().thumbnails->readRgba(gallery().cells[1].key);
+  ASSERT_EQ(a.size(), 160u * 160u * 4u);
+  EXPECT_GT(coverage(a), 0.05) << "a tree is drawn, not only sky and ground";
+  EXPECT_NE(a, b) << "two seeds, two trees";
+  frames(5);
+  EXPECT_EQ(renders(), static_cast<uint64_t>(kGalleryCells)) << "nothing is redrawn while nothing changes";
+}
+
+TEST_F(Gallery, ClickingAThumbnailGivesItsSeedToTheSelectedTreeAsOneUndoStep) {
+  app().selection = {Selection::Kind::Tree, 0, 0};
+  ASSERT_NO_FATAL_FAILURE(openAndSettle());
+  const uint32_t before = app().document.forest.trees[0].seed;
+  const uint32_t seed = gallery().cells[5].seed;
+  ASSERT_NE(seed, before);
+  const size_t steps = app().history.undo.size();
+  ASSERT_TRUE(click("gallery:5"));
+  frames(1);
+  EXPECT_EQ(app().document.forest.trees[0].seed, seed);
+  EXPECT_EQ(app().document.forest.trees.size(), 1u);
+  EXPECT_EQ(app().history.undo.size(), steps + 1);
+  undoEdit(app());
+  EXPECT_EQ(app().document.forest.trees[0].seed, before);
+}
+
+TEST_F(Gallery, AStarKeepsTheSeedInTheCuratedListWhichIsSavedAndShownFirst) {
+  ASSERT_NO_FATAL_FAILURE(openAndSettle());
+  const uint32_t seed = gallery().cells[3].seed;
+  const size_t steps = app().history.undo.size();
+  ASSERT_TRUE(click("gallery.star:3"));
+  frames(1);
+  ASSERT_EQ(species().params.curatedSeeds, std::vector<uint32_t>{seed});
+  EXPECT_EQ(app().history.undo.size(), steps + 1) << "one undo step";
+  EXPECT_EQ(gallery().cells[0].seed, seed) << "curated seeds come first";
+  EXPECT_EQ(renders(), static_cast<uint64_t>(kGalleryCells)) << "starring changes no tree: the moved cells keep their pictures";
+
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "seedwood_gallery_test";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "curated_oak.json").string();
+  ASSERT_TRUE(saveFromApp(app(), path)) << app().messages.modalText << app().messages.status;
+  const core::Expected<core::SpeciesParams> saved = core::loadSpeciesFile(path);
+  ASSERT_TRUE(saved) << core::formatErrors(saved.errors());
+  EXPECT_EQ(saved.value().curatedSeeds, std::vector<uint32_t>{seed});
+
+  ASSERT_NO_FATAL_FAILURE(settle());
+  ASSERT_TRUE(click("gallery.star:0"));  // the same seed, now first: unstar it
+  frames(1);
+  EXPECT_TRUE(species().params.curatedSeeds.empty());
+  std::filesystem::remove_all(dir);
+}
+
+TEST_F(Gallery, EditingTheSpeciesRedrawsEveryThumbnailOneAFrame) {
+  ASSERT_NO_FATAL_FAILURE(openAndSettle());
+  const uint64_t before = renders();
+  const std::vector<uint8_t> old = gallery().thumbnails->readRgba(gallery().cells[2].key);
+  species().params.trunkLength *= 0.5f;
+  commitEdit(app());
+  frames(1);
+  EXPECT_EQ(renders(), before + 1);
+  ASSERT_NO_FATAL_FAILURE(settle());
+  EXPECT_EQ(renders(), before + static_cast<uint64_t>(kGalleryCells));
+  EXPECT_NE(gallery().thumbnails->readRgba(gallery().cells[2].key), old);
+}
+
+TEST_F(Gallery, ParameterModeStepsOneParameterAcrossItsSoftRangeAndAClickSetsIt) {
+  gallery().mode = GalleryState::Mode::Parameter;
+  gallery().parameter = "/trunk/length";
+  ASSERT_NO_FATAL_FAILURE(openAndSettle());
+  const uint32_t seed = app().document.forest.trees[0].seed;
+  for (const GalleryCell& c : gallery().cells) EXPECT_EQ(c.seed, seed) << "the same seed everywhere";
+  EXPECT_FLOAT_EQ(gallery().cells.front().value, 0.5f);   // the slider range of the trunk length
+  EXPECT_FLOAT_EQ(gallery().cells.back().value, 30.0f);
+  for (size_t i = 1; i < gallery().cells.size(); ++i) EXPECT_GT(gallery().cells[i].value, gallery().cells[i - 1].value);
+  const size_t steps = app().history.undo.size();
+  ASSERT_TRUE(click("gallery:15"));
+  frames(1);
+  EXPECT_EQ(species().params.trunkLength, 30.0f);
+  EXPECT_EQ(app().history.undo.size(), steps + 1);
+}
+
+TEST(ParamSteps, StepLinearLogAndWholeValuesWithinTheSoftRange) {
+  const core::SpeciesParams s;
+  const std::vector<widgets::SteppableParam> params = widgets::steppableParams(s);
+  ASSERT_FALSE(params.empty());
+  for (const widgets::SteppableParam& p : params) {
+    for (int i = 0; i < 16; ++i) {
+      const float v = widgets::stepValue(p.info, i, 16);
+      EXPECT_GE(v, p.info.min) << p.pointer;
+      EXPECT_LE(v, p.info.max) << p.pointer;
+      core::SpeciesParams t = s;
+      (void)widgets::setParamValue(t, p.pointer, v);
+      EXPECT_EQ(widgets::paramValue(t, p.pointer), v) << p.pointer;
+      if (p.info.scale == core::FieldScale::Integer) {
+        EXPECT_EQ(v, std::round(v)) << p.pointer;
+      }
+    }
+  }
+  const core::FieldInfo log{"trunk", "length", "L", "m", 0.1, 60, 0.5, 30, "", core::FieldScale::Log};
+  EXPECT_NEAR(widgets::stepValue(log, 1, 3), std::sqrt(0.5 * 30.0), 0.02) << "the geometric middle";
+  EXPECT_FALSE(widgets::paramValue(s, "/leaves/color").has_value()) << "colours are not stepped";
+  EXPECT_FALSE(widgets::paramValue(s, "/levels/3/angle").has_value()) << "levels not in use are not stepped";
+}
+
+TEST(GallerySeeds, CuratedFirstThenFreshDistinctSmallSeeds) {
+  core::SpeciesParams s;
+  s.curatedSeeds = {42, 7};
+  const std::vector<uint32_t> seeds = gallerySeeds(s, 0);
+  ASSERT_EQ(seeds.size(), static_cast<size_t>(kGalleryCells));
+  EXPECT_EQ(seeds[0], 42u);
+  EXPECT_EQ(seeds[1], 7u);
+  for (size_t i = 0; i < seeds.size(); ++i) {
+    EXPECT_GE(seeds[i], 1u);
+    EXPECT_LT(seeds[i], 1000000u);
+    for (size_t k = 0; k < i; ++k) EXPECT_NE(seeds[i], seeds[k]);
+  }
+  EXPECT_NE(gallerySeeds(s, 1)[2], seeds[2]) << "another page, other fresh seeds";
+  EXPECT_EQ(gallerySeeds(s, 0), seeds) << "deterministic";
+}
+
+}  // namespace
+}  // namespace seedwood::editor

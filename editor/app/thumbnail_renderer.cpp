@@ -1,0 +1,113 @@
+#include "app/thumbnail_renderer.h"
+
+#include <algorithm>
+#include <vector>
+
+#include "io/species_binary.h"
+#include "math/rng.h"
+#include "mesh/build_mesh.h"
+#include "skeleton/forward_kinematics.h"
+#include "skeleton/generate_skeleton.h"
+#include "skeleton/pose.h"
+#include "math/transform.h"
+#include "view/frame_tree.h"
+
+namespace seedwood::editor {
+
+uint64_t thumbnailKey(const core::SpeciesParams& params, uint32_t seed) {
+  core::SpeciesParams shape = params;
+  shape.curatedSeeds.clear();
+  shape.name.clear();
+  uint64_t h = core::mix64(seed + 0x7A11ull);
+  for (const uint8_t b : core::encodeSpeciesBinary(shape)) h = core::mix64(h ^ b);
+  return h;
+}
+
+bool ThumbnailRenderer::render(const core::SpeciesParams& params, uint32_t seed, std::string* error) {
+  if (!ready_) {
+    if (!renderer_.init(error)) return false;
+    ready_ = true;
+  }
+  const uint64_t key = thumbnailKey(params, seed);
+  auto slot = std::find_if(slots_.begin(), slots_.end(), [&](const Slot& s) { return s.key == key; });
+  if (slot == slots_.end() && slots_.size() < capacity_) {
+    Slot fresh;
+    glGenTextures(1, &fresh.texture);
+    glBindTexture(GL_TEXTURE_2D, fresh.texture);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, size_, size_, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    slots_.push_back(fresh);
+    slot = slots_.end() - 1;
+  } else if (slot == slots_.end()) {
+    slot = std::min_element(slots_.begin(), slots_.end(), [](const Slot& a, const Slot& b) { return a.lastUse < b.lastUse; });
+  }
+  slot->key = key;
+  slot->lastUse = ++clock_;
+
+  const core::Skeleton skeleton = core::generateSkeleton(params, seed);
+  core::Pose pose;
+  core::restPose(skeleton, pose);
+  std::vector<core::BranchFrame> frames;
+  core::forwardKinematics(skeleton, pose, core::instanceFrame(core::Transform{}), 1.0f, frames);
+  core::MeshDetail detail;  // coarse: a thumbnail is a few hundred pixels
+  detail.radialSegments = 5;
+  detail.lengthSegments = 2;
+  core::Mesh mesh;
+  core::buildMesh(skeleton, frames, 1.0f, detail, mesh);
+
+  core::Camera angles;
+  angles.pitch = 8.0f;
+  angles.yaw = 25.0f;
+  core::Camera cam = core::frameTree(skeleton, angles);
+  cam.distance *= 0.85f;  // a thumbnail is small: the crown fills more of it
+  RenderSettings settings;
+  settings.shadowMapSize = 512;
+  settings.fogDistance = 2000.0f;
+
+  target_.begin(size_, size_, 4);
+  renderer_.draw(mesh, cam, size_, size_, settings);
+  target_.end();
+
+  // Copy the resolved picture into the slot's own texture.
+  GLint previousRead = 0;
+  glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &previousRead);
+  if (copyFbo_ == 0) glGenFramebuffers(1, &copyFbo_);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, copyFbo_);
+  glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, target_.texture(), 0);
+  glBindTexture(GL_TEXTURE_2D, slot->texture);
+  glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 0, 0, size_, size_);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(previousRead));
+  ++renders_;
+  return true;
+}
+
+ThumbnailRenderer::~ThumbnailRenderer() {
+  for (const Slot& s : slots_) glDeleteTextures(1, &s.texture);
+  if (copyFbo_ != 0) glDeleteFramebuffers(1, &copyFbo_);
+}
+
+unsigned ThumbnailRenderer::texture(uint64_t key) {
+  for (Slot& s : slots_) {
+    if (s.key != key) continue;
+    s.lastUse = ++clock_;
+    return s.texture;
+  }
+  return 0u;
+}
+
+std::vector<uint8_t> ThumbnailRenderer::readRgba(uint64_t key) {
+  const unsigned tex = texture(key);
+  if (tex == 0) return {};
+  std::vector<uint8_t> px(static_cast<size_t>(size_) * static_cast<size_t>(size_) * 4);
+  glBindTexture(GL_TEXTURE_2D, tex);
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+  glBindTexture(GL_TEXTURE_2D, 0);
+  return px;
+}
+
+}  // namespace seedwood::editor
