@@ -7,6 +7,7 @@
 #include <imgui.h>
 
 #include "app/script/item_registry.h"
+#include "app/script/tracked_items.h"
 #include "app/thumbnail_renderer.h"
 #include "math/rng.h"
 #include "species/validate_species.h"
@@ -130,8 +131,15 @@ widgets::EditResult drawVariationGallery(App& app) {
   if (!g.open) return result;
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   const float font = ImGui::GetFontSize();
-  ImGui::SetNextWindowPos(ImVec2(display.x * 0.24f, display.y * 0.07f), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(std::min(display.x * 0.44f, font * 40.0f), display.y * 0.86f), ImGuiCond_FirstUseEver);
+  {  // First use: as tall as the central area, as wide as four square cells of that height need.
+    const ImGuiStyle& st = ImGui::GetStyle();
+    const float height = display.y * 0.86f;
+    const float label = font + st.FramePadding.y * 2.0f;
+    const float cell = std::max(font * 4.0f, (height - font * 7.0f) / 4.0f - label - st.ItemSpacing.y * 2.0f);
+    const float width = std::min(display.x * 0.6f, 4.0f * cell + 3.0f * st.ItemSpacing.x + 2.0f * st.WindowPadding.x + 4.0f);
+    ImGui::SetNextWindowPos(ImVec2(display.x * 0.24f, display.y * 0.07f), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(width, height), ImGuiCond_FirstUseEver);
+  }
   if (!ImGui::Begin("Variation gallery", &g.open, ImGuiWindowFlags_NoCollapse)) {
     ImGui::End();
     return result;
@@ -164,8 +172,10 @@ widgets::EditResult drawVariationGallery(App& app) {
     widgets::probeLastItem("gallery.more");
     registerItem("More seeds");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Show 16 other seeds (the curated ones stay first).");
-    ImGui::TextDisabled("Click a tree to give its seed to %s; star it to keep it (%zu/%zu curated).",
-                        tree ? "the selected tree" : "a new tree", species.curatedSeeds.size(), core::kMaxCuratedSeeds);
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("Click a tree to give its seed to %s; star it to keep it (%zu/%zu curated).",
+                       tree ? "the selected tree" : "a new tree", species.curatedSeeds.size(), core::kMaxCuratedSeeds);
+    ImGui::PopStyleColor();
   } else {
     const std::vector<widgets::SteppableParam> params = widgets::steppableParams(species);
     std::string current = g.parameter;
@@ -173,14 +183,17 @@ widgets::EditResult drawVariationGallery(App& app) {
       if (p.pointer == g.parameter) current = p.label;
     }
     ImGui::SetNextItemWidth(-1.0f);
-    if (ImGui::BeginCombo("##parameter", current.c_str())) {
+    if (ImGui::BeginCombo("##parameter", current.c_str(), ImGuiComboFlags_HeightLargest)) {
       for (const auto& p : params) {
-        if (ImGui::Selectable(p.label.c_str(), p.pointer == g.parameter)) g.parameter = p.pointer;
+        if (tracked::Selectable(p.label.c_str(), p.pointer == g.parameter)) g.parameter = p.pointer;
       }
       ImGui::EndCombo();
     }
     widgets::probeLastItem("gallery.parameter");
-    ImGui::TextDisabled("Seed %u, the parameter stepped across its slider range; click one to use that value.", treeSeed);
+    registerItem("##parameter");
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("Seed %u, this parameter stepped across its slider range; click one to use that value.", treeSeed);
+    ImGui::PopStyleColor();
   }
 
   updateCells(g, species, treeSeed);
