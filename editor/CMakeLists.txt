@@ -78,6 +78,7 @@ add_library(seedwood_editor_lib STATIC
   app/species_window.cpp
   app/thumbnail_renderer.cpp
   app/variation_gallery.cpp
+  app/preset_browser.cpp
   app/apply_authoring_edits.cpp
   app/scatter_trees.cpp
   app/species_menu.cpp
@@ -98,6 +99,8 @@ add_library(seedwood_editor_lib STATIC
   ${SEEDWOOD_IMGUI_GL3_SOURCE}
 )
 add_library(seedwood::editor ALIAS seedwood_editor_lib)
+# The preset browser also finds the source tree's presets when run from elsewhere (tests, an installed build).
+set_source_files_properties(app/preset_browser.cpp PROPERTIES COMPILE_DEFINITIONS SEEDWOOD_PRESETS_DIR="${PROJECT_SOURCE_DIR}/presets")
 target_include_directories(seedwood_editor_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(seedwood_editor_lib
   PUBLIC seedwood_core seedwood_export seedwood_glad PkgConfig::IMGUI glfw PkgConfig::OSMESA PkgConfig::STB

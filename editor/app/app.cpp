@@ -11,6 +11,7 @@
 
 #include "app/apply_authoring_edits.h"
 #include "app/panels.h"
+#include "app/preset_browser.h"
 #include "app/scene_lines.h"
 #include "app/variation_gallery.h"
 #include "app/script/item_registry.h"
@@ -213,6 +214,7 @@ void useInteractiveDefaults(App& app) {
 }
 
 void shutdownApp(App& app) {
+  shutdownPresetBrowser(app);
   shutdownVariationGallery(app);
   app.viewport.shutdown();
   app.renderer.shutdown();
@@ -408,6 +410,7 @@ void runAppFrame(App& app, double realDt) {
   if (app.view.panels.outliner) edits |= drawOutliner(app, layout);
   if (app.view.panels.species) edits |= drawSpeciesWindow(app, layout);
   edits |= drawVariationGallery(app);  // app/variation_gallery.h
+  drawPresetBrowser(app);              // app/preset_browser.h
   if (app.view.panels.inspector) edits |= drawInspector(app, layout);
   drawViewport(app, layout);
   if (app.view.panels.map) edits |= drawMap(app, layout);

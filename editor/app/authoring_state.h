@@ -34,6 +34,27 @@ struct GalleryState {
   std::shared_ptr<ThumbnailRenderer> thumbnails;  ///< created on first use (GL objects)
 };
 
+struct PresetJob;
+
+/// One shipped preset in the preset browser.
+struct PresetItem {
+  std::string path;
+  bool forest = false;   ///< a forest file, else a species file
+  std::string name;      ///< its display name
+  std::string detail;    ///< "12 trees, 6 species" or "108 B seed"
+  std::string error;     ///< non-empty: it did not load (shown instead of a picture)
+  uint64_t key = 0;      ///< its thumbnail's key
+  bool queued = false;   ///< its thumbnail is being made or was
+};
+
+/// The preset browser (app/preset_browser.h): the shipped species and forests with thumbnails.
+struct PresetBrowserState {
+  bool open = false;
+  bool scanned = false;              ///< the preset folders were read
+  std::vector<PresetItem> items;     ///< species first, then forests, by path
+  std::shared_ptr<PresetJob> job;    ///< the thumbnail being made on a worker thread
+};
+
 /// Everything the authoring panels and tools remember between frames.
 struct AuthoringState {
   widgets::SpeciesPanelState speciesPanel;  ///< locks and the randomize counter of the Species panel
@@ -41,6 +62,7 @@ struct AuthoringState {
   ScatterRequest scatter;                   ///< the Scatter tools' settings (region and species set per use)
   uint32_t scatterCount = 0;                ///< scatters so far: each draws from the next scatter seed
   GalleryState gallery;                     ///< the variation gallery window
+  PresetBrowserState presets;               ///< the preset browser window
 };
 
 }  // namespace seedwood::editor

@@ -135,6 +135,7 @@ void drawMainMenu(App& app) {
     if (tracked::BeginMenu("File")) {
       if (tracked::MenuItem("New", "Ctrl+N")) requestLeave(app, {EditAction::Kind::New, 0, 0, {}});
       if (tracked::MenuItem("Open...", "Ctrl+O")) requestFileDialog(app, false);
+      if (tracked::MenuItem("Browse presets...")) app.view.authoring.presets.open = true;  // app/preset_browser.h
       if (tracked::MenuItem("Save", "Ctrl+S")) {
         if (app.document.path.empty()) requestFileDialog(app, true); else queue(app, EditAction::Kind::Save);
       }

@@ -42,6 +42,8 @@ void drawNewSpeciesMenu(App& app) {
     app.view.authoring.edits.push_back(e);
   }
   widgets::probeLastItem("menu:new-species");
+  if (ImGui::MenuItem("Browse presets...")) app.view.authoring.presets.open = true;  // with thumbnails
+  widgets::probeLastItem("menu:browse-presets");
   ImGui::Separator();
   for (const std::string& path : speciesPresets()) {
     const std::string name = std::filesystem::path(path).stem().string();

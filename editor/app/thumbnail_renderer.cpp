@@ -10,6 +10,9 @@
 #include "skeleton/generate_skeleton.h"
 #include "skeleton/pose.h"
 #include "math/transform.h"
+#include "forest/forest.h"
+#include "lod/lod_budget.h"
+#include "lod/lod_view.h"
 #include "view/frame_tree.h"
 
 namespace seedwood::editor {
@@ -23,12 +26,48 @@ uint64_t thumbnailKey(const core::SpeciesParams& params, uint32_t seed) {
   return h;
 }
 
+ThumbnailScene speciesThumbnail(const core::SpeciesParams& params, uint32_t seed) {
+  ThumbnailScene out;
+  const core::Skeleton skeleton = core::generateSkeleton(params, seed);
+  core::Pose pose;
+  core::restPose(skeleton, pose);
+  std::vector<core::BranchFrame> frames;
+  core::forwardKinematics(skeleton, pose, core::instanceFrame(core::Transform{}), 1.0f, frames);
+  core::MeshDetail detail;  // coarse: a thumbnail is a few hundred pixels
+  detail.radialSegments = 5;
+  detail.lengthSegments = 2;
+  core::buildMesh(skeleton, frames, 1.0f, detail, out.mesh);
+  core::Camera angles;
+  angles.pitch = 8.0f;
+  angles.yaw = 25.0f;
+  out.camera = core::frameTree(skeleton, angles);
+  out.camera.distance *= 0.85f;  // a thumbnail is small: the crown fills more of it
+  return out;
+}
+
+ThumbnailScene forestThumbnail(const core::ForestDesc& forest, size_t triangles, int size) {
+  ThumbnailScene out;
+  out.camera = forest.camera;
+  core::Forest live(forest);
+  const core::LodView view = core::makeLodView(out.camera, static_cast<float>(size), static_cast<float>(size));
+  core::LodBudget lod;
+  lod.targetTriangles = triangles;
+  for (int i = 0; i < 3; ++i) {  // the budget loop settles within a few passes
+    out.mesh.clear();
+    live.appendMesh(view, &lod, out.mesh);
+  }
+  return out;
+}
+
 bool ThumbnailRenderer::render(const core::SpeciesParams& params, uint32_t seed, std::string* error) {
+  return render(thumbnailKey(params, seed), speciesThumbnail(params, seed), error);
+}
+
+bool ThumbnailRenderer::render(uint64_t key, const ThumbnailScene& scene, std::string* error) {
   if (!ready_) {
     if (!renderer_.init(error)) return false;
     ready_ = true;
   }
-  const uint64_t key = thumbnailKey(params, seed);
   auto slot = std::find_if(slots_.begin(), slots_.end(), [&](const Slot& s) { return s.key == key; });
   if (slot == slots_.end() && slots_.size() < capacity_) {
     Slot fresh;
@@ -48,28 +87,11 @@ bool ThumbnailRenderer::render(const core::SpeciesParams& params, uint32_t seed,
   slot->key = key;
   slot->lastUse = ++clock_;
 
-  const core::Skeleton skeleton = core::generateSkeleton(params, seed);
-  core::Pose pose;
-  core::restPose(skeleton, pose);
-  std::vector<core::BranchFrame> frames;
-  core::forwardKinematics(skeleton, pose, core::instanceFrame(core::Transform{}), 1.0f, frames);
-  core::MeshDetail detail;  // coarse: a thumbnail is a few hundred pixels
-  detail.radialSegments = 5;
-  detail.lengthSegments = 2;
-  core::Mesh mesh;
-  core::buildMesh(skeleton, frames, 1.0f, detail, mesh);
-
-  core::Camera angles;
-  angles.pitch = 8.0f;
-  angles.yaw = 25.0f;
-  core::Camera cam = core::frameTree(skeleton, angles);
-  cam.distance *= 0.85f;  // a thumbnail is small: the crown fills more of it
   RenderSettings settings;
   settings.shadowMapSize = 512;
   settings.fogDistance = 2000.0f;
-
   target_.begin(size_, size_, 4);
-  renderer_.draw(mesh, cam, size_, size_, settings);
+  renderer_.draw(scene.mesh, scene.camera, size_, size_, settings);
   target_.end();
 
   // Copy the resolved picture into the slot's own texture.

@@ -10,9 +10,24 @@
 
 #include "app/viewport_target.h"
 #include "render/renderer.h"
+#include "forest/forest_desc.h"
+#include "mesh/mesh.h"
 #include "species/species_params.h"
+#include "view/camera.h"
 
 namespace seedwood::editor {
+
+/// What a thumbnail shows: a mesh and the camera framing it. Made on any thread (pure CPU work).
+struct ThumbnailScene {
+  core::Mesh mesh;
+  core::Camera camera;
+};
+
+/// The rest pose of (params, seed), coarse, framed like a species preview. Pure.
+[[nodiscard]] ThumbnailScene speciesThumbnail(const core::SpeciesParams& params, uint32_t seed);
+/// A forest from its document camera, at rest, its levels of detail held to `triangles`. Pure (it may
+/// take seconds for hundreds of trees: the preset browser makes it on a worker thread).
+[[nodiscard]] ThumbnailScene forestThumbnail(const core::ForestDesc& forest, size_t triangles, int size);
 
 /// The picture key of (species, seed): equal keys draw the same tree. The curated seed list and the
 /// name, which change no tree, are left out. Pure.
@@ -32,6 +47,8 @@ class ThumbnailRenderer {
   /// the least recently used one when full). Returns false with `*error` set when the renderer cannot be
   /// created. Restores the bound framebuffer.
   bool render(const core::SpeciesParams& params, uint32_t seed, std::string* error);
+  /// Draws `scene` into the texture of `key` (same caching and errors as render()).
+  bool render(uint64_t key, const ThumbnailScene& scene, std::string* error);
   /// The texture holding the picture of `key` (0 when it is not cached); marks it used.
   [[nodiscard]] unsigned texture(uint64_t key);
   /// RGBA8 pixels of the picture of `key`, rows bottom-up (tests); empty when not cached.

@@ -602,3 +602,92 @@ TEST(GallerySeeds, CuratedFirstThenFreshDistinctSmallSeeds) {
 
 }  // namespace
 }  // namespace seedwood::editor
+
+// ---------------------------------------------------------------------------------------------
+// The preset browser (app/preset_browser.h).
+
+#include <thread>
+
+#include "app/preset_browser.h"
+
+namespace seedwood::editor {
+namespace {
+
+class Presets : public Authoring {
+ protected:
+  PresetBrowserState& browser() { return app().view.authoring.presets; }
+  size_t index(const std::string& stem) {
+    for (size_t i = 0; i < browser().items.size(); ++i) {
+      if (std::filesystem::path(browser().items[i].path).stem() == stem) return i;
+    }
+    return browser().items.size();
+  }
+  /// Frames until every preset has its thumbnail (made on a worker thread), at most ~60 s.
+  bool settle() {
+    for (int i = 0; i < 600; ++i) {
+      frames(1);
+      ThumbnailRenderer* t = app().view.authoring.gallery.thumbnails.get();
+      const bool done = t && !browser().job && !browser().items.empty() &&
+                        std::all_of(browser().items.begin(), browser().items.end(), [&](const PresetItem& p) {
+                          return !p.error.empty() || t->texture(p.key) != 0;
+                        });
+      if (done) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    return false;
+  }
+};
+
+TEST_F(Presets, ShowEveryShippedSpeciesAndForestWithAThumbnail) {
+  browser().open = true;
+  ASSERT_TRUE(settle());
+  EXPECT_EQ(presetFiles("species").size(), 6u);
+  ASSERT_EQ(browser().items.size(), presetFiles("species").size() + presetFiles("forests").size());
+  for (const PresetItem& p : browser().items) {
+    EXPECT_TRUE(p.error.empty()) << p.path << ": " << p.error;
+    EXPECT_FALSE(p.detail.empty()) << p.path;
+    ASSERT_TRUE(widgets::findProbe("preset:" + std::to_string(&p - browser().items.data()))) << p.path;
+    EXPECT_GT(coverage(app().view.authoring.gallery.thumbnails->readRgba(p.key)), 0.05) << p.path << " shows trees";
+  }
+  const size_t grove = index("grove");
+  ASSERT_LT(grove, browser().items.size());
+  EXPECT_TRUE(browser().items[grove].forest);
+  EXPECT_NE(browser().items[grove].detail.find("12 trees"), std::string::npos) << browser().items[grove].detail;
+}
+
+TEST_F(Presets, NewSpeciesFromAPresetIsAnEmbeddedCopyAsOneUndoStep) {
+  browser().open = true;
+  frames(2);
+  const size_t birch = index("birch");
+  ASSERT_LT(birch, browser().items.size());
+  const size_t steps = app().history.undo.size();
+  ASSERT_TRUE(click("preset.new:" + std::to_string(birch)));
+  frames(1);
+  ASSERT_EQ(app().document.forest.species.size(), 2u);
+  EXPECT_EQ(app().document.forest.species[1].params, core::loadSpeciesFile(browser().items[birch].path).value());
+  EXPECT_TRUE(app().document.forest.species[1].path.empty()) << "embedded until saved";
+  EXPECT_EQ(app().history.undo.size(), steps + 1);
+  undoEdit(app());
+  EXPECT_EQ(app().document.forest.species.size(), 1u);
+}
+
+TEST_F(Presets, OpenAForestAsksFirstWhenThereAreUnsavedChanges) {
+  browser().open = true;
+  frames(2);
+  const size_t grove = index("grove");
+  ASSERT_LT(grove, browser().items.size());
+  ASSERT_TRUE(click("preset.open:" + std::to_string(grove)));
+  frames(2);
+  EXPECT_EQ(app().document.path, browser().items[grove].path);
+  EXPECT_EQ(app().document.forest.trees.size(), 12u);
+  species().params.trunkLength = 7.0f;  // now unsaved
+  commitEdit(app());
+  const size_t oak = index("oak");
+  ASSERT_TRUE(click("preset.open:" + std::to_string(oak)));
+  frames(1);
+  EXPECT_TRUE(app().messages.confirmDiscard.has_value()) << "unsaved changes: asked first";
+  EXPECT_EQ(app().document.path, browser().items[grove].path);
+}
+
+}  // namespace
+}  // namespace seedwood::editor
