@@ -16,6 +16,7 @@ add_executable(seedwood_core_tests
   core/animation_property_test.cpp
   core/forest_test.cpp
   core/forest_perf_test.cpp
+  core/forest_memory_test.cpp
   core/lod_test.cpp
   core/validate_test.cpp
   core/io_test.cpp

@@ -11,6 +11,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <type_traits>
 #include <utility>
 
 #include <glm/geometric.hpp>
@@ -113,35 +114,200 @@ void ForestImpl::reserveScratches() {
   // Which thread animates which tree changes from frame to frame: size every thread's scratch for the
   // largest tree, so that no frame allocates because a thread met a larger tree than before.
   size_t branches = 0;
-  for (const TreeRuntime& t : trees) branches = std::max(branches, t.skeleton.branches.size());
+  for (const TreeRuntime& t : trees) branches = std::max(branches, std::max<size_t>(t.skeleton.branches.size(), t.branchCount));
   for (AnimationScratch& s : scratch) reserveScratch(s, branches, desc.winds.size());
+  reservedBranches = branches;
 }
 
 void ForestImpl::rebuildTree(size_t i, bool regenerate) {
   TreeRuntime& tree = trees[i];
+  tree.root = instanceFrame(tree.instance.transform);
+  tree.scale = tree.instance.transform.scale;
+  tree.animation = TreeAnimation{};
+  tree.store.clear();
+  TreeCull& c = cull[i];
+  c.scale = tree.scale;
+  c.meshed = 0;
+  c.animateCost = 0;
+  if (bounded() && (regenerate || !tree.resident)) {
+    // Bounded by the view: built by the first update that needs it (buildNeeded), in parallel with the others.
+    tree.resident = true;  // so that reduce frees what it holds
+    reduce(i);
+    tree.pose = Pose{};
+    tree.poseAtRest = true;
+    tree.built = false;
+    c.updated = 0;
+    setPhysical(i);
+    return;
+  }
   if (tree.instance.species >= desc.species.size()) {
     tree.skeleton.clear();  // an invalid species index gives an empty tree
   } else if (regenerate) {
     generateSkeleton(tree.species, tree.instance.seed, tree.skeleton);
   }
-  tree.root = instanceFrame(tree.instance.transform);
-  tree.scale = tree.instance.transform.scale;
   buildCaches(tree);
   restMassCoeff = settings.params.massCoeff;
   restLeafDrag = settings.params.leafDrag;
   restPose(tree.skeleton, tree.pose);
+  tree.poseAtRest = true;
+  tree.resident = tree.built = true;
+  tree.branchCount = static_cast<uint32_t>(tree.skeleton.branches.size());
   updateFrames(i);
   tree.framesAtRest = true;
-  tree.animation = TreeAnimation{};
-  tree.store.clear();
-  TreeCull& c = cull[i];
-  c.scale = tree.scale;
   c.hasTrunk = !tree.skeleton.branches.empty();
   c.trunk = c.hasTrunk ? tree.skeleton.branches[0] : Branch{};
   c.updated = 1;
-  c.meshed = 0;
-  c.animateCost = 0;
   setPhysical(i);
+}
+
+// --- Memory bounded by what is seen (ForestMemorySettings): trees built when needed, idle ones reduced. ---
+
+void ForestImpl::makeResident(size_t i) {
+  // Everything derived is a pure function of the seed, the species and the kept pose: the rebuilt tree's
+  // skeleton, caches, frames and bounds are bit-identical to those it had when it was reduced.
+  TreeRuntime& tree = trees[i];
+  if (tree.resident) return;
+  if (tree.instance.species < desc.species.size()) {
+    generateSkeleton(tree.species, tree.instance.seed, tree.skeleton);
+  } else {
+    tree.skeleton.clear();
+  }
+  buildCaches(tree);
+  if (tree.poseAtRest) restPose(tree.skeleton, tree.pose);
+  updateFrames(i);
+  tree.resident = true;
+  if (!tree.built) {
+    TreeCull& c = cull[i];
+    c.hasTrunk = !tree.skeleton.branches.empty();
+    c.trunk = c.hasTrunk ? tree.skeleton.branches[0] : Branch{};
+    tree.framesAtRest = true;
+    tree.built = true;
+  }
+}
+
+void ForestImpl::reduce(size_t i) {
+  // Back to the compact state: the animation state, the cull record and (unless it is the rest pose) the pose.
+  // Assigning fresh values releases the buffers (clear() would keep their capacity).
+  TreeRuntime& tree = trees[i];
+  if (!tree.resident) return;
+  tree.skeleton = Skeleton{};
+  tree.rest = ProceduralRest{};
+  tree.insertions = InsertionCache{};
+  tree.leaves = LeafCache{};
+  tree.leafCached = false;
+  tree.reach = std::vector<float>();
+  tree.frames = std::vector<BranchFrame>();
+  tree.lod = std::vector<BranchLod>();
+  tree.drawn = std::vector<BranchIndex>();
+  tree.mustKeep = std::vector<uint8_t>();
+  if (tree.poseAtRest) tree.pose = Pose{};
+  tree.resident = false;
+}
+
+size_t ForestImpl::derivedBytes(const TreeRuntime& t) const {
+  // What reduce() releases (the leaf cache is bounded on its own).
+  const size_t pose = t.poseAtRest ? (t.pose.theta.capacity() + t.pose.phi.capacity()) * sizeof(float) : 0;
+  return t.skeleton.branches.capacity() * sizeof(Branch) + t.skeleton.leaves.capacity() * sizeof(Leaf) +
+         (t.rest.gainFirst.capacity() + t.rest.gainSecond.capacity()) * sizeof(glm::vec3) +
+         t.rest.ground.capacity() * sizeof(glm::vec2) + t.rest.area.capacity() * sizeof(float) +
+         t.insertions.point.capacity() * sizeof(glm::vec3) + t.insertions.rotation.capacity() * sizeof(glm::mat3) +
+         t.insertions.restAngles.capacity() * sizeof(glm::vec2) + t.insertions.restLocal.capacity() * sizeof(glm::mat3) +
+         t.reach.capacity() * sizeof(float) + t.frames.capacity() * sizeof(BranchFrame) +
+         t.lod.capacity() * sizeof(BranchLod) + t.drawn.capacity() * sizeof(BranchIndex) + t.mustKeep.capacity() + pose;
+}
+
+void ForestImpl::buildNeeded(const LodView& view) {
+  // Trees never built have no cull record yet: build them all, in parallel, and reduce at once (in the same
+  // job) those this view does not need, so the forest never holds them all.
+  building.clear();
+  for (size_t i = 0; i < trees.size(); ++i) {
+    if (!trees[i].built) building.push_back(static_cast<uint32_t>(i));
+  }
+  if (building.empty()) return;
+  restMassCoeff = settings.params.massCoeff;
+  restLeafDrag = settings.params.leafDrag;
+  forEach(building, [&](size_t i, unsigned) {
+    makeResident(i);
+    trees[i].branchCount = static_cast<uint32_t>(trees[i].skeleton.branches.size());
+    const TreeCull& c = cull[i];
+    const bool needed = !view.cull || c.physical != 0 ||
+                        (sphereVisible(view, c.bounds.center, c.bounds.radius) &&
+                         !(lodFactor > 0.0f && trunkTooSmall(i, view, 2.0f * lodFactor)));
+    if (!needed) reduce(i);
+  });
+}
+
+void ForestImpl::boundIdle() {
+  // The trees this update did not animate keep their derived data while it fits in the bound, the least
+  // recently animated reduced first. A physical tree is always animated, so never reduced.
+  lru.clear();
+  size_t bytes = 0;
+  for (size_t i = 0; i < trees.size(); ++i) {
+    const TreeRuntime& t = trees[i];
+    if (!t.resident || cull[i].updated != 0 || cull[i].physical != 0) continue;
+    lru.push_back(static_cast<uint32_t>(i));
+    bytes += derivedBytes(t);
+  }
+  if (bytes <= settings.memory.idleBytes) return;
+  std::sort(lru.begin(), lru.end(), [&](uint32_t a, uint32_t b) {
+    return trees[a].lastUsed != trees[b].lastUsed ? trees[a].lastUsed < trees[b].lastUsed : a < b;
+  });
+  for (const uint32_t i : lru) {
+    if (bytes <= settings.memory.idleBytes) break;
+    bytes -= derivedBytes(trees[i]);
+    reduce(i);
+  }
+}
+
+void ForestImpl::boundLeafCaches() {
+  // Leaf caches for the meshed trees that draw the most leaves (a tree drawing an eighth of its leaves or
+  // more), within the bound; the least recently wanted caches go first. The mesher writes the same bytes with
+  // or without a cache, so this changes the cost only.
+  auto cacheBytes = [&](const TreeRuntime& t) {
+    return t.skeleton.leaves.size() * sizeof(LeafLocal) + 2 * t.skeleton.branches.size() * sizeof(uint32_t);
+  };
+  lru.clear();
+  for (const uint32_t i : meshed) {
+    TreeRuntime& t = trees[i];
+    t.leavesDrawn = static_cast<uint32_t>(t.meshSize.leafVertices / 4);
+    if (t.leavesDrawn > 0 && size_t{t.leavesDrawn} * 8 >= t.skeleton.leaves.size()) lru.push_back(i);
+  }
+  std::sort(lru.begin(), lru.end(), [&](uint32_t a, uint32_t b) {
+    return trees[a].leavesDrawn != trees[b].leavesDrawn ? trees[a].leavesDrawn > trees[b].leavesDrawn : a < b;
+  });
+  size_t wanted = 0;
+  building.clear();
+  for (const uint32_t i : lru) {
+    TreeRuntime& t = trees[i];
+    const size_t b = cacheBytes(t);
+    if (wanted + b > settings.memory.leafCacheBytes) continue;
+    wanted += b;
+    t.leavesUsed = frame;
+    if (!t.leafCached) building.push_back(i);
+  }
+  forEach(building, [&](size_t i, unsigned) {
+    cacheLeaves(trees[i].skeleton, trees[i].leaves);
+    trees[i].leafCached = true;
+  });
+  // Over the bound: release the caches not wanted now, least recently wanted first.
+  lru.clear();
+  size_t held = 0;
+  for (size_t i = 0; i < trees.size(); ++i) {
+    const TreeRuntime& t = trees[i];
+    if (!t.leafCached) continue;
+    held += cacheBytes(t);
+    if (t.leavesUsed != frame) lru.push_back(static_cast<uint32_t>(i));
+  }
+  if (held <= settings.memory.leafCacheBytes) return;
+  std::sort(lru.begin(), lru.end(), [&](uint32_t a, uint32_t b) {
+    return trees[a].leavesUsed != trees[b].leavesUsed ? trees[a].leavesUsed < trees[b].leavesUsed : a < b;
+  });
+  for (const uint32_t i : lru) {
+    if (held <= settings.memory.leafCacheBytes) break;
+    held -= cacheBytes(trees[i]);
+    trees[i].leaves = LeafCache{};
+    trees[i].leafCached = false;
+  }
 }
 
 void ForestImpl::listUpdated() {
@@ -161,11 +327,14 @@ void ForestImpl::buildCaches(TreeRuntime& tree) {
   cacheInsertions(tree.skeleton, tree.insertions);
   branchReach(tree.skeleton, tree.scale, maxLeafReach(tree.skeleton), tree.reach);
   // Regenerating every frame, caching would pay for every leaf each frame, where the mesher computes only
-  // the leaves LOD keeps: leave the cache empty then (writeMesh ignores it).
-  if (settings.regenerateEveryFrame) {
-    tree.leaves = LeafCache{};
+  // the leaves LOD keeps: leave the cache empty then (writeMesh ignores it). Bounded by the view, the caches
+  // are made at meshing for the trees that draw many leaves (boundLeafCaches).
+  if (settings.regenerateEveryFrame || bounded()) {
+    if (tree.leafCached || !tree.leaves.leaves.empty()) tree.leaves = LeafCache{};
+    tree.leafCached = false;
   } else {
     cacheLeaves(tree.skeleton, tree.leaves);
+    tree.leafCached = true;
   }
 }
 
@@ -206,10 +375,14 @@ bool ForestImpl::trunkTooSmall(size_t i, const LodView& view, float factor) cons
 void ForestImpl::update(double time, double dt, const LodView& view) {
   if (settings.params.massCoeff != restMassCoeff || settings.params.leafDrag != restLeafDrag) {
     // The procedural gains depend on m and the frontal area: rebuild them for the new constants.
-    for (TreeRuntime& tree : trees) buildProceduralRest(tree.skeleton, tree.root, tree.scale, settings.params, tree.rest);
+    for (TreeRuntime& tree : trees) {
+      if (tree.resident) buildProceduralRest(tree.skeleton, tree.root, tree.scale, settings.params, tree.rest);
+    }
     restMassCoeff = settings.params.massCoeff;
     restLeafDrag = settings.params.leafDrag;
   }
+  ++frame;
+  if (bounded()) buildNeeded(view);
   const WindField field{desc.winds, &desc.globalWind, desc.animationMode};
   centers.resize(desc.winds.size());
   windCenters(field, time, centers);
@@ -224,6 +397,18 @@ void ForestImpl::update(double time, double dt, const LodView& view) {
     c.updated = on ? 1 : 0;
     if (on) active.push_back(static_cast<uint32_t>(i));
   }
+  if (bounded()) {
+    // The trees seen again after being reduced are rebuilt (in parallel) before they animate.
+    building.clear();
+    size_t branches = 0;
+    for (const uint32_t i : active) {
+      trees[i].lastUsed = frame;
+      if (!trees[i].resident) building.push_back(i);
+      branches = std::max<size_t>(branches, trees[i].branchCount);
+    }
+    forEach(building, [&](size_t i, unsigned) { makeResident(i); });
+    if (branches > reservedBranches) reserveScratches();
+  }
   const glm::vec3 eye = view.eye;
   forEach(heaviestFirst(active, [&](uint32_t i) { return cull[i].animateCost; }),
           [&](size_t i, unsigned thread) { animateOne(i, thread, time, static_cast<float>(dt), eye, field); });
@@ -237,6 +422,7 @@ void ForestImpl::update(double time, double dt, const LodView& view) {
   gatherStore();
   if (grabbed && trees[grabbed->value].animation.grab != GrabPhase::Held) grabbed.reset();
   lastTime = time;
+  if (bounded()) boundIdle();
 }
 
 void ForestImpl::animateOne(size_t i, unsigned thread, double time, float dt, glm::vec3 eye, const WindField& field) {
@@ -266,6 +452,7 @@ void ForestImpl::animateOne(size_t i, unsigned thread, double time, float dt, gl
   tree.result = animateTree(in, tree.animation, tree.store, scratch[thread], tree.pose);
   setPhysical(i);
   cull[i].animateCost = tree.result.evaluatedJoints + static_cast<uint32_t>(tree.skeleton.branches.size());
+  tree.poseAtRest = tree.result.atRest;
   if (tree.result.atRest && tree.framesAtRest && !regenerate) return;  // still tree: frames already at rest
   updateFrames(i);
   tree.framesAtRest = tree.result.atRest;
@@ -283,11 +470,13 @@ void ForestImpl::gatherStore() {
 
 BranchMode ForestImpl::branchMode(TreeId t, BranchIndex b) const {
   const TreeRuntime& tree = trees[t.value];
+  if (b >= tree.skeleton.branches.size()) return BranchMode::Fixed;  // a reduced tree (memory.boundByView)
   return depthMode(tree.animation, tree.skeleton.branches[b].depth);
 }
 
 float ForestImpl::branchBlend(TreeId t, BranchIndex b) const {
   const TreeRuntime& tree = trees[t.value];
+  if (b >= tree.skeleton.branches.size()) return 0.0f;
   return depthBlend(tree.animation, tree.skeleton.branches[b].depth);
 }
 
@@ -359,6 +548,8 @@ ForestState ForestImpl::saveState() const {
 
 void ForestImpl::restoreState(const ForestState& state) {
   for (size_t i = 0; i < trees.size() && i < state.trees.size(); ++i) {
+    makeResident(i);
+    trees[i].poseAtRest = false;
     trees[i].animation = state.trees[i];
     if (i < state.poses.size() && state.poses[i].theta.size() == trees[i].skeleton.branches.size()) {
       trees[i].pose = state.poses[i];
@@ -388,6 +579,7 @@ void ForestImpl::restoreState(const ForestState& state) {
 bool ForestImpl::selectTree(size_t i, const LodView& view, float factor) {
   TreeRuntime& tree = trees[i];
   tree.meshSize = MeshCounts{};
+  if (!tree.resident) return false;  // reduced (memory.boundByView): not animated by the last update
   const TreeCull& c = cull[i];
   if (view.cull && !sphereVisible(view, c.bounds.center, c.bounds.radius)) return false;  // animated for its physics only
   // Physical and blending depths are pinned (docs/model.md §2.6); selectLod pins their ancestors too.
@@ -421,7 +613,7 @@ template <class Meshed>
 void ForestImpl::listMeshed(const LodView& view, Meshed keep) {
   // `meshed` and the trees' flags: the animated trees (every tree, unculled) that keep(i) keeps, in tree order.
   for (const uint32_t i : view.cull ? std::span<const uint32_t>(active) : std::span<const uint32_t>(all)) {
-    if (!keep(i)) continue;
+    if (!trees[i].resident || !keep(i)) continue;
     cull[i].meshed = 1;
     meshed.push_back(i);
   }
@@ -480,6 +672,7 @@ void ForestImpl::meshTrees(const LodView& view, const MeshDetail* detail, Mesh& 
     at.barkVertices += n.barkVertices, at.barkIndices += n.barkIndices;
     at.leafVertices += n.leafVertices, at.leafIndices += n.leafIndices;
   }
+  if (bounded()) boundLeafCaches();
   out.bark.resizeForWrite(at.barkVertices, at.barkIndices);
   out.leaves.resizeForWrite(at.leafVertices, at.leafIndices);
   auto indices = [&](uint32_t i) { return trees[i].meshSize.barkIndices + trees[i].meshSize.leafIndices; };
@@ -491,6 +684,37 @@ void ForestImpl::meshTrees(const LodView& view, const MeshDetail* detail, Mesh& 
       writeMesh(t.skeleton, t.frames, t.scale, t.lod, t.drawn, t.leaves, t.meshAt, out);
     }
   });
+}
+
+ForestMemory ForestImpl::memoryUse() const {
+  // Capacities of every buffer the forest owns, by kind (tests/core/forest_memory_test.cpp checks them against
+  // the bytes the heap handed out).
+  auto bytes = [](const auto& v) { return v.capacity() * sizeof(typename std::decay_t<decltype(v)>::value_type); };
+  ForestMemory m;
+  m.trees = trees.size();
+  m.other = sizeof(ForestImpl) + bytes(trees) + bytes(active) + bytes(meshed) + bytes(order) + bytes(all) +
+            bytes(draws) + bytes(store.entries()) + bytes(scratch) + bytes(centers) + bytes(building) + bytes(lru);
+  m.animation = bytes(cull);
+  for (const AnimationScratch& a : scratch) {
+    m.other += bytes(a.active) + bytes(a.stepCenters) + bytes(a.motion) + bytes(a.stepMotion) + bytes(a.state) +
+               bytes(a.physical) + bytes(a.childStiffness) + bytes(a.physics.frames) + bytes(a.physics.axes) + bytes(a.physics.constants) +
+               bytes(a.physics.jointTorque) + bytes(a.physics.targetJointTorque) + bytes(a.physics.targetAccel) +
+               bytes(a.physics.angularAccel);
+  }
+  m.other += bytes(desc.trees) + bytes(desc.winds) + bytes(desc.species);
+  for (const WindPrimitive& w : desc.winds) m.other += bytes(w.trajectory.keys);
+  for (const TreeRuntime& t : trees) {
+    m.residentTrees += t.resident ? 1 : 0;
+    m.leafCachedTrees += t.leafCached ? 1 : 0;
+    m.skeletons += bytes(t.skeleton.branches) + bytes(t.skeleton.leaves) + bytes(t.rest.gainFirst) +
+                   bytes(t.rest.gainSecond) + bytes(t.rest.ground) + bytes(t.rest.area) + bytes(t.insertions.point) +
+                   bytes(t.insertions.rotation) + bytes(t.insertions.restAngles) + bytes(t.insertions.restLocal) +
+                   bytes(t.reach);
+    m.leafCaches += bytes(t.leaves.leaves) + bytes(t.leaves.head) + bytes(t.leaves.tail);
+    m.animation += bytes(t.pose.theta) + bytes(t.pose.phi) + bytes(t.frames) + bytes(t.store.entries());
+    m.meshBuffers += bytes(t.lod) + bytes(t.drawn) + bytes(t.mustKeep);
+  }
+  return m;
 }
 
 // --- Forest: the public face, forwarding to its ForestImpl. ---
@@ -578,6 +802,13 @@ uint64_t Forest::physicsSteps() const { return impl_->physicsSteps; }
 ForestState Forest::saveState() const { return impl_->saveState(); }
 void Forest::restoreState(const ForestState& state) { impl_->restoreState(state); }
 
+ForestMemory Forest::memoryUse() const { return impl_->memoryUse(); }
+bool Forest::treeResident(TreeId t) const { return impl_->trees[t.value].resident; }
+void Forest::makeResident(TreeId t) {
+  if (t.value >= impl_->trees.size() || impl_->trees[t.value].resident) return;
+  impl_->makeResident(t.value);
+  impl_->reserveScratches();
+}
 size_t Forest::animatedTrees() const { return impl_->animatedTrees; }
 size_t Forest::meshedTrees() const { return impl_->meshed.size(); }
 std::span<const TreeDraw> Forest::drawnTrees() const { return impl_->draws; }

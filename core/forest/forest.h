@@ -42,6 +42,39 @@ struct ForestState;  // forest/forest_state.h (editor and tests; not part of the
 struct ForestImpl;
 enum class BranchMode : uint8_t;  // animation/animate_tree.h
 
+/// How much of the derived data of its trees a Forest keeps (docs/performance.md, "Memory"). Off by default:
+/// every tree then keeps its skeleton, caches and pose from the desc change on, built up front.
+struct ForestMemorySettings {
+  /// On: memory bounded by what is seen. A tree is built (skeleton, rest constants, insertions, frames) by the
+  /// first update that needs it, all such trees in parallel on the job system; a tree the last update did not
+  /// animate (culled or too small) keeps its derived data only while those of all such trees fit in
+  /// `idleBytes`, least recently animated out first, and is then reduced to its compact state (animation
+  /// state, cull record, its pose unless at rest). A grabbed tree or one holding physical records is animated
+  /// every frame and never reduced. A reduced tree is rebuilt bit-identical when it is needed again, so the
+  /// output is the same as without the bound. Leaf caches (mesh/build_mesh.h) are kept for the meshed trees
+  /// drawing the most leaves, least recently used out first, within `leafCacheBytes` (the mesher computes
+  /// the other trees' kept leaves, bit for bit the same). The accessors of a reduced tree (skeleton, frames,
+  /// leafCache, and pose at rest) return empty values: see treeResident().
+  bool boundByView = false;
+  size_t idleBytes = size_t{16} << 20;       ///< derived data of trees not animated by the last update
+  size_t leafCacheBytes = size_t{16} << 20;  ///< leaf caches of meshed trees
+  bool operator==(const ForestMemorySettings&) const = default;
+};
+
+/// Bytes a Forest holds (the capacities of its buffers), by kind. Forest::memoryUse().
+struct ForestMemory {
+  size_t trees = 0;           ///< trees in the forest
+  size_t residentTrees = 0;   ///< trees holding their skeleton and caches
+  size_t leafCachedTrees = 0; ///< trees holding a leaf cache
+  size_t skeletons = 0;       ///< skeletons and their pose-independent caches (rest constants, insertions, reach)
+  size_t leafCaches = 0;      ///< leaf caches
+  size_t animation = 0;       ///< per-tree state: poses, frames, animation and cull records, physical records
+  size_t meshBuffers = 0;     ///< per-tree LOD selections and drawn lists (the output Mesh is the caller's)
+  size_t other = 0;           ///< the desc, per-thread scratch, forest-wide lists and records
+  [[nodiscard]] size_t total() const { return skeletons + leafCaches + animation + meshBuffers + other; }
+  bool operator==(const ForestMemory&) const = default;
+};
+
 /// Runtime settings of a Forest (not saved in the desc).
 struct ForestSettings {
   AnimationParams params;      ///< model constants and the integrator
@@ -52,6 +85,7 @@ struct ForestSettings {
   /// of keeping it from the last desc change. Same output bits, more work (docs/performance.md).
   bool regenerateEveryFrame = false;
   LodSettings lod;             ///< thresholds of the geometric LOD of appendMesh with a factor or a budget
+  ForestMemorySettings memory; ///< what the forest keeps of trees it does not draw (set before the first update)
   bool operator==(const ForestSettings&) const = default;
 };
 
@@ -178,6 +212,14 @@ class Forest {
   [[nodiscard]] ForestState saveState() const;
   /// Restores a saved state of the same desc.
   void restoreState(const ForestState& state);
+
+  /// Bytes held now, from the capacities of the forest's buffers (the caller's Mesh not included).
+  [[nodiscard]] ForestMemory memoryUse() const;
+  /// Whether tree t holds its skeleton and caches now (always, unless ForestSettings::memory.boundByView).
+  [[nodiscard]] bool treeResident(TreeId t) const;
+  /// Builds tree t now if it is not resident (e.g. to pick or grab a tree the forest reduced); it stays until
+  /// an update finds it idle beyond the memory bound.
+  void makeResident(TreeId t);
 
   /// Trees animated by the last update.
   [[nodiscard]] size_t animatedTrees() const;

@@ -38,7 +38,15 @@ struct ForestImpl {
     std::vector<uint8_t> mustKeep;          // physical or blending branches (docs/model.md §2.6)
     MeshCounts meshSize;                    // what this tree appends to the mesh this frame
     MeshCounts meshAt;                      // where in the mesh it writes
+    uint32_t lastUsed = 0;                  // update (ForestImpl::frame) that last animated it
+    uint32_t leavesUsed = 0;                // meshing (ForestImpl::frame) that last wanted its leaf cache
+    uint32_t branchCount = 0;               // of its skeleton when built (kept while reduced: scratch sizes)
+    uint32_t leavesDrawn = 0;               // leaves the last LOD meshing draws (leaf-cache priority)
     bool framesAtRest = false;
+    bool resident = true;                   // holds skeleton, rest, insertions, reach, frames (memory.boundByView)
+    bool built = true;                      // built once: its cull record is known
+    bool poseAtRest = true;                 // pose is restPose(skeleton): dropped with the tree, rewritten on rebuild
+    bool leafCached = false;                // `leaves` holds cacheLeaves(skeleton)
   };
   /// What culling reads of a tree, kept apart from TreeRuntime so that testing thousands of trees a frame
   /// reads a small array rather than one cold TreeRuntime each.
@@ -60,6 +68,14 @@ struct ForestImpl {
   void renumberTree(size_t i);
   void reserveScratches();
   void buildCaches(TreeRuntime& tree);
+  bool bounded() const { return settings.memory.boundByView; }
+  void makeResident(size_t i);
+  void reduce(size_t i);
+  void buildNeeded(const LodView& view);
+  void boundIdle();
+  void boundLeafCaches();
+  [[nodiscard]] size_t derivedBytes(const TreeRuntime& tree) const;
+  [[nodiscard]] ForestMemory memoryUse() const;
   void updateFrames(size_t i);
   void setPhysical(size_t i);
   void listUpdated();
@@ -106,6 +122,10 @@ struct ForestImpl {
   uint64_t evaluatedJoints = 0;
   uint64_t physicsSteps = 0;
   size_t animatedTrees = 0;
+  uint32_t frame = 0;              // updates run (the LRU clocks)
+  size_t reservedBranches = 0;     // the branches every thread's animation scratch has room for
+  std::vector<uint32_t> building;  // trees the current update builds (memory.boundByView)
+  std::vector<uint32_t> lru;       // scratch of the memory bound: idle trees or cached leaves, oldest first
   float lodFactor = 0;  // G of the last LOD meshing (0: none, or the last meshing was at a fixed detail)
 };
 

@@ -11,6 +11,8 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <malloc.h>
 #include <numeric>
 #include <string>
 #include <thread>
@@ -54,6 +56,29 @@ double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const size_t m = v.size() / 2;
   return v.size() % 2 == 1 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
+size_t meshCapacityBytes(const core::Mesh& m) {
+  return (m.bark.vertices.capacity() + m.leaves.vertices.capacity()) * sizeof(core::MeshVertex) +
+         (m.bark.indices.capacity() + m.leaves.indices.capacity()) * sizeof(uint32_t);
+}
+
+/// A line of /proc/self/status in bytes (VmRSS: resident now, VmHWM: peak resident), 0 if unreadable.
+size_t procStatusBytes(const char* key) {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  const size_t n = std::strlen(key);
+  while (std::getline(in, line)) {
+    if (line.compare(0, n, key) == 0 && line.size() > n && line[n] == ':') return std::stoull(line.substr(n + 1)) * 1024;
+  }
+  return 0;
+}
+
+/// Resets the peak resident size (VmHWM) to the current one (Linux: "5" to /proc/self/clear_refs).
+void resetPeakResident() {
+  malloc_trim(0);  // give freed blocks back first, so the next walk starts from what is really held
+  std::ofstream out("/proc/self/clear_refs");
+  out << "5";
 }
 
 size_t meshBytes(const core::Mesh& m) {
@@ -157,6 +182,7 @@ struct WalkOptions {
   size_t budget = 200000;        // triangles
   bool hash = false;             // hash poses and meshes of every frame (identity check)
   bool gpu = false;              // the GPU path (docs/gpu-path.md): rest meshes + palettes instead of meshing
+  core::ForestMemorySettings memory;  // ForestSettings::memory
 };
 
 struct WalkResult {
@@ -164,8 +190,13 @@ struct WalkResult {
   std::vector<double> physical, procedural, fixed, culledTrees, physicsSteps, physicalBranchSteps;
   std::vector<size_t> trianglesPerFrame;
   std::vector<double> uploadBytes, meshUploadBytes, paletteBytes, rebuiltTrees;  // per frame, what the renderer sends
+  std::vector<double> memoryBytes;  // per frame: Forest::memoryUse().total() + output mesh (+ rest meshes), capacities
+  core::ForestMemory steadyMemory;  // memoryUse() after the last frame
+  size_t steadyMeshBytes = 0;       // the output mesh (and, on the GPU path, the rest meshes) after the last frame
+  size_t rssStart = 0, rssPeak = 0, rssEnd = 0;  // process resident bytes before the forest, peak, after the walk
   uint64_t hash = 0;
   size_t maxTrees = 0;
+  size_t trees = 0;
 };
 
 /// Plays the walk on a fresh forest: frame k at t = k/30 s; a branch of the tree nearest the walker is
@@ -174,6 +205,11 @@ WalkResult runWalk(const core::ForestDesc& desc, const Walk& walk, const WalkOpt
   core::ForestSettings settings;
   settings.animationLod = opt.lod;
   settings.regenerateEveryFrame = opt.regenerate;
+  settings.memory = opt.memory;
+  WalkResult r;
+  resetPeakResident();
+  r.rssStart = procStatusBytes("VmRSS");
+  r.trees = desc.trees.size();
   core::Forest forest(desc, settings);
   forest.setJobSystem(pool);
   core::LodBudget budget;
@@ -181,16 +217,19 @@ WalkResult runWalk(const core::ForestDesc& desc, const Walk& walk, const WalkOpt
   core::Mesh mesh;
   core::GpuForest gpu;
   gpu.setJobSystem(pool);
-  WalkResult r;
   WordHash hash;
-  // Branch count per depth of each tree, for the mode census (taken outside the timers).
+  // Branch count per depth of each tree, for the mode census (taken outside the timers, when a tree is first
+  // seen animated: a forest bounded by the view builds its trees when they are needed).
   std::vector<std::array<uint32_t, core::kDepthCount>> perDepth(forest.treeCount());
-  for (uint32_t t = 0; t < forest.treeCount(); ++t) {
+  std::vector<uint8_t> counted(forest.treeCount(), 0);
+  auto census = [&](uint32_t t) {
+    if (counted[t] != 0 || !forest.treeResident(core::TreeId{t})) return;
+    counted[t] = 1;
     perDepth[t].fill(0);
     for (const core::Branch& b : forest.skeleton(core::TreeId{t}).branches) {
       if (b.depth < core::kDepthCount) ++perDepth[t][b.depth];
     }
-  }
+  };
   const int grabStart = walk.frames / 4, grabEnd = walk.frames / 2;
   glm::vec3 grabBase(0.0f);
   for (int k = 0; k < walk.frames; ++k) {
@@ -203,6 +242,7 @@ WalkResult runWalk(const core::ForestDesc& desc, const Walk& walk, const WalkOpt
         const float d = glm::length(glm::vec2(forest.desc().trees[t].transform.position - cam.target));
         if (d < bestD) bestD = d, best = t;
       }
+      forest.makeResident(core::TreeId{best});  // the nearest tree may stand behind the camera, reduced
       const core::Skeleton& s = forest.skeleton(core::TreeId{best});
       core::BranchIndex b = 0;
       for (core::BranchIndex i = 0; i < s.branches.size(); ++i) {
@@ -266,6 +306,13 @@ WalkResult runWalk(const core::ForestDesc& desc, const Walk& walk, const WalkOpt
       r.uploadBytes.push_back(static_cast<double>(meshBytes(mesh)));
       r.rebuiltTrees.push_back(0.0);
     }
+    {
+      const core::ForestMemory m = forest.memoryUse();
+      size_t extra = meshCapacityBytes(mesh);
+      if (opt.gpu) extra += gpu.restMeshBytes() + gpu.palette().size_bytes();
+      r.memoryBytes.push_back(static_cast<double>(m.total() + extra));
+      if (k == walk.frames - 1) r.steadyMemory = m, r.steadyMeshBytes = extra;
+    }
     double phys = 0, proc = 0, fixed = 0, culled = 0, physicalBranches = 0;
     for (uint32_t t = 0; t < forest.treeCount(); ++t) {
       const core::TreeId id{t};
@@ -273,6 +320,7 @@ WalkResult runWalk(const core::ForestDesc& desc, const Walk& walk, const WalkOpt
         ++culled;
         continue;
       }
+      census(t);
       for (int d = 0; d < core::kDepthCount; ++d) {
         const auto n = static_cast<double>(perDepth[t][d]);
         switch (core::depthMode(forest.animation(id), d)) {
@@ -308,6 +356,8 @@ WalkResult runWalk(const core::ForestDesc& desc, const Walk& walk, const WalkOpt
     }
   }
   r.hash = hash.h;
+  r.rssPeak = procStatusBytes("VmHWM");
+  r.rssEnd = procStatusBytes("VmRSS");
   return r;
 }
 
@@ -435,6 +485,33 @@ Json walkSummary(const WalkResult& r) {
   j["paletteBytesPerFrame"] = median(r.paletteBytes);
   j["meanUploadBytesPerFrame"] = r.uploadBytes.empty() ? 0.0 : std::accumulate(r.uploadBytes.begin(), r.uploadBytes.end(), 0.0) / static_cast<double>(r.uploadBytes.size());
   j["rebuiltTreesPerFrame"] = median(r.rebuiltTrees);
+  if (!r.memoryBytes.empty()) {
+    // Runtime memory of the forest from its buffers' capacities (Forest::memoryUse) plus the output mesh (and
+    // the GPU path's rest meshes): peak over the walk and steady (after its last frame); the process's
+    // resident size over the walk as the OS saw it (peak and at the end, less the size before the forest).
+    const core::ForestMemory& m = r.steadyMemory;
+    const double steady = static_cast<double>(m.total() + r.steadyMeshBytes);
+    Json mem;
+    mem["peakBytes"] = *std::max_element(r.memoryBytes.begin(), r.memoryBytes.end());
+    mem["steadyBytes"] = steady;
+    mem["bytesPerTree"] = r.trees > 0 ? steady / static_cast<double>(r.trees) : 0.0;
+    mem["steady"] = {{"skeletons", m.skeletons}, {"leafCaches", m.leafCaches}, {"animation", m.animation},
+                     {"meshBuffers", m.meshBuffers + r.steadyMeshBytes}, {"other", m.other},
+                     {"residentTrees", m.residentTrees}, {"leafCachedTrees", m.leafCachedTrees}};
+    mem["rssPeakBytes"] = static_cast<double>(r.rssPeak) - static_cast<double>(r.rssStart);
+    mem["rssSteadyBytes"] = static_cast<double>(r.rssEnd) - static_cast<double>(r.rssStart);
+    j["memory"] = mem;
+  }
+  if (r.frameMs.size() > 2) {
+    // Stalls: frames after the first against the median (the camera walks into new areas all along).
+    std::vector<double> later(r.frameMs.begin() + 1, r.frameMs.end());
+    const double med = median(later);
+    std::sort(later.begin(), later.end());
+    const double p99 = later[static_cast<size_t>(0.99 * static_cast<double>(later.size() - 1))];
+    j["stall"] = {{"firstFrameMs", r.frameMs.front()}, {"p99Ms", p99}, {"maxMs", later.back()},
+                  {"p99OverMedian", med > 0 ? p99 / med : 0.0}, {"maxOverMedian", med > 0 ? later.back() / med : 0.0},
+                  {"firstFrameTriangles", r.trianglesPerFrame.empty() ? 0 : r.trianglesPerFrame.front()}};
+  }
   return j;
 }
 
@@ -519,6 +596,8 @@ int runBenchCommand(int argc, char** argv) {
   unsigned threads = 0;
   size_t budget = 200000;
   bool json = false;
+  bool memoryOnly = false, unbounded = false;
+  size_t idleMb = 16, leafCacheMb = 16;
   app.add_option("FOREST", file, "forest file (default: presets/forests/forest256.json)");
   app.add_option("--generate", generate, "instead: regenerate this species from seeds 1..256 at full detail");
   app.add_option("--frames", frames, "frames of the walk")->check(CLI::Range(8, 100000))->capture_default_str();
@@ -526,6 +605,13 @@ int runBenchCommand(int argc, char** argv) {
   app.add_option("--budget", budget, "triangle budget of the LOD loop")->check(CLI::Range(size_t{1000}, size_t{100000000}))
       ->capture_default_str();
   app.add_flag("--json", json, "print the results as JSON");
+  app.add_flag("--memory", memoryOnly,
+               "only the walks with LOD at 256, 1,024, 4,096 and 16,384 trees: memory, frame cost, stalls");
+  app.add_flag("--unbounded", unbounded, "every tree keeps its skeleton and caches (ForestSettings::memory off)");
+  app.add_option("--idle-mb", idleMb, "memory bound: MB of derived data kept for trees out of view")
+      ->check(CLI::Range(size_t{0}, size_t{1} << 20))->capture_default_str();
+  app.add_option("--leaf-cache-mb", leafCacheMb, "memory bound: MB of leaf caches")
+      ->check(CLI::Range(size_t{0}, size_t{1} << 20))->capture_default_str();
   if (auto code = parseArgs(app, argc, argv)) return *code;
   if (!generate.empty()) return runGenerate(generate, json);
 
@@ -548,6 +634,60 @@ int runBenchCommand(int argc, char** argv) {
 
   WalkOptions lod;
   lod.budget = budget;
+  lod.memory.boundByView = !unbounded;
+  lod.memory.idleBytes = idleMb << 20;
+  lod.memory.leafCacheBytes = leafCacheMb << 20;
+  const Json memorySettings = {{"boundByView", !unbounded}, {"idleBytes", idleMb << 20}, {"leafCacheBytes", leafCacheMb << 20}};
+  if (memoryOnly) {
+    // Tree count against memory and frame cost: each count's walk after a 256-tree reference walk run just
+    // before it (the ratio's denominator). 16,384 trees are not run unbounded (every skeleton kept: ~25 GB).
+    Json rows = Json::array();
+    std::vector<double> counts, peaks, steadies, rssPeaks;
+    for (int side : {1, 2, 4, 8}) {
+      if (unbounded && side == 8) continue;
+      const core::ForestDesc tiled = tileForest(base, side);
+      say(("walk of " + std::to_string(tiled.trees.size()) + " trees").c_str());
+      const WalkResult reference = runWalk(base, walk, lod, &pool);
+      const WalkResult a = runWalk(tiled, walk, lod, &pool);
+      Json row;
+      row["trees"] = tiled.trees.size();
+      row["withLod"] = walkSummary(a);
+      row["withLod"]["budget"] = budgetSummary(a, budget);
+      row["reference256FrameMs"] = median(reference.frameMs);
+      row["lodFrameCostRatioTo256"] = median(a.frameMs) / median(reference.frameMs);
+      counts.push_back(static_cast<double>(tiled.trees.size()));
+      peaks.push_back(row["withLod"]["memory"]["peakBytes"].get<double>());
+      steadies.push_back(row["withLod"]["memory"]["steadyBytes"].get<double>());
+      rssPeaks.push_back(row["withLod"]["memory"]["rssPeakBytes"].get<double>());
+      rows.push_back(row);
+      if (!json) {
+        const Json& m = row["withLod"]["memory"];
+        const Json& st = row["withLod"]["stall"];
+        std::printf("%zu trees: %.2f ms/frame (%.2fx the 256-tree %.2f ms); memory peak %.1f MB, steady %.1f MB "
+                    "(%.0f B/tree; skeletons %.1f, leaf caches %.1f, animation %.1f, mesh %.1f, other %.1f MB; "
+                    "%zu resident), RSS peak %.1f MB; first frame %.0f ms, %zu triangles; p99/median %.2f\n",
+                    row["trees"].get<size_t>(), row["withLod"]["frameMs"].get<double>(),
+                    row["lodFrameCostRatioTo256"].get<double>(), row["reference256FrameMs"].get<double>(),
+                    m["peakBytes"].get<double>() / 1048576, m["steadyBytes"].get<double>() / 1048576,
+                    m["bytesPerTree"].get<double>(), m["steady"]["skeletons"].get<double>() / 1048576,
+                    m["steady"]["leafCaches"].get<double>() / 1048576, m["steady"]["animation"].get<double>() / 1048576,
+                    m["steady"]["meshBuffers"].get<double>() / 1048576, m["steady"]["other"].get<double>() / 1048576,
+                    m["steady"]["residentTrees"].get<size_t>(), m["rssPeakBytes"].get<double>() / 1048576,
+                    st["firstFrameMs"].get<double>(), st["firstFrameTriangles"].get<size_t>(),
+                    st["p99OverMedian"].get<double>());
+      }
+    }
+    Json j;
+    j["forest"] = file;
+    j["frames"] = frames;
+    j["threads"] = n;
+    j["budget"] = budget;
+    j["memorySettings"] = memorySettings;
+    j["scaling"] = rows;
+    j["plot"] = {{"trees", counts}, {"memoryPeakBytes", peaks}, {"memorySteadyBytes", steadies}, {"rssPeakBytes", rssPeaks}};
+    if (json) std::printf("%s\n", j.dump(2).c_str());
+    return kExitOk;
+  }
   WalkOptions cullOnly = lod;  // no geometric or animation LOD, frustum culling kept
   cullOnly.lod = false;
   WalkOptions noLod = cullOnly;  // the paper's "without LOD": every tree, full detail, every depth animated
@@ -597,25 +737,30 @@ int runBenchCommand(int argc, char** argv) {
   std::vector<double> lodMs{median(withLod.frameMs)}, cullMs{median(cullingOnly.frameMs)},
       noLodMs{median(withoutLod.frameMs)}, gpuMs{median(gpuWalk.frameMs)};
   std::vector<size_t> counts{base.trees.size()};
-  for (int side : {2, 4}) {
+  std::vector<double> memoryPeak{walkSummary(withLod)["memory"]["peakBytes"].get<double>()};
+  for (int side : {2, 4, 8}) {
+    if (unbounded && side == 8) continue;  // every skeleton of 16,384 trees kept: ~25 GB
     const core::ForestDesc tiled = tileForest(base, side);
-    say(side == 2 ? "1,024-tree walks" : "4,096-tree walks");
+    say(side == 2 ? "1,024-tree walks" : side == 4 ? "4,096-tree walks" : "16,384-tree walk");
     // The ratio to 256 trees from a 256-tree walk run just before, for the same reason as the thread pairs.
     const WalkResult reference = runWalk(base, walk, lod, &pool);
     const WalkResult a = runWalk(tiled, walk, lod, &pool);
-    const WalkResult ga = runWalk(tiled, walk, gpuPath, &pool);
-    const WalkResult b = runWalk(tiled, coarseWalk, cullOnly, &pool);
     counts.push_back(tiled.trees.size());
     lodMs.push_back(median(a.frameMs));
-    cullMs.push_back(median(b.frameMs));
     Json row;
     row["trees"] = tiled.trees.size();
     row["withLod"] = walkSummary(a);
-    row["cullingOnly"] = walkSummary(b);
-    row["gpuPath"] = walkSummary(ga);
-    row["gpuPath"]["cpuFrameRatio"] = median(ga.frameMs) / median(a.frameMs);
-    row["gpuPath"]["uploadRatio"] = median(ga.uploadBytes) / median(a.uploadBytes);
-    gpuMs.push_back(median(ga.frameMs));
+    memoryPeak.push_back(row["withLod"]["memory"]["peakBytes"].get<double>());
+    if (side < 8) {  // 16,384 trees: the LOD walk only
+      const WalkResult ga = runWalk(tiled, walk, gpuPath, &pool);
+      const WalkResult b = runWalk(tiled, coarseWalk, cullOnly, &pool);
+      cullMs.push_back(median(b.frameMs));
+      row["cullingOnly"] = walkSummary(b);
+      row["gpuPath"] = walkSummary(ga);
+      row["gpuPath"]["cpuFrameRatio"] = median(ga.frameMs) / median(a.frameMs);
+      row["gpuPath"]["uploadRatio"] = median(ga.uploadBytes) / median(a.uploadBytes);
+      gpuMs.push_back(median(ga.frameMs));
+    }
     // Every tree at full detail holds 12 M triangles per 256 trees: run to 1,024 trees (2.5 GB of mesh),
     // not 4,096 (10 GB).
     if (side == 2) {
@@ -676,7 +821,9 @@ int runBenchCommand(int argc, char** argv) {
                         {"speedup", median(pairSpeedups)},
                         {"pairSpeedups", pairSpeedups},
                         {"identicalOutput", identicalOutput}};
-  j["plot"] = {{"trees", counts}, {"withLodMs", lodMs}, {"cullingOnlyMs", cullMs}, {"withoutLodMs", noLodMs}, {"gpuPathMs", gpuMs}};
+  j["memorySettings"] = memorySettings;
+  j["plot"] = {{"trees", counts}, {"withLodMs", lodMs}, {"cullingOnlyMs", cullMs}, {"withoutLodMs", noLodMs},
+               {"gpuPathMs", gpuMs}, {"memoryPeakBytes", memoryPeak}};
 
   if (json) {
     std::printf("%s\n", j.dump(2).c_str());
@@ -698,6 +845,10 @@ int runBenchCommand(int argc, char** argv) {
   std::printf("256 trees   with LOD: %.2f ms/frame (update %.2f, LOD %.2f, mesh %.2f), %.0f triangles, %.0f vertices\n",
               wl["frameMs"].get<double>(), wl["updateMs"].get<double>(), wl["lodMs"].get<double>(), wl["meshMs"].get<double>(),
               wl["triangles"].get<double>(), wl["vertices"].get<double>());
+  std::printf("         memory: peak %.1f MB, steady %.1f MB (%.0f B/tree), RSS peak %.1f MB; p99/median frame %.2f\n",
+              wl["memory"]["peakBytes"].get<double>() / 1048576, wl["memory"]["steadyBytes"].get<double>() / 1048576,
+              wl["memory"]["bytesPerTree"].get<double>(), wl["memory"]["rssPeakBytes"].get<double>() / 1048576,
+              wl["stall"]["p99OverMedian"].get<double>());
   std::printf("         without LOD: %.2f ms/frame (update %.2f, mesh %.2f), %.0f triangles, %.0f vertices\n",
               wo["frameMs"].get<double>(), wo["updateMs"].get<double>(), wo["meshMs"].get<double>(),
               wo["triangles"].get<double>(), wo["vertices"].get<double>());
@@ -727,10 +878,13 @@ int runBenchCommand(int argc, char** argv) {
     std::printf("%zu trees with LOD: %.2f ms/frame (%.2fx the 256-tree cost), %.0f triangles; culling only %.2f ms",
                 row["trees"].get<size_t>(), row["withLod"]["frameMs"].get<double>(),
                 row["lodFrameCostRatioTo256"].get<double>(), row["withLod"]["triangles"].get<double>(),
-                row["cullingOnly"]["frameMs"].get<double>());
+                row.contains("cullingOnly") ? row["cullingOnly"]["frameMs"].get<double>() : 0.0);
     if (row.contains("withoutLod")) std::printf("; without LOD %.2f ms", row["withoutLod"]["frameMs"].get<double>());
-    std::printf("; GPU path %.2f ms (%.2fx), upload %.3fx", row["gpuPath"]["frameMs"].get<double>(),
-                row["gpuPath"]["cpuFrameRatio"].get<double>(), row["gpuPath"]["uploadRatio"].get<double>());
+    if (row.contains("gpuPath")) {
+      std::printf("; GPU path %.2f ms (%.2fx), upload %.3fx", row["gpuPath"]["frameMs"].get<double>(),
+                  row["gpuPath"]["cpuFrameRatio"].get<double>(), row["gpuPath"]["uploadRatio"].get<double>());
+    }
+    std::printf("; memory peak %.1f MB", row["withLod"]["memory"]["peakBytes"].get<double>() / 1048576);
     std::printf("\n");
   }
   std::printf("threads: 1 -> %u: %.2f -> %.2f ms/frame, speed-up %.2fx (median of %d back-to-back pairs), "

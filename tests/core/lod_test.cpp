@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <malloc.h>
 #include <new>
 #include <string>
 #include <vector>
@@ -32,13 +33,24 @@
 namespace seedwood::core::test {
 bool gCountAllocations = false;
 size_t gAllocations = 0;
+std::atomic<size_t> gLiveBytes{0};
 }  // namespace seedwood::core::test
 namespace {
 using seedwood::core::test::gAllocations;
 using seedwood::core::test::gCountAllocations;
+using seedwood::core::test::gLiveBytes;
+void* liveAlloc(std::size_t n) {
+  void* p = std::malloc(n == 0 ? 1 : n);
+  if (p != nullptr) gLiveBytes.fetch_add(malloc_usable_size(p), std::memory_order_relaxed);
+  return p;
+}
+void liveFree(void* p) {
+  if (p != nullptr) gLiveBytes.fetch_sub(malloc_usable_size(p), std::memory_order_relaxed);
+  std::free(p);
+}
 void* countedAlloc(std::size_t n) {
   if (gCountAllocations) ++gAllocations;
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  if (void* p = liveAlloc(n)) return p;
   throw std::bad_alloc();
 }
 }  // namespace
@@ -46,18 +58,31 @@ void* operator new(std::size_t n) { return countedAlloc(n); }
 void* operator new[](std::size_t n) { return countedAlloc(n); }
 void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
   if (gCountAllocations) ++gAllocations;
-  return std::malloc(n == 0 ? 1 : n);
+  return liveAlloc(n);
 }
 void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
   if (gCountAllocations) ++gAllocations;
-  return std::malloc(n == 0 ? 1 : n);
+  return liveAlloc(n);
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void* operator new(std::size_t n, std::align_val_t a) {
+  if (gCountAllocations) ++gAllocations;
+  const size_t align = static_cast<size_t>(a);
+  void* p = std::aligned_alloc(align, (std::max<size_t>(n, 1) + align - 1) / align * align);
+  if (p == nullptr) throw std::bad_alloc();
+  gLiveBytes.fetch_add(malloc_usable_size(p), std::memory_order_relaxed);
+  return p;
+}
+void* operator new[](std::size_t n, std::align_val_t a) { return operator new(n, a); }
+void operator delete(void* p, std::align_val_t) noexcept { liveFree(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { liveFree(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { liveFree(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { liveFree(p); }
+void operator delete(void* p) noexcept { liveFree(p); }
+void operator delete[](void* p) noexcept { liveFree(p); }
+void operator delete(void* p, std::size_t) noexcept { liveFree(p); }
+void operator delete[](void* p, std::size_t) noexcept { liveFree(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { liveFree(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { liveFree(p); }
 
 namespace seedwood::core {
 namespace {

@@ -1,0 +1,330 @@
+// Tests of a Forest's memory (docs/performance.md, "Memory"): the accounting of Forest::memoryUse against the
+// bytes the heap holds for it, and the bound by what is seen (ForestMemorySettings): trees built when first
+// needed, idle trees reduced to compact state and rebuilt bit-identical, the grabbed tree and trees holding
+// physical records never reduced, identical output for 1 and 2 threads. No timings here.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <gtest/gtest.h>
+
+#include "alloc_counter.h"
+#include "mesh_measures.h"
+#include "animation/physical_store.h"
+#include "forest/forest.h"
+#include "io/load_scene.h"
+#include "lod/lod_budget.h"
+#include "lod/lod_view.h"
+#include "mesh/build_mesh.h"
+#include "parallel/thread_pool.h"
+
+namespace seedwood::core {
+namespace {
+
+constexpr float kWidth = 1280, kHeight = 720;
+constexpr double kStep = 1.0 / 30.0;
+
+ForestDesc forest256() {
+  const auto scene = loadSceneFile(std::string(SEEDWOOD_PRESETS_DIR) + "/forests/forest256.json");
+  EXPECT_TRUE(scene.ok());
+  return scene.ok() ? scene.value().forest : ForestDesc{};
+}
+
+/// Frame k of a walk that goes forward for 30 frames, looks back for 30 (the trees it passed come into view
+/// again), then forward again: trees leave the view and come back.
+Camera turningCamera(int k) {
+  const glm::vec3 from(-60.0f, -50.0f, 3.0f), dir = glm::normalize(glm::vec3(160.0f, 140.0f, 0.0f));
+  Camera c;
+  c.target = from + 1.0f * static_cast<float>(std::min(k, 30)) * dir;
+  c.yaw = glm::degrees(std::atan2(-dir.x, dir.y)) + ((k / 30) % 2 == 1 ? 180.0f : 0.0f);
+  c.pitch = 8.0f;
+  c.distance = 10.0f;
+  c.fovY = 60.0f;
+  c.farPlane = 250.0f;
+  return c;
+}
+
+ForestSettings bounded(size_t idleBytes, size_t leafCacheBytes) {
+  ForestSettings s;
+  s.memory.boundByView = true;
+  s.memory.idleBytes = idleBytes;
+  s.memory.leafCacheBytes = leafCacheBytes;
+  return s;
+}
+
+size_t frame(Forest& f, const Camera& cam, double t, LodBudget& budget, Mesh& mesh) {
+  const LodView view = makeLodView(cam, kWidth, kHeight);
+  f.update(t, kStep, view);
+  mesh.clear();
+  return f.appendMesh(view, &budget, mesh);
+}
+
+size_t meshCapacityBytes(const Mesh& m) {
+  return m.bark.vertices.capacity() * sizeof(MeshVertex) + m.bark.indices.capacity() * sizeof(uint32_t) +
+         m.leaves.vertices.capacity() * sizeof(MeshVertex) + m.leaves.indices.capacity() * sizeof(uint32_t);
+}
+
+/// The heap bytes a forest holds after a few frames of the walk against its own accounting.
+void expectAccountingMatchesHeap(const ForestSettings& settings) {
+  const ForestDesc desc = forest256();
+  Mesh mesh;
+  mesh.bark.vertices.reserve(400000), mesh.bark.indices.reserve(1200000);
+  mesh.leaves.vertices.reserve(400000), mesh.leaves.indices.reserve(600000);
+  LodBudget budget;
+  budget.targetTriangles = 100000;
+  {
+    // One-time statics of the process (first use of some library paths) are not the forest's.
+    ForestDesc one = desc;
+    one.trees.resize(1);
+    Forest warm(one, settings);
+    LodBudget b = budget;
+    Mesh m;
+    frame(warm, turningCamera(0), 0.0, b, m);
+  }
+  const size_t before = test::gLiveBytes.load();
+  auto f = std::make_unique<Forest>(desc, settings);  // on the calling thread: a pool keeps job storage of its own
+  for (int k = 0; k < 40; ++k) frame(*f, turningCamera(k), k * kStep, budget, mesh);
+  ASSERT_LE(meshCapacityBytes(mesh), size_t{400000} * 2 * sizeof(MeshVertex) + 1800000 * sizeof(uint32_t))
+      << "the output mesh grew: it would be counted as the forest's";
+  const double live = static_cast<double>(test::gLiveBytes.load() - before);
+  const ForestMemory m = f->memoryUse();
+  const double accounted = static_cast<double>(m.total() + sizeof(Forest));
+  // The heap rounds every block up (malloc_usable_size); the accounting counts capacities. A few per cent.
+  EXPECT_GT(live, 0.0);
+  EXPECT_NEAR(accounted / live, 1.0, 0.03) << "live " << live << " accounted " << accounted << " skeletons "
+                                           << m.skeletons << " leaf caches " << m.leafCaches << " animation "
+                                           << m.animation << " mesh " << m.meshBuffers << " other " << m.other;
+  EXPECT_LE(accounted, live) << "capacities never exceed what the heap gave";
+  EXPECT_EQ(m.trees, desc.trees.size());
+  EXPECT_GT(m.skeletons, 0u);
+  EXPECT_GT(m.animation, 0u);
+  EXPECT_GT(m.meshBuffers, 0u);
+  // Releasing the forest gives the accounted bytes back.
+  f.reset();
+  EXPECT_LE(test::gLiveBytes.load(), before + 65536);
+}
+
+TEST(ForestMemory, MemoryUse_MatchesTheHeapBytesOfAForestKeepingEverything) {
+  ForestSettings s;
+  expectAccountingMatchesHeap(s);
+}
+
+TEST(ForestMemory, MemoryUse_MatchesTheHeapBytesOfABoundedForest) {
+  expectAccountingMatchesHeap(bounded(size_t{4} << 20, size_t{4} << 20));
+}
+
+TEST(ForestMemory, MemoryUse_SplitsByKindFromTheBuffers) {
+  Forest f(forest256());
+  const ForestMemory m = f.memoryUse();
+  size_t skeletons = 0, leafCaches = 0;
+  for (uint32_t t = 0; t < f.treeCount(); ++t) {
+    const Skeleton& s = f.skeleton(TreeId{t});
+    skeletons += s.branches.capacity() * sizeof(Branch) + s.leaves.capacity() * sizeof(Leaf);
+    const LeafCache& c = f.leafCache(TreeId{t});
+    leafCaches += c.leaves.capacity() * sizeof(LeafLocal) + (c.head.capacity() + c.tail.capacity()) * sizeof(uint32_t);
+  }
+  EXPECT_EQ(m.leafCaches, leafCaches);
+  EXPECT_GT(m.skeletons, skeletons) << "the skeletons' caches count with them";
+  EXPECT_LT(m.skeletons, 3 * skeletons);
+  EXPECT_EQ(m.residentTrees, f.treeCount());
+  EXPECT_EQ(m.leafCachedTrees, f.treeCount());
+}
+
+TEST(ForestMemory, Bounded_BuildsNothingUntilAnUpdateNeedsIt) {
+  Forest f(forest256(), bounded(0, size_t{4} << 20));
+  const ForestMemory empty = f.memoryUse();
+  EXPECT_EQ(empty.residentTrees, 0u);
+  EXPECT_EQ(empty.skeletons, 0u);
+  EXPECT_EQ(empty.leafCaches, 0u);
+  LodBudget budget;
+  budget.targetTriangles = 100000;
+  Mesh mesh;
+  frame(f, turningCamera(0), 0.0, budget, mesh);
+  const ForestMemory m = f.memoryUse();
+  EXPECT_GT(f.animatedTrees(), 0u);
+  EXPECT_LT(f.animatedTrees(), f.treeCount() / 2);
+  EXPECT_EQ(m.residentTrees, f.animatedTrees()) << "an idle bound of 0: only the trees in view stay built";
+  for (uint32_t t = 0; t < f.treeCount(); ++t) {
+    EXPECT_EQ(f.treeResident(TreeId{t}), f.treeAnimated(TreeId{t})) << t;
+  }
+  EXPECT_GT(m.leafCachedTrees, 0u);
+  EXPECT_LE(m.leafCaches, size_t{4} << 20);
+  Forest eager(forest256());
+  EXPECT_LT(3 * m.total(), eager.memoryUse().total());
+}
+
+/// A bounded forest against one keeping everything, over the turning walk with a grab: every frame the same
+/// triangles, mesh bytes, poses, frames and records, while the bounded one reduces and rebuilds trees.
+TEST(ForestMemory, Bounded_ReducedAndRebuiltTreesGiveTheSameFrameBytes) {
+  const ForestDesc desc = forest256();
+  ThreadPool two(2);
+  Forest a(desc), b(desc, bounded(0, size_t{2} << 20));
+  a.setJobSystem(&two);
+  b.setJobSystem(&two);
+  LodBudget ba, bb;
+  ba.targetTriangles = bb.targetTriangles = 100000;
+  Mesh ma, mb;
+  std::vector<uint8_t> wasResident(desc.trees.size(), 0), wasReduced(desc.trees.size(), 0);
+  size_t rebuilt = 0;
+  std::optional<TreeId> held;
+  for (int k = 0; k < 90; ++k) {
+    const Camera cam = turningCamera(k);
+    if (k == 8) {
+      // Grab a depth-2 branch of the largest tree in view.
+      size_t most = 0;
+      for (uint32_t t = 0; t < a.treeCount(); ++t) {
+        if (b.treeAnimated(TreeId{t}) && a.skeleton(TreeId{t}).branches.size() > most) {
+          most = a.skeleton(TreeId{t}).branches.size();
+          held = TreeId{t};
+        }
+      }
+      ASSERT_TRUE(held.has_value());
+      const Skeleton& s = a.skeleton(*held);
+      BranchIndex br = 0;
+      while (br < s.branches.size() && s.branches[br].depth != 2) ++br;
+      const glm::vec3 target = a.frames(*held)[br].origin + glm::vec3(0.5f, 0.0f, 0.5f);
+      ASSERT_TRUE(a.grab(*held, br, target));
+      ASSERT_TRUE(b.grab(*held, br, target));
+    }
+    if (k == 40) a.release(), b.release();
+    const size_t ta = frame(a, cam, k * kStep, ba, ma);
+    const size_t tb = frame(b, cam, k * kStep, bb, mb);
+    ASSERT_EQ(ta, tb) << "frame " << k;
+    ASSERT_EQ(ba.factor, bb.factor) << "frame " << k;
+    ASSERT_TRUE(test::sameMeshBytes(ma, mb)) << "frame " << k;
+    ASSERT_EQ(a.physicalStore().entries(), b.physicalStore().entries()) << "frame " << k;
+    for (uint32_t t = 0; t < a.treeCount(); ++t) {
+      const TreeId id{t};
+      ASSERT_EQ(a.treeAnimated(id), b.treeAnimated(id)) << "frame " << k << " tree " << t;
+      if (b.treeResident(id)) {
+        ASSERT_EQ(a.pose(id), b.pose(id)) << "frame " << k << " tree " << t;
+        ASSERT_EQ(a.frames(id).size(), b.frames(id).size());
+        ASSERT_TRUE(std::equal(a.frames(id).begin(), a.frames(id).end(), b.frames(id).begin(),
+                               [](const BranchFrame& x, const BranchFrame& y) {
+                                 return x.origin == y.origin && x.rotation == y.rotation;
+                               }))
+            << "frame " << k << " tree " << t;
+        ASSERT_EQ(a.bounds(id).center, b.bounds(id).center);
+        ASSERT_EQ(a.bounds(id).radius, b.bounds(id).radius);
+        if (wasReduced[t] != 0) ++rebuilt, wasReduced[t] = 0;
+        wasResident[t] = 1;
+      } else {
+        ASSERT_FALSE(b.treeAnimated(id));
+        if (wasResident[t] != 0) wasReduced[t] = 1;
+        if (!b.pose(id).theta.empty()) {
+          ASSERT_EQ(a.pose(id), b.pose(id)) << "a reduced tree keeps its pose";
+        }
+      }
+    }
+    if (held) {
+      ASSERT_TRUE(b.treeResident(*held)) << "frame " << k;
+    }
+  }
+  EXPECT_GT(rebuilt, 10u) << "trees were reduced and rebuilt on the walk";
+  EXPECT_LT(b.memoryUse().total(), a.memoryUse().total() / 3);
+}
+
+TEST(ForestMemory, Bounded_NeverReducesTheGrabbedTreeOrOneHoldingRecords) {
+  Forest f(forest256(), bounded(0, 0));
+  LodBudget budget;
+  budget.targetTriangles = 100000;
+  Mesh mesh;
+  frame(f, turningCamera(0), 0.0, budget, mesh);
+  TreeId tree{0};
+  while (tree.value < f.treeCount() && !f.treeAnimated(tree)) ++tree.value;
+  ASSERT_LT(tree.value, f.treeCount());
+  const Skeleton& s = f.skeleton(tree);
+  BranchIndex br = 0;
+  while (br < s.branches.size() && s.branches[br].depth != 2) ++br;
+  ASSERT_TRUE(f.grab(tree, br, f.frames(tree)[br].origin + glm::vec3(0.5f, 0.0f, 0.5f)));
+  // Looking away from the forest: nothing in view.
+  Camera away;
+  away.target = glm::vec3(0.0f, -400.0f, 3.0f);
+  away.yaw = 180.0f;
+  away.distance = 5.0f;
+  away.farPlane = 250.0f;
+  int k = 1;
+  for (; k < 20; ++k) {
+    frame(f, away, k * kStep, budget, mesh);
+    ASSERT_TRUE(f.treeResident(tree)) << "grabbed, frame " << k;
+    ASSERT_EQ(f.memoryUse().residentTrees, 1u);
+  }
+  f.release();
+  bool sawRecords = false;
+  for (; k < 400; ++k) {
+    frame(f, away, k * kStep, budget, mesh);
+    const bool records = f.physicalStore().countTree(tree.value) > 0;
+    sawRecords = sawRecords || records;
+    if (records) {
+      ASSERT_TRUE(f.treeResident(tree)) << "holding physical records, frame " << k;
+    } else {
+      break;
+    }
+  }
+  EXPECT_TRUE(sawRecords);
+  ASSERT_LT(k, 400) << "the records were freed";
+  frame(f, away, (k + 1) * kStep, budget, mesh);  // the first update that finds it idle
+  EXPECT_FALSE(f.treeResident(tree)) << "out of view, no records, idle bound 0: reduced";
+  EXPECT_EQ(f.memoryUse().residentTrees, 0u);
+  EXPECT_EQ(f.memoryUse().skeletons, 0u);
+}
+
+TEST(ForestMemory, Bounded_OneAndTwoThreadsGiveIdenticalOutputAndMemory) {
+  const ForestDesc desc = forest256();
+  ThreadPool two(2);
+  const ForestSettings settings = bounded(size_t{2} << 20, size_t{3} << 20);
+  Forest a(desc, settings), b(desc, settings);
+  b.setJobSystem(&two);
+  LodBudget ba, bb;
+  ba.targetTriangles = bb.targetTriangles = 100000;
+  Mesh ma, mb;
+  for (int k = 0; k < 70; ++k) {
+    const Camera cam = turningCamera(k);
+    ASSERT_EQ(frame(a, cam, k * kStep, ba, ma), frame(b, cam, k * kStep, bb, mb)) << k;
+    ASSERT_TRUE(test::sameMeshBytes(ma, mb)) << "frame " << k;
+    for (uint32_t t = 0; t < a.treeCount(); ++t) {
+      ASSERT_EQ(a.treeResident(TreeId{t}), b.treeResident(TreeId{t}));
+      ASSERT_EQ(a.pose(TreeId{t}), b.pose(TreeId{t}));
+    }
+    const ForestMemory x = a.memoryUse(), y = b.memoryUse();
+    ASSERT_EQ(x.residentTrees, y.residentTrees);
+    ASSERT_EQ(x.leafCachedTrees, y.leafCachedTrees);
+    ASSERT_EQ(x.skeletons, y.skeletons);
+    ASSERT_EQ(x.leafCaches, y.leafCaches);
+    ASSERT_LE(x.leafCaches, size_t{3} << 20);
+  }
+}
+
+TEST(ForestMemory, Bounded_MakeResidentRebuildsAReducedTreeAsItWas) {
+  const ForestDesc desc = forest256();
+  Forest a(desc), b(desc, bounded(0, 0));
+  LodBudget ba, bb;
+  ba.targetTriangles = bb.targetTriangles = 100000;
+  Mesh ma, mb;
+  for (int k = 0; k < 45; ++k) {
+    frame(a, turningCamera(k), k * kStep, ba, ma);
+    frame(b, turningCamera(k), k * kStep, bb, mb);
+  }
+  size_t checked = 0;
+  for (uint32_t t = 0; t < b.treeCount(); ++t) {
+    const TreeId id{t};
+    if (b.treeResident(id)) continue;
+    b.makeResident(id);
+    ASSERT_TRUE(b.treeResident(id));
+    EXPECT_EQ(hashSkeleton(a.skeleton(id)), hashSkeleton(b.skeleton(id)));
+    EXPECT_EQ(a.pose(id), b.pose(id));
+    ASSERT_EQ(a.frames(id).size(), b.frames(id).size());
+    for (size_t i = 0; i < a.frames(id).size(); ++i) {
+      ASSERT_EQ(a.frames(id)[i].origin, b.frames(id)[i].origin);
+      ASSERT_EQ(a.frames(id)[i].rotation, b.frames(id)[i].rotation);
+    }
+    ++checked;
+  }
+  EXPECT_GT(checked, 100u);
+}
+
+}  // namespace
+}  // namespace seedwood::core
