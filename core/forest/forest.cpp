@@ -169,6 +169,9 @@ void ForestImpl::makeResident(size_t i) {
   if (tree.resident) return;
   if (tree.instance.species < desc.species.size()) {
     generateSkeleton(tree.species, tree.instance.seed, tree.skeleton);
+    // The generator grows its arrays as it goes: up to twice the bytes held. A resident tree keeps the exact size.
+    tree.skeleton.branches.shrink_to_fit();
+    tree.skeleton.leaves.shrink_to_fit();
   } else {
     tree.skeleton.clear();
   }
@@ -194,7 +197,7 @@ void ForestImpl::reduce(size_t i) {
   tree.rest = ProceduralRest{};
   tree.insertions = InsertionCache{};
   tree.leaves = LeafCache{};
-  tree.leafCached = false;
+  tree.leafCached = tree.leafHeadOnly = false;
   tree.reach = std::vector<float>();
   tree.frames = std::vector<BranchFrame>();
   tree.lod = std::vector<BranchLod>();
@@ -260,17 +263,16 @@ void ForestImpl::boundIdle() {
 }
 
 void ForestImpl::boundLeafCaches() {
-  // Leaf caches for the meshed trees that draw the most leaves (a tree drawing an eighth of its leaves or
-  // more), within the bound; the least recently wanted caches go first. The mesher writes the same bytes with
-  // or without a cache, so this changes the cost only.
-  auto cacheBytes = [&](const TreeRuntime& t) {
-    return t.skeleton.leaves.size() * sizeof(LeafLocal) + 2 * t.skeleton.branches.size() * sizeof(uint32_t);
-  };
+  // Leaf caches for the meshed trees that draw the most leaves, within the bound: a full cache for a tree
+  // drawing an eighth of its leaves or more, else the head (the first ranks of every branch, what a far tree
+  // draws); the least recently wanted caches go first. The mesher writes the same bytes with or without a
+  // cache, so this changes the cost only.
+  const size_t budget = settings.memory.leafCacheBytes;
   lru.clear();
   for (const uint32_t i : meshed) {
     TreeRuntime& t = trees[i];
     t.leavesDrawn = static_cast<uint32_t>(t.meshSize.leafVertices / 4);
-    if (t.leavesDrawn > 0 && size_t{t.leavesDrawn} * 8 >= t.skeleton.leaves.size()) lru.push_back(i);
+    if (t.leavesDrawn > 0) lru.push_back(i);
   }
   std::sort(lru.begin(), lru.end(), [&](uint32_t a, uint32_t b) {
     return trees[a].leavesDrawn != trees[b].leavesDrawn ? trees[a].leavesDrawn > trees[b].leavesDrawn : a < b;
@@ -279,15 +281,27 @@ void ForestImpl::boundLeafCaches() {
   building.clear();
   for (const uint32_t i : lru) {
     TreeRuntime& t = trees[i];
-    const size_t b = cacheBytes(t);
-    if (wanted + b > settings.memory.leafCacheBytes) continue;
-    wanted += b;
+    const bool keepFull = t.leafCached && !t.leafHeadOnly;  // no downgrade while it fits: no rebuild back and forth
+    bool head = !keepFull && size_t{t.leavesDrawn} * 8 < t.skeleton.leaves.size();
+    size_t bytes = leafCacheBytes(t.skeleton, head);
+    if (wanted + bytes > budget && !head) head = true, bytes = leafCacheBytes(t.skeleton, true);
+    if (wanted + bytes > budget) continue;
+    wanted += bytes;
     t.leavesUsed = frame;
-    if (!t.leafCached) building.push_back(i);
+    if (!t.leafCached || t.leafHeadOnly != head) {
+      t.leafHeadOnly = head;
+      building.push_back(i);
+    }
   }
   forEach(building, [&](size_t i, unsigned) {
-    cacheLeaves(trees[i].skeleton, trees[i].leaves);
-    trees[i].leafCached = true;
+    TreeRuntime& t = trees[i];
+    t.leaves = LeafCache{};  // a head replacing a full cache gives its bytes back
+    if (t.leafHeadOnly) {
+      cacheLeafHeads(t.skeleton, t.leaves);
+    } else {
+      cacheLeaves(t.skeleton, t.leaves);
+    }
+    t.leafCached = true;
   });
   // Over the bound: release the caches not wanted now, least recently wanted first.
   lru.clear();
@@ -295,16 +309,16 @@ void ForestImpl::boundLeafCaches() {
   for (size_t i = 0; i < trees.size(); ++i) {
     const TreeRuntime& t = trees[i];
     if (!t.leafCached) continue;
-    held += cacheBytes(t);
+    held += leafCacheBytes(t.skeleton, t.leafHeadOnly);
     if (t.leavesUsed != frame) lru.push_back(static_cast<uint32_t>(i));
   }
-  if (held <= settings.memory.leafCacheBytes) return;
+  if (held <= budget) return;
   std::sort(lru.begin(), lru.end(), [&](uint32_t a, uint32_t b) {
     return trees[a].leavesUsed != trees[b].leavesUsed ? trees[a].leavesUsed < trees[b].leavesUsed : a < b;
   });
   for (const uint32_t i : lru) {
-    if (held <= settings.memory.leafCacheBytes) break;
-    held -= cacheBytes(trees[i]);
+    if (held <= budget) break;
+    held -= leafCacheBytes(trees[i].skeleton, trees[i].leafHeadOnly);
     trees[i].leaves = LeafCache{};
     trees[i].leafCached = false;
   }
@@ -331,7 +345,7 @@ void ForestImpl::buildCaches(TreeRuntime& tree) {
   // are made at meshing for the trees that draw many leaves (boundLeafCaches).
   if (settings.regenerateEveryFrame || bounded()) {
     if (tree.leafCached || !tree.leaves.leaves.empty()) tree.leaves = LeafCache{};
-    tree.leafCached = false;
+    tree.leafCached = tree.leafHeadOnly = false;
   } else {
     cacheLeaves(tree.skeleton, tree.leaves);
     tree.leafCached = true;
@@ -634,14 +648,40 @@ void ForestImpl::selectWithBudget(const LodView& view, LodBudget& budget) {
   // the next frame): a walk then selects about once a frame, not twice.
   constexpr int kBudgetPasses = 3;
   constexpr double kRedrawTolerance = 0.05;
+  auto predictedTriangles = [&] {
+    size_t n = 0;
+    for (const uint32_t i : meshed) n += (trees[i].meshSize.barkIndices + trees[i].meshSize.leafIndices) / 3;
+    return n;
+  };
+  if (bounded() && budget.lastFactor == 0.0f) {
+    // Bounded by the view, the first frame holds the budget too (its mesh buffers are sized for the budget, not
+    // for the count at G = 1): G is solved on this frame's counts before anything is written, secant steps
+    // in log G and log C (as GpuForest::prepare), up to eight selections; the last one is drawn.
+    double g = budget.factor, lastG = 0, lastC = 0;
+    for (int pass = 0; pass < 8; ++pass) {
+      selectTrees(view, static_cast<float>(g));
+      const size_t count = predictedTriangles();
+      const double c = static_cast<double>(std::max<size_t>(count, 1));
+      const double ratio = static_cast<double>(budget.targetTriangles) / c;
+      budget.factor = budget.lastFactor = static_cast<float>(g);
+      budget.lastTriangles = count;
+      if (std::fabs(1.0 / ratio - 1.0) <= 0.03) return;
+      double slope = 1.0;
+      if (lastG > 0.0 && std::fabs(std::log(g / lastG)) > 1e-3) {
+        slope = std::clamp(std::log(c / lastC) / std::log(g / lastG), 0.25, 2.5);
+        budget.slope = static_cast<float>(slope);
+      }
+      lastG = g, lastC = c;
+      g = std::clamp(g * std::pow(ratio, 1.0 / slope), static_cast<double>(budget.minFactor),
+                     static_cast<double>(budget.maxFactor));
+      if (g == lastG || pass == 7) return;
+    }
+    return;
+  }
   for (int pass = 0; pass < kBudgetPasses; ++pass) {
     const float factor = budget.factor;
     selectTrees(view, factor);
-    size_t predicted = 0;
-    for (const uint32_t i : meshed) {
-      const MeshCounts& c = trees[i].meshSize;
-      predicted += (c.barkIndices + c.leafIndices) / 3;
-    }
+    const size_t predicted = predictedTriangles();
     const double error = std::fabs(static_cast<double>(predicted) / static_cast<double>(budget.targetTriangles) - 1.0);
     if (budget.update(predicted) == factor || error <= kRedrawTolerance) break;  // draw this selection
     if (pass + 1 == kBudgetPasses) selectTrees(view, budget.factor);
@@ -672,7 +712,7 @@ void ForestImpl::meshTrees(const LodView& view, const MeshDetail* detail, Mesh& 
     at.barkVertices += n.barkVertices, at.barkIndices += n.barkIndices;
     at.leafVertices += n.leafVertices, at.leafIndices += n.leafIndices;
   }
-  if (bounded()) boundLeafCaches();
+  if (bounded() && !settings.regenerateEveryFrame) boundLeafCaches();
   out.bark.resizeForWrite(at.barkVertices, at.barkIndices);
   out.leaves.resizeForWrite(at.leafVertices, at.leafIndices);
   auto indices = [&](uint32_t i) { return trees[i].meshSize.barkIndices + trees[i].meshSize.leafIndices; };

@@ -54,10 +54,11 @@ struct ForestMemorySettings {
   /// output is the same as without the bound. Leaf caches (mesh/build_mesh.h) are kept for the meshed trees
   /// drawing the most leaves, least recently used out first, within `leafCacheBytes` (the mesher computes
   /// the other trees' kept leaves, bit for bit the same). The accessors of a reduced tree (skeleton, frames,
-  /// leafCache, and pose at rest) return empty values: see treeResident().
+  /// leafCache, and pose at rest) return empty values: see treeResident(). The first appendMesh with a
+  /// budget solves G on that frame's counts before meshing, so the first frame holds the budget too.
   bool boundByView = false;
-  size_t idleBytes = size_t{16} << 20;       ///< derived data of trees not animated by the last update
-  size_t leafCacheBytes = size_t{16} << 20;  ///< leaf caches of meshed trees
+  size_t idleBytes = size_t{4} << 20;        ///< derived data of trees not animated by the last update
+  size_t leafCacheBytes = size_t{8} << 20;   ///< leaf caches of meshed trees
   bool operator==(const ForestMemorySettings&) const = default;
 };
 

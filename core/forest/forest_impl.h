@@ -46,7 +46,8 @@ struct ForestImpl {
     bool resident = true;                   // holds skeleton, rest, insertions, reach, frames (memory.boundByView)
     bool built = true;                      // built once: its cull record is known
     bool poseAtRest = true;                 // pose is restPose(skeleton): dropped with the tree, rewritten on rebuild
-    bool leafCached = false;                // `leaves` holds cacheLeaves(skeleton)
+    bool leafCached = false;                // `leaves` holds cacheLeaves(skeleton), or its head (leafHeadOnly)
+    bool leafHeadOnly = false;              // `leaves` holds cacheLeafHeads(skeleton)
   };
   /// What culling reads of a tree, kept apart from TreeRuntime so that testing thousands of trees a frame
   /// reads a small array rather than one cold TreeRuntime each.

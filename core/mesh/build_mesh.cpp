@@ -262,14 +262,15 @@ class BranchLeaves {
  public:
   BranchLeaves(const Skeleton& s, size_t branch, const LeafCache* cache, glm::vec2 droop)
       : s_(s), branch_(branch), first_(s.branches[branch].firstLeaf), cache_(cache), droop_(droop) {
-    if (cache == nullptr) {  // the centreline's per-branch terms and the order, only when needed
+    cachedRanks_ = cache == nullptr ? 0 : cache->headOnly() ? LeafCache::kHeadRanks : 0xFFFFFFFFu;
+    if (s.branches[branch].leafCount > cachedRanks_) {  // the centreline's per-branch terms and the order, when needed
       line_.emplace(s.branches[branch]);
       order_.emplace(s.branches[branch].leafCount, branch);
     }
   }
   /// The leaf of rank m.
   [[nodiscard]] LeafLocal operator[](uint32_t m) const {
-    if (cache_ != nullptr) return cache_->at(branch_, m);
+    if (m < cachedRanks_) return cache_->at(branch_, m);
     const size_t j = first_ + order_->leaf(m);
     return leafLocal(*line_, s_.leaves[j], j, droop_);
   }
@@ -279,6 +280,7 @@ class BranchLeaves {
   size_t branch_;
   uint32_t first_;
   const LeafCache* cache_;
+  uint32_t cachedRanks_ = 0;  // ranks below this are read from the cache
   glm::vec2 droop_;
   std::optional<Centerline> line_;
   std::optional<LeafOrder> order_;
@@ -320,7 +322,18 @@ MeshCounts countsOf(const Mesh& m) {
   return MeshCounts{m.bark.vertices.size(), m.bark.indices.size(), m.leaves.vertices.size(), m.leaves.indices.size()};
 }
 
+size_t headLeaves(const Skeleton& s) {
+  size_t n = 0;
+  for (const Branch& b : s.branches) n += std::min(b.leafCount, LeafCache::kHeadRanks);
+  return n;
+}
+
 bool cacheFits(const LeafCache& cache, const Skeleton& s) {
+  if (cache.headOnly()) {
+    const size_t n = s.branches.size();
+    return cache.head.size() == n && n > 0 &&
+           cache.leaves.size() == cache.head[n - 1] + std::min(s.branches[n - 1].leafCount, LeafCache::kHeadRanks);
+  }
   return cache.leaves.size() == s.leaves.size() && cache.head.size() == s.branches.size() &&
          cache.tail.size() == s.branches.size();
 }
@@ -454,6 +467,36 @@ void writeDetailMesh(const Skeleton& s, std::span<const BranchFrame> frames, flo
 }
 
 }  // namespace
+
+void cacheLeafHeads(const Skeleton& s, LeafCache& out) {
+  constexpr uint32_t kHead = LeafCache::kHeadRanks;
+  const size_t n = s.branches.size();
+  out.leaves.resize(headLeaves(s));
+  out.head.resize(n);
+  out.tail.clear();
+  uint32_t at = 0;
+  for (size_t i = 0; i < n; ++i) {
+    out.head[i] = at;
+    at += std::min(s.branches[i].leafCount, kHead);
+  }
+  const glm::vec2 droop(std::cos(s.leafDroop), std::sin(s.leafDroop));
+  for (size_t i = 0; i < n; ++i) {
+    const Branch& b = s.branches[i];
+    if (b.leafCount == 0) continue;
+    const Centerline line(b);
+    const LeafOrder order(b.leafCount, i);
+    for (uint32_t m = 0; m < std::min(b.leafCount, kHead); ++m) {
+      const size_t j = b.firstLeaf + order.leaf(m);
+      out.leaves[out.head[i] + m] = leafLocal(line, s.leaves[j], j, droop);
+    }
+  }
+}
+
+size_t leafCacheBytes(const Skeleton& s, bool headOnly) {
+  const size_t n = s.branches.size();
+  return headOnly ? headLeaves(s) * sizeof(LeafLocal) + n * sizeof(uint32_t)
+                  : s.leaves.size() * sizeof(LeafLocal) + 2 * n * sizeof(uint32_t);
+}
 
 void cacheLeaves(const Skeleton& s, LeafCache& out) {
   constexpr uint32_t kHead = LeafCache::kHeadRanks;

@@ -56,10 +56,17 @@ struct LeafCache {
   }
   /// The leaf of rank m of branch b.
   [[nodiscard]] const LeafLocal& at(size_t b, uint32_t m) const { return leaves[slot(b, m)]; }
+  /// A head-only cache (cacheLeafHeads): `tail` is empty and ranks from kHeadRanks on are not held.
+  [[nodiscard]] bool headOnly() const { return tail.empty() && !head.empty(); }
 };
 
 /// Fills `out` (resized, capacity reused) for skeleton `s`. Pure apart from writing `out`.
 void cacheLeaves(const Skeleton& s, LeafCache& out);
+/// Fills `out` with the head only (the first kHeadRanks ranks of every branch: what a far tree draws), `tail`
+/// left empty; the meshers compute the other ranks, bit for bit what the full cache holds. Pure apart from `out`.
+void cacheLeafHeads(const Skeleton& s, LeafCache& out);
+/// Bytes a cache of skeleton `s` holds: full, or head only.
+[[nodiscard]] size_t leafCacheBytes(const Skeleton& s, bool headOnly);
 
 /// Appends the tree's geometry to `out` (does not clear it: a forest appends many trees).
 /// `frames` come from forwardKinematics with the same `scale`. Pure apart from writing `out`.

@@ -597,7 +597,7 @@ int runBenchCommand(int argc, char** argv) {
   size_t budget = 200000;
   bool json = false;
   bool memoryOnly = false, unbounded = false;
-  size_t idleMb = 16, leafCacheMb = 16;
+  size_t idleMb = 4, leafCacheMb = 8;
   app.add_option("FOREST", file, "forest file (default: presets/forests/forest256.json)");
   app.add_option("--generate", generate, "instead: regenerate this species from seeds 1..256 at full detail");
   app.add_option("--frames", frames, "frames of the walk")->check(CLI::Range(8, 100000))->capture_default_str();

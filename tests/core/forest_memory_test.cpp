@@ -18,6 +18,8 @@
 #include "io/load_scene.h"
 #include "lod/lod_budget.h"
 #include "lod/lod_view.h"
+#include "lod/leaf_thinning.h"
+#include "lod/select_lod.h"
 #include "mesh/build_mesh.h"
 #include "parallel/thread_pool.h"
 
@@ -166,6 +168,8 @@ TEST(ForestMemory, Bounded_ReducedAndRebuiltTreesGiveTheSameFrameBytes) {
   b.setJobSystem(&two);
   LodBudget ba, bb;
   ba.targetTriangles = bb.targetTriangles = 100000;
+  // A budget that has run before: the bounded forest's first-frame solve (which the other forest lacks) is off.
+  ba.lastFactor = bb.lastFactor = 1.0f;
   Mesh ma, mb;
   std::vector<uint8_t> wasResident(desc.trees.size(), 0), wasReduced(desc.trees.size(), 0);
   size_t rebuilt = 0;
@@ -303,6 +307,7 @@ TEST(ForestMemory, Bounded_MakeResidentRebuildsAReducedTreeAsItWas) {
   Forest a(desc), b(desc, bounded(0, 0));
   LodBudget ba, bb;
   ba.targetTriangles = bb.targetTriangles = 100000;
+  ba.lastFactor = bb.lastFactor = 1.0f;  // the same budget path in both forests
   Mesh ma, mb;
   for (int k = 0; k < 45; ++k) {
     frame(a, turningCamera(k), k * kStep, ba, ma);
@@ -324,6 +329,56 @@ TEST(ForestMemory, Bounded_MakeResidentRebuildsAReducedTreeAsItWas) {
     ++checked;
   }
   EXPECT_GT(checked, 100u);
+}
+
+TEST(ForestMemory, Bounded_TheFirstFrameHoldsTheBudget) {
+  for (const size_t target : {size_t{60000}, size_t{200000}}) {
+    Forest f(forest256(), bounded(0, size_t{4} << 20));
+    LodBudget budget;
+    budget.targetTriangles = target;
+    Mesh mesh;
+    const size_t first = frame(f, turningCamera(0), 0.0, budget, mesh);
+    EXPECT_NEAR(static_cast<double>(first) / static_cast<double>(target), 1.0, 0.10) << target;
+    const size_t second = frame(f, turningCamera(1), kStep, budget, mesh);
+    EXPECT_NEAR(static_cast<double>(second) / static_cast<double>(target), 1.0, 0.10) << target;
+  }
+}
+
+TEST(ForestMemory, LeafCacheHeads_GiveTheSameMeshBytesAsAFullCacheAndNoCache) {
+  Forest f(forest256());
+  const LodView view = makeLodView(turningCamera(10), kWidth, kHeight);
+  f.update(0.0, kStep, view);
+  Mesh all;
+  f.appendMesh(view, 0.6f, all);
+  size_t compared = 0, beyondHead = 0;
+  for (const TreeDraw& d : f.drawnTrees()) {
+    const Skeleton& s = f.skeleton(d.tree);
+    const auto lod = f.branchLod(d.tree);
+    LeafCache heads;
+    cacheLeafHeads(s, heads);
+    EXPECT_TRUE(heads.headOnly());
+    EXPECT_EQ(heads.leaves.capacity() * sizeof(LeafLocal) + heads.head.capacity() * sizeof(uint32_t),
+              leafCacheBytes(s, true));
+    const MeshCounts n = meshCounts(s, lod);
+    auto write = [&](const LeafCache* cache) {
+      Mesh m;
+      m.bark.resizeForWrite(n.barkVertices, n.barkIndices);
+      m.leaves.resizeForWrite(n.leafVertices, n.leafIndices);
+      if (cache != nullptr) {
+        writeMesh(s, f.frames(d.tree), f.scale(d.tree), lod, *cache, MeshCounts{}, m);
+      } else {
+        writeMesh(s, f.frames(d.tree), f.scale(d.tree), lod, MeshCounts{}, m);
+      }
+      return m;
+    };
+    const Mesh full = write(&f.leafCache(d.tree)), head = write(&heads), none = write(nullptr);
+    ASSERT_TRUE(test::sameMeshBytes(full, head)) << d.tree.value;
+    ASSERT_TRUE(test::sameMeshBytes(full, none)) << d.tree.value;
+    for (size_t b = 0; b < lod.size(); ++b) beyondHead += lodLeavesDrawn(s, lod, b) > LeafCache::kHeadRanks ? 1 : 0;
+    ++compared;
+  }
+  EXPECT_GT(compared, 10u);
+  EXPECT_GT(beyondHead, 0u) << "some branches draw ranks the head does not hold";
 }
 
 }  // namespace
