@@ -2,10 +2,16 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <string>
+#include <string_view>
+#include <type_traits>
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include "io/wind_field_table.h"
+#include "widgets/param_slider.h"
+#include "widgets/ui_probe.h"
 #include "wind/trajectory.h"
 
 namespace seedwood::widgets {
@@ -15,11 +21,39 @@ void tooltip(const char* text) {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", text);
 }
 
-EditResult slider(const char* label, float& v, float lo, float hi, const char* format, const char* help) {
-  const bool c = ImGui::SliderFloat(label, &v, lo, hi, format, ImGuiSliderFlags_AlwaysClamp);
-  const EditResult r = lastItemResult(c);
-  tooltip(help);
+/// The label of a table number: "Radius (m)".
+std::string labelOf(const core::FieldInfo& info) {
+  return info.unit.empty() ? std::string(info.label) : std::string(info.label) + " (" + std::string(info.unit) + ")";
+}
+
+/// Draws the number `key` of a wind field table (core/io/wind_field_table.h): a slider over its soft range
+/// (Ctrl+click types any value of the loader's range; a value outside the slider is kept as it is), or for
+/// a vector a drag clamped to the loader's range.
+template <class W, class Visit>
+EditResult tableField(W& w, std::string_view key, Visit visit) {
+  EditResult r;
+  visit(w, [&](auto& field, const core::FieldInfo& info) {
+    if (info.key != key) return;
+    const std::string label = labelOf(info);
+    if constexpr (std::is_same_v<std::remove_cvref_t<decltype(field)>, glm::vec3>) {
+      const bool c = ImGui::DragFloat3(label.c_str(), &field.x, 0.01f, static_cast<float>(info.min), static_cast<float>(info.max),
+                                       "%.2f", ImGuiSliderFlags_AlwaysClamp);
+      r |= lastItemResult(c);
+    } else {
+      r |= paramSlider(label.c_str(), field, info);
+    }
+    probeLastItem("wind:" + std::string(info.key));
+    tooltip(std::string(info.help).c_str());
+  });
   return r;
+}
+
+EditResult windField(core::WindPrimitive& w, std::string_view key) {
+  return tableField(w, key, [](auto& x, auto&& v) { core::visitWindFields(x, v); });
+}
+
+EditResult globalField(core::GlobalWind& g, std::string_view key) {
+  return tableField(g, key, [](auto& x, auto&& v) { core::visitGlobalWindFields(x, v); });
 }
 
 template <class E>
@@ -44,17 +78,10 @@ WindEditResult drawWindEditor(core::WindPrimitive& wind, double time) {
   r |= combo("Kind", wind.kind, kinds, 3);
   tooltip("Disk: one force vector over the disk (the paper's primitive).\n"
           "Whirlwind: tangent to circles around the centre. Blast: away from the centre.");
-  r |= slider("Radius (m)", wind.radius, 0.5f, 200.0f, "%.1f", "Radius of the disk of influence.");
-  c = ImGui::DragFloat3("Force", &wind.force.x, 0.01f, -50.0f, 50.0f, "%.2f");
-  r |= lastItemResult(c);
-  tooltip("Force vector F (model units). Whirlwind and blast use its x as the strength.");
-  r |= slider("Pulsation (rad/s)", wind.pulsation, 0.0f, 20.0f, "%.2f", "Angular frequency w of F sin(wt + phase).");
-  r |= slider("Phase (rad)", wind.phase, 0.0f, 6.2832f, "%.2f", "Phase of the sinusoid.");
+  for (const char* key : {"radius", "force", "pulsation", "phase"}) r |= windField(wind, key);
 
   if (ImGui::TreeNodeEx("Default-mode terms", ImGuiTreeNodeFlags_DefaultOpen)) {
-    r |= slider("Edge softness", wind.edgeSoftness, 0.0f, 1.0f, "%.2f", "Fraction of the radius over which the force fades out.");
-    r |= slider("Mean gust", wind.mean, -1.0f, 1.0f, "%.2f", "Mean part a0 of the travelling gust.");
-    r |= slider("Turbulence", wind.turbulence, 0.0f, 2.0f, "%.2f", "Perlin turbulence, fraction of the force.");
+    for (const char* key : {"edgeSoftness", "mean", "turbulence"}) r |= windField(wind, key);
     ImGui::TreePop();
   }
 
@@ -64,7 +91,8 @@ WindEditResult drawWindEditor(core::WindPrimitive& wind, double time) {
     r |= combo("Interpolation", path.interpolation, interpolations, 2);
     const char* wraps[] = {"Clamp", "Loop"};
     r |= combo("Wrap", path.wrap, wraps, 2);
-    r |= slider("Speed", path.speed, 0.0f, 10.0f, "%.2fx", "Playback rate of the path.");
+    r |= paramSlider(labelOf(core::kTrajectorySpeedInfo).c_str(), path.speed, core::kTrajectorySpeedInfo);
+    tooltip(std::string(core::kTrajectorySpeedInfo.help).c_str());
     const glm::vec2 now = core::trajectoryCenter(path, time);
     ImGui::TextDisabled("Centre now: (%.1f, %.1f) m", static_cast<double>(now.x), static_cast<double>(now.y));
 
@@ -108,11 +136,7 @@ EditResult drawGlobalWindEditor(core::GlobalWind& wind) {
   ImGui::PushItemWidth(-ImGui::GetFontSize() * 7.0f);
   const bool on = ImGui::Checkbox("Enabled", &wind.enabled);
   r |= EditResult{on, on};
-  const bool c = ImGui::DragFloat3("Force", &wind.force.x, 0.01f, -50.0f, 50.0f, "%.2f");
-  r |= lastItemResult(c);
-  r |= slider("Gusts", wind.gustAmplitude, 0.0f, 2.0f, "%.2f", "Gust amplitude, fraction of the force.");
-  r |= slider("Gust pulsation", wind.gustPulsation, 0.0f, 10.0f, "%.2f", "rad/s");
-  r |= slider("Turbulence", wind.turbulence, 0.0f, 2.0f, "%.2f", "Perlin turbulence, fraction of the force.");
+  for (const char* key : {"force", "gustAmplitude", "gustPulsation", "turbulence"}) r |= globalField(wind, key);
   ImGui::PopItemWidth();
   return r;
 }

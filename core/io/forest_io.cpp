@@ -6,10 +6,12 @@
 #include <cmath>
 #include <filesystem>
 #include <system_error>
+#include <type_traits>
 
 #include "io/read_text_file.h"
 #include "io/json_reader.h"
 #include "io/species_io.h"
+#include "io/wind_field_table.h"
 #include "species/validate_species.h"
 
 namespace seedwood::core {
@@ -169,7 +171,7 @@ void readTrajectory(ForestReader& fr, const Json& j, const std::string& p, Traje
   fr.r.warnUnknown(j, p, {"interpolation", "wrap", "speed", "keys"});
   fr.enumeration(j, p, "interpolation", kInterpolationNames, t.interpolation);
   fr.enumeration(j, p, "wrap", kWrapNames, t.wrap);
-  fr.number(j, p, "speed", t.speed, {0, kMaxTrajectorySpeed});
+  fr.number(j, p, kTrajectorySpeedInfo.key, t.speed, {kTrajectorySpeedInfo.min, kTrajectorySpeedInfo.max});
   const Json* keys = fr.array(j, p, "keys", kMaxTrajectoryKeys);
   if (!keys) return;
   const std::string kp = jsonPointerChild(p, "keys");
@@ -191,29 +193,34 @@ void readTrajectory(ForestReader& fr, const Json& j, const std::string& p, Traje
   }
 }
 
+/// A table number (io/wind_field_table.h) of `j` into `out`, checked against its hard range.
+template <class T>
+void tableNumber(ForestReader& fr, const Json& j, const std::string& p, const FieldInfo& info, T& out) {
+  if constexpr (std::is_same_v<T, glm::vec3>) {
+    fr.vector<3>(j, p, info.key, out, {info.min, info.max});
+  } else {
+    fr.number(j, p, info.key, out, {info.min, info.max});
+  }
+}
+
 void readWind(ForestReader& fr, const Json& j, const std::string& p, WindPrimitive& w) {
   if (!fr.r.expectObject(j, p)) return;
-  fr.r.warnUnknown(j, p, {"name", "kind", "radius", "force", "pulsation", "phase", "edgeSoftness", "mean", "turbulence",
-                          "trajectory"});
+  std::vector<std::string_view> keys = {"name", "kind"};
+  visitWindFields(w, [&](auto&, const FieldInfo& info) { keys.push_back(info.key); });
+  keys.push_back("trajectory");
+  fr.r.warnUnknown(j, p, keys);
   fr.name(j, p, "name", w.name);
   fr.enumeration(j, p, "kind", kWindKindNames, w.kind);
-  fr.number(j, p, "radius", w.radius, {kMinWindRadius, kMaxWindRadius});
-  fr.vector<3>(j, p, "force", w.force, {-kMaxWindForce, kMaxWindForce});
-  fr.number(j, p, "pulsation", w.pulsation, {0, kMaxPulsation});
-  fr.number(j, p, "phase", w.phase, kCoordinate);
-  fr.number(j, p, "edgeSoftness", w.edgeSoftness, {0, 1});
-  fr.number(j, p, "mean", w.mean, {-kMaxWindMean, kMaxWindMean});
-  fr.number(j, p, "turbulence", w.turbulence, {0, kMaxTurbulence});
+  visitWindFields(w, [&](auto& field, const FieldInfo& info) { tableNumber(fr, j, p, info, field); });
   if (const Json* t = fr.object(j, p, "trajectory")) readTrajectory(fr, *t, jsonPointerChild(p, "trajectory"), w.trajectory);
 }
 
 void readGlobalWind(ForestReader& fr, const Json& j, const std::string& p, GlobalWind& g) {
-  fr.r.warnUnknown(j, p, {"enabled", "force", "gustAmplitude", "gustPulsation", "turbulence"});
+  std::vector<std::string_view> keys = {"enabled"};
+  visitGlobalWindFields(g, [&](auto&, const FieldInfo& info) { keys.push_back(info.key); });
+  fr.r.warnUnknown(j, p, keys);
   if (const Json* e = JsonReader::find(j, "enabled")) (void)fr.r.readBool(*e, jsonPointerChild(p, "enabled"), g.enabled);
-  fr.vector<3>(j, p, "force", g.force, {-kMaxWindForce, kMaxWindForce});
-  fr.number(j, p, "gustAmplitude", g.gustAmplitude, {0, kMaxTurbulence});
-  fr.number(j, p, "gustPulsation", g.gustPulsation, {0, kMaxPulsation});
-  fr.number(j, p, "turbulence", g.turbulence, {0, kMaxTurbulence});
+  visitGlobalWindFields(g, [&](auto& field, const FieldInfo& info) { tableNumber(fr, j, p, info, field); });
 }
 
 }  // namespace
@@ -280,6 +287,9 @@ Expected<ForestDesc> readForestJson(const Json& top, const std::string& fileName
 namespace {
 
 Json vec3(const glm::vec3& v) { return Json::array({jsonFromFloat(v.x), jsonFromFloat(v.y), jsonFromFloat(v.z)}); }
+/// A table number (io/wind_field_table.h) as JSON.
+Json tableJson(float v) { return jsonFromFloat(v); }
+Json tableJson(const glm::vec3& v) { return vec3(v); }
 Json vec2(const glm::vec2& v) { return Json::array({jsonFromFloat(v.x), jsonFromFloat(v.y)}); }
 
 template <class E>
@@ -415,27 +425,19 @@ std::string writeForest(const ForestDesc& f) {
   for (const WindPrimitive& w : f.winds) {
     Json keys = Json::array();
     for (const TrajectoryKey& k : w.trajectory.keys) keys.push_back(Json::object({{"t", jsonFromFloat(k.time)}, {"center", vec2(k.center)}}));
-    winds.push_back(Json::object({{"name", w.name},
-                                  {"kind", enumName(kWindKindNames, w.kind)},
-                                  {"radius", jsonFromFloat(w.radius)},
-                                  {"force", vec3(w.force)},
-                                  {"pulsation", jsonFromFloat(w.pulsation)},
-                                  {"phase", jsonFromFloat(w.phase)},
-                                  {"edgeSoftness", jsonFromFloat(w.edgeSoftness)},
-                                  {"mean", jsonFromFloat(w.mean)},
-                                  {"turbulence", jsonFromFloat(w.turbulence)},
-                                  {"trajectory", Json::object({{"interpolation", enumName(kInterpolationNames, w.trajectory.interpolation)},
-                                                               {"wrap", enumName(kWrapNames, w.trajectory.wrap)},
-                                                               {"speed", jsonFromFloat(w.trajectory.speed)},
-                                                               {"keys", std::move(keys)}})}}));
+    Json wind = Json::object({{"name", w.name}, {"kind", enumName(kWindKindNames, w.kind)}});
+    visitWindFields(w, [&](const auto& field, const FieldInfo& info) { wind[std::string(info.key)] = tableJson(field); });
+    wind["trajectory"] = Json::object({{"interpolation", enumName(kInterpolationNames, w.trajectory.interpolation)},
+                                       {"wrap", enumName(kWrapNames, w.trajectory.wrap)},
+                                       {std::string(kTrajectorySpeedInfo.key), jsonFromFloat(w.trajectory.speed)},
+                                       {"keys", std::move(keys)}});
+    winds.push_back(std::move(wind));
   }
   top["winds"] = std::move(winds);
   const GlobalWind& g = f.globalWind;
-  top["globalWind"] = Json::object({{"enabled", g.enabled},
-                                    {"force", vec3(g.force)},
-                                    {"gustAmplitude", jsonFromFloat(g.gustAmplitude)},
-                                    {"gustPulsation", jsonFromFloat(g.gustPulsation)},
-                                    {"turbulence", jsonFromFloat(g.turbulence)}});
+  Json global = Json::object({{"enabled", g.enabled}});
+  visitGlobalWindFields(g, [&](const auto& field, const FieldInfo& info) { global[std::string(info.key)] = tableJson(field); });
+  top["globalWind"] = std::move(global);
   return dumpCanonicalJson(top);
 }
 

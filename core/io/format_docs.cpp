@@ -5,6 +5,7 @@
 #include "forest/forest_desc.h"
 #include "io/forest_io.h"
 #include "io/species_io.h"
+#include "io/wind_field_table.h"
 #include "species/param_table.h"
 #include "species/validate_species.h"
 
@@ -55,6 +56,27 @@ std::string range(double lo, double hi, bool lowOpen = false) {
 
 std::string vec3Text(const glm::vec3& v) {
   return code("[" + formatFloat(v.x) + ", " + formatFloat(v.y) + ", " + formatFloat(v.z) + "]");
+}
+
+/// " (slider a to b)": the editor's span of a table number.
+std::string sliderNote(const FieldInfo& info) {
+  return " (slider " + formatDouble(info.uiMin) + " to " + formatDouble(info.uiMax) + ")";
+}
+
+/// One row per number of a wind field table (io/wind_field_table.h), pointers under `prefix`.
+template <class W, class Visit>
+std::string windRows(const std::string& prefix, const W& w, Visit visit) {
+  std::string md;
+  visit(w, [&](const auto& field, const FieldInfo& info) {
+    using T = std::remove_cvref_t<decltype(field)>;
+    const std::string unit = info.unit.empty() ? "" : ", " + std::string(info.unit);
+    const std::string type = std::is_same_v<T, glm::vec3> ? "3 numbers" + unit : "number" + unit;
+    std::string def;
+    if constexpr (std::is_same_v<T, glm::vec3>) def = vec3Text(field);
+    else def = code(formatFloat(field));
+    md += row({code(prefix + std::string(info.key)), type, range(info.min, info.max) + sliderNote(info), def});
+  });
+  return md;
 }
 
 }  // namespace
@@ -128,24 +150,16 @@ std::string seedFormatMarkdown() {
   md += row({code("/winds"), "array", "at most " + std::to_string(kMaxWinds) + " entries", "`[]`"});
   md += row({code("/winds/N/name"), "string", name, code("\"" + wind.name + "\"")});
   md += row({code("/winds/N/kind"), "string", "`\"disk\"`, `\"whirlwind\"`, `\"blast\"`", code("\"disk\"")});
-  md += row({code("/winds/N/radius"), "number, m", range(kMinWindRadius, kMaxWindRadius), code(formatFloat(wind.radius))});
-  md += row({code("/winds/N/force"), "3 numbers", range(-kMaxWindForce, kMaxWindForce), vec3Text(wind.force)});
-  md += row({code("/winds/N/pulsation"), "number, rad/s", range(0, kMaxPulsation), code(formatFloat(wind.pulsation))});
-  md += row({code("/winds/N/phase"), "number, rad", coord, code(formatFloat(wind.phase))});
-  md += row({code("/winds/N/edgeSoftness"), "number", range(0, 1), code(formatFloat(wind.edgeSoftness))});
-  md += row({code("/winds/N/mean"), "number", range(-kMaxWindMean, kMaxWindMean), code(formatFloat(wind.mean))});
-  md += row({code("/winds/N/turbulence"), "number", range(0, kMaxTurbulence), code(formatFloat(wind.turbulence))});
+  md += windRows("/winds/N/", wind, [](auto& w, auto&& v) { visitWindFields(w, v); });
   md += row({code("/winds/N/trajectory/interpolation"), "string", "`\"linear\"`, `\"catmull-rom\"`", code("\"linear\"")});
   md += row({code("/winds/N/trajectory/wrap"), "string", "`\"clamp\"`, `\"loop\"`", code("\"clamp\"")});
-  md += row({code("/winds/N/trajectory/speed"), "number", range(0, kMaxTrajectorySpeed), code(formatFloat(wind.trajectory.speed))});
+  md += row({code("/winds/N/trajectory/speed"), "number", range(kTrajectorySpeedInfo.min, kTrajectorySpeedInfo.max) +
+                 sliderNote(kTrajectorySpeedInfo), code(formatFloat(wind.trajectory.speed))});
   md += row({code("/winds/N/trajectory/keys"), "array", "at most " + std::to_string(kMaxTrajectoryKeys) + " keys, strictly increasing `t`", "`[]`"});
   md += row({code("/winds/N/trajectory/keys/K/t"), "number, s", coord + ", required", ""});
   md += row({code("/winds/N/trajectory/keys/K/center"), "2 numbers, m", coord, "`[0, 0]`"});
   md += row({code("/globalWind/enabled"), "bool", "true / false", code(forest.globalWind.enabled ? "true" : "false")});
-  md += row({code("/globalWind/force"), "3 numbers", range(-kMaxWindForce, kMaxWindForce), vec3Text(forest.globalWind.force)});
-  md += row({code("/globalWind/gustAmplitude"), "number", range(0, kMaxTurbulence), code(formatFloat(forest.globalWind.gustAmplitude))});
-  md += row({code("/globalWind/gustPulsation"), "number, rad/s", range(0, kMaxPulsation), code(formatFloat(forest.globalWind.gustPulsation))});
-  md += row({code("/globalWind/turbulence"), "number", range(0, kMaxTurbulence), code(formatFloat(forest.globalWind.turbulence))});
+  md += windRows("/globalWind/", forest.globalWind, [](auto& g, auto&& v) { visitGlobalWindFields(g, v); });
   return md;
 }
 

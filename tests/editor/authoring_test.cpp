@@ -691,3 +691,70 @@ TEST_F(Presets, OpenAForestAsksFirstWhenThereAreUnsavedChanges) {
 
 }  // namespace
 }  // namespace seedwood::editor
+
+// ---------------------------------------------------------------------------------------------
+// The wind editor's ranges come from the wind field table (core/io/wind_field_table.h).
+
+#include <imgui.h>
+
+#include "io/wind_field_table.h"
+
+namespace seedwood::editor {
+namespace {
+
+TEST_F(Authoring, AWindBeyondTheSlidersButInsideTheLoaderRangeIsShownAndKept) {
+  core::WindPrimitive w;
+  w.pulsation = 80.0f;   // slider 0..20, loader 0..100
+  w.turbulence = 5.0f;   // slider 0..2, loader 0..10
+  w.trajectory.speed = 50.0f;
+  w.radius = 600.0f;
+  app().document.forest.winds.push_back(w);
+  commitEdit(app());
+  app().selection = {Selection::Kind::Wind, 0, 0};
+  const size_t steps = app().history.undo.size();
+  frames(4);
+  const core::WindPrimitive& shown = app().document.forest.winds[0];
+  EXPECT_EQ(shown.pulsation, 80.0f);
+  EXPECT_EQ(shown.turbulence, 5.0f);
+  EXPECT_EQ(shown.trajectory.speed, 50.0f);
+  EXPECT_EQ(shown.radius, 600.0f);
+  EXPECT_EQ(app().history.undo.size(), steps) << "drawing the editor changes nothing";
+  // And the document saves and loads back with them: the editor and the loader agree.
+  core::ForestDesc embedded = app().document.forest;
+  for (core::SpeciesEntry& s : embedded.species) s.path.clear();  // written inside the forest file
+  const core::Expected<core::ForestDesc> back = core::parseForest(core::writeForest(embedded), "f.json", std::string());
+  ASSERT_TRUE(back) << core::formatErrors(back.errors());
+  EXPECT_EQ(back.value().winds[0], shown);
+}
+
+TEST_F(Authoring, CtrlClickTypesAPulsationAboveTheSliderUpToTheLoaderRange) {
+  app().document.forest.winds.push_back(core::WindPrimitive{});
+  commitEdit(app());
+  app().selection = {Selection::Kind::Wind, 0, 0};
+  frames(2);
+  const auto slider = widgets::findProbe("wind:pulsation");
+  ASSERT_TRUE(slider) << "the wind inspector shows the pulsation slider";
+  const size_t steps = app().history.undo.size();
+  HeadlessInput in;
+  in.mouse = slider->center();
+  in.ctrl = true;
+  host.frame(in);
+  in.buttons[0] = true;
+  host.frame(in);
+  in.buttons[0] = false;
+  host.frame(in);  // Ctrl+click: the slider becomes a text field with its text selected
+  in.ctrl = false;
+  for (const char c : std::string("80")) {
+    ImGui::GetIO().AddInputCharacter(static_cast<unsigned>(c));
+    host.frame(in);
+  }
+  in.key = 257;  // GLFW_KEY_ENTER
+  host.frame(in);
+  in.key = -1;
+  frames(2, in);
+  EXPECT_EQ(app().document.forest.winds[0].pulsation, 80.0f) << "typed above the slider's 20, inside the loader's 100";
+  EXPECT_EQ(app().history.undo.size(), steps + 1);
+}
+
+}  // namespace
+}  // namespace seedwood::editor
