@@ -79,6 +79,7 @@ add_library(seedwood_editor_lib STATIC
   app/thumbnail_renderer.cpp
   app/variation_gallery.cpp
   app/preset_browser.cpp
+  app/branch_mode_overlay.cpp
   app/apply_authoring_edits.cpp
   app/scatter_trees.cpp
   app/species_menu.cpp

@@ -1,6 +1,7 @@
 #pragma once
 /// View state of the authoring tools (species locks, gallery, map tools, overlays, plots): not saved in
 /// the document and not undone. One member of ViewState.
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -63,6 +64,8 @@ struct AuthoringState {
   uint32_t scatterCount = 0;                ///< scatters so far: each draws from the next scatter seed
   GalleryState gallery;                     ///< the variation gallery window
   PresetBrowserState presets;               ///< the preset browser window
+  bool showBranchModes = false;             ///< the branch-mode overlay (app/branch_mode_overlay.h)
+  std::array<int, 4> branchModeCounts{};    ///< what the overlay counted last frame: physical, blending, procedural, fixed
 };
 
 }  // namespace seedwood::editor

@@ -175,6 +175,7 @@ void drawMainMenu(App& app) {
       tracked::MenuItem("Wind disks", nullptr, &app.view.showWinds);
       tracked::MenuItem("Trajectories", nullptr, &app.view.showTrajectories);
       tracked::MenuItem("Selection outline", nullptr, &app.view.showSelection);
+      tracked::MenuItem("Branch modes overlay", nullptr, &app.view.authoring.showBranchModes);  // app/branch_mode_overlay.h
       ImGui::Separator();
       core::AnimationMode& mode = app.document.forest.animationMode;
       if (tracked::MenuItem("Animation: Seedwood default", nullptr, mode == core::AnimationMode::Default)) {

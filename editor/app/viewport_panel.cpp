@@ -2,6 +2,7 @@
 
 #include <imgui.h>
 
+#include "app/branch_mode_overlay.h"
 #include "app/camera_controls.h"
 #include "app/panels.h"
 #include "app/scene_lines.h"
@@ -38,6 +39,11 @@ void drawToolbar(App& app) {
   toggleButton("Winds", v.showWinds, "Show wind disks and force arrows");
   ImGui::SameLine(0.0f, 2.0f);
   toggleButton("Paths", v.showTrajectories, "Show wind trajectories and their keys");
+  ImGui::SameLine(0.0f, 2.0f);
+  toggleButton("Modes", v.authoring.showBranchModes,
+               "Colour each branch by how it is animated now (the paper's Fig. 3):\n"
+               "physical (red), blending back (orange), procedural (green), fixed (grey).\n"
+               "The selected or grabbed tree, else every tree of a small forest.");
   ImGui::SameLine(0.0f, 16.0f);
   if (tracked::Button("Frame all")) app.actions.push_back({EditAction::Kind::FrameAll, 0, 0, {}});
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Fit the whole forest in the view (F)");
@@ -149,6 +155,7 @@ void drawViewport(App& app, const PanelLayout& layout) {
     const ImVec2 mouse = ImGui::GetIO().MousePos;
     handleInput(app, {mouse.x - origin.x, mouse.y - origin.y}, hovered, active);
     drawSpring(app);
+    drawBranchModeOverlay(app, {origin.x, origin.y}, {size.x, size.y});
     drawHint(app, origin, size);
   }
   ImGui::End();

@@ -758,3 +758,50 @@ TEST_F(Authoring, CtrlClickTypesAPulsationAboveTheSliderUpToTheLoaderRange) {
 
 }  // namespace
 }  // namespace seedwood::editor
+
+// ---------------------------------------------------------------------------------------------
+// The branch-mode overlay (app/branch_mode_overlay.h).
+
+#include "app/branch_mode_overlay.h"
+#include "app/script/script_runner.h"
+
+namespace seedwood::editor {
+namespace {
+
+TEST_F(Authoring, TheModeOverlayColoursTheGrabbedTreesBranchesPhysical) {
+  app().view.authoring.showBranchModes = true;
+  frames(2);
+  const std::array<int, 4> still = app().view.authoring.branchModeCounts;
+  EXPECT_EQ(still[0], 0) << "nothing is physical before a grab";
+  EXPECT_GT(still[2] + still[3], 0) << "the tree's branches are drawn";
+
+  glm::vec2 px;
+  ASSERT_TRUE(branchScreenPoint(app(), 0, px));
+  HeadlessInput in;  // Ctrl+drag on the branch, held while the overlay is looked at
+  in.mouse = px;
+  in.ctrl = true;
+  host.frame(in);
+  in.buttons[0] = true;
+  for (int i = 1; i <= 6; ++i) {
+    in.mouse = px + glm::vec2(5.0f * static_cast<float>(i), -3.0f * static_cast<float>(i));
+    host.frame(in);
+  }
+  ASSERT_TRUE(app().view.grab.active) << "the branch is held";
+  const std::array<int, 4> held = app().view.authoring.branchModeCounts;
+  EXPECT_GT(held[0], 0) << "the grabbed branch and its ancestors are physical";
+  std::vector<ModeSegment> segments;
+  appendModeSegments(app().scene.forest, app().view.grab.tree, segments);
+  ASSERT_LT(static_cast<size_t>(app().view.grab.branch), segments.size());
+  EXPECT_EQ(segments[app().view.grab.branch].mode, legendIndex(core::BranchMode::Physical));
+  EXPECT_EQ(segments[0].mode, legendIndex(core::BranchMode::Physical)) << "the partition is ancestor-closed: the trunk too";
+  EXPECT_EQ(held[0] + held[1] + held[2] + held[3], still[0] + still[1] + still[2] + still[3]) << "every branch counted once";
+  EXPECT_EQ(modeColor(0), IM_COL32(240, 70, 55, 255));
+  in.buttons[0] = false;  // let go: the physical branches blend back to procedural
+  host.frame(in);
+  frames(2);
+  EXPECT_GT(app().view.authoring.branchModeCounts[1] + app().view.authoring.branchModeCounts[0], 0)
+      << "released: still integrated while settling and blending back";
+}
+
+}  // namespace
+}  // namespace seedwood::editor
