@@ -68,6 +68,7 @@ add_library(seedwood_editor_lib STATIC
   app/history.cpp
   app/clock.cpp
   app/scene_cache.cpp
+  app/open_job.cpp
   app/scene_lines.cpp
   app/viewport_target.cpp
   app/theme.cpp

@@ -37,6 +37,8 @@ class GpuForest {
   GpuForest& operator=(const GpuForest&) = delete;
 
   [[nodiscard]] GpuForestSettings& settings() { return settings_; }
+  /// Forgets tree t's rest mesh (its skeleton changed): the next prepare rebuilds it and bumps its version.
+  void invalidate(TreeId t) { if (t.value < trees_.size()) trees_[t.value].builtKey = 0; }
   /// Runs the per-tree work on `jobs` (not owned; null = the calling thread). Output independent of it.
   void setJobSystem(JobSystem* jobs) { jobs_ = jobs; }
 

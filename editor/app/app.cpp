@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 
 #include <imgui.h>
@@ -32,8 +33,8 @@ void clampSelection(App& app) {
   if (s.species >= f.species.size()) s.species = 0;
 }
 
-/// Starts over on `doc`: history, selection, view, clock and scene.
-void adoptDocument(App& app, Document doc) {
+/// Starts over on `doc`: history, selection, view, clock and scene (rebuilt, or `built` from the same desc).
+void adoptDocument(App& app, Document doc, std::unique_ptr<SceneCache> built = nullptr) {
   if (app.view.grab.active) endGrab(app);
   app.document = std::move(doc);
   resetHistory(app.history, app.document.forest);
@@ -48,7 +49,13 @@ void adoptDocument(App& app, Document doc) {
     }
   }
   app.clock.duration = end > 1.0f ? end : 20.0f;
-  rebuildScene(app.scene, app.document.forest);
+  if (built) {
+    const uint32_t epoch = app.scene.gpuEpoch;
+    app.scene = std::move(*built);
+    app.scene.gpuEpoch = epoch + 1;  // other trees than the renderer holds
+  } else {
+    rebuildScene(app.scene, app.document.forest);
+  }
 }
 
 uint32_t freshSeed(const core::ForestDesc& f) {
@@ -139,7 +146,7 @@ void applyAction(App& app, const EditAction& a) {
     case EditAction::Kind::StoreCamera: f.camera = app.view.camera; break;
     case EditAction::Kind::FrameAll: frameAll(app); structural = false; break;
     case EditAction::Kind::New: adoptDocument(app, newDocument()); structural = false; break;
-    case EditAction::Kind::Open: openInApp(app, a.path); structural = false; break;
+    case EditAction::Kind::Open: startOpen(app, a.path); structural = false; break;
     case EditAction::Kind::Save: saveFromApp(app, ""); structural = false; break;
     case EditAction::Kind::SaveAs: saveFromApp(app, a.path); structural = false; break;
     case EditAction::Kind::SaveAsForest:
@@ -167,13 +174,63 @@ double nowSeconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
+/// Whether the viewport texture already shows this frame (GPU path: same camera, size, settings, lines, trees
+/// and palette); records this frame as shown when not. The CPU path always redraws.
+bool viewportImageCurrent(App& app, int w, int h, int samples) {
+  App::ViewportImageKey& k = app.shownImage;
+  if (!app.scene.gpuDrawn) {
+    k.valid = false;
+    return false;
+  }
+  const core::GpuForest& gpu = *app.scene.gpu;
+  const std::span<const core::PaletteEntry> palette = gpu.palette();
+  const std::span<const LineVertex> lines = app.scene.lines;
+  bool same = k.valid && k.epoch == app.scene.gpuEpoch && k.width == w && k.height == h && k.samples == samples &&
+              k.camera == app.view.camera && k.render == app.view.render && k.trees.size() == 2 * gpu.drawn().size() &&
+              k.palette.size() == palette.size() && k.lines.size() == lines.size() &&
+              std::memcmp(k.palette.data(), palette.data(), palette.size_bytes()) == 0 &&
+              std::memcmp(k.lines.data(), lines.data(), lines.size_bytes()) == 0;
+  for (size_t j = 0; same && j < gpu.drawn().size(); ++j) {
+    const uint32_t i = gpu.drawn()[j];
+    same = k.trees[2 * j] == i && k.trees[2 * j + 1] == gpu.restVersion(core::TreeId{i});
+  }
+  if (same) return true;
+  k.camera = app.view.camera;
+  k.width = w, k.height = h, k.samples = samples;
+  k.render = app.view.render;
+  k.lines.assign(lines.begin(), lines.end());
+  k.trees.clear();
+  for (const uint32_t i : gpu.drawn()) k.trees.insert(k.trees.end(), {i, gpu.restVersion(core::TreeId{i})});
+  k.palette.assign(palette.begin(), palette.end());
+  k.epoch = app.scene.gpuEpoch;
+  k.valid = true;
+  return false;
+}
+
 void renderViewport(App& app, bool moving) {
-  const int w = static_cast<int>(app.view.viewportSize.x), h = static_cast<int>(app.view.viewportSize.y);
-  if (w <= 0 || h <= 0) return;
   ViewportQuality& q = app.view.quality;
-  q.samplesUsed = q.softwareRenderer && q.cheapWhileMoving && moving ? 0 : q.samples;
+  const bool cheap = q.softwareRenderer && q.cheapWhileMoving && moving;
+  q.samplesUsed = cheap ? 0 : q.samples;
+  q.scaleUsed = cheap ? std::clamp(q.movingScale, 0.25f, 1.0f) : 1.0f;
+  const int w = static_cast<int>(std::round(app.view.viewportSize.x * q.scaleUsed));
+  const int h = static_cast<int>(std::round(app.view.viewportSize.y * q.scaleUsed));
+  if (w <= 0 || h <= 0) return;
+  if (viewportImageCurrent(app, w, h, q.samplesUsed)) {
+    ++q.framesSkipped;
+    return;
+  }
   app.viewport.begin(w, h, q.samplesUsed);
-  app.renderer.draw(app.scene.mesh, app.view.camera, w, h, app.view.render, app.scene.lines);
+  RenderSettings settings = app.view.render;
+  if (cheap) settings.shadowFilter = 0;
+  if (app.scene.gpuDrawn) {
+    if (app.drawnGpuEpoch != app.scene.gpuEpoch) {
+      app.renderer.forgetRestMeshes();  // a new GpuForest: its versions start over
+      app.drawnGpuEpoch = app.scene.gpuEpoch;
+    }
+    app.renderer.draw(*app.scene.gpu, app.view.camera, w, h, settings, app.scene.lines);
+  } else {
+    app.renderer.draw(app.scene.mesh, app.view.camera, w, h, settings, app.scene.lines);
+  }
   app.viewport.end();
 }
 
@@ -216,6 +273,7 @@ void useInteractiveDefaults(App& app) {
 void shutdownApp(App& app) {
   shutdownPresetBrowser(app);
   shutdownVariationGallery(app);
+  app.opening.reset();  // cancels and joins a background open
   app.viewport.shutdown();
   app.renderer.shutdown();
 }
@@ -238,6 +296,31 @@ bool openInApp(App& app, const std::string& path) {
   }
   adoptDocument(app, std::move(doc).value());
   app.messages.status = "Opened " + path;
+  return true;
+}
+
+void startOpen(App& app, const std::string& path) {
+  if (!app.backgroundOpen) {
+    openInApp(app, path);
+    return;
+  }
+  app.opening = std::make_unique<OpenJob>(path);
+  app.messages.status = "Opening " + path;
+}
+
+bool finishOpen(App& app) {
+  if (!app.opening || !app.opening->done()) return false;
+  const std::unique_ptr<OpenJob> job = std::move(app.opening);
+  if (std::optional<Document>& doc = job->document()) {
+    adoptDocument(app, std::move(*doc), std::make_unique<SceneCache>(std::move(job->scene())));
+    app.messages.status = "Opened " + job->path();
+  } else if (!job->error().empty()) {
+    app.messages.modalTitle = "Could not open " + job->path();
+    app.messages.modalText = job->error();
+    app.messages.status = "Open failed: the current document is unchanged";
+  } else {
+    app.messages.status = "Open cancelled: the current document is unchanged";
+  }
   return true;
 }
 
@@ -399,6 +482,7 @@ void runAppFrame(App& app, double realDt) {
     app.stats.shownMs = app.stats.shownMs <= 0.0 ? app.stats.frameMs : 0.9 * app.stats.shownMs + 0.1 * app.stats.frameMs;
   }
   app.stats.lastStart = start;
+  finishOpen(app);
   const core::Camera cameraBefore = app.view.camera;
 
   // 1. Panels draw and edit values in place (registering their items for scripts); structural edits are queued.
@@ -455,7 +539,8 @@ void runAppFrame(App& app, double realDt) {
   adaptBudget(app);
   const size_t lodBudget = app.view.lod.enabled ? static_cast<size_t>(std::max(app.view.lod.triangleBudget, 1000)) : 0;
   const double animateStart = nowSeconds();
-  animateScene(app.scene, app.clock.time, dt, app.view.camera, app.view.detail, lodBudget, app.view.viewportSize);
+  animateScene(app.scene, app.clock.time, dt, app.view.camera, app.view.detail, lodBudget, app.view.viewportSize,
+               app.view.lod.gpuPath);
   app.stats.updateMs = app.scene.updateMs;
   app.stats.meshMs = std::max(0.0, (nowSeconds() - animateStart) * 1000.0 - app.scene.updateMs);
   buildSceneLines(app.document.forest, app.scene.forest, app.scene.crowns, app.selection, app.view, app.clock.time,

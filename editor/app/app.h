@@ -13,6 +13,7 @@
 #include "app/document.h"
 #include "app/edit_action.h"
 #include "app/history.h"
+#include "app/open_job.h"
 #include "app/scene_cache.h"
 #include "app/selection.h"
 #include "app/view_state.h"
@@ -89,6 +90,20 @@ struct App {
   FrameStats stats;
   bool quit = false;   ///< File > Quit was chosen; the host closes
   bool pendingCommit = false;  ///< some panel finished a gesture this frame
+  uint32_t drawnGpuEpoch = 0;  ///< scene.gpuEpoch the renderer's rest meshes belong to
+  bool backgroundOpen = false;     ///< File > Open reads and builds off the UI thread (the window sets it)
+  std::unique_ptr<OpenJob> opening;  ///< a document being opened in the background
+  /// What the viewport texture shows (GPU path): when this frame's would be the same, it is not redrawn.
+  struct ViewportImageKey {
+    core::Camera camera;
+    int width = 0, height = 0, samples = 0;
+    RenderSettings render;
+    std::vector<LineVertex> lines;
+    std::vector<uint32_t> trees;  ///< (tree, rest version) pairs
+    std::vector<core::PaletteEntry> palette;
+    uint32_t epoch = 0;
+    bool valid = false;
+  } shownImage;
 };
 
 /// Initialises `app` on a new document and creates its GL objects. Needs a current GL 3.3 context and an
@@ -108,6 +123,12 @@ void runAppFrame(App& app, double realDt);
 void requestLeave(App& app, EditAction action);
 /// Replaces the document with `path`; on failure keeps the current one and opens the error modal.
 bool openInApp(App& app, const std::string& path);
+/// Opens `path` as openInApp does, off the UI thread when `app.backgroundOpen`: the frames go on with a
+/// progress bar and Cancel (the current document stays until the new one is built). Replaces a pending one.
+void startOpen(App& app, const std::string& path);
+/// Takes the result of a finished background open (runAppFrame calls it at the start of every frame):
+/// adopts the document, or shows why it failed, or says it was cancelled. Returns whether one finished.
+bool finishOpen(App& app);
 /// Saves to `path` ("" = the document's path; untitled: opens the Save As dialog). When the save needs a
 /// decision (planSave) it opens the save prompt and returns false; answerSavePrompt continues it. On
 /// failure opens the error modal. After a successful save, a pending Messages::afterSave is queued.

@@ -20,7 +20,8 @@ HeadlessHost::~HeadlessHost() {
 }
 
 bool HeadlessHost::create(int width, int height, std::string* error, float uiScale) {
-  if (!context_.create(width, height, error)) return false;
+  // Single-sampled like a GLFW window's default framebuffer; the viewport has its own multisampled target.
+  if (!context_.create(width, height, error, 0)) return false;
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   imgui_ = true;

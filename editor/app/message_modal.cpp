@@ -1,3 +1,4 @@
+#include <cstdio>
 #include <optional>
 #include <string>
 
@@ -81,9 +82,42 @@ void drawSavePrompt(App& app) {
   ImGui::EndPopup();
 }
 
+/// A document opening in the background (app/open_job.h): its progress and a Cancel button.
+void drawOpening(App& app) {
+  const char* title = "Opening###opening";
+  if (app.opening && !ImGui::IsPopupOpen(title)) ImGui::OpenPopup(title);
+  if (!ImGui::IsPopupOpen(title)) return;
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.4f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+  if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings)) return;
+  if (!app.opening) {
+    ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+    return;
+  }
+  const OpenJob& job = *app.opening;
+  ImGui::Text("Opening %s", job.path().c_str());
+  const size_t built = job.treesBuilt(), total = job.treeCount();
+  char label[64];
+  if (total == 0) {
+    std::snprintf(label, sizeof label, "reading the file");
+  } else {
+    std::snprintf(label, sizeof label, "%zu / %zu trees", built, total);
+  }
+  const float share = total == 0 ? 0.0f : static_cast<float>(built) / static_cast<float>(total);
+  ImGui::ProgressBar(share, ImVec2(ImGui::GetFontSize() * 22.0f, 0), label);
+  ImGui::TextDisabled("The current document stays open until this one is ready.");
+  if (tracked::Button("Cancel", ImVec2(ImGui::GetFontSize() * 6.0f, 0)) ||
+      ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+    app.opening->cancel();
+  }
+  ImGui::EndPopup();
+}
+
 }  // namespace
 
 void drawMessageModal(App& app) {
+  drawOpening(app);
   drawConfirmDiscard(app);
   drawSavePrompt(app);
   Messages& m = app.messages;

@@ -40,8 +40,9 @@ void drawRenderSettings(App& app) {
     ImGui::SliderInt("Triangle budget", &app.view.lod.triangleBudget, 10000, 2000000, "%d", ImGuiSliderFlags_Logarithmic);
     ImGui::EndDisabled();
     if (app.view.lod.enabled) {
-      ImGui::TextDisabled("%zu triangles, LOD factor %.2f", app.scene.mesh.triangleCount(),
-                          static_cast<double>(app.scene.budget.factor));
+      ImGui::Checkbox("GPU bending (rest meshes + palette)", &app.view.lod.gpuPath);
+      ImGui::TextDisabled("%zu triangles, LOD factor %.2f", app.scene.triangles,
+                          static_cast<double>((app.scene.gpuDrawn ? app.scene.gpuBudget : app.scene.budget).factor));
     }
     ImGui::Separator();
     ImGui::TextDisabled("Physics (runtime settings, not saved)");

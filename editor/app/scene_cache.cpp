@@ -28,17 +28,42 @@ core::ForestDesc applicableDesc(const core::ForestDesc& doc, const core::ForestD
   return out;
 }
 
+/// Starts the GPU path afresh (a new tree list): no rest mesh of the old one is kept, on the CPU or the GPU.
+void resetGpu(SceneCache& cache) {
+  cache.gpu = std::make_unique<core::GpuForest>();
+  ++cache.gpuEpoch;
+}
+
+/// Tells the GPU path which trees Forest::setDesc regenerated (`before` -> `after`, same tree count): a tree
+/// whose instance or species changed gets a new rest mesh; the others keep theirs.
+void invalidateChangedTrees(core::GpuForest& gpu, const core::ForestDesc& before, const core::ForestDesc& after) {
+  for (size_t i = 0; i < after.trees.size(); ++i) {
+    const core::TreeInstance& a = before.trees[i];
+    const core::TreeInstance& b = after.trees[i];
+    const bool sameSpecies = a.species < before.species.size() && b.species < after.species.size() &&
+                             before.species[a.species].params == after.species[b.species].params;
+    if (!(a == b) || !sameSpecies) gpu.invalidate(core::TreeId{static_cast<uint32_t>(i)});
+  }
+}
+
 }  // namespace
 
 bool syncScene(SceneCache& cache, const core::ForestDesc& doc) {
   if (cache.built && doc == cache.source) return false;
+  const core::ForestDesc before = cache.applied;
   cache.applied = applicableDesc(doc, cache.applied, cache.problems);
   cache.source = doc;
   if (cache.built) {
     cache.forest.setDesc(cache.applied);
+    if (before.trees.size() == cache.applied.trees.size()) {
+      invalidateChangedTrees(*cache.gpu, before, cache.applied);
+    } else {
+      resetGpu(cache);
+    }
   } else {
     cache.forest = core::Forest(cache.applied);
     cache.built = true;
+    resetGpu(cache);
   }
   return true;
 }
@@ -50,10 +75,28 @@ void rebuildScene(SceneCache& cache, const core::ForestDesc& doc) {
   syncScene(cache, doc);
 }
 
+bool buildScene(SceneCache& cache, const core::ForestDesc& doc, const std::function<bool(size_t)>& progress) {
+  cache.built = false;
+  cache.lastTime = 0;
+  cache.applied = applicableDesc(doc, {}, cache.problems);
+  cache.source = doc;
+  core::ForestDesc empty = cache.applied;
+  empty.trees.clear();
+  cache.forest = core::Forest(empty);
+  for (size_t i = 0; i < cache.applied.trees.size(); ++i) {
+    cache.forest.addTree(cache.applied.trees[i]);
+    if (!progress(i + 1)) return false;
+  }
+  cache.built = true;
+  resetGpu(cache);
+  return true;
+}
+
 void animateScene(SceneCache& cache, double time, double dt, const core::Camera& camera,
-                  const core::MeshDetail& detail, size_t lodBudget, glm::vec2 viewport) {
+                  const core::MeshDetail& detail, size_t lodBudget, glm::vec2 viewport, bool gpuPath) {
   cache.lastTime = time;
   cache.mesh.clear();
+  cache.gpuDrawn = false;
   const auto start = std::chrono::steady_clock::now();
   const auto updated = [&] {
     cache.updateMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -63,12 +106,18 @@ void animateScene(SceneCache& cache, double time, double dt, const core::Camera&
     cache.forest.update(time, dt, view);
     updated();
     cache.budget.targetTriangles = lodBudget;
-    cache.forest.appendMesh(view, &cache.budget, cache.mesh);
+    cache.gpuBudget.targetTriangles = lodBudget;
+    if (gpuPath) {
+      cache.triangles = cache.gpu->prepare(cache.forest, view, cache.gpuBudget);
+      cache.gpuDrawn = true;
+    } else {
+      cache.triangles = cache.forest.appendMesh(view, &cache.budget, cache.mesh);
+    }
   } else {
     const core::LodView all = core::unculledView(camera);
     cache.forest.update(time, dt, all);
     updated();
-    cache.forest.appendMesh(all, detail, cache.mesh);
+    cache.triangles = cache.forest.appendMesh(all, detail, cache.mesh);
   }
   cache.crowns.resize(cache.forest.treeCount());
   for (size_t i = 0; i < cache.crowns.size(); ++i) {

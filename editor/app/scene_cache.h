@@ -1,9 +1,12 @@
 #pragma once
 /// Everything derived from the document for display: the runtime Forest, validation problems per
 /// species, this frame's mesh and overlay lines. Never saved; rebuilt from the document at will.
+#include <functional>
+#include <memory>
 #include <vector>
 
 #include "forest/forest.h"
+#include "forest/gpu_forest.h"
 #include "forest/forest_desc.h"
 #include "lod/lod_budget.h"
 #include "mesh/mesh.h"
@@ -19,10 +22,23 @@ struct SceneCache {
   core::ForestDesc applied;                          ///< what the Forest runs: `source` with invalid species
                                                      ///< replaced by their last valid parameters
   std::vector<std::vector<core::Problem>> problems;  ///< validateSpecies of each document species
-  core::Mesh mesh;                                   ///< this frame's forest mesh (capacity kept)
+  core::Mesh mesh;                                   ///< this frame's forest mesh (CPU path; capacity kept)
+  /// The GPU path (docs/gpu-path.md): rest meshes kept per tree and this frame's palettes. Used instead of
+  /// `mesh` when animateScene ran with `gpuPath`; recreated when the tree list changes (`gpuEpoch` counts it).
+  std::unique_ptr<core::GpuForest> gpu = std::make_unique<core::GpuForest>();
+  uint32_t gpuEpoch = 0;
+  bool gpuDrawn = false;                             ///< this frame is in `gpu`, not in `mesh`
+  size_t triangles = 0;                              ///< triangles of this frame, either path
   std::vector<LineVertex> lines;                     ///< this frame's overlay lines (capacity kept)
   std::vector<float> crowns;                         ///< m, horizontal reach of each tree's branches this frame
   core::LodBudget budget;                            ///< the LOD loop's state when the viewport draws with LOD
+  /// The GPU path's LOD loop: a fixed γ, since rest meshes follow G only past the hysteresis, and a slope
+  /// measured on that lagging count swung G (the 256-tree forest fell to 12,000 triangles at a 40,000 budget).
+  core::LodBudget gpuBudget = [] {
+    core::LodBudget b;
+    b.adaptiveGamma = false;
+    return b;
+  }();
   bool built = false;
   double lastTime = 0;                               ///< s, time of the last animate
   double updateMs = 0;                               ///< wall time of the last animate's Forest::update
@@ -36,11 +52,17 @@ bool syncScene(SceneCache& cache, const core::ForestDesc& doc);
 /// Drops the Forest and rebuilds it from `doc` (after New / Open: no state survives).
 void rebuildScene(SceneCache& cache, const core::ForestDesc& doc);
 
+/// rebuildScene one tree at a time, calling `progress(trees built)` after each; it returns false to stop
+/// (then buildScene returns false and the cache is not usable). The Forest is the one rebuildScene builds.
+bool buildScene(SceneCache& cache, const core::ForestDesc& doc, const std::function<bool(size_t)>& progress);
+
 /// Animates the forest at `time` (s), `dt` (s) after the last frame, and rebuilds `cache.mesh` and `crowns`:
 /// every tree at `detail`, or, when `lodBudget` > 0, culled and with levels of detail held to that many
-/// triangles for a viewport of `viewport` pixels.
+/// triangles for a viewport of `viewport` pixels. With `lodBudget` > 0 and `gpuPath`, nothing is meshed:
+/// `cache.gpu` is prepared instead (rest meshes rebuilt where their LOD moved, palettes for this frame).
 void animateScene(SceneCache& cache, double time, double dt, const core::Camera& camera,
-                  const core::MeshDetail& detail, size_t lodBudget = 0, glm::vec2 viewport = glm::vec2(1.0f));
+                  const core::MeshDetail& detail, size_t lodBudget = 0, glm::vec2 viewport = glm::vec2(1.0f),
+                  bool gpuPath = false);
 
 /// Whether every species of the document is valid (nothing is being held back).
 [[nodiscard]] bool sceneValid(const SceneCache& cache);

@@ -21,7 +21,7 @@ void drawStatusBar(App& app, const PanelLayout& layout) {
     // Wall-clock frame time (app.stats), not ImGui's delta-time average: true headless and windowed.
     const double ms = app.stats.shownMs;
     std::snprintf(stats, sizeof stats, "%zu trees   %zu triangles%s   %zu physical records   %.1f ms (%.0f fps)",
-                  forest.treeCount(), app.scene.mesh.triangleCount(), app.view.lod.enabled ? " (LOD)" : "",
+                  forest.treeCount(), app.scene.triangles, app.view.lod.enabled ? " (LOD)" : "",
                   forest.physicalStore().size(), ms, ms > 0.0 ? 1000.0 / ms : 0.0);
     ImGui::SameLine(ImGui::GetWindowContentRegionMax().x - ImGui::CalcTextSize(stats).x);
     ImGui::TextUnformatted(stats);

@@ -61,14 +61,20 @@ struct ViewportLod {
   float targetMs = 40.0f;              ///< frame cost (update + mesh + viewport), ms, the adaptive budget holds
   int minBudget = 40000;               ///< adaptive budget bounds: near trees keep their twigs and small leaves
   int maxBudget = 1000000;
+  bool gpuPath = true;                 ///< draw with the GPU path (docs/gpu-path.md): rest meshes uploaded when
+                                       ///< their LOD changes, a palette per frame; else CPU meshing every frame
 };
 
 /// How costly the viewport image is: multisampling, and the cheap mode of software renderers.
 struct ViewportQuality {
   bool softwareRenderer = false;       ///< GL_RENDERER is llvmpipe / softpipe / swrast (set at start)
   int samples = 4;                     ///< MSAA samples when still
-  bool cheapWhileMoving = true;        ///< software renderer: no MSAA while anything moves (camera, wind, grab)
+  bool cheapWhileMoving = true;        ///< software renderer: no MSAA while anything moves (camera, wind, grab),
+                                       ///< and the image at `movingScale` of the viewport's size (stretched)
+  float movingScale = 0.5f;            ///< software renderer, moving: pixels per viewport pixel, per side
   int samplesUsed = 4;                 ///< what the last frame used
+  float scaleUsed = 1.0f;              ///< what the last frame used
+  int framesSkipped = 0;               ///< viewport images not redrawn since nothing changed (GPU path), in all
 };
 
 /// Everything about the view, owned by the App.

@@ -85,7 +85,9 @@ int runWindow(const WindowOptions& options, App& app, const std::string& file) {
     std::fprintf(stderr, "seedwood: %s\n", error.c_str());
     return kWindowExitGlFailed;
   }
-  if (!file.empty()) openInApp(app, file);  // a failure shows in the modal, over a new document
+  // A large forest opens in the background with a progress bar; scripts start on the loaded document.
+  app.backgroundOpen = options.script == nullptr;
+  if (!file.empty()) startOpen(app, file);  // a failure shows in the modal, over a new document
 
   double last = glfwGetTime();
   for (int frameIndex = 0; !app.quit; ++frameIndex) {

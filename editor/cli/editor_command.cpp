@@ -49,6 +49,7 @@ struct EditorArgs {
   std::string script;  ///< a script of steps to run (docs/scripting.md)
   std::string benchJson;  ///< headless: write per-frame timings (median, p95) here
   bool fullDetail = false;  ///< no levels of detail: every tree at full detail (reference images)
+  bool cpuPath = false;     ///< mesh on the CPU every frame instead of the GPU path
 };
 
 /// Median and 95th percentile of `v` (sorted in place).
@@ -86,6 +87,7 @@ void applyViewArgs(const EditorArgs& args, App& app) {
     return;
   }
   useInteractiveDefaults(app);
+  if (args.cpuPath) app.view.lod.gpuPath = false;
   if (args.lodBudget <= 0) return;
   app.view.lod.adaptive = false;  // a fixed budget, as asked
   app.view.lod.triangleBudget = args.lodBudget;
@@ -129,6 +131,9 @@ int runHeadless(const EditorArgs& args) {
     return kExitInvalidInput;
   }
   applyViewArgs(args, app);
+  // Headless runs are for looking (screenshots, scripts): full-quality images. Only the benchmark measures
+  // the interactive cheap mode a software renderer uses while things move.
+  if (args.benchJson.empty()) app.view.quality.cheapWhileMoving = false;
   if (!args.select.empty()) {
     const bool tree = args.select.rfind("tree:", 0) == 0, wind = args.select.rfind("wind:", 0) == 0;
     const auto index = static_cast<uint32_t>(std::strtoul(args.select.c_str() + 5, nullptr, 10));
@@ -157,17 +162,23 @@ int runHeadless(const EditorArgs& args) {
   if (!args.benchJson.empty()) {
     app.stats.finishGl = true;
     const int budgetStart = app.view.lod.triangleBudget;
-    std::vector<double> frame, update, mesh, viewport;
+    std::vector<double> frame, update, mesh, viewport, uploaded;
+    size_t shadowsReused = 0, imagesKept = 0;
     const int warmup = std::min(10, args.frames / 5);
     for (int k = 0; k < args.frames; ++k) {
       const auto t0 = std::chrono::steady_clock::now();
+      const int skippedBefore = app.view.quality.framesSkipped;
       host.frame();
+      const bool skipped = app.view.quality.framesSkipped != skippedBefore;
       const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
       if (k < warmup) continue;
       frame.push_back(ms);
       update.push_back(app.stats.updateMs);
       mesh.push_back(app.stats.meshMs);
       viewport.push_back(app.stats.viewportMs);
+      uploaded.push_back(skipped ? 0.0 : static_cast<double>(app.renderer.stats().uploadedBytes));
+      shadowsReused += !skipped && app.renderer.stats().shadowReused ? 1 : 0;
+      imagesKept += skipped ? 1 : 0;
     }
     nlohmann::json out;
     out["file"] = args.file;
@@ -180,10 +191,14 @@ int runHeadless(const EditorArgs& args) {
     out["lod"] = {{"enabled", app.view.lod.enabled}, {"adaptive", app.view.lod.adaptive},
                   {"targetMs", app.view.lod.targetMs}, {"budgetStart", budgetStart},
                   {"budgetEnd", app.view.lod.triangleBudget}};
-    out["triangles"] = app.scene.mesh.triangleCount();
+    out["triangles"] = app.scene.triangles;
     out["samples"] = app.view.quality.samplesUsed;
     out["shadowMapSize"] = app.view.render.shadows ? app.view.render.shadowMapSize : 0;
-    out["uploadedBytes"] = app.renderer.stats().uploadedBytes;
+    out["gpuPath"] = app.scene.gpuDrawn;
+    out["uploadedBytes"] = percentiles(uploaded);
+    out["shadowPassesSkipped"] = shadowsReused;
+    out["viewportImagesKept"] = imagesKept;
+    out["renderScale"] = app.view.quality.scaleUsed;
     std::vector<double> fps;
     for (double ms : frame) fps.push_back(1000.0 / ms);
     out["frame_ms"] = percentiles(frame);
@@ -240,6 +255,7 @@ int runEditorCommand(int argc, char** argv) {
   cli.add_option("--bench-json", args.benchJson, "headless: run --frames N and write the frame times (median, p95 ms of "
                  "the frame, update, mesh, upload + GL) to this JSON file");
   cli.add_flag("--full-detail", args.fullDetail, "every tree at full detail (no levels of detail)");
+  cli.add_flag("--cpu-path", args.cpuPath, "mesh every tree on the CPU each frame instead of the GPU path (docs/gpu-path.md)");
   cli.add_option("--script", args.script, "run this JSON list of steps (docs/scripting.md); exits 1 at a failing step");
   cli.add_option("--select", args.select, "headless: select tree:N or wind:N first (screenshots)");
   cli.add_flag("--demo-grab", args.demoGrab, "headless: grab a branch half-way and drag it (for screenshots)");

@@ -10,7 +10,6 @@
 namespace seedwood::editor {
 namespace {
 
-constexpr int kWantedSamples = 4;
 
 OSMesaContext osmesa(void* context) { return static_cast<OSMesaContext>(context); }
 
@@ -18,7 +17,7 @@ OSMesaContext osmesa(void* context) { return static_cast<OSMesaContext>(context)
 
 OffscreenContext::~OffscreenContext() { destroy(); }
 
-bool OffscreenContext::create(int width, int height, std::string* error) {
+bool OffscreenContext::create(int width, int height, std::string* error, int wantedSamples) {
   destroy();
   if (width <= 0 || height <= 0 || width > 16384 || height > 16384) {
     if (error) *error = "OffscreenContext: invalid size " + std::to_string(width) + "x" + std::to_string(height);
@@ -54,7 +53,7 @@ bool OffscreenContext::create(int width, int height, std::string* error) {
   // Multisampled target for anti-aliased images; fall back to OSMesa's single-sampled buffer.
   GLint maxSamples = 0;
   glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
-  const int samples = maxSamples >= kWantedSamples ? kWantedSamples : 0;
+  const int samples = wantedSamples > 1 && maxSamples >= wantedSamples ? wantedSamples : 0;
   if (samples > 1) {
     glGenFramebuffers(1, &fbo_);
     glGenRenderbuffers(1, &colorRb_);

@@ -7,8 +7,9 @@
 
 namespace seedwood::editor {
 
-/// A headless GL 3.3 core context (OSMesa, software) with a width x height render target: a 4x multisampled
-/// framebuffer when the driver has one (resolved on read), else OSMesa's own buffer. Not copyable.
+/// A headless GL 3.3 core context (OSMesa, software) with a width x height render target: a multisampled
+/// framebuffer (4x unless asked otherwise) when the driver has one (resolved on read), else OSMesa's own
+/// buffer. Not copyable.
 class OffscreenContext {
  public:
   OffscreenContext() = default;
@@ -17,8 +18,10 @@ class OffscreenContext {
   ~OffscreenContext();  ///< destroy()
 
   /// Creates the context, makes it current, loads glad through OSMesaGetProcAddress and binds the render
-  /// target. Returns false with `*error` set on failure (then nothing is left allocated).
-  [[nodiscard]] bool create(int width, int height, std::string* error);
+  /// target. `samples` ≤ 1: OSMesa's own single-sampled buffer (the editor's UI host: ImGui anti-aliases its
+  /// own edges, and a 4x UI target cost 120 ms a frame at 1600x900 on llvmpipe). Returns false with `*error`
+  /// set on failure (then nothing is left allocated).
+  [[nodiscard]] bool create(int width, int height, std::string* error, int samples = 4);
   /// Frees the framebuffer and the context. Safe to call twice.
   void destroy();
   /// Binds the render target as the draw framebuffer (create() already did; call again after binding others).

@@ -13,6 +13,7 @@ struct RenderSettings {
   bool shadows = true;                        ///< directional sun shadow map
   int shadowMapSize = 2048;                   ///< texels per side, in [256, 8192]
   float shadowRadius = 0.0f;                  ///< m; 0 fits the mesh bounds, > 0: this radius around cam.target
+  int shadowFilter = 1;                       ///< PCF kernel radius in taps (each a 2x2 hardware PCF): 1 = 3x3, 0 = one tap
   glm::vec3 skyZenith{0.06f, 0.18f, 0.56f};   ///< sky colour straight up
   glm::vec3 skyHorizon{0.56f, 0.64f, 0.76f};  ///< sky colour at the horizon; also the fog colour
   glm::vec3 groundColor{0.075f, 0.12f, 0.03f}; ///< albedo of the grass

@@ -195,11 +195,7 @@ void Renderer::shutdown() {
   glDeleteBuffers(1, &lineVbo_);
   glDeleteVertexArrays(1, &emptyVao_);
   lineVao_ = lineVbo_ = emptyVao_ = 0;
-  for (GpuRestTree& t : restTrees_) {
-    for (GLuint* vao : {&t.barkVao, &t.leafVao}) glDeleteVertexArrays(1, vao);
-    for (GLuint* buffer : {&t.barkVbo, &t.boneVbo, &t.barkIbo, &t.leafVbo}) glDeleteBuffers(1, buffer);
-  }
-  restTrees_.clear();
+  forgetRestMeshes();
   glDeleteBuffers(1, &paletteBuffer_);
   glDeleteTextures(1, &paletteTexture_);
   paletteBuffer_ = paletteTexture_ = 0;
@@ -210,6 +206,16 @@ void Renderer::shutdown() {
   shadowFbo_ = shadowTexture_ = 0;
   shadowSize_ = 0;
   initialized_ = false;
+}
+
+void Renderer::forgetRestMeshes() {
+  shadowKey_.valid = false;
+  for (GpuRestTree& t : restTrees_) {
+    if (!t.uploaded) continue;
+    for (GLuint* vao : {&t.barkVao, &t.leafVao}) glDeleteVertexArrays(1, vao);
+    for (GLuint* buffer : {&t.barkVbo, &t.boneVbo, &t.barkIbo, &t.leafVbo}) glDeleteBuffers(1, buffer);
+  }
+  restTrees_.clear();
 }
 
 void Renderer::uploadPart(GpuMesh& gpu, const core::MeshPart& part) {
@@ -352,6 +358,31 @@ float Renderer::fitShadow(const CasterBounds& bounds, const core::Camera& cam, c
   return radius;
 }
 
+bool Renderer::shadowUpToDate(const glm::mat4& lightViewProj) {
+  ShadowKey& k = shadowKey_;
+  if (restSource_ == nullptr) {
+    k.valid = false;
+    return false;
+  }
+  const core::GpuForest& gpu = *restSource_;
+  const std::span<const core::PaletteEntry> palette = gpu.palette();
+  bool same = k.valid && k.light == lightViewProj && k.size == shadowSize_ && k.trees.size() == 2 * gpu.drawn().size() &&
+              k.palette.size() == palette.size() &&
+              std::memcmp(k.palette.data(), palette.data(), palette.size_bytes()) == 0;
+  for (size_t j = 0; same && j < gpu.drawn().size(); ++j) {
+    const uint32_t i = gpu.drawn()[j];
+    same = k.trees[2 * j] == i && k.trees[2 * j + 1] == gpu.restVersion(core::TreeId{i});
+  }
+  if (same) return true;
+  k.light = lightViewProj;
+  k.size = shadowSize_;
+  k.trees.clear();
+  for (const uint32_t i : gpu.drawn()) k.trees.insert(k.trees.end(), {i, gpu.restVersion(core::TreeId{i})});
+  k.palette.assign(palette.begin(), palette.end());
+  k.valid = true;
+  return false;
+}
+
 void Renderer::drawShadowPass(const glm::mat4& lightViewProj) {
   glBindFramebuffer(GL_FRAMEBUFFER, shadowFbo_);
   glViewport(0, 0, shadowSize_, shadowSize_);
@@ -393,6 +424,7 @@ void Renderer::setSceneUniforms(GLuint program, const glm::mat4& viewProj, const
   setInt(program, "uShadowMap", kShadowTextureUnit);
   setInt(program, "uShadowsOn", shadowsOn ? 1 : 0);
   setFloat(program, "uShadowTexelWorld", shadowTexelWorld);
+  setInt(program, "uShadowFilter", std::clamp(s.shadowFilter, 0, 2));
 }
 
 void Renderer::draw(const core::Mesh& mesh, const core::Camera& cam, int width, int height, const RenderSettings& s,
@@ -498,7 +530,10 @@ void Renderer::drawFrame(const CasterBounds& bounds, const core::Camera& cam, in
   if (shadowsOn) {
     stats_.shadowRadius = fitShadow(bounds, cam, s, lightViewProj);
     shadowTexelWorld = 2.0f * stats_.shadowRadius / static_cast<float>(shadowSize_);
-    drawShadowPass(lightViewProj);
+    stats_.shadowReused = shadowUpToDate(lightViewProj);
+    if (!stats_.shadowReused) drawShadowPass(lightViewProj);
+  } else {
+    shadowKey_.valid = false;
   }
   glActiveTexture(GL_TEXTURE0 + kShadowTextureUnit);
   glBindTexture(GL_TEXTURE_2D, shadowTexture_);

@@ -33,6 +33,7 @@ struct RenderStats {
   size_t uploadedBytes = 0;      ///< every byte sent this frame (meshes, palette)
   size_t meshBytes = 0;          ///< of which vertex + index bytes (CPU path: the whole mesh; GPU path: rebuilt rest meshes)
   size_t paletteBytes = 0;       ///< of which branch palette bytes (GPU path)
+  bool shadowReused = false;     ///< GPU path: nothing that casts moved, the last shadow map was kept
   float shadowRadius = 0.0f;     ///< m, radius the shadow map covered (0 when shadows were off)
 };
 
@@ -59,6 +60,9 @@ class Renderer {
   /// Otherwise the same frame as draw(mesh, …).
   void draw(const core::GpuForest& gpu, const core::Camera& cam, int width, int height, const RenderSettings& s,
             std::span<const LineVertex> lines = {});
+  /// Frees the rest meshes of the GPU path: the next draw(gpu, …) uploads every tree again. For a new
+  /// GpuForest (whose versions start over).
+  void forgetRestMeshes();
   /// Frees every GL object. Safe to call twice or without init().
   void shutdown();
 
@@ -117,6 +121,17 @@ class Renderer {
   GLuint emptyVao_ = 0;      ///< core profile needs a VAO bound even for attribute-less draws
   GLuint shadowFbo_ = 0, shadowTexture_ = 0;
   int shadowSize_ = 0;
+  /// What the shadow map holds (GPU path): light, trees with their rest-mesh versions, palette. Equal this
+  /// frame: the shadow pass is skipped. Cleared by every CPU-path draw.
+  struct ShadowKey {
+    glm::mat4 light{0.0f};
+    int size = 0;
+    std::vector<uint32_t> trees;  ///< (tree, version) pairs
+    std::vector<core::PaletteEntry> palette;
+    bool valid = false;
+  } shadowKey_;
+  /// Whether the shadow map already holds this frame's casters (and records them as held when not).
+  bool shadowUpToDate(const glm::mat4& lightViewProj);
   RenderStats stats_;
 };
 

@@ -84,6 +84,7 @@ uniform mat4 uLightViewProj;
 uniform sampler2DShadow uShadowMap;
 uniform bool uShadowsOn;
 uniform float uShadowTexelWorld;   // m covered by one shadow texel
+uniform int uShadowFilter;         // kernel radius in taps: 1 = 3x3, 0 = one (the cheap mode of software GL)
 
 // Fraction of sunlight reaching `worldPos`: 3x3 taps, each a hardware 2x2 PCF. `normal` faces the sun side
 // of the receiver; offsetting along it (normal offset) removes acne without peter-panning.
@@ -95,10 +96,11 @@ float sunShadow(vec3 worldPos, vec3 normal) {
   if (any(lessThan(s.xy, vec2(0.0))) || any(greaterThan(s.xy, vec2(1.0)))) return 1.0;
   vec2 texel = 1.0 / vec2(textureSize(uShadowMap, 0));
   float lit = 0.0;
-  for (int y = -1; y <= 1; ++y)
-    for (int x = -1; x <= 1; ++x)
+  for (int y = -uShadowFilter; y <= uShadowFilter; ++y)
+    for (int x = -uShadowFilter; x <= uShadowFilter; ++x)
       lit += texture(uShadowMap, vec3(s.xy + vec2(x, y) * texel * 1.25, s.z - 0.0004));
-  return lit / 9.0;
+  float side = float(2 * uShadowFilter + 1);
+  return lit / (side * side);
 }
 
 // Aerial perspective: exponential fog towards the sky radiance seen in the same direction.

@@ -253,12 +253,14 @@ TEST(Render, GpuPathMatchesCpuMeshingOfTheSamePose) {
   renderer.draw(gpu, desc.camera, kW, kH, settings);
   const std::vector<uint8_t> first = ctx.readRgba();
   const size_t firstBytes = renderer.stats().uploadedBytes;
+  EXPECT_FALSE(renderer.stats().shadowReused) << "after a CPU-path draw the shadow map is drawn again";
   EXPECT_EQ(renderer.stats().triangles, posed.triangleCount());
   renderer.draw(gpu, desc.camera, kW, kH, settings);  // nothing rebuilt: only the palette is sent
   const std::vector<uint8_t> image = ctx.readRgba();
   const RenderStats again = renderer.stats();
   renderer.shutdown();
   EXPECT_EQ(again.meshBytes, 0u);
+  EXPECT_TRUE(again.shadowReused) << "same trees, palette and light: the shadow map is kept (same image below)";
   EXPECT_EQ(again.paletteBytes, gpu.palette().size_bytes());
   EXPECT_LT(again.uploadedBytes * 100, cpuBytes) << "palette only";
   EXPECT_GT(firstBytes, again.uploadedBytes) << "the first draw uploads the rest meshes";

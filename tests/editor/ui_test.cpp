@@ -259,6 +259,7 @@ TEST_F(EditorUi, LevelsOfDetailHoldTheViewportToItsBudgetAndKeepTheFoliage) {
   const size_t fullLeaves = app().scene.mesh.leaves.indices.size() / 3;
   ASSERT_GT(full, 60000u);
   app().view.lod.enabled = true;
+  app().view.lod.gpuPath = false;  // the CPU mesh is inspected below
   app().view.lod.triangleBudget = 30000;
   frames(6);
   const core::Mesh& m = app().scene.mesh;

@@ -2,12 +2,14 @@
 // files and "Save first" resuming what asked, driven through the headless editor.
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <stb/stb_image.h>
@@ -16,6 +18,7 @@
 #include "app/headless_host.h"
 #include "app/script/script_runner.h"
 #include "io/forest_io.h"
+#include "skeleton/skeleton.h"
 #include "io/species_io.h"
 #include "render/image_io.h"
 
@@ -361,6 +364,152 @@ TEST_F(Workflow, ScriptFailuresNameTheStepAndWhatWasExpected) {
   EXPECT_NE(e.find("no value at /trees/9/seed"), std::string::npos) << e;
   e = runScript(host, R"([{"set": "/trees/0/scale", "value": -1}])");
   EXPECT_NE(e.find("cannot set /trees/0/scale"), std::string::npos) << e;
+}
+
+/// The viewport as the editor command starts it, at a fixed budget: levels of detail, the GPU path.
+void useGpuViewport(App& app) {
+  app.view.lod.enabled = true;
+  app.view.lod.adaptive = false;
+  app.view.lod.triangleBudget = 60000;
+  app.view.lod.gpuPath = true;
+}
+
+TEST_F(Workflow, TheViewportDrawsThroughTheGpuPathAndRebuildsOnlyTheEditedTrees) {
+  ASSERT_TRUE(openInApp(app(), (kPresets / "forests" / "grove.json").string()));
+  useGpuViewport(app());
+  frames(4);
+  const core::GpuForest& gpu = *app().scene.gpu;
+  ASSERT_TRUE(app().scene.gpuDrawn);
+  EXPECT_EQ(app().scene.mesh.triangleCount(), 0u) << "nothing meshed on the CPU";
+  EXPECT_GT(app().scene.triangles, 10000u);
+  EXPECT_GT(app().renderer.stats().paletteBytes, 0u);
+  EXPECT_EQ(app().renderer.stats().meshBytes, 0u) << "rest meshes stay uploaded while their LOD holds";
+  ASSERT_GT(gpu.drawn().size(), 3u);
+
+  // Edit one species: its trees get new rest meshes (new versions, uploaded again), the others keep theirs.
+  const core::ForestDesc& f = app().document.forest;
+  const uint32_t edited = f.trees[gpu.drawn()[0]].species;
+  std::vector<uint32_t> before(f.trees.size());
+  for (const uint32_t i : gpu.drawn()) before[i] = gpu.restVersion(core::TreeId{i});
+  app().document.forest.species[edited].params.leafSize *= 1.5f;
+  commitEdit(app());
+  frames(1);
+  size_t rebuilt = 0, kept = 0;
+  for (const uint32_t i : gpu.drawn()) {
+    const bool changed = gpu.restVersion(core::TreeId{i}) != before[i];
+    if (f.trees[i].species == edited) {
+      EXPECT_TRUE(changed) << "tree " << i << " of the edited species";
+      ++rebuilt;
+    } else {
+      EXPECT_FALSE(changed) << "tree " << i << " of another species";
+      ++kept;
+    }
+  }
+  EXPECT_GT(rebuilt, 0u);
+  EXPECT_GT(kept, 0u);
+  EXPECT_GT(app().renderer.stats().meshBytes, 0u) << "the rebuilt rest meshes were uploaded";
+
+  // Adding a tree starts the GPU path afresh (a new tree list): everything is uploaded again.
+  const uint32_t epoch = app().scene.gpuEpoch;
+  queue(EditAction::Kind::AddTree);
+  frames(1);
+  EXPECT_EQ(app().scene.gpuEpoch, epoch + 1);
+  EXPECT_EQ(app().scene.forest.treeCount(), f.trees.size());
+  EXPECT_GT(app().renderer.stats().meshBytes, 0u);
+  frames(1);
+  EXPECT_EQ(app().renderer.stats().meshBytes, 0u);
+}
+
+TEST_F(Workflow, ASoftwareRendererDrawsCheaplyWhileMovingAndNotAtAllWhenNothingChanged) {
+  ASSERT_TRUE(openInApp(app(), (kPresets / "forests" / "grove.json").string()));
+  ASSERT_TRUE(app().view.quality.softwareRenderer) << "the headless host runs on OSMesa";
+  useGpuViewport(app());
+  app().view.render.shadows = true;
+  frames(3);  // the wind plays: moving
+  const ViewportQuality& q = app().view.quality;
+  EXPECT_EQ(q.samplesUsed, 0);
+  EXPECT_FLOAT_EQ(q.scaleUsed, q.movingScale);
+  EXPECT_EQ(app().viewport.width(), static_cast<int>(std::round(app().view.viewportSize.x * q.movingScale)));
+  EXPECT_FALSE(app().renderer.stats().shadowReused) << "the trees sway: the shadow is drawn again";
+
+  app().clock.playing = false;
+  frames(1);  // still: full size, multisampled, once
+  EXPECT_EQ(q.scaleUsed, 1.0f);
+  EXPECT_GT(q.samplesUsed, 0);
+  EXPECT_EQ(app().viewport.width(), static_cast<int>(app().view.viewportSize.x));
+  const int skipped = q.framesSkipped;
+  frames(3);
+  EXPECT_EQ(q.framesSkipped, skipped + 3) << "nothing changed: the viewport image is kept";
+
+  app().view.camera.yaw += 10.0f;
+  frames(1);
+  EXPECT_EQ(q.framesSkipped, skipped + 3) << "the camera moved: drawn again";
+  EXPECT_TRUE(app().renderer.stats().shadowReused) << "but the trees did not: the shadow map is kept";
+}
+
+/// Runs frames until the background open has finished (bounded), returning how many it took.
+int framesUntilOpened(App& app, HeadlessHost& host) {
+  int n = 0;
+  while (app.opening && n < 100000) {
+    host.frame();
+    ++n;
+  }
+  return n;
+}
+
+TEST_F(Workflow, ABackgroundOpenKeepsTheCurrentDocumentUntilTheNewOneIsBuiltTheSameWay) {
+  const std::string grove = (kPresets / "forests" / "grove.json").string();
+  const std::string forest = (kPresets / "forests" / "forest256.json").string();
+  ASSERT_TRUE(openInApp(app(), grove));
+  app().backgroundOpen = true;
+  queue(EditAction::Kind::Open, 0, forest);
+  frames(1);
+  ASSERT_TRUE(app().opening != nullptr) << "File > Open runs in the background";
+  EXPECT_EQ(app().document.path, grove) << "the current document stays while the new one builds";
+  EXPECT_EQ(app().scene.forest.treeCount(), 12u);
+  if (const char* out = std::getenv("SEEDWOOD_RENDER_OUT")) {  // the progress bar, for docs/img
+    while (app().opening && app().opening->treesBuilt() < 100) host.frame();
+    host.frame();
+    std::string error;
+    ASSERT_TRUE(writePng(std::string(out) + "/editor_opening.png", host.width(), host.height(), host.readRgba(), &error));
+  }
+  framesUntilOpened(app(), host);
+  ASSERT_EQ(app().opening, nullptr);
+  EXPECT_EQ(app().document.path, forest);
+  EXPECT_TRUE(app().messages.modalTitle.empty()) << app().messages.modalText;
+  ASSERT_EQ(app().scene.forest.treeCount(), 256u);
+  EXPECT_FALSE(isDirty(app().document));
+  // Built tree by tree off the UI thread, the same trees as the Forest built at once.
+  const core::Forest reference(app().scene.applied);
+  for (const uint32_t i : {0u, 17u, 255u}) {
+    EXPECT_EQ(core::hashSkeleton(app().scene.forest.skeleton(core::TreeId{i})),
+              core::hashSkeleton(reference.skeleton(core::TreeId{i})))
+        << "tree " << i;
+  }
+  frames(2);
+  EXPECT_GT(app().scene.triangles, 0u) << "and it draws";
+}
+
+TEST_F(Workflow, ACancelledOrFailedBackgroundOpenLeavesTheDocumentAsItWas) {
+  const std::string grove = (kPresets / "forests" / "grove.json").string();
+  ASSERT_TRUE(openInApp(app(), grove));
+  app().backgroundOpen = true;
+  startOpen(app(), (kPresets / "forests" / "forest256.json").string());
+  ASSERT_TRUE(app().opening != nullptr);
+  app().opening->cancel();
+  framesUntilOpened(app(), host);
+  EXPECT_EQ(app().document.path, grove);
+  EXPECT_EQ(app().scene.forest.treeCount(), 12u);
+  EXPECT_TRUE(app().messages.modalTitle.empty());
+  EXPECT_NE(app().messages.status.find("cancelled"), std::string::npos) << app().messages.status;
+
+  const fs::path broken = tempDir("broken_open") / "broken.json";
+  std::ofstream(broken) << "{ \"not\": json";
+  startOpen(app(), broken.string());
+  framesUntilOpened(app(), host);
+  EXPECT_EQ(app().document.path, grove);
+  EXPECT_NE(app().messages.modalTitle.find("Could not open"), std::string::npos);
+  EXPECT_NE(app().messages.modalText.find("broken.json"), std::string::npos) << app().messages.modalText;
 }
 
 TEST(ScriptCommand, AFailingStepExitsOneWithItsIndex) {

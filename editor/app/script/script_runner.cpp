@@ -135,7 +135,7 @@ core::Json editorStateJson(const App& app) {
   j["grab"] = app.view.grab.active;
   j["physicalRecords"] = app.scene.forest.physicalStore().size();
   j["trees"] = app.scene.forest.treeCount();
-  j["triangles"] = app.scene.mesh.triangleCount();
+  j["triangles"] = app.scene.triangles;
   j["undoSteps"] = app.history.undo.size();
   j["status"] = m.status;
   j["modal"] = m.modalTitle;

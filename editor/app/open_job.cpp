@@ -1,0 +1,29 @@
+#include "app/open_job.h"
+
+#include <utility>
+
+namespace seedwood::editor {
+
+OpenJob::OpenJob(std::string path) : path_(std::move(path)), worker_([this] { run(); }) {}
+
+OpenJob::~OpenJob() {
+  cancel();
+  if (worker_.joinable()) worker_.join();
+}
+
+void OpenJob::run() {
+  core::Expected<Document> doc = openDocument(path_);
+  if (!doc) {
+    error_ = core::formatErrors(doc.errors());
+  } else if (!cancelled()) {
+    total_.store(doc.value().forest.trees.size(), std::memory_order_relaxed);
+    const bool finished = buildScene(*scene_, doc.value().forest, [this](size_t built) {
+      built_.store(built, std::memory_order_relaxed);
+      return !cancelled();
+    });
+    if (finished) document_ = std::move(doc).value();
+  }
+  done_.store(true, std::memory_order_release);
+}
+
+}  // namespace seedwood::editor

@@ -1,0 +1,54 @@
+#pragma once
+/// Opening a document off the UI thread: the file is read and validated and its Forest built tree by tree on a
+/// worker thread, so the window keeps drawing (a progress bar and a Cancel button, message_modal.cpp) while
+/// a large forest opens. The worker touches only the job's own Document and SceneCache; the UI thread reads
+/// progress through atomics and takes the result once done().
+#include <atomic>
+#include <memory>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "app/document.h"
+#include "app/scene_cache.h"
+
+namespace seedwood::editor {
+
+/// One document being opened. Not copyable; the destructor cancels and joins the worker.
+class OpenJob {
+ public:
+  /// Starts reading `path` on a worker thread.
+  explicit OpenJob(std::string path);
+  OpenJob(const OpenJob&) = delete;
+  OpenJob& operator=(const OpenJob&) = delete;
+  ~OpenJob();
+
+  [[nodiscard]] const std::string& path() const { return path_; }
+  /// The worker finished: opened, failed or cancelled. The results below may be read from then on.
+  [[nodiscard]] bool done() const { return done_.load(std::memory_order_acquire); }
+  /// Trees built so far and in all (0 in all while the file is still being read).
+  [[nodiscard]] size_t treesBuilt() const { return built_.load(std::memory_order_relaxed); }
+  [[nodiscard]] size_t treeCount() const { return total_.load(std::memory_order_relaxed); }
+  /// Asks the worker to stop at the next tree; done() follows soon, and the job then holds no document.
+  void cancel() { cancel_.store(true, std::memory_order_relaxed); }
+  [[nodiscard]] bool cancelled() const { return cancel_.load(std::memory_order_relaxed); }
+
+  /// After done(): the opened document (empty when failed or cancelled) and its scene, built from it.
+  [[nodiscard]] std::optional<Document>& document() { return document_; }
+  [[nodiscard]] SceneCache& scene() { return *scene_; }
+  /// After done(): why it failed (file, JSON pointer, reason), or "" when it opened or was cancelled.
+  [[nodiscard]] const std::string& error() const { return error_; }
+
+ private:
+  void run();
+
+  std::string path_;
+  std::optional<Document> document_;
+  std::unique_ptr<SceneCache> scene_ = std::make_unique<SceneCache>();
+  std::string error_;
+  std::atomic<size_t> built_{0}, total_{0};
+  std::atomic<bool> cancel_{false}, done_{false};
+  std::thread worker_;  // last: starts once everything above exists
+};
+
+}  // namespace seedwood::editor
