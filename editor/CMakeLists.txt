@@ -69,6 +69,7 @@ add_library(seedwood_editor_lib STATIC
   app/clock.cpp
   app/scene_cache.cpp
   app/open_job.cpp
+  app/autosave.cpp
   app/scene_lines.cpp
   app/viewport_target.cpp
   app/theme.cpp

@@ -36,6 +36,7 @@ void clampSelection(App& app) {
 /// Starts over on `doc`: history, selection, view, clock and scene (rebuilt, or `built` from the same desc).
 void adoptDocument(App& app, Document doc, std::unique_ptr<SceneCache> built = nullptr) {
   if (app.view.grab.active) endGrab(app);
+  dropRecovery(app.autosave);  // the old document was saved or its changes discarded by the user
   app.document = std::move(doc);
   resetHistory(app.history, app.document.forest);
   app.selection = {};
@@ -271,6 +272,7 @@ void useInteractiveDefaults(App& app) {
 }
 
 void shutdownApp(App& app) {
+  dropRecovery(app.autosave);  // a clean exit leaves no recovery file
   shutdownPresetBrowser(app);
   shutdownVariationGallery(app);
   app.opening.reset();  // cancels and joins a background open
@@ -306,6 +308,30 @@ void startOpen(App& app, const std::string& path) {
   }
   app.opening = std::make_unique<OpenJob>(path);
   app.messages.status = "Opening " + path;
+}
+
+void restoreRecovery(App& app, size_t i) {
+  if (i >= app.autosave.offered.size()) return;
+  Recovery r = std::move(app.autosave.offered[i]);
+  app.autosave.offered.erase(app.autosave.offered.begin() + static_cast<std::ptrdiff_t>(i));
+  adoptDocument(app, std::move(r.document));
+  // The restored work is autosaved into the same file until it is saved or left.
+  app.autosave.file = r.file;
+  app.autosave.written = app.document.forest;
+  app.messages.status = "Restored unsaved work of " + (r.documentPath.empty() ? std::string("an untitled forest") : r.documentPath);
+}
+
+void discardRecovery(App& app, size_t i) {
+  if (i >= app.autosave.offered.size()) return;
+  std::error_code ec;
+  std::filesystem::remove(app.autosave.offered[i].file, ec);
+  app.autosave.offered.erase(app.autosave.offered.begin() + static_cast<std::ptrdiff_t>(i));
+}
+
+std::string windowTitle(const App& app) {
+  const std::string name =
+      app.document.path.empty() ? std::string("untitled") : std::filesystem::path(app.document.path).filename().string();
+  return "Seedwood - " + name + (isDirty(app.document) ? " *" : "");
 }
 
 bool finishOpen(App& app) {
@@ -552,6 +578,9 @@ void runAppFrame(App& app, double realDt) {
   renderViewport(app, moving);
   if (app.stats.finishGl) glFinish();
   app.stats.viewportMs = (nowSeconds() - viewportStart) * 1000.0;
+
+  // 6. Unsaved work goes to the recovery file every interval of changes.
+  autosaveTick(app.autosave, app.document, nowSeconds());
 }
 
 }  // namespace seedwood::editor

@@ -9,6 +9,7 @@
 
 #include <glm/vec2.hpp>
 
+#include "app/autosave.h"
 #include "app/clock.h"
 #include "app/document.h"
 #include "app/edit_action.h"
@@ -92,6 +93,7 @@ struct App {
   bool pendingCommit = false;  ///< some panel finished a gesture this frame
   uint32_t drawnGpuEpoch = 0;  ///< scene.gpuEpoch the renderer's rest meshes belong to
   bool backgroundOpen = false;     ///< File > Open reads and builds off the UI thread (the window sets it)
+  Autosave autosave;               ///< recovery files of unsaved work (app/autosave.h)
   std::unique_ptr<OpenJob> opening;  ///< a document being opened in the background
   /// What the viewport texture shows (GPU path): when this frame's would be the same, it is not redrawn.
   struct ViewportImageKey {
@@ -126,6 +128,12 @@ bool openInApp(App& app, const std::string& path);
 /// Opens `path` as openInApp does, off the UI thread when `app.backgroundOpen`: the frames go on with a
 /// progress bar and Cancel (the current document stays until the new one is built). Replaces a pending one.
 void startOpen(App& app, const std::string& path);
+/// Restores the offered recovery `i` (app.autosave.offered) as the document (dirty until saved), or removes
+/// its file. No-op for an index out of range.
+void restoreRecovery(App& app, size_t i);
+void discardRecovery(App& app, size_t i);
+/// The window title: "Seedwood - NAME" with " *" while there are unsaved changes. Pure.
+[[nodiscard]] std::string windowTitle(const App& app);
 /// Takes the result of a finished background open (runAppFrame calls it at the start of every frame):
 /// adopts the document, or shows why it failed, or says it was cancelled. Returns whether one finished.
 bool finishOpen(App& app);

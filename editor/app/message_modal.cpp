@@ -1,5 +1,6 @@
 #include <cstdio>
 #include <optional>
+#include <vector>
 #include <string>
 
 #include <imgui.h>
@@ -114,10 +115,45 @@ void drawOpening(App& app) {
   ImGui::EndPopup();
 }
 
+/// Recovery files left by an editor that did not exit cleanly: restore or discard each, or decide later.
+void drawRecoveryOffer(App& app) {
+  const char* title = "Recover unsaved work###recovery";
+  std::vector<Recovery>& offered = app.autosave.offered;
+  if (!offered.empty() && !ImGui::IsPopupOpen(title) && !app.opening) ImGui::OpenPopup(title);
+  if (!ImGui::IsPopupOpen(title)) return;
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.4f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+  if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings)) return;
+  ImGui::TextUnformatted("Seedwood did not exit cleanly. Unsaved work was autosaved:");
+  ImGui::Spacing();
+  std::optional<size_t> restore, discard;
+  for (size_t i = 0; i < offered.size(); ++i) {
+    const Recovery& r = offered[i];
+    ImGui::PushID(static_cast<int>(i));
+    ImGui::BulletText("%s: %zu trees, %zu species", r.documentPath.empty() ? "untitled forest" : r.documentPath.c_str(),
+                      r.document.forest.trees.size(), r.document.forest.species.size());
+    ImGui::SameLine();
+    if (tracked::Button("Restore")) restore = i;
+    ImGui::SameLine();
+    if (tracked::Button("Discard")) discard = i;
+    ImGui::PopID();
+  }
+  ImGui::Spacing();
+  ImGui::TextDisabled("Restore opens it as an unsaved document; the file on disk is not changed until you save.");
+  bool later = tracked::Button("Later", ImVec2(ImGui::GetFontSize() * 6.0f, 0)) ||
+               ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape));
+  if (later) offered.clear();  // the files stay; offered again at the next start
+  if (restore) restoreRecovery(app, *restore);
+  if (discard) discardRecovery(app, *discard);
+  if (offered.empty() || restore) ImGui::CloseCurrentPopup();
+  ImGui::EndPopup();
+}
+
 }  // namespace
 
 void drawMessageModal(App& app) {
   drawOpening(app);
+  drawRecoveryOffer(app);
   drawConfirmDiscard(app);
   drawSavePrompt(app);
   Messages& m = app.messages;

@@ -87,9 +87,12 @@ int runWindow(const WindowOptions& options, App& app, const std::string& file) {
   }
   // A large forest opens in the background with a progress bar; scripts start on the loaded document.
   app.backgroundOpen = options.script == nullptr;
+  app.autosave.enabled = true;
+  if (options.script == nullptr) findRecoveries(app.autosave);  // offered in a modal (message_modal.cpp)
   if (!file.empty()) startOpen(app, file);  // a failure shows in the modal, over a new document
 
   double last = glfwGetTime();
+  std::string shownTitle = options.title;
   for (int frameIndex = 0; !app.quit; ++frameIndex) {
     glfwPollEvents();
     if (glfwWindowShouldClose(session.window)) {  // the close button asks like File > Quit
@@ -103,6 +106,10 @@ int runWindow(const WindowOptions& options, App& app, const std::string& file) {
     const double now = glfwGetTime();
     runAppFrame(app, now - last);
     last = now;
+    if (const std::string title = windowTitle(app); title != shownTitle) {
+      glfwSetWindowTitle(session.window, title.c_str());
+      shownTitle = title;
+    }
     ImGui::Render();
 
     int width = 0, height = 0;

@@ -50,6 +50,7 @@ struct EditorArgs {
   std::string benchJson;  ///< headless: write per-frame timings (median, p95) here
   bool fullDetail = false;  ///< no levels of detail: every tree at full detail (reference images)
   bool cpuPath = false;     ///< mesh on the CPU every frame instead of the GPU path
+  double autosaveSeconds = 0;  ///< > 0: autosave unsaved work every this many seconds (headless too)
 };
 
 /// Median and 95th percentile of `v` (sorted in place).
@@ -84,7 +85,15 @@ int scriptExit(const ScriptRunner& script) {
 void applyViewArgs(const EditorArgs& args, App& app) {
   if (args.fullDetail) {
     app.view.lod.enabled = false;
+    if (args.autosaveSeconds > 0.0) {
+      app.autosave.enabled = true;
+      app.autosave.intervalSeconds = args.autosaveSeconds;
+    }
     return;
+  }
+  if (args.autosaveSeconds > 0.0) {
+    app.autosave.enabled = true;
+    app.autosave.intervalSeconds = args.autosaveSeconds;
   }
   useInteractiveDefaults(app);
   if (args.cpuPath) app.view.lod.gpuPath = false;
@@ -255,6 +264,9 @@ int runEditorCommand(int argc, char** argv) {
   cli.add_option("--bench-json", args.benchJson, "headless: run --frames N and write the frame times (median, p95 ms of "
                  "the frame, update, mesh, upload + GL) to this JSON file");
   cli.add_flag("--full-detail", args.fullDetail, "every tree at full detail (no levels of detail)");
+  cli.add_option("--autosave", args.autosaveSeconds,
+                 "autosave unsaved work to a recovery file every this many seconds (window default 30; headless: off)")
+      ->check(CLI::Range(0.01, 86400.0));
   cli.add_flag("--cpu-path", args.cpuPath, "mesh every tree on the CPU each frame instead of the GPU path (docs/gpu-path.md)");
   cli.add_option("--script", args.script, "run this JSON list of steps (docs/scripting.md); exits 1 at a failing step");
   cli.add_option("--select", args.select, "headless: select tree:N or wind:N first (screenshots)");

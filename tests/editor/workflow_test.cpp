@@ -1,6 +1,8 @@
 // Documents that never lose work: the save paths of species and forest documents, shared species
 // files and "Save first" resuming what asked, driven through the headless editor.
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -15,6 +17,7 @@
 #include <stb/stb_image.h>
 
 #include "app/app.h"
+#include "app/autosave.h"
 #include "app/headless_host.h"
 #include "app/script/script_runner.h"
 #include "io/forest_io.h"
@@ -545,6 +548,105 @@ double share(const std::vector<uint8_t>& rgba, int w, int h, double x0, double x
     }
   }
   return total ? static_cast<double>(hits) / static_cast<double>(total) : 0.0;
+}
+
+// Autosave and crash recovery: the real binary edits, autosaves and is killed with SIGKILL; the next start
+// finds the recovery file and restores the edited document. A clean exit leaves no recovery file.
+TEST(Recovery, AfterSigkillTheNextStartOffersTheLastAutosavedState) {
+  const fs::path dir = presetCopy("recovery");
+  const fs::path recovery = dir / "recovery";
+  const fs::path forest = dir / "forests" / "grove.json";
+  std::ofstream(dir / "edit.json") << R"([{"set": "/trees/0/seed", "value": 4242}, {"wait_frames": 1000000}])";
+  const std::string cmd = "SEEDWOOD_RECOVERY_DIR=" + quoted(recovery) + " exec '" + SEEDWOOD_EXE + "' edit " +
+                          quoted(forest) + " --headless --width 480 --height 270 --autosave 0.05 --script " +
+                          quoted(dir / "edit.json") + " > /dev/null 2>&1";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Wait (bounded) until the edit has been autosaved, then kill the editor in the middle of its script.
+  std::vector<std::string> files;
+  for (int i = 0; i < 1200 && files.empty(); ++i) {
+    usleep(100000);
+    files = listRecoveryFiles(recovery.string());
+  }
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "killed, not exited";
+  ASSERT_EQ(files.size(), 1u) << "one recovery file, written before the kill";
+  EXPECT_EQ(listRecoveryFiles(recovery.string()).size(), 1u) << "still there after the kill";
+
+  HeadlessHost host;
+  std::string error;
+  ASSERT_TRUE(host.create(480, 270, &error)) << error;
+  App& app = host.app();
+  app.autosave.directory = recovery.string();
+  ASSERT_EQ(findRecoveries(app.autosave), 1u);
+  EXPECT_EQ(fs::path(app.autosave.offered[0].documentPath), forest);
+  restoreRecovery(app, 0);
+  EXPECT_EQ(app.document.forest.trees[0].seed, 4242u) << "the last autosaved state";
+  EXPECT_EQ(fs::path(app.document.path), forest);
+  EXPECT_TRUE(isDirty(app.document)) << "restored work is unsaved until saved";
+  EXPECT_EQ(app.document.saved.trees[0].seed, 100u) << "the file on disk was not touched";
+  host.frame();
+  EXPECT_EQ(app.scene.forest.treeCount(), app.document.forest.trees.size());
+  ASSERT_TRUE(saveFromApp(app, "", SaveRequest{std::nullopt, false, SharedSpeciesPolicy::Overwrite}));
+  app.autosave.enabled = true;
+  host.frame();  // saved: nothing left to recover
+  EXPECT_TRUE(listRecoveryFiles(recovery.string()).empty());
+}
+
+TEST(Recovery, ACleanExitLeavesNoRecoveryFileAndDiscardRemovesOne) {
+  const fs::path dir = presetCopy("recovery_clean");
+  const fs::path recovery = dir / "recovery";
+  const fs::path forest = dir / "forests" / "grove.json";
+  std::ofstream(dir / "edit.json") << R"([{"set": "/trees/0/seed", "value": 77}, {"wait_frames": 30}, {"quit": true}])";
+  const Outcome r = run("SEEDWOOD_RECOVERY_DIR=" + quoted(recovery) + " '" + SEEDWOOD_EXE + "' edit " + quoted(forest) +
+                        " --headless --width 480 --height 270 --autosave 0.01 --script " + quoted(dir / "edit.json"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_TRUE(listRecoveryFiles(recovery.string()).empty()) << "a clean exit removes the recovery file";
+
+  // A recovery file left behind is offered; Discard removes it.
+  Document doc = openDocument(forest.string()).value();
+  doc.forest.trees[1].seed = 9;
+  std::string error;
+  ASSERT_TRUE(writeRecovery(recoveryFileFor(recovery.string(), doc.path), doc, &error)) << error;
+  HeadlessHost host;
+  ASSERT_TRUE(host.create(480, 270, &error)) << error;
+  host.app().autosave.directory = recovery.string();
+  ASSERT_EQ(findRecoveries(host.app().autosave), 1u);
+  EXPECT_EQ(host.app().autosave.offered[0].document.forest.trees[1].seed, 9u);
+  discardRecovery(host.app(), 0);
+  EXPECT_TRUE(host.app().autosave.offered.empty());
+  EXPECT_TRUE(listRecoveryFiles(recovery.string()).empty());
+}
+
+TEST_F(Workflow, AutosaveWritesAfterTheIntervalOfChangesAndTheTitleShowsTheDirtyMark) {
+  const fs::path dir = presetCopy("autosave_tick");
+  ASSERT_TRUE(openInApp(app(), (dir / "forests" / "grove.json").string()));
+  EXPECT_EQ(windowTitle(app()), "Seedwood - grove.json");
+  Autosave& a = app().autosave;
+  a.enabled = true;
+  a.intervalSeconds = 30;
+  a.directory = (dir / "recovery").string();
+  app().document.forest.trees[0].seed = 5;
+  EXPECT_EQ(windowTitle(app()), "Seedwood - grove.json *");
+  autosaveTick(a, app().document, 1000.0);
+  autosaveTick(a, app().document, 1029.0);
+  EXPECT_EQ(a.writes, 0u) << "not before 30 s of unsaved changes";
+  autosaveTick(a, app().document, 1030.5);
+  ASSERT_EQ(a.writes, 1u);
+  autosaveTick(a, app().document, 1061.0);
+  EXPECT_EQ(a.writes, 1u) << "unchanged since: not written again";
+  auto back = readRecovery(a.file);
+  ASSERT_TRUE(back.ok()) << core::formatErrors(back.errors());
+  EXPECT_EQ(back.value().document.forest, app().document.forest);
+  app().document.forest = app().document.saved;  // undone back to the file
+  autosaveTick(a, app().document, 1062.0);
+  EXPECT_TRUE(listRecoveryFiles(a.directory).empty());
 }
 
 TEST(ScriptCommand, EndToEndInARealWindowEditsAddsAWindGrabsSavesAndScreenshots) {

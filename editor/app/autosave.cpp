@@ -1,0 +1,188 @@
+#include "app/autosave.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <sstream>
+#include <system_error>
+
+#include "app/script/document_json.h"
+#include "io/json_reader.h"
+#include "platform/atomic_file.h"
+
+namespace seedwood::editor {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr const char* kSuffix = ".recovery.json";
+
+const char* kindName(core::DocumentKind k) {
+  switch (k) {
+    case core::DocumentKind::Species: return "species";
+    case core::DocumentKind::Pack: return "pack";
+    case core::DocumentKind::Forest: break;
+  }
+  return "forest";
+}
+
+core::DocumentKind kindFrom(const std::string& s) {
+  if (s == "species") return core::DocumentKind::Species;
+  if (s == "pack") return core::DocumentKind::Pack;
+  return core::DocumentKind::Forest;
+}
+
+double secondsSinceEpoch() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+}  // namespace
+
+std::string defaultRecoveryDirectory() {
+  if (const char* d = std::getenv("SEEDWOOD_RECOVERY_DIR"); d != nullptr && *d != '\0') return d;
+  if (const char* d = std::getenv("XDG_STATE_HOME"); d != nullptr && *d != '\0') {
+    return (fs::path(d) / "seedwood" / "recovery").string();
+  }
+  if (const char* h = std::getenv("HOME"); h != nullptr && *h != '\0') {
+    return (fs::path(h) / ".local" / "state" / "seedwood" / "recovery").string();
+  }
+  std::error_code ec;
+  return (fs::temp_directory_path(ec) / "seedwood-recovery").string();
+}
+
+std::string recoveryFileFor(const std::string& directory, const std::string& documentPath) {
+  std::string name = "untitled";
+  std::string key = "untitled";
+  if (!documentPath.empty()) {
+    std::error_code ec;
+    const fs::path absolute = fs::absolute(documentPath, ec);
+    key = ec ? documentPath : absolute.lexically_normal().string();
+    name = fs::path(documentPath).stem().string();
+  }
+  // FNV-1a, 64 bits: stable across runs (std::hash need not be).
+  uint64_t h = 1469598103934665603ull;
+  for (const unsigned char c : key) h = (h ^ c) * 1099511628211ull;
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return (fs::path(directory) / (name + "-" + hex + kSuffix)).string();
+}
+
+bool writeRecovery(const std::string& file, const Document& doc, std::string* error) {
+  core::Json j;
+  j["seedwoodRecovery"] = 1;
+  j["path"] = doc.path;
+  j["kind"] = kindName(doc.kind);
+  j["savedAt"] = secondsSinceEpoch();
+  core::Json paths = core::Json::array();
+  for (const core::SpeciesEntry& s : doc.forest.species) paths.push_back(s.path);
+  j["speciesPaths"] = paths;
+  j["document"] = documentJson(doc.forest);
+  std::error_code ec;
+  fs::create_directories(fs::path(file).parent_path(), ec);
+  if (ec) {
+    if (error) *error = fs::path(file).parent_path().string() + ": " + ec.message();
+    return false;
+  }
+  return saveTextFileAtomic(file, j.dump(1) + "\n", error);
+}
+
+core::Expected<Recovery> readRecovery(const std::string& file) {
+  const auto fail = [&](const std::string& what) {
+    return core::Expected<Recovery>::failure({core::LoadError{file, "", what}});
+  };
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return fail("cannot read the recovery file");
+  std::stringstream text;
+  text << in.rdbuf();
+  core::Json j = core::Json::parse(text.str(), nullptr, false);
+  if (j.is_discarded() || !j.is_object() || !j.contains("document") || j.value("seedwoodRecovery", 0) != 1) {
+    return fail("not a Seedwood recovery file");
+  }
+  Recovery r;
+  r.file = file;
+  r.documentPath = j.value("path", std::string());
+  r.savedAt = j.value("savedAt", 0.0);
+  Document& doc = r.document;
+  doc.path = r.documentPath;
+  doc.kind = kindFrom(j.value("kind", std::string("forest")));
+  // The saved state is the document's file as it is now: the restored work is dirty until saved.
+  if (!doc.path.empty() && fs::exists(doc.path)) {
+    if (auto onDisk = openDocument(doc.path)) {
+      doc.saved = onDisk.value().forest;
+      doc.forest = doc.saved;
+    }
+  }
+  std::string error;
+  core::ForestDesc forest = doc.forest;
+  if (!applyDocumentJson(j["document"], forest, &error)) return fail(error);
+  const core::Json* paths = core::JsonReader::find(j, "speciesPaths");
+  for (size_t i = 0; paths != nullptr && paths->is_array() && i < forest.species.size() && i < paths->size(); ++i) {
+    if ((*paths)[i].is_string()) forest.species[i].path = (*paths)[i].get<std::string>();
+  }
+  doc.forest = std::move(forest);
+  return core::Expected<Recovery>(std::move(r));
+}
+
+std::vector<std::string> listRecoveryFiles(const std::string& directory) {
+  std::vector<std::pair<fs::file_time_type, std::string>> found;
+  std::error_code ec;
+  for (const fs::directory_entry& e : fs::directory_iterator(directory, ec)) {
+    const std::string name = e.path().filename().string();
+    if (!e.is_regular_file(ec) || name.size() <= std::string(kSuffix).size() ||
+        name.compare(name.size() - std::string(kSuffix).size(), std::string::npos, kSuffix) != 0) {
+      continue;
+    }
+    found.emplace_back(e.last_write_time(ec), e.path().string());
+  }
+  std::sort(found.begin(), found.end(), std::greater<>());
+  std::vector<std::string> out;
+  for (auto& f : found) out.push_back(std::move(f.second));
+  return out;
+}
+
+void dropRecovery(Autosave& a) {
+  if (!a.file.empty()) {
+    std::error_code ec;
+    fs::remove(a.file, ec);
+  }
+  a.file.clear();
+  a.written = {};
+  a.dirtySince = -1;
+}
+
+void autosaveTick(Autosave& a, const Document& doc, double now) {
+  if (!a.enabled) return;
+  if (!isDirty(doc)) {
+    if (!a.file.empty()) dropRecovery(a);  // saved (or undone back to the saved state): nothing to recover
+    a.dirtySince = -1;
+    return;
+  }
+  if (a.dirtySince < 0) a.dirtySince = now;
+  if (now - a.dirtySince < a.intervalSeconds) return;
+  a.dirtySince = now;  // the next write after another interval of changes
+  const std::string file = recoveryFileFor(a.directory.empty() ? defaultRecoveryDirectory() : a.directory, doc.path);
+  if (file == a.file && doc.forest == a.written) return;
+  if (!a.file.empty() && file != a.file) dropRecovery(a);
+  std::string error;
+  if (!writeRecovery(file, doc, &error)) {
+    a.lastError = error;
+    return;
+  }
+  a.lastError.clear();
+  a.file = file;
+  a.written = doc.forest;
+  ++a.writes;
+}
+
+size_t findRecoveries(Autosave& a) {
+  a.offered.clear();
+  for (const std::string& f : listRecoveryFiles(a.directory.empty() ? defaultRecoveryDirectory() : a.directory)) {
+    if (auto r = readRecovery(f)) a.offered.push_back(std::move(r).value());
+  }
+  return a.offered.size();
+}
+
+}  // namespace seedwood::editor
