@@ -108,4 +108,9 @@ if(SEEDWOOD_BUILD_FUZZERS)
   # core and GLFW's key-code header only.
   seedwood_add_fuzzer(editor_script fuzz/fuzz_editor_script.cpp ${PROJECT_SOURCE_DIR}/editor/app/script/script.cpp)
   target_include_directories(seedwood_fuzz_editor_script PRIVATE ${PROJECT_SOURCE_DIR}/editor)
+  # Recovery files: the reader with the document code it needs (no GL, no ImGui either).
+  seedwood_add_fuzzer(recovery fuzz/fuzz_recovery.cpp ${PROJECT_SOURCE_DIR}/editor/app/autosave.cpp
+    ${PROJECT_SOURCE_DIR}/editor/app/document.cpp ${PROJECT_SOURCE_DIR}/editor/app/script/document_json.cpp
+    ${PROJECT_SOURCE_DIR}/editor/platform/atomic_file.cpp)
+  target_include_directories(seedwood_fuzz_recovery PRIVATE ${PROJECT_SOURCE_DIR}/editor)
 endif()

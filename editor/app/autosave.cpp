@@ -12,6 +12,8 @@
 
 #include "app/script/document_json.h"
 #include "io/json_reader.h"
+#include "io/read_text_file.h"
+#include "io/forest_io.h"
 #include "platform/atomic_file.h"
 
 namespace seedwood::editor {
@@ -89,41 +91,63 @@ bool writeRecovery(const std::string& file, const Document& doc, std::string* er
   return saveTextFileAtomic(file, j.dump(1) + "\n", error);
 }
 
-core::Expected<Recovery> readRecovery(const std::string& file) {
+core::Expected<Recovery> parseRecovery(std::string_view text, const std::string& file, bool readSavedState) {
   const auto fail = [&](const std::string& what) {
     return core::Expected<Recovery>::failure({core::LoadError{file, "", what}});
   };
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return fail("cannot read the recovery file");
-  std::stringstream text;
-  text << in.rdbuf();
-  core::Json j = core::Json::parse(text.str(), nullptr, false);
-  if (j.is_discarded() || !j.is_object() || !j.contains("document") || j.value("seedwoodRecovery", 0) != 1) {
-    return fail("not a Seedwood recovery file");
-  }
+  // The same limits as every loader (depth, keys, values: core/io/json_reader.h), then only typed reads:
+  // a damaged recovery file is refused, never a crash at the next start.
+  core::Expected<core::Json> parsed = core::parseJsonText(text, file);
+  if (!parsed) return fail("not a Seedwood recovery file (" + parsed.errors()[0].message + ")");
+  const core::Json& j = parsed.value();
+  const auto number = [&](const char* key) -> const core::Json* {
+    const core::Json* v = core::JsonReader::find(j, key);
+    return v != nullptr && v->is_number() ? v : nullptr;
+  };
+  const auto string = [&](const char* key, std::string fallback) {
+    const core::Json* v = core::JsonReader::find(j, key);
+    return v != nullptr && v->is_string() ? v->get<std::string>() : fallback;
+  };
+  const core::Json* version = number("seedwoodRecovery");
+  const core::Json* document = j.is_object() ? core::JsonReader::find(j, "document") : nullptr;
+  if (version == nullptr || version->get<double>() != 1 || document == nullptr) return fail("not a Seedwood recovery file");
   Recovery r;
   r.file = file;
-  r.documentPath = j.value("path", std::string());
-  r.savedAt = j.value("savedAt", 0.0);
+  r.documentPath = string("path", "");
+  r.savedAt = number("savedAt") != nullptr ? number("savedAt")->get<double>() : 0.0;
   Document& doc = r.document;
   doc.path = r.documentPath;
-  doc.kind = kindFrom(j.value("kind", std::string("forest")));
+  doc.kind = kindFrom(string("kind", "forest"));
   // The saved state is the document's file as it is now: the restored work is dirty until saved.
-  if (!doc.path.empty() && fs::exists(doc.path)) {
-    if (auto onDisk = openDocument(doc.path)) {
-      doc.saved = onDisk.value().forest;
-      doc.forest = doc.saved;
+  if (readSavedState && !doc.path.empty()) {
+    std::error_code ec;
+    if (fs::exists(doc.path, ec)) {
+      if (auto onDisk = openDocument(doc.path)) {
+        doc.saved = onDisk.value().forest;
+        doc.forest = doc.saved;
+      }
     }
   }
   std::string error;
   core::ForestDesc forest = doc.forest;
-  if (!applyDocumentJson(j["document"], forest, &error)) return fail(error);
+  try {
+    if (!applyDocumentJson(*document, forest, &error)) return fail(error);
+  } catch (const std::exception& e) {  // nlohmann type errors: a document of the wrong shape
+    return fail(std::string("damaged document: ") + e.what());
+  }
   const core::Json* paths = core::JsonReader::find(j, "speciesPaths");
   for (size_t i = 0; paths != nullptr && paths->is_array() && i < forest.species.size() && i < paths->size(); ++i) {
     if ((*paths)[i].is_string()) forest.species[i].path = (*paths)[i].get<std::string>();
   }
   doc.forest = std::move(forest);
   return core::Expected<Recovery>(std::move(r));
+}
+
+core::Expected<Recovery> readRecovery(const std::string& file) {
+  // A recovery file holds a forest with its species embedded: at most twice a forest file's limit.
+  core::Expected<std::string> text = core::readTextFile(file, 2 * core::kMaxForestFileBytes);
+  if (!text) return core::Expected<Recovery>::failure(text.errors());
+  return parseRecovery(text.value(), file, true);
 }
 
 std::vector<std::string> listRecoveryFiles(const std::string& directory) {

@@ -3,6 +3,7 @@
 /// `intervalSeconds` of unsaved changes; a clean exit, a save or leaving the document removes it, so a
 /// recovery file found at the next start means the editor did not exit cleanly, and it is offered back.
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "app/document.h"
@@ -30,6 +31,9 @@ struct Recovery {
 /// Reads a recovery file back. The document's `saved` state is its own file as it is on disk now (or empty
 /// when it has none), so the restored document is dirty until saved. Errors name the file.
 [[nodiscard]] core::Expected<Recovery> readRecovery(const std::string& file);
+/// The same from the file's text (`file` labels errors); with `readSavedState` false it reads no other
+/// file (the document's own file is left out of `saved`). Never throws: tools/fuzz runs it on any bytes.
+[[nodiscard]] core::Expected<Recovery> parseRecovery(std::string_view text, const std::string& file, bool readSavedState);
 /// The recovery files in `directory`, newest first (none when it does not exist).
 [[nodiscard]] std::vector<std::string> listRecoveryFiles(const std::string& directory);
 

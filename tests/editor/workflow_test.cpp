@@ -624,6 +624,27 @@ TEST(Recovery, ACleanExitLeavesNoRecoveryFileAndDiscardRemovesOne) {
   EXPECT_TRUE(listRecoveryFiles(recovery.string()).empty());
 }
 
+TEST(Recovery, ADamagedRecoveryFileIsRefusedWithItsNameNeverAThrow) {
+  // Each of these made readRecovery throw (nlohmann type errors) at the editor's start, before the fix.
+  const fs::path dir = tempDir("recovery_damaged");
+  const std::vector<std::string> damaged = {
+      R"({"seedwoodRecovery": 1, "path": 5, "document": {}})",
+      R"({"seedwoodRecovery": "1", "document": {}})",
+      R"({"seedwoodRecovery": 1, "kind": [], "savedAt": "x", "document": {"trees": "x"}})",
+      R"({"seedwoodRecovery": 1, "document": {"species": [{"params": 7}], "trees": [{"seed": "a"}]}})",
+      R"([1, 2, 3])",
+      std::string(50000, '[') + std::string(50000, ']'),
+  };
+  for (size_t i = 0; i < damaged.size(); ++i) {
+    const std::string file = (dir / ("damaged" + std::to_string(i) + ".recovery.json")).string();
+    std::ofstream(file) << damaged[i];
+    core::Expected<Recovery> r = core::Expected<Recovery>::failure({core::LoadError{"", "", "not run"}});
+    ASSERT_NO_THROW(r = readRecovery(file)) << damaged[i].substr(0, 80);
+    ASSERT_FALSE(r.ok()) << damaged[i].substr(0, 80);
+    EXPECT_NE(core::formatErrors(r.errors()).find(file), std::string::npos) << core::formatErrors(r.errors());
+  }
+}
+
 TEST_F(Workflow, AutosaveWritesAfterTheIntervalOfChangesAndTheTitleShowsTheDirtyMark) {
   const fs::path dir = presetCopy("autosave_tick");
   ASSERT_TRUE(openInApp(app(), (dir / "forests" / "grove.json").string()));
