@@ -23,17 +23,14 @@
 #include "mesh/build_mesh.h"
 #include "parallel/thread_pool.h"
 
+#include "forest_walk.h"
+
 namespace seedwood::core {
 namespace {
 
-constexpr float kWidth = 1280, kHeight = 720;
-constexpr double kStep = 1.0 / 30.0;
-
-ForestDesc forest256() {
-  const auto scene = loadSceneFile(std::string(SEEDWOOD_PRESETS_DIR) + "/forests/forest256.json");
-  EXPECT_TRUE(scene.ok());
-  return scene.ok() ? scene.value().forest : ForestDesc{};
-}
+constexpr float kWidth = test::kWalkWidth, kHeight = test::kWalkHeight;
+constexpr double kStep = test::kWalkStep;
+using test::forest256;
 
 /// Frame k of a walk that goes forward for 30 frames, looks back for 30 (the trees it passed come into view
 /// again), then forward again: trees leave the view and come back.

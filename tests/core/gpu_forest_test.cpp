@@ -18,46 +18,16 @@
 #include "mesh/pose_rest_mesh.h"
 #include "parallel/thread_pool.h"
 
+#include "forest_walk.h"
+
 namespace seedwood::core {
 namespace {
 
-constexpr float kWidth = 1280, kHeight = 720;
-constexpr double kStep = 1.0 / 30.0;
-
-ForestDesc forest256() {
-  const auto scene = loadSceneFile(std::string(SEEDWOOD_PRESETS_DIR) + "/forests/forest256.json");
-  EXPECT_TRUE(scene.ok());
-  return scene.ok() ? scene.value().forest : ForestDesc{};
-}
-
-/// The walk of tests/core/forest_perf_test.cpp.
-Camera walkCamera(int k) {
-  const glm::vec3 from(-80.0f, -70.0f, 3.0f), dir = glm::normalize(glm::vec3(160.0f, 140.0f, 0.0f));
-  Camera c;
-  c.target = from + 0.75f * static_cast<float>(k) * dir;
-  c.yaw = glm::degrees(std::atan2(-dir.x, dir.y));
-  c.pitch = 8.0f;
-  c.distance = 10.0f;
-  c.fovY = 60.0f;
-  c.farPlane = 250.0f;
-  return c;
-}
-
-/// The tree nearest the walker at frame k and one of its depth-2 branches.
-std::pair<TreeId, BranchIndex> nearTreeBranch(const Forest& f, int k) {
-  const glm::vec3 p = walkCamera(k).target;
-  uint32_t best = 0;
-  float bestD = 1e30f;
-  for (uint32_t t = 0; t < f.treeCount(); ++t) {
-    const float d = glm::length(glm::vec2(f.desc().trees[t].transform.position - p));
-    if (d < bestD) bestD = d, best = t;
-  }
-  const Skeleton& s = f.skeleton(TreeId{best});
-  for (BranchIndex b = 0; b < s.branches.size(); ++b) {
-    if (s.branches[b].depth == 2) return {TreeId{best}, b};
-  }
-  return {TreeId{best}, 0};
-}
+constexpr float kWidth = test::kWalkWidth, kHeight = test::kWalkHeight;
+constexpr double kStep = test::kWalkStep;
+using test::forest256;
+using test::walkCamera;
+using test::nearTreeBranch;
 
 size_t gpuFrame(Forest& f, GpuForest& g, int k, LodBudget& budget) {
   const LodView view = makeLodView(walkCamera(k), kWidth, kHeight);
