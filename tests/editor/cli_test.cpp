@@ -7,30 +7,15 @@
 #include <string>
 
 #include <gtest/gtest.h>
+
+#include "run_command.h"
 #include <nlohmann/json.hpp>
 
 namespace {
 
-struct Outcome {
-  int code = -1;
-  std::string out;
-};
-
-/// Runs seedwood with `args` (shell-quoted by the caller), stdout and stderr together.
-Outcome seedwood(const std::string& args) {
-  Outcome r;
-  const std::string cmd = std::string("'") + SEEDWOOD_EXE + "' " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-std::string preset(const std::string& rel) { return std::string(SEEDWOOD_PRESETS_DIR) + "/" + rel; }
+using seedwood_test::Outcome;
+using seedwood_test::preset;
+using seedwood_test::runSeedwood;
 
 std::filesystem::path tempDir() {
   auto dir = std::filesystem::temp_directory_path() / ("seedwood_cli_" + std::to_string(::getpid()));
@@ -41,18 +26,18 @@ std::filesystem::path tempDir() {
 }  // namespace
 
 TEST(Cli, UnknownCommandIsAUsageError) {
-  const Outcome r = seedwood("frobnicate");
+  const Outcome r = runSeedwood("frobnicate");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("unknown command"), std::string::npos);
 }
 
-TEST(Cli, MissingArgumentIsAUsageError) { EXPECT_EQ(seedwood("render").code, 2); }
+TEST(Cli, MissingArgumentIsAUsageError) { EXPECT_EQ(runSeedwood("render").code, 2); }
 
 TEST(Cli, ValidateAcceptsEveryPreset) {
   std::string args = "validate";
   for (const auto& e : std::filesystem::recursive_directory_iterator(SEEDWOOD_PRESETS_DIR))
     if (e.path().extension() == ".json") args += " '" + e.path().string() + "'";
-  const Outcome r = seedwood(args);
+  const Outcome r = runSeedwood(args);
   EXPECT_EQ(r.code, 0) << r.out;
 }
 
@@ -60,13 +45,13 @@ TEST(Cli, ValidatePrintsFilePointerAndMessageAndExitsOne) {
   const auto dir = tempDir();
   const auto bad = dir / "bad.json";
   std::ofstream(bad) << R"({"format": "seedwood.species", "version": 1, "trunk": {"length": -3}})";
-  const Outcome r = seedwood("validate '" + bad.string() + "'");
+  const Outcome r = runSeedwood("validate '" + bad.string() + "'");
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.out.find(bad.string() + ": /trunk/length: "), std::string::npos) << r.out;
 }
 
 TEST(Cli, InfoJsonReportsCountsSizesAndHashes) {
-  const Outcome r = seedwood("info '" + preset("species/oak.json") + "' --json");
+  const Outcome r = runSeedwood("info '" + preset("species/oak.json") + "' --json");
   ASSERT_EQ(r.code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["kind"], "species");
@@ -74,15 +59,15 @@ TEST(Cli, InfoJsonReportsCountsSizesAndHashes) {
   EXPECT_GT(j["trees"][0]["branches"].get<int>(), 50);
   EXPECT_EQ(j["trees"][0]["skeletonHash"].get<std::string>().size(), 16u);
   // Same seed, same hash: a second run agrees bit for bit.
-  const auto again = nlohmann::json::parse(seedwood("info '" + preset("species/oak.json") + "' --json").out);
+  const auto again = nlohmann::json::parse(runSeedwood("info '" + preset("species/oak.json") + "' --json").out);
   EXPECT_EQ(again["trees"][0]["skeletonHash"], j["trees"][0]["skeletonHash"]);
-  const auto other = nlohmann::json::parse(seedwood("info '" + preset("species/oak.json") + "' --json --seed 2").out);
+  const auto other = nlohmann::json::parse(runSeedwood("info '" + preset("species/oak.json") + "' --json --seed 2").out);
   EXPECT_NE(other["trees"][0]["skeletonHash"], j["trees"][0]["skeletonHash"]);
 }
 
 TEST(Cli, RenderWritesAPng) {
   const auto out = tempDir() / "oak.png";
-  const Outcome r = seedwood("render '" + preset("species/oak.json") + "' -o '" + out.string() + "' --width 160 --height 120");
+  const Outcome r = runSeedwood("render '" + preset("species/oak.json") + "' -o '" + out.string() + "' --width 160 --height 120");
   ASSERT_EQ(r.code, 0) << r.out;
   std::ifstream f(out, std::ios::binary);
   char sig[8] = {};
@@ -95,22 +80,22 @@ TEST(Cli, RenderOfABadFileFailsWithoutWriting) {
   const auto bad = dir / "truncated.json";
   std::ofstream(bad) << R"({"format": "seedwood.species", "vers)";
   const auto out = dir / "never.png";
-  const Outcome r = seedwood("render '" + bad.string() + "' -o '" + out.string() + "'");
+  const Outcome r = runSeedwood("render '" + bad.string() + "' -o '" + out.string() + "'");
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.out.find(bad.string()), std::string::npos) << r.out;
   EXPECT_FALSE(std::filesystem::exists(out));
 }
 
 TEST(Cli, FormatCheckPassesOnShippedPresets) {
-  const Outcome r = seedwood("fmt --check '" + preset("species/oak.json") + "' '" + preset("forests/grove.json") + "'");
+  const Outcome r = runSeedwood("fmt --check '" + preset("species/oak.json") + "' '" + preset("forests/grove.json") + "'");
   EXPECT_EQ(r.code, 0) << r.out;
 }
 
 TEST(Cli, SimulateTraceIsDeterministicAndRecordsReturnToZero) {
   const auto dir = tempDir();
   const std::string base = "simulate '" + preset("species/oak.json") + "' --duration 9 --grab 0:7:0,20,0@1-3 --json";
-  const Outcome a = seedwood(base + " --trace '" + (dir / "a.csv").string() + "'");
-  const Outcome b = seedwood(base + " --trace '" + (dir / "b.csv").string() + "'");
+  const Outcome a = runSeedwood(base + " --trace '" + (dir / "a.csv").string() + "'");
+  const Outcome b = runSeedwood(base + " --trace '" + (dir / "b.csv").string() + "'");
   ASSERT_EQ(a.code, 0) << a.out;
   ASSERT_EQ(b.code, 0) << b.out;
   auto slurp = [](const std::filesystem::path& p) {
@@ -129,7 +114,7 @@ TEST(Cli, SimulateTraceIsDeterministicAndRecordsReturnToZero) {
 }
 
 TEST(Cli, SimulateRejectsAMalformedGrab) {
-  const Outcome r = seedwood("simulate '" + preset("species/oak.json") + "' --grab nonsense");
+  const Outcome r = runSeedwood("simulate '" + preset("species/oak.json") + "' --grab nonsense");
   EXPECT_NE(r.code, 0);
 }
 
@@ -138,12 +123,12 @@ TEST(Cli, PackUnpackPackGivesTheSameBytesAndEveryCommandTakesPacks) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   const auto pack = dir / "grove.swpack", again = dir / "again.swpack", png = dir / "grove.png";
-  Outcome r = seedwood("pack '" + preset("forests/grove.json") + "' -o '" + pack.string() + "'");
+  Outcome r = runSeedwood("pack '" + preset("forests/grove.json") + "' -o '" + pack.string() + "'");
   ASSERT_EQ(r.code, 0) << r.out;
-  r = seedwood("unpack '" + pack.string() + "' -o '" + (dir / "out").string() + "'");
+  r = runSeedwood("unpack '" + pack.string() + "' -o '" + (dir / "out").string() + "'");
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_TRUE(std::filesystem::exists(dir / "out" / "species" / "oak.json")) << r.out;
-  r = seedwood("pack '" + (dir / "out" / "grove.json").string() + "' -o '" + again.string() + "'");
+  r = runSeedwood("pack '" + (dir / "out" / "grove.json").string() + "' -o '" + again.string() + "'");
   ASSERT_EQ(r.code, 0) << r.out;
   const auto bytes = [](const std::filesystem::path& p) {
     std::ifstream f(p, std::ios::binary);
@@ -152,7 +137,7 @@ TEST(Cli, PackUnpackPackGivesTheSameBytesAndEveryCommandTakesPacks) {
   EXPECT_EQ(bytes(pack), bytes(again));
 
   // info takes several files, packs among them, and reports the same skeletons for the pack.
-  r = seedwood("info '" + preset("forests/grove.json") + "' '" + pack.string() + "' --json");
+  r = runSeedwood("info '" + preset("forests/grove.json") + "' '" + pack.string() + "' --json");
   ASSERT_EQ(r.code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j.size(), 2u);
@@ -160,11 +145,11 @@ TEST(Cli, PackUnpackPackGivesTheSameBytesAndEveryCommandTakesPacks) {
   EXPECT_EQ(j[1]["fileBytes"], std::filesystem::file_size(pack));
   EXPECT_EQ(j[0]["packBytes"], j[1]["fileBytes"]);
   EXPECT_EQ(j[0]["trees"], j[1]["trees"]);
-  EXPECT_EQ(seedwood("validate '" + pack.string() + "'").code, 0);
-  EXPECT_EQ(seedwood("fmt --check '" + pack.string() + "'").code, 0);
-  r = seedwood("simulate '" + pack.string() + "' --duration 0.2 --json");
+  EXPECT_EQ(runSeedwood("validate '" + pack.string() + "'").code, 0);
+  EXPECT_EQ(runSeedwood("fmt --check '" + pack.string() + "'").code, 0);
+  r = runSeedwood("simulate '" + pack.string() + "' --duration 0.2 --json");
   EXPECT_EQ(r.code, 0) << r.out;
-  r = seedwood("render '" + pack.string() + "' -o '" + png.string() + "' --width 96 --height 64");
+  r = runSeedwood("render '" + pack.string() + "' -o '" + png.string() + "' --width 96 --height 64");
   EXPECT_EQ(r.code, 0) << r.out;
   EXPECT_TRUE(std::filesystem::exists(png));
 
@@ -172,10 +157,10 @@ TEST(Cli, PackUnpackPackGivesTheSameBytesAndEveryCommandTakesPacks) {
   std::string bad = bytes(pack);
   bad[bad.size() / 2] ^= 0x10;
   std::ofstream(dir / "bad.swpack", std::ios::binary) << bad;
-  r = seedwood("info '" + (dir / "bad.swpack").string() + "'");
+  r = runSeedwood("info '" + (dir / "bad.swpack").string() + "'");
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.out.find("bad.swpack: byte 14: checksum mismatch"), std::string::npos) << r.out;
-  r = seedwood("unpack '" + (dir / "bad.swpack").string() + "' -o '" + (dir / "bad").string() + "'");
+  r = runSeedwood("unpack '" + (dir / "bad.swpack").string() + "' -o '" + (dir / "bad").string() + "'");
   EXPECT_EQ(r.code, 1);
   EXPECT_FALSE(std::filesystem::exists(dir / "bad"));
 }

@@ -14,6 +14,8 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/mat4x4.hpp>
 #include <gtest/gtest.h>
+
+#include "run_command.h"
 #include <nlohmann/json.hpp>
 
 #include "export/branch_wind.h"
@@ -33,7 +35,7 @@ namespace {
 
 const char* const kSpecies[] = {"oak", "pine", "birch", "willow", "bush", "winter"};
 
-std::string preset(const std::string& rel) { return std::string(SEEDWOOD_PRESETS_DIR) + "/" + rel; }
+using seedwood_test::preset;
 
 std::filesystem::path tempDir() {
   auto dir = std::filesystem::temp_directory_path() / ("seedwood_gltf_" + std::to_string(::getpid()));
@@ -47,22 +49,8 @@ core::ForestDesc load(const std::string& path, uint32_t seed = 1) {
   return static_cast<bool>(scene) ? std::move(scene).value().forest : core::ForestDesc{};
 }
 
-struct Outcome {
-  int code = -1;
-  std::string out;
-};
-
-Outcome run(const std::string& cmd) {
-  Outcome r;
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using seedwood_test::Outcome;
+Outcome run(const std::string& command) { return seedwood_test::runCommand(command); }
 
 /// Floats of a float accessor of the model.
 std::vector<float> readFloats(const tinygltf::Model& m, int accessor) {

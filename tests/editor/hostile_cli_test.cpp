@@ -12,32 +12,17 @@
 
 #include <gtest/gtest.h>
 
+#include "run_command.h"
+
 #include "platform/atomic_file.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int code = -1;
-  std::string out;
-};
-
-/// Runs seedwood with `args` (shell-quoted by the caller), stdout and stderr together.
-Outcome seedwood(const std::string& args) {
-  Outcome r;
-  const std::string cmd = std::string("'") + SEEDWOOD_EXE + "' " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-std::string preset(const std::string& rel) { return std::string(SEEDWOOD_PRESETS_DIR) + "/" + rel; }
+using seedwood_test::Outcome;
+using seedwood_test::preset;
+using seedwood_test::runSeedwood;
 
 std::string readAll(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -70,7 +55,7 @@ class HostileCli : public ::testing::Test {
 
 TEST_F(HostileCli, RenderRefusesAnOutputThatIsNotARegularFile) {
   // As root, `render -o /dev/full` replaced the device node with a PNG.
-  const Outcome r = seedwood("render " + q(preset("species/bush.json")) + " -o /dev/full --width 32 --height 32");
+  const Outcome r = runSeedwood("render " + q(preset("species/bush.json")) + " -o /dev/full --width 32 --height 32");
   EXPECT_EQ(r.code, 1) << r.out;
   EXPECT_NE(r.out.find("/dev/full: not a regular file"), std::string::npos) << r.out;
   struct stat st {};
@@ -79,7 +64,7 @@ TEST_F(HostileCli, RenderRefusesAnOutputThatIsNotARegularFile) {
   // A FIFO as output: refused at once (no writer blocks on it).
   const fs::path fifo = dir_ / "out.png";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  EXPECT_EQ(seedwood("render " + q(preset("species/bush.json")) + " -o " + q(fifo) + " --width 32 --height 32").code, 1);
+  EXPECT_EQ(runSeedwood("render " + q(preset("species/bush.json")) + " -o " + q(fifo) + " --width 32 --height 32").code, 1);
 }
 
 TEST_F(HostileCli, RenderNeverWritesThroughAPlantedSymlink) {
@@ -88,14 +73,14 @@ TEST_F(HostileCli, RenderNeverWritesThroughAPlantedSymlink) {
   writeAll(victim, "precious\n");
   const fs::path out = dir_ / "out.png";
   fs::create_symlink(victim, dir_ / "out.png.tmp");
-  const Outcome r = seedwood("render " + q(preset("species/bush.json")) + " -o " + q(out) + " --width 32 --height 32");
+  const Outcome r = runSeedwood("render " + q(preset("species/bush.json")) + " -o " + q(out) + " --width 32 --height 32");
   EXPECT_EQ(r.code, 0) << r.out;
   EXPECT_EQ(readAll(victim), "precious\n");
   EXPECT_EQ(readAll(out).substr(1, 3), "PNG");
   // A symlink at OUT itself is replaced by the image, never written through.
   const fs::path link = dir_ / "link.png";
   fs::create_symlink(victim, link);
-  EXPECT_EQ(seedwood("render " + q(preset("species/bush.json")) + " -o " + q(link) + " --width 32 --height 32").code, 0);
+  EXPECT_EQ(runSeedwood("render " + q(preset("species/bush.json")) + " -o " + q(link) + " --width 32 --height 32").code, 0);
   EXPECT_EQ(readAll(victim), "precious\n");
   EXPECT_FALSE(fs::is_symlink(link));
 }
@@ -122,7 +107,7 @@ TEST_F(HostileCli, FmtKeepsPermissions) {
   const fs::path f = dir_ / "oak.json";
   writeAll(f, readAll(preset("species/oak.json")) + "\n\n");  // not canonical
   ASSERT_EQ(::chmod(f.c_str(), 0640), 0);
-  const Outcome r = seedwood("fmt " + q(f));
+  const Outcome r = runSeedwood("fmt " + q(f));
   EXPECT_EQ(r.code, 0) << r.out;
   EXPECT_EQ(readAll(f), readAll(preset("species/oak.json")));
   struct stat st {};
@@ -135,7 +120,7 @@ TEST_F(HostileCli, FmtNeverDropsUnknownFields) {
   std::string text = readAll(preset("species/oak.json"));
   text.insert(text.find("\"name\""), "\"notes\": \"keep me\",\n  ");
   writeAll(f, text);
-  const Outcome r = seedwood("fmt " + q(f));
+  const Outcome r = runSeedwood("fmt " + q(f));
   EXPECT_EQ(r.code, 1) << r.out;
   EXPECT_NE(r.out.find(f.string() + ": /notes: unknown field, ignored (warning)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("not rewritten: the canonical form would drop the unknown fields above"), std::string::npos) << r.out;
@@ -149,7 +134,7 @@ TEST_F(HostileCli, FmtOfAMislabelledForestWritesNothing) {
   grove.replace(grove.find("seedwood.forest"), 15, "seedwood.species");
   const fs::path f = dir_ / "grove.json";
   writeAll(f, grove);
-  const Outcome r = seedwood("fmt " + q(f));
+  const Outcome r = runSeedwood("fmt " + q(f));
   EXPECT_EQ(r.code, 1) << r.out;
   EXPECT_NE(r.out.find("/trees: a forest field in a document labelled \"seedwood.species\""), std::string::npos) << r.out;
   EXPECT_EQ(readAll(f), grove);
@@ -160,7 +145,7 @@ TEST_F(HostileCli, FmtSaysWhatItDoesWithLinks) {
   writeAll(real, readAll(preset("species/oak.json")) + "\n");
   const fs::path link = dir_ / "link.json";
   fs::create_symlink(real, link);
-  const Outcome r1 = seedwood("fmt " + q(link));
+  const Outcome r1 = runSeedwood("fmt " + q(link));
   EXPECT_EQ(r1.code, 0) << r1.out;
   EXPECT_NE(r1.out.find(link.string() + ": a symbolic link: rewrote " + fs::canonical(real).string()), std::string::npos) << r1.out;
   EXPECT_TRUE(fs::is_symlink(link));  // the link stays, its target is canonical
@@ -169,7 +154,7 @@ TEST_F(HostileCli, FmtSaysWhatItDoesWithLinks) {
   const fs::path other = dir_ / "other.json";
   writeAll(real, readAll(preset("species/oak.json")) + "\n");
   fs::create_hard_link(real, other);
-  const Outcome r2 = seedwood("fmt " + q(real));
+  const Outcome r2 = runSeedwood("fmt " + q(real));
   EXPECT_EQ(r2.code, 0) << r2.out;
   EXPECT_NE(r2.out.find("had 2 hard links: this name now holds the canonical text, the other 1 keep the old one"), std::string::npos)
       << r2.out;
@@ -189,7 +174,7 @@ TEST_F(HostileCli, RenderRefusesNonFiniteAndOutOfRangeNumbersNamingTheOption) {
       {"--fov 1e39", "--fov"},           {"--time nan", "--time"},          {"--time -1", "--time"},
   };
   for (const auto& c : cases) {
-    const Outcome r = seedwood(base + c.args);
+    const Outcome r = runSeedwood(base + c.args);
     EXPECT_EQ(r.code, 2) << c.args << "\n" << r.out;
     EXPECT_NE(r.out.find(c.option), std::string::npos) << c.args << "\n" << r.out;
     EXPECT_FALSE(fs::exists(dir_ / "x.png")) << c.args;
@@ -199,12 +184,12 @@ TEST_F(HostileCli, RenderRefusesNonFiniteAndOutOfRangeNumbersNamingTheOption) {
 TEST_F(HostileCli, SimulateRefusesNonFiniteStepsAndFailsOnAFailedTraceWrite) {
   const std::string base = "simulate " + q(preset("species/bush.json")) + " ";
   for (const std::string args : {"--duration nan", "--duration 1e39", "--dt nan", "--dt 0", "--dt inf"}) {
-    const Outcome r = seedwood(base + args);
+    const Outcome r = runSeedwood(base + args);
     EXPECT_EQ(r.code, 2) << args << "\n" << r.out;
     EXPECT_NE(r.out.find(args.substr(0, args.find(' '))), std::string::npos) << args << "\n" << r.out;
   }
   // --trace /dev/full exited 0: every failed write is an error.
-  const Outcome r = seedwood(base + "--duration 0.5 --trace /dev/full");
+  const Outcome r = runSeedwood(base + "--duration 0.5 --trace /dev/full");
   EXPECT_EQ(r.code, 1) << r.out;
   EXPECT_NE(r.out.find("--trace /dev/full: cannot write the trace"), std::string::npos) << r.out;
 }
@@ -216,7 +201,7 @@ TEST_F(HostileCli, AFifoAsTheFileArgumentFailsAtOnce) {
   const fs::path fifo = dir_ / "f.json";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   for (const char* command : {"validate", "info", "fmt"}) {
-    const Outcome r = seedwood(std::string(command) + " " + q(fifo));
+    const Outcome r = runSeedwood(std::string(command) + " " + q(fifo));
     EXPECT_EQ(r.code, 1) << command << "\n" << r.out;
     EXPECT_NE(r.out.find(fifo.string() + ": not a regular file"), std::string::npos) << command << "\n" << r.out;
   }

@@ -14,6 +14,8 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+
+#include "run_command.h"
 #include <stb/stb_image.h>
 
 #include "app/app.h"
@@ -285,23 +287,8 @@ TEST_F(Workflow, SaveFirstThroughAQuestionResumesTheOpenAfterTheAnswer) {
 // ---------------------------------------------------------------------------------------------
 // Scripts
 
-struct Outcome {
-  int code = -1;
-  std::string out;
-};
-
-/// Runs `command` through the shell, stdout and stderr together.
-Outcome run(const std::string& command) {
-  Outcome r;
-  FILE* p = popen((command + " 2>&1").c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using seedwood_test::Outcome;
+Outcome run(const std::string& command) { return seedwood_test::runCommand(command); }
 
 std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
 
