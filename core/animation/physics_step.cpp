@@ -15,8 +15,8 @@
 namespace seedwood::core {
 
 BranchPhysics branchPhysics(const Branch& b, float scale, const AnimationParams& p) {
-  const float l = scale * b.length;
-  const float d = scale * 0.5f * (b.baseDiameter + b.tipDiameter);
+  const float l = std::max(scale * b.length, kMinPhysicalLength);
+  const float d = std::max(scale * 0.5f * (b.baseDiameter + b.tipDiameter), kMinPhysicalDiameter);
   BranchPhysics out;
   out.length = l;
   out.mass = p.massCoeff * l * d * d;

@@ -37,7 +37,13 @@ struct Pull {
 struct BranchPhysics {
   float mass = 1, stiffness = 0, damping = 0, length = 1;
 };
-/// m = c_m l d̄², k = c_k d̄²/l, ν = β k, with the tree's scale applied to l and d̄. Pure.
+/// Floors of the length and mean diameter the physics derives m, k and ν from, m. A tree built in code far
+/// below the files' scale range (kMinTreeScale) would otherwise get masses that underflow to zero and
+/// accelerations that are not finite; no branch of a tree within that range comes near them.
+inline constexpr float kMinPhysicalLength = 1e-5f;
+inline constexpr float kMinPhysicalDiameter = 1e-6f;
+/// m = c_m l d̄², k = c_k d̄²/l, ν = β k, with the tree's scale applied to l and d̄ (each floored as above).
+/// Pure.
 [[nodiscard]] BranchPhysics branchPhysics(const Branch& b, float scale, const AnimationParams& p);
 
 /// The grab spring's stiffness k_g = 2 k / l² of a branch (docs/model.md §9), N/m. Pure.

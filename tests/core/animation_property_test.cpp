@@ -301,3 +301,29 @@ TEST(PhysicsProperty, TenMinutesOfPlayOnTheForestEndAsItStarted) {
 }
 
 }  // namespace seedwood::core
+
+namespace seedwood::core {
+
+// A tree built in code at a scale far below the loader's range (which files cannot reach, kMinTreeScale):
+// its masses would underflow to zero and every physical joint went non-finite and was reset each step. The
+// physics floors a branch's length and diameter (kMinPhysicalLength, kMinPhysicalDiameter), so such a tree
+// stays finite, is never reset, and hands back in time like any other.
+TEST(PhysicsProperty, ATreeFarBelowTheFileScaleRangeStaysFiniteWithoutResets) {
+  for (const float tiny : {1e-15f, 1e-30f}) {
+    for (int i = 0; i < 24; ++i) {
+      Scenario sc = randomScenario(0x71470000u + static_cast<uint64_t>(i));
+      float& scale = sc.desc.trees[0].transform.scale;
+      if (sc.spring) sc.force *= tiny / scale;
+      scale = tiny;
+      const Outcome o = run(sc);
+      const AnimationParams& p = sc.settings.params;
+      EXPECT_TRUE(o.finite) << "scale " << tiny << " scenario " << i;
+      EXPECT_EQ(o.resets, 0u) << "scale " << tiny << " scenario " << i;
+      EXPECT_GE(o.handBack, 0) << "scale " << tiny << " scenario " << i;
+      EXPECT_LE(o.handBack, o.bound) << "scale " << tiny << " scenario " << i;
+      EXPECT_LE(o.worstAngle, p.jointLimit + p.softClamp + 1e-3f) << "scale " << tiny << " scenario " << i;
+    }
+  }
+}
+
+}  // namespace seedwood::core
