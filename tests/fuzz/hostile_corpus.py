@@ -2,11 +2,12 @@
 """Runs a generated hostile corpus through every `seedwood` command and counts crashes, hangs and
 wrong accepts (the table of docs/reliability.md).
 
-  tests/fuzz/hostile_corpus.py build/release/editor/seedwood [--mutations N] [--seed S]
+  tests/fuzz/hostile_corpus.py build/release/editor/seedwood [--mutations N] [--packs P] [--seed S]
 
 Inputs: the structural attacks of issue #11 (each must be refused: a command exiting 0 on one is a
-wrong accept) and N random byte/token mutations of the presets (either answer is fine; only a crash
-or a hang counts). A crash is a signal or an exit code other than 0, 1, 2 (3: simulate's NaN); a hang
+wrong accept), N random byte/token mutations of the presets (either answer is fine; only a crash
+or a hang counts) and P damaged seed packs of the preset forests, packed by `seedwood pack` (a bit flip
+or a truncation: each must be refused, the pack's CRC-32 and sizes cover every byte). A crash is a signal or an exit code other than 0, 1, 2 (3: simulate's NaN); a hang
 is a run over the timeout.
 """
 import json
@@ -111,9 +112,36 @@ def commands(exe, path, tmp):
     ]
 
 
+def damaged_packs(exe, tmp, rng, count):
+    """(name, path) of `count` seed packs of the preset forests, each with one bit flipped or cut short."""
+    d = os.path.join(tmp, "packs")
+    os.makedirs(d)
+    packs = []
+    for forest in sorted(os.listdir(os.path.join(PRESETS, "forests"))):
+        out = os.path.join(d, forest.replace(".json", ".swpack"))
+        subprocess.run([exe, "pack", os.path.join(PRESETS, "forests", forest), "-o", out], check=True,
+                       stdout=subprocess.DEVNULL)
+        with open(out, "rb") as f:
+            packs.append(f.read())
+    out = []
+    for i in range(count):
+        data = bytearray(rng.choice(packs))
+        if i % 2 == 0:
+            bit = rng.randrange(8 * len(data))
+            data[bit // 8] ^= 1 << (bit % 8)
+        else:
+            del data[rng.randrange(len(data)):]
+        p = os.path.join(d, "p%04d.swpack" % i)
+        with open(p, "wb") as f:
+            f.write(bytes(data))
+        out.append(("p%04d" % i, p))
+    return out
+
+
 def main():
     exe = os.path.abspath(sys.argv[1])
     n = int(sys.argv[sys.argv.index("--mutations") + 1]) if "--mutations" in sys.argv else 200
+    n_packs = int(sys.argv[sys.argv.index("--packs") + 1]) if "--packs" in sys.argv else 40
     seed = int(sys.argv[sys.argv.index("--seed") + 1]) if "--seed" in sys.argv else 1
     rng = random.Random(seed)
     tmp = tempfile.mkdtemp(prefix="seedwood-hostile-")
@@ -131,6 +159,7 @@ def main():
             with open(p, "wb") as f:
                 f.write(mutate(rng, rng.choice(sources)))
             inputs.append(("m%04d" % i, p, False))
+        inputs += [(name, path, True) for name, path in damaged_packs(exe, tmp, rng, n_packs)]
         runs = crashes = hangs = wrong = 0
         findings = []
         for name, path, must_refuse in inputs:
@@ -150,8 +179,8 @@ def main():
                     findings.append("wrong accept: %s %s" % (cmd_name, name))
         for f in findings:
             print(f)
-        print("inputs %d (attacks %d, mutations %d), command runs %d, crashes %d, hangs %d, wrong accepts %d"
-              % (len(inputs), len(inputs) - n, n, runs, crashes, hangs, wrong))
+        print("inputs %d (attacks %d, mutations %d, damaged packs %d), command runs %d, crashes %d, hangs %d, "
+              "wrong accepts %d" % (len(inputs), len(inputs) - n - n_packs, n, n_packs, runs, crashes, hangs, wrong))
         return 1 if crashes or hangs or wrong else 0
     finally:
         shutil.rmtree(tmp, ignore_errors=True)

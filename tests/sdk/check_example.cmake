@@ -4,13 +4,7 @@
 # same pixels as `seedwood render` of the pack from the same camera (intersection over union of the
 # forest's pixels, against a render of the same forest without trees). Inputs:
 # BUILD_DIR, SOURCE_DIR, WORK_DIR, SEEDWOOD (the executable), COVERAGE (tests/sdk/image_coverage), FOREST.
-file(REMOVE_RECURSE ${WORK_DIR})
-set(prefix ${WORK_DIR}/prefix)
-execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix} --component Unspecified
-                RESULT_VARIABLE rc OUTPUT_QUIET)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "install failed: ${rc}")
-endif()
+include(${CMAKE_CURRENT_LIST_DIR}/install_sdk.cmake)
 execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR}/examples/forest_walk -B ${WORK_DIR}/build
                         -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)

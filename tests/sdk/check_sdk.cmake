@@ -10,13 +10,7 @@ set(EXPECTED "${CMAKE_MATCH_1}")
 if(EXPECTED STREQUAL "")
   message(FATAL_ERROR "no golden oak hash found in tests/core/preset_test.cpp")
 endif()
-file(REMOVE_RECURSE ${WORK_DIR})
-set(prefix ${WORK_DIR}/prefix)
-execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix} --component Unspecified
-                RESULT_VARIABLE rc OUTPUT_QUIET)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "install failed: ${rc}")
-endif()
+include(${CMAKE_CURRENT_LIST_DIR}/install_sdk.cmake)
 
 # What is installed: the facade, no internal header, no third-party header but GLM's.
 foreach(must seedwood/seedwood.h seedwood/version.h seedwood/forest/forest.h seedwood/parallel/job_system.h)
