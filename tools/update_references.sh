@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # After changing generation, a preset or the renderer on purpose: refreshes the golden skeleton hashes
-# (tests/core/preset_test.cpp), the preset size table (docs/seed-format.md) and the reference render
-# (tests/data/render/). Look at the renders and read the diff before committing.
+# (tests/core/preset_test.cpp), the preset size table (docs/seed-format.md), the reference render
+# (tests/data/render/) and the binary species seeds of the fuzzer (tests/fuzz/corpus/species_binary/).
+# Look at the renders and read the diff before committing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake --build --preset release -j"$(nproc)" --target seedwood seedwood_core_tests seedwood_editor_tests >/dev/null
@@ -31,4 +32,6 @@ open(p, "w").write(s)
 PY
 cmake --build --preset release -j"$(nproc)" --target seedwood seedwood_core_tests seedwood_editor_tests >/dev/null
 SEEDWOOD_UPDATE_REFERENCES=1 build/release/tests/seedwood_editor_tests --gtest_filter='Render.*Reference*' >/dev/null
+SEEDWOOD_UPDATE_REFERENCES=1 build/release/tests/seedwood_core_tests \
+  --gtest_filter='SpeciesBinary.TheFuzzCorpusHoldsTheShippedSpeciesBinaryForms' >/dev/null
 git diff --stat

@@ -1,6 +1,10 @@
 // The binary species (core/io/species_binary.h): exact round trips, its size, and refusal of every
 // corruption (checksum), of names that are not UTF-8 and of invalid species.
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -174,6 +178,37 @@ TEST(SpeciesBinary, Utf8ValidationFollowsTheStandard) {
     s.name = bad;
     EXPECT_FALSE(decodeSpeciesBinary(encodeSpeciesBinary(s), "b"));
   }
+}
+
+}  // namespace seedwood::core
+
+namespace seedwood::core {
+
+// The seeds of the species_binary fuzz target (tools/fuzz) are the shipped species' binary forms, kept
+// in tests/fuzz/corpus/species_binary/ and checked here against the encoder (SEEDWOOD_UPDATE_REFERENCES=1
+// rewrites them: tools/update_references.sh).
+TEST(SpeciesBinary, TheFuzzCorpusHoldsTheShippedSpeciesBinaryForms) {
+  const std::filesystem::path dir = std::filesystem::path(SEEDWOOD_SOURCE_DIR) / "tests/fuzz/corpus/species_binary";
+  const bool update = std::getenv("SEEDWOOD_UPDATE_REFERENCES") != nullptr;
+  int checked = 0;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(SEEDWOOD_PRESETS_DIR) + "/species")) {
+    const Expected<SpeciesParams> sp = loadSpeciesFile(e.path().string());
+    ASSERT_TRUE(sp) << e.path();
+    const std::vector<uint8_t> expected = encodeSpeciesBinary(sp.value());
+    const std::filesystem::path seed = dir / (e.path().stem().string() + ".swseed");
+    if (update) {
+      std::filesystem::create_directories(dir);
+      std::ofstream(seed, std::ios::binary).write(reinterpret_cast<const char*>(expected.data()),
+                                                  static_cast<std::streamsize>(expected.size()));
+    }
+    std::ifstream in(seed, std::ios::binary);
+    const std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_TRUE(bytes.size() == expected.size() && std::memcmp(bytes.data(), expected.data(), expected.size()) == 0)
+        << seed << " is out of date: run SEEDWOOD_UPDATE_REFERENCES=1 seedwood_core_tests --gtest_filter="
+        << "SpeciesBinary.TheFuzzCorpusHoldsTheShippedSpeciesBinaryForms";
+    ++checked;
+  }
+  EXPECT_GE(checked, 6);
 }
 
 }  // namespace seedwood::core
