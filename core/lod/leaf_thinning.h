@@ -48,6 +48,24 @@ inline constexpr float kLeafFade = 0.1f;
   return 1.0f / std::sqrt(areaUpTo(t) - areaUpTo(t - 1.0f));
 }
 
+/// Largest drawn size of a leaf at a density, over its own size: leafGrow times the largest weight
+/// min(t / kLeafFade, 1) (below t = kLeafFade every drawn leaf is still fading in). 1 at density 1.
+[[nodiscard]] inline float leafDrawnGrowth(float density) {
+  return leafGrow(density) * std::min(leafThreshold(density) / kLeafFade, 1.0f);
+}
+
+/// The smallest density whose largest drawn leaf is at most `growth` times its own size
+/// (leafDrawnGrowth(d) ≤ growth), in closed form: with t the threshold, the mean squared weight is
+/// t − 2 kLeafFade / 3 for t ≥ kLeafFade and t³ / (3 kLeafFade²) below, so the largest drawn growth is
+/// 1 / sqrt(t − 2 kLeafFade / 3), resp. sqrt(3 / t). Returns 1 for growth up to 1.04, where the upper end
+/// of the fade (t > 1) makes the closed form inexact.
+[[nodiscard]] inline float leafDensityForGrowth(float growth) {
+  if (!(growth > 1.04f)) return 1.0f;
+  const float inv2 = 1.0f / (growth * growth);
+  const float t = inv2 >= kLeafFade / 3.0f ? inv2 + 2.0f * kLeafFade / 3.0f : 3.0f * inv2;
+  return std::min(t / (1.0f + kLeafFade), 1.0f);
+}
+
 /// The thinning order of one branch's N leaves in the LOD form. Keys are evenly spaced, o + m/N for
 /// m = 0..N−1, with a golden offset o = leafKey(branch)/N in [0, 1/N) per branch, and key m belongs to
 /// the branch's local leaf (m · stride) mod N, the stride being the integer nearest N/φ coprime with N.

@@ -75,11 +75,17 @@ void chooseLod(const Skeleton& s, std::span<const BranchFrame> frames, float sca
   // The size is the tree's first leaf's (the species' leaf size up to its jitter): reading each branch's
   // own first leaf was a cache miss per branch, most of this function's time.
   const float leafSizeOverFull = s.leaves.empty() ? 0.0f : s.leaves.front().size / settings.leafFullPx;
+  // With a cap on the drawn size: the growth the cap allows is maxLeafPx / s, s the true projected leaf
+  // length (leaf size × pxAtBranch / G, the pixels here being G-modulated).
+  const bool capLeaves = settings.maxLeafPx > 0.0f && !s.leaves.empty();
+  const float capTimesFactor = capLeaves ? settings.maxLeafPx * factor / s.leaves.front().size : 0.0f;
   auto setFoliage = [&](const Branch& b, float pxAtBranch, BranchLod& o) {
     o.leafDensity = 1.0f;
     if (b.leafCount == 0) return;
     const float rel = pxAtBranch * leafSizeOverFull;
-    o.leafDensity = std::clamp(rel * rel, settings.minLeafDensity, 1.0f);
+    float density = rel * rel;
+    if (capLeaves) density = std::max(density, leafDensityForGrowth(capTimesFactor / pxAtBranch));
+    o.leafDensity = std::clamp(density, settings.minLeafDensity, 1.0f);
   };
 
 

@@ -23,6 +23,12 @@ struct LodSettings {
   int maxRings = 8;             ///< 1..16
   float leafFullPx = 6.0f;      ///< leaves projected at least this long keep every leaf; below, density ∝ (s/τ)²
   float minLeafDensity = 0.002f; ///< (0, 1]: the thinnest foliage kept (its leaves grow to keep the area)
+  /// Largest on-screen length a thinned leaf may grow to, px (0: no cap, the paper's rule). Thinned leaves
+  /// are drawn at about leafFullPx / G on screen whatever their distance, so a low G (a small budget) draws
+  /// near trees with a few oversized leaves. With a cap, a branch keeps at least
+  /// leafDensityForGrowth(maxLeafPx / s) of its leaves (s: the leaf's true projected length, at G = 1), so
+  /// no leaf is drawn larger than max(s, maxLeafPx); the budget then takes the triangles from elsewhere.
+  float maxLeafPx = 0.0f;
   bool operator==(const LodSettings&) const = default;
 };
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <malloc.h>
 #include <new>
@@ -390,6 +391,58 @@ TEST(Lod, FarTreeGetsFarFewerTrianglesThanNearOne) {
   EXPECT_LT(far * 3, near) << near << " " << far;
   EXPECT_LT(farther * 10, near) << near << " " << farther;
   EXPECT_EQ(veryFar, 0u);
+}
+
+TEST(Lod, LeafDensityForGrowthInvertsTheLargestDrawnGrowth) {
+  // Up to 150: beyond about 165 the density would fall under leafThreshold's floor of 1e-4.
+  for (float g = 1.05f; g < 150.0f; g *= 1.07f) {
+    const float d = leafDensityForGrowth(g);
+    EXPECT_LE(leafDrawnGrowth(d), g * 1.001f) << g;
+    EXPECT_GE(leafDrawnGrowth(d), g * 0.99f) << g;  // the smallest such density: thinner would exceed g
+  }
+  EXPECT_EQ(leafDensityForGrowth(1.0f), 1.0f);
+  EXPECT_EQ(leafDensityForGrowth(0.5f), 1.0f);
+}
+
+TEST(Lod, ACapOnTheDrawnLeafSizeHoldsAtALowFactor) {
+  // A low G (a small budget) thins near foliage to a few leaves drawn at about leafFullPx / G on screen;
+  // with maxLeafPx no drawn leaf is longer than max(its true projected length, maxLeafPx).
+  const auto oak = loadSpeciesFile(std::string(SEEDWOOD_PRESETS_DIR) + "/species/oak.json");
+  ASSERT_TRUE(oak.ok());
+  const Skeleton s = generateSkeleton(oak.value(), 1);
+  const std::vector<BranchFrame> frames = test::restFrames(s);
+  Camera c;
+  c.target = glm::vec3(0, 0, 6);
+  c.distance = 25;
+  c.farPlane = 5000;
+  const LodView view = makeLodView(c, kWidth, kHeight);
+  const float factor = 0.2f, leafSize = s.leaves.front().size;
+  // The largest drawn leaf over max(true length, cap), over the branches that draw leaves.
+  auto worstOver = [&](const LodSettings& settings, float cap, size_t* drawnLeaves) {
+    std::vector<BranchLod> lod;
+    selectLod(s, frames, 1.0f, view, factor, settings, {}, lod);
+    float worst = 0;
+    *drawnLeaves = 0;
+    for (size_t i = 0; i < s.branches.size(); ++i) {
+      const uint32_t drawn = lodLeavesDrawn(s, lod, i);
+      if (drawn == 0) continue;
+      *drawnLeaves += drawn;
+      const float truePx = leafSize * view.kappa / glm::length(branchMiddle(s.branches[i], frames[i], 1.0f) - view.eye);
+      worst = std::max(worst, truePx * leafDrawnGrowth(lod[i].leafDensity) / std::max(truePx, cap));
+    }
+    return worst;
+  };
+  const float cap = 12.0f;
+  LodSettings capped;
+  capped.maxLeafPx = cap;
+  size_t plainLeaves = 0, cappedLeaves = 0;
+  const float plain = worstOver(LodSettings{}, cap, &plainLeaves);
+  const float held = worstOver(capped, cap, &cappedLeaves);
+  EXPECT_GT(plain, 1.5f) << "without the cap the thinned leaves are drawn far above " << cap << " px";
+  EXPECT_LE(held, 1.001f);
+  EXPECT_GT(cappedLeaves, plainLeaves);  // the cap keeps more, smaller leaves
+  std::printf("G %.1f: largest leaf %.2fx max(true, %g px) without the cap (%zu leaves), %.3fx with it (%zu leaves)\n",
+              factor, plain, cap, plainLeaves, held, cappedLeaves);
 }
 
 TEST(Lod, FoliageOutlivesItsTwigsWithItsAreaKept) {
