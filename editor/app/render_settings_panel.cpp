@@ -59,7 +59,7 @@ void drawRenderSettings(App& app) {
       s = RenderSettings{};
       d = core::MeshDetail{};
       app.view.lod = ViewportLod{};
-      app.view.physics = core::ForestSettings{};
+      app.view.physics = viewportForestSettings();
     }
   }
   ImGui::End();

@@ -77,6 +77,15 @@ struct ViewportQuality {
   int framesSkipped = 0;               ///< viewport images not redrawn since nothing changed (GPU path), in all
 };
 
+/// The runtime settings the viewport starts with (and Defaults restores): core's, with thinned leaves never
+/// drawn longer than 24 px on screen (LodSettings::maxLeafPx, docs/model.md §2.7), so the small budgets of
+/// a software renderer never show near trees with a few oversized leaves.
+inline core::ForestSettings viewportForestSettings() {
+  core::ForestSettings s;
+  s.lod.maxLeafPx = 24.0f;
+  return s;
+}
+
 /// Everything about the view, owned by the App.
 struct ViewState {
   core::Camera camera;                 ///< live camera (the document's camera is only its initial value)
@@ -84,7 +93,7 @@ struct ViewState {
   core::MeshDetail detail;
   ViewportLod lod;                     ///< draw with the runtime's levels of detail instead of `detail`
   ViewportQuality quality;
-  core::ForestSettings physics;        ///< runtime settings of the Forest (integrator, grab strength, ...)
+  core::ForestSettings physics = viewportForestSettings();  ///< runtime settings of the Forest (integrator, LOD, ...)
   PanelVisibility panels;
   ViewportTool tool = ViewportTool::Select;
   bool showWinds = true;               ///< wind disks and force arrows in the viewport
