@@ -50,20 +50,15 @@ glm::vec3 pullPoint(const Skeleton& s, std::span<const BranchFrame> frames, floa
   return f.origin + scale * (f.rotation * centerlinePoint(s.branches[pull.branch], pull.along));
 }
 
-void stepPhysics(const PhysicsInput& in, std::span<JointState> state, PhysicsScratch& sc) {
+namespace {
+
+/// §5.10, first two loops: frames, axes and joint torques of the physical branches and of their direct children.
+void jointTorques(const PhysicsInput& in, std::span<const JointState> state, PhysicsScratch& sc) {
   const Skeleton& s = *in.skeleton;
   const InsertionCache& ins = *in.insertions;
   const AnimationParams& p = *in.params;
   const size_t n = s.branches.size();
-  sc.frames.resize(n);
-  sc.axes.resize(n);
-  sc.constants.resize(n);
-  sc.jointTorque.resize(n);
-  sc.targetJointTorque.resize(n);
-  sc.targetAccel.resize(n);
-  sc.angularAccel.resize(n);
   const bool feedForward = in.mode == AnimationMode::Default;
-
   // Frames, axes and joint torques of the physical branches and of their direct children (§5.10, first two
   // loops). m, k and ν follow the geometry (§5.2) but are derived once here, not in every loop below.
   for (size_t i = 0; i < n; ++i) {
@@ -105,7 +100,14 @@ void stepPhysics(const PhysicsInput& in, std::span<JointState> state, PhysicsScr
       }
     }
   }
+}
 
+/// §5.4-5.6: net torques (joints, children's reactions, wind or feed-forward, the pull) and ω̇ per branch.
+void netAccelerations(const PhysicsInput& in, std::span<const JointState> state, PhysicsScratch& sc) {
+  const Skeleton& s = *in.skeleton;
+  const AnimationParams& p = *in.params;
+  const size_t n = s.branches.size();
+  const bool feedForward = in.mode == AnimationMode::Default;
   // Net torques and world angular accelerations (§5.4-5.6).
   for (size_t i = 0; i < n; ++i) {
     if (in.physical[i] == 0) continue;
@@ -147,7 +149,14 @@ void stepPhysics(const PhysicsInput& in, std::span<JointState> state, PhysicsScr
     }
     sc.angularAccel[i] = torque / bp.mass;
   }
+}
 
+/// §5.7-5.9: projection on the joint axes, integration, and the joint limit.
+void integrateJoints(const PhysicsInput& in, std::span<JointState> state, PhysicsScratch& sc) {
+  const Skeleton& s = *in.skeleton;
+  const AnimationParams& p = *in.params;
+  const size_t n = s.branches.size();
+  const bool feedForward = in.mode == AnimationMode::Default;
   // Projection on the joint axes (§5.7) and integration (§5.8-5.9).
   const float dt = in.dt;
   for (size_t i = 0; i < n; ++i) {
@@ -204,6 +213,22 @@ void stepPhysics(const PhysicsInput& in, std::span<JointState> state, PhysicsScr
       }
     }
   }
+}
+
+}  // namespace
+
+void stepPhysics(const PhysicsInput& in, std::span<JointState> state, PhysicsScratch& sc) {
+  const size_t n = in.skeleton->branches.size();
+  sc.frames.resize(n);
+  sc.axes.resize(n);
+  sc.constants.resize(n);
+  sc.jointTorque.resize(n);
+  sc.targetJointTorque.resize(n);
+  sc.targetAccel.resize(n);
+  sc.angularAccel.resize(n);
+  jointTorques(in, state, sc);
+  netAccelerations(in, state, sc);
+  integrateJoints(in, state, sc);
 }
 
 }  // namespace seedwood::core
