@@ -18,6 +18,7 @@
 
 #include "forest/forest_impl.h"
 #include "forest/forest_state.h"
+#include "lod/leaf_thinning.h"
 #include "parallel/job_system.h"
 #include "skeleton/centerline.h"
 #include "skeleton/generate_skeleton.h"
@@ -175,6 +176,7 @@ void ForestImpl::makeResident(size_t i) {
   } else {
     tree.skeleton.clear();
   }
+  tree.leafArrayDropped = false;
   buildCaches(tree);
   if (tree.poseAtRest) restPose(tree.skeleton, tree.pose);
   updateFrames(i);
@@ -197,7 +199,7 @@ void ForestImpl::reduce(size_t i) {
   tree.rest = ProceduralRest{};
   tree.insertions = InsertionCache{};
   tree.leaves = LeafCache{};
-  tree.leafCached = tree.leafHeadOnly = false;
+  tree.leafCached = tree.leafHeadOnly = tree.leafArrayDropped = false;
   tree.reach = std::vector<float>();
   tree.frames = std::vector<BranchFrame>();
   tree.lod = std::vector<BranchLod>();
@@ -263,10 +265,12 @@ void ForestImpl::boundIdle() {
 }
 
 void ForestImpl::boundLeafCaches() {
-  // Leaf caches for the meshed trees that draw the most leaves, within the bound: a full cache for a tree
-  // drawing an eighth of its leaves or more, else the head (the first ranks of every branch, what a far tree
-  // draws); the least recently wanted caches go first. The mesher writes the same bytes with or without a
-  // cache, so this changes the cost only.
+  // Leaf caches for the meshed trees, within the bound, in two passes over the trees drawing the most leaves
+  // first: each gets the head of its cache (the first ranks of every branch, what a far tree draws: with it the
+  // tree needs no Leaf array, boundLeafArrays, so a head saves more than it costs); then, with what is left, a
+  // tree drawing an eighth of its leaves or more (or holding a full cache already: no rebuild back and forth)
+  // gets the full cache. The least recently wanted caches go first. The mesher writes the same bytes with or
+  // without a cache, so this changes the cost and the bytes held only.
   const size_t budget = settings.memory.leafCacheBytes;
   lru.clear();
   for (const uint32_t i : meshed) {
@@ -278,15 +282,29 @@ void ForestImpl::boundLeafCaches() {
     return trees[a].leavesDrawn != trees[b].leavesDrawn ? trees[a].leavesDrawn > trees[b].leavesDrawn : a < b;
   });
   size_t wanted = 0;
+  for (const uint32_t i : lru) {
+    TreeRuntime& t = trees[i];
+    t.cacheWanted = 0;
+    const size_t bytes = leafCacheBytes(t.skeleton, true);
+    if (wanted + bytes > budget) continue;
+    wanted += bytes;
+    t.cacheWanted = 1;
+  }
+  for (const uint32_t i : lru) {
+    TreeRuntime& t = trees[i];
+    if (t.cacheWanted == 0) continue;
+    const bool keepFull = t.leafCached && !t.leafHeadOnly;
+    if (!keepFull && size_t{t.leavesDrawn} * 8 < skeletonLeafCount(t.skeleton)) continue;
+    const size_t more = leafCacheBytes(t.skeleton, false) - leafCacheBytes(t.skeleton, true);
+    if (wanted + more > budget) continue;
+    wanted += more;
+    t.cacheWanted = 2;
+  }
   building.clear();
   for (const uint32_t i : lru) {
     TreeRuntime& t = trees[i];
-    const bool keepFull = t.leafCached && !t.leafHeadOnly;  // no downgrade while it fits: no rebuild back and forth
-    bool head = !keepFull && size_t{t.leavesDrawn} * 8 < t.skeleton.leaves.size();
-    size_t bytes = leafCacheBytes(t.skeleton, head);
-    if (wanted + bytes > budget && !head) head = true, bytes = leafCacheBytes(t.skeleton, true);
-    if (wanted + bytes > budget) continue;
-    wanted += bytes;
+    if (t.cacheWanted == 0) continue;
+    const bool head = t.cacheWanted == 1;
     t.leavesUsed = frame;
     if (!t.leafCached || t.leafHeadOnly != head) {
       t.leafHeadOnly = head;
@@ -296,6 +314,7 @@ void ForestImpl::boundLeafCaches() {
   forEach(building, [&](size_t i, unsigned) {
     TreeRuntime& t = trees[i];
     t.leaves = LeafCache{};  // a head replacing a full cache gives its bytes back
+    if (t.leafArrayDropped) restoreLeafArray(t);
     if (t.leafHeadOnly) {
       cacheLeafHeads(t.skeleton, t.leaves);
     } else {
@@ -322,6 +341,38 @@ void ForestImpl::boundLeafCaches() {
     trees[i].leaves = LeafCache{};
     trees[i].leafCached = false;
   }
+}
+
+bool ForestImpl::leavesCovered(const TreeRuntime& t) const {
+  return t.leafCached && (!t.leafHeadOnly || t.ranksDrawn <= LeafCache::kHeadRanks);
+}
+
+void ForestImpl::dropLeafArray(TreeRuntime& t) {
+  // The first leaf stays: selectLod reads the tree's leaf size from it.
+  if (t.leafArrayDropped || t.skeleton.leaves.size() <= 1) return;
+  t.skeleton.leaves = std::vector<Leaf>(t.skeleton.leaves.begin(), t.skeleton.leaves.begin() + 1);
+  t.leafArrayDropped = true;
+}
+
+void ForestImpl::restoreLeafArray(TreeRuntime& t) {
+  // A pure function of species and seed: the regenerated leaves are those dropped, bit for bit.
+  if (!t.leafArrayDropped) return;
+  Skeleton fresh;
+  generateSkeleton(t.species, t.instance.seed, fresh);
+  fresh.leaves.shrink_to_fit();
+  t.skeleton.leaves = std::move(fresh.leaves);
+  t.leafArrayDropped = false;
+}
+
+void ForestImpl::boundLeafArrays() {
+  // The Leaf array is most of a skeleton's bytes, and after the tree's build (rest constants, reach, caches)
+  // only the mesher reads it, for the ranks the tree's leaf cache lacks. A resident tree keeps it only while it
+  // is meshed drawing such ranks: a tree animated but not drawn, or whose cache holds what it draws, drops it.
+  building.clear();
+  for (const uint32_t i : meshed) {
+    if (trees[i].leafArrayDropped && !leavesCovered(trees[i])) building.push_back(i);
+  }
+  forEach(building, [&](size_t i, unsigned) { restoreLeafArray(trees[i]); });
 }
 
 void ForestImpl::listUpdated() {
@@ -390,7 +441,9 @@ void ForestImpl::update(double time, double dt, const LodView& view) {
   if (settings.params.massCoeff != restMassCoeff || settings.params.leafDrag != restLeafDrag) {
     // The procedural gains depend on m and the frontal area: rebuild them for the new constants.
     for (TreeRuntime& tree : trees) {
-      if (tree.resident) buildProceduralRest(tree.skeleton, tree.root, tree.scale, settings.params, tree.rest);
+      if (!tree.resident) continue;
+      restoreLeafArray(tree);  // the leaves' frontal area
+      buildProceduralRest(tree.skeleton, tree.root, tree.scale, settings.params, tree.rest);
     }
     restMassCoeff = settings.params.massCoeff;
     restLeafDrag = settings.params.leafDrag;
@@ -615,6 +668,8 @@ bool ForestImpl::selectTree(size_t i, const LodView& view, float factor) {
   selectLod(tree.skeleton, tree.frames, tree.scale, view, factor, settings.lod, tree.mustKeep, tree.lod, tree.drawn);
   // What the mesher will write, counted once here: the budget's count and the mesh layout both use it.
   tree.meshSize = meshCounts(tree.skeleton, tree.lod, tree.drawn);
+  tree.ranksDrawn = 0;
+  for (const BranchIndex b : tree.drawn) tree.ranksDrawn = std::max(tree.ranksDrawn, lodLeavesDrawn(tree.skeleton, tree.lod, b));
   return true;
 }
 
@@ -698,7 +753,10 @@ void ForestImpl::meshTrees(const LodView& view, const MeshDetail* detail, Mesh& 
     listMeshed(view, [&](uint32_t i) {
       return !view.cull || sphereVisible(view, cull[i].bounds.center, cull[i].bounds.radius);
     });
-    forEach(meshed, [&](size_t i, unsigned) { trees[i].meshSize = meshCounts(trees[i].skeleton, *detail); });
+    forEach(meshed, [&](size_t i, unsigned) {
+      trees[i].meshSize = meshCounts(trees[i].skeleton, *detail);
+      trees[i].ranksDrawn = 0xFFFFFFFFu;  // every rank is tested against the detail's density
+    });
   }
   MeshCounts at{out.bark.vertices.size(), out.bark.indices.size(), out.leaves.vertices.size(),
                 out.leaves.indices.size()};
@@ -712,7 +770,11 @@ void ForestImpl::meshTrees(const LodView& view, const MeshDetail* detail, Mesh& 
     at.barkVertices += n.barkVertices, at.barkIndices += n.barkIndices;
     at.leafVertices += n.leafVertices, at.leafIndices += n.leafIndices;
   }
-  if (bounded() && !settings.regenerateEveryFrame) boundLeafCaches();
+  const bool boundLeaves = bounded() && !settings.regenerateEveryFrame;
+  if (boundLeaves) {
+    boundLeafCaches();
+    boundLeafArrays();
+  }
   out.bark.resizeForWrite(at.barkVertices, at.barkIndices);
   out.leaves.resizeForWrite(at.leafVertices, at.leafIndices);
   auto indices = [&](uint32_t i) { return trees[i].meshSize.barkIndices + trees[i].meshSize.leafIndices; };
@@ -724,6 +786,12 @@ void ForestImpl::meshTrees(const LodView& view, const MeshDetail* detail, Mesh& 
       writeMesh(t.skeleton, t.frames, t.scale, t.lod, t.drawn, t.leaves, t.meshAt, out);
     }
   });
+  if (boundLeaves) {
+    for (size_t i = 0; i < trees.size(); ++i) {
+      TreeRuntime& t = trees[i];
+      if (t.resident && !t.leafArrayDropped && (cull[i].meshed == 0 || leavesCovered(t))) dropLeafArray(t);
+    }
+  }
 }
 
 ForestMemory ForestImpl::memoryUse() const {

@@ -52,10 +52,14 @@ struct ForestMemorySettings {
   /// state, cull record, its pose unless at rest). A grabbed tree or one holding physical records is animated
   /// every frame and never reduced. A reduced tree is rebuilt bit-identical when it is needed again, so the
   /// output is the same as without the bound. Leaf caches (mesh/build_mesh.h) are kept for the meshed trees
-  /// drawing the most leaves, least recently used out first, within `leafCacheBytes` (the mesher computes
-  /// the other trees' kept leaves, bit for bit the same). The accessors of a reduced tree (skeleton, frames,
-  /// leafCache, and pose at rest) return empty values: see treeResident(). The first appendMesh with a
-  /// budget solves G on that frame's counts before meshing, so the first frame holds the budget too.
+  /// within `leafCacheBytes`: first the head of every meshed tree's cache (what a far tree draws), then full
+  /// caches for the trees drawing the most leaves, least recently used out first (the mesher computes the
+  /// other trees' kept leaves, bit for bit the same). A resident tree keeps its Leaf array only while it is
+  /// meshed drawing ranks its cache lacks: otherwise skeleton(t).leaves holds its first leaf only
+  /// (skeletonLeafCount gives the count), and it is regenerated, bit-identical, when needed again. The
+  /// accessors of a reduced tree (skeleton, frames, leafCache, and pose at rest) return empty values: see
+  /// treeResident(). The first appendMesh with a budget solves G on that frame's counts before meshing, so the
+  /// first frame holds the budget too.
   bool boundByView = false;
   size_t idleBytes = size_t{4} << 20;        ///< derived data of trees not animated by the last update
   size_t leafCacheBytes = size_t{8} << 20;   ///< leaf caches of meshed trees

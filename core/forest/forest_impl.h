@@ -48,6 +48,9 @@ struct ForestImpl {
     bool poseAtRest = true;                 // pose is restPose(skeleton): dropped with the tree, rewritten on rebuild
     bool leafCached = false;                // `leaves` holds cacheLeaves(skeleton), or its head (leafHeadOnly)
     bool leafHeadOnly = false;              // `leaves` holds cacheLeafHeads(skeleton)
+    bool leafArrayDropped = false;          // skeleton.leaves holds its first leaf only (dropLeafArray)
+    uint32_t ranksDrawn = 0;                // most leaf ranks of one branch the last meshing draws
+    uint8_t cacheWanted = 0;                // boundLeafCaches: 0 no cache, 1 its head, 2 the full cache
   };
   /// What culling reads of a tree, kept apart from TreeRuntime so that testing thousands of trees a frame
   /// reads a small array rather than one cold TreeRuntime each.
@@ -75,6 +78,10 @@ struct ForestImpl {
   void buildNeeded(const LodView& view);
   void boundIdle();
   void boundLeafCaches();
+  [[nodiscard]] bool leavesCovered(const TreeRuntime& tree) const;
+  void dropLeafArray(TreeRuntime& tree);
+  void restoreLeafArray(TreeRuntime& tree);
+  void boundLeafArrays();
   [[nodiscard]] size_t derivedBytes(const TreeRuntime& tree) const;
   [[nodiscard]] ForestMemory memoryUse() const;
   void updateFrames(size_t i);

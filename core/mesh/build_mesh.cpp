@@ -272,6 +272,9 @@ class BranchLeaves {
   [[nodiscard]] LeafLocal operator[](uint32_t m) const {
     if (m < cachedRanks_) return cache_->at(branch_, m);
     const size_t j = first_ + order_->leaf(m);
+    // A skeleton without its Leaf array (a Forest bounded by the view drops it while the tree's leaf cache
+    // holds every rank it draws): a rank neither holds is an empty leaf, never a read past the array.
+    if (j >= s_.leaves.size()) return LeafLocal{{}, {0, 0, 1}, {1, 0, 0}, {1, 0, 0}, 0, 0, 0, 1};
     return leafLocal(*line_, s_.leaves[j], j, droop_);
   }
 
@@ -334,8 +337,10 @@ bool cacheFits(const LeafCache& cache, const Skeleton& s) {
     return cache.head.size() == n && n > 0 &&
            cache.leaves.size() == cache.head[n - 1] + std::min(s.branches[n - 1].leafCount, LeafCache::kHeadRanks);
   }
-  return cache.leaves.size() == s.leaves.size() && cache.head.size() == s.branches.size() &&
-         cache.tail.size() == s.branches.size();
+  if (cache.head.size() != s.branches.size() || cache.tail.size() != s.branches.size()) return false;
+  size_t leaves = 0;
+  for (const Branch& b : s.branches) leaves += b.leafCount;
+  return cache.leaves.size() == leaves;
 }
 
 /// Calls visit(i, ahead) for every branch i, or for those of `drawn` when given, in order; `ahead` is the
@@ -468,62 +473,66 @@ void writeDetailMesh(const Skeleton& s, std::span<const BranchFrame> frames, flo
 
 }  // namespace
 
-void cacheLeafHeads(const Skeleton& s, LeafCache& out) {
+namespace {
+
+/// The first `ranks` thinning ranks of every branch (all of them when `ranks` is at least every branch's leaf
+/// count): the head (ranks below kHeadRanks) branch after branch, then the tail (the others) unless `ranks`
+/// stops within the head. cacheLeaves and cacheLeafHeads are this with no limit and with kHeadRanks.
+void cacheLeafRanks(const Skeleton& s, uint32_t ranks, LeafCache& out) {
   constexpr uint32_t kHead = LeafCache::kHeadRanks;
+  const bool withTail = ranks > kHead;
   const size_t n = s.branches.size();
-  out.leaves.resize(headLeaves(s));
   out.head.resize(n);
-  out.tail.clear();
+  if (withTail) {
+    out.tail.resize(n);
+  } else {
+    out.tail.clear();
+  }
   uint32_t at = 0;
   for (size_t i = 0; i < n; ++i) {
     out.head[i] = at;
     at += std::min(s.branches[i].leafCount, kHead);
   }
+  for (size_t i = 0; withTail && i < n; ++i) {
+    out.tail[i] = at;
+    at += std::min(s.branches[i].leafCount, ranks) - std::min(s.branches[i].leafCount, kHead);
+  }
+  out.leaves.resize(at);
   const glm::vec2 droop(std::cos(s.leafDroop), std::sin(s.leafDroop));
   for (size_t i = 0; i < n; ++i) {
     const Branch& b = s.branches[i];
     if (b.leafCount == 0) continue;
     const Centerline line(b);
     const LeafOrder order(b.leafCount, i);
-    for (uint32_t m = 0; m < std::min(b.leafCount, kHead); ++m) {
+    for (uint32_t m = 0; m < std::min(b.leafCount, ranks); ++m) {
       const size_t j = b.firstLeaf + order.leaf(m);
-      out.leaves[out.head[i] + m] = leafLocal(line, s.leaves[j], j, droop);
+      out.leaves[out.slot(i, m)] = leafLocal(line, s.leaves[j], j, droop);
     }
   }
+}
+
+}  // namespace
+
+void cacheLeafHeads(const Skeleton& s, LeafCache& out) { cacheLeafRanks(s, LeafCache::kHeadRanks, out); }
+
+void cacheLeaves(const Skeleton& s, LeafCache& out) { cacheLeafRanks(s, 0xFFFFFFFFu, out); }
+
+size_t skeletonLeafCount(const Skeleton& s) {
+  size_t n = 0;
+  for (const Branch& b : s.branches) n += b.leafCount;
+  return n;
 }
 
 size_t leafCacheBytes(const Skeleton& s, bool headOnly) {
   const size_t n = s.branches.size();
   return headOnly ? headLeaves(s) * sizeof(LeafLocal) + n * sizeof(uint32_t)
-                  : s.leaves.size() * sizeof(LeafLocal) + 2 * n * sizeof(uint32_t);
+                  : skeletonLeafCount(s) * sizeof(LeafLocal) + 2 * n * sizeof(uint32_t);
 }
 
-void cacheLeaves(const Skeleton& s, LeafCache& out) {
-  constexpr uint32_t kHead = LeafCache::kHeadRanks;
-  const size_t n = s.branches.size();
-  out.leaves.resize(s.leaves.size());
-  out.head.resize(n);
-  out.tail.resize(n);
-  uint32_t at = 0;
-  for (size_t i = 0; i < n; ++i) {
-    out.head[i] = at;
-    at += std::min(s.branches[i].leafCount, kHead);
-  }
-  for (size_t i = 0; i < n; ++i) {
-    out.tail[i] = at;
-    at += s.branches[i].leafCount - std::min(s.branches[i].leafCount, kHead);
-  }
+void branchLeafLocals(const Skeleton& s, size_t branch, const LeafCache& cache, std::span<LeafLocal> out) {
   const glm::vec2 droop(std::cos(s.leafDroop), std::sin(s.leafDroop));
-  for (size_t i = 0; i < n; ++i) {
-    const Branch& b = s.branches[i];
-    if (b.leafCount == 0) continue;
-    const Centerline line(b);
-    const LeafOrder order(b.leafCount, i);
-    for (uint32_t m = 0; m < b.leafCount; ++m) {
-      const size_t j = b.firstLeaf + order.leaf(m);
-      out.leaves[out.slot(i, m)] = leafLocal(line, s.leaves[j], j, droop);
-    }
-  }
+  const BranchLeaves local(s, branch, cacheFits(cache, s) ? &cache : nullptr, droop);
+  for (size_t m = 0; m < out.size(); ++m) out[m] = local[static_cast<uint32_t>(m)];
 }
 
 void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, std::span<const BranchLod> lod,

@@ -65,8 +65,14 @@ void cacheLeaves(const Skeleton& s, LeafCache& out);
 /// Fills `out` with the head only (the first kHeadRanks ranks of every branch: what a far tree draws), `tail`
 /// left empty; the meshers compute the other ranks, bit for bit what the full cache holds. Pure apart from `out`.
 void cacheLeafHeads(const Skeleton& s, LeafCache& out);
-/// Bytes a cache of skeleton `s` holds: full, or head only.
+/// Bytes a cache of skeleton `s` holds: full, or head only (from the branches' leaf counts).
 [[nodiscard]] size_t leafCacheBytes(const Skeleton& s, bool headOnly);
+/// The leaves the branches of `s` carry (the sum of Branch::leafCount: Skeleton::leaves.size() unless the
+/// Leaf array was dropped).
+[[nodiscard]] size_t skeletonLeafCount(const Skeleton& s);
+/// The LeafLocal of the first out.size() thinning ranks of branch `branch`, what the meshers write for them:
+/// the ranks `cache` holds (if it is this skeleton's) read from it, the others computed from Skeleton::leaves.
+void branchLeafLocals(const Skeleton& s, size_t branch, const LeafCache& cache, std::span<LeafLocal> out);
 
 /// Appends the tree's geometry to `out` (does not clear it: a forest appends many trees).
 /// `frames` come from forwardKinematics with the same `scale`. Pure apart from writing `out`.

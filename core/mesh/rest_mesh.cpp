@@ -60,16 +60,11 @@ void buildRestMesh(const Skeleton& s, float scale, std::span<const BranchLod> lo
   out.restShift.resize(boneCount);
   for (uint32_t b = 0; b < boneCount; ++b) out.restShift[b] = out.lod[b].base - out.restFrames[b].origin;
 
-  const bool cached = leaves.leaves.size() == s.leaves.size() && leaves.head.size() == n;
-  LeafCache own;
-  if (!cached && !s.leaves.empty()) cacheLeaves(s, own);  // only for callers without the tree's cache
-  const LeafCache& cache = cached ? leaves : own;
-
   out.mesh.clear();
   const MeshCounts counts = meshCounts(s, out.lod, drawn);
   out.mesh.bark.resizeForWrite(counts.barkVertices, counts.barkIndices);
   out.mesh.leaves.resizeForWrite(counts.leafVertices, counts.leafIndices);
-  writeMesh(s, out.restFrames, scale, out.lod, drawn, cache, MeshCounts{}, out.mesh);
+  writeMesh(s, out.restFrames, scale, out.lod, drawn, leaves, MeshCounts{}, out.mesh);
 
   // Per bark vertex its branch, per leaf quad writeLeaf's inputs: the mesher's order (drawn branches, bark
   // then leaves by thinning rank) and its expressions for the quad's growth.
@@ -78,6 +73,8 @@ void buildRestMesh(const Skeleton& s, float scale, std::span<const BranchLod> lo
   const float droopSin = std::sin(s.leafDroop);
   const float crownFade = out.lod.empty() ? 0.0f : out.lod[0].scale;
   size_t vertex = 0, quad = 0;
+  // The kept ranks of one branch, from the cache where it holds them (head or full); per thread, capacity kept.
+  thread_local std::vector<LeafLocal> local;
   for (const BranchIndex i : drawn) {
     const std::span<const BranchIndex> one(&i, 1);
     const MeshCounts c = meshCounts(s, out.lod, one);
@@ -90,17 +87,19 @@ void buildRestMesh(const Skeleton& s, float scale, std::span<const BranchLod> lo
     const float offset = LeafOrder::offsetOf(b.leafCount, i);
     const float t = leafThreshold(out.lod[i].leafDensity);
     const float grow = crownFade * leafGrow(out.lod[i].leafDensity);
+    local.resize(kept);
+    branchLeafLocals(s, i, leaves, local);
     for (uint32_t m = 0; m < kept; ++m) {
-      const LeafLocal& local = cache.at(i, m);
       const float w = std::max(leafWeight(t, LeafOrder::keyOf(offset, b.leafCount, m)), 0.0f);
       const float g = grow * w;
-      out.leaves[quad++] = RestLeaf{f.origin + scale * (f.rotation * local.point),
+      const LeafLocal& l = local[m];
+      out.leaves[quad++] = RestLeaf{f.origin + scale * (f.rotation * l.point),
                                     droopSin,
-                                    f.rotation * local.tangent,
-                                    scale * local.length * g,
-                                    f.rotation * local.lean,
-                                    scale * local.halfWidth * g,
-                                    f.rotation * local.across,
+                                    f.rotation * l.tangent,
+                                    scale * l.length * g,
+                                    f.rotation * l.lean,
+                                    scale * l.halfWidth * g,
+                                    f.rotation * l.across,
                                     i};
     }
   }

@@ -59,7 +59,8 @@ struct RestMesh {
 /// Builds the rest mesh of `s` at scale `scale` into `out` (capacities reused). `lod` is a selection for
 /// this skeleton (selectLod, any pose: only its scales, segment counts and densities are used, the bases
 /// are recomputed in the rest pose); `drawn` its list of branches that draw something. `leaves` is
-/// cacheLeaves(s). Bones are the first `boneCount` branches (boneCountFor). Pure apart from writing `out`.
+/// the tree's leaf cache (full, head only or empty: the ranks it lacks are computed, the same bits). Bones
+/// are the first `boneCount` branches (boneCountFor). Pure apart from writing `out`.
 void buildRestMesh(const Skeleton& s, float scale, std::span<const BranchLod> lod, std::span<const BranchIndex> drawn,
                    const LeafCache& leaves, uint32_t boneCount, RestMesh& out);
 

@@ -192,6 +192,10 @@ struct WalkResult {
   std::vector<double> uploadBytes, meshUploadBytes, paletteBytes, rebuiltTrees;  // per frame, what the renderer sends
   std::vector<double> memoryBytes;  // per frame: Forest::memoryUse().total() + output mesh (+ rest meshes), capacities
   core::ForestMemory steadyMemory;  // memoryUse() after the last frame
+  core::ForestMemory peakMemory;    // memoryUse() after the frame of the largest total
+  size_t peakMeshBytes = 0;         // the output mesh (and rest meshes) after that frame
+  int peakFrame = -1;
+  size_t peakAnimated = 0, peakMeshed = 0;  // trees animated and meshed in that frame
   size_t steadyMeshBytes = 0;       // the output mesh (and, on the GPU path, the rest meshes) after the last frame
   size_t rssStart = 0, rssPeak = 0, rssEnd = 0;  // process resident bytes before the forest, peak, after the walk
   uint64_t hash = 0;
@@ -311,6 +315,11 @@ WalkResult runWalk(const core::ForestDesc& desc, const Walk& walk, const WalkOpt
       size_t extra = meshCapacityBytes(mesh);
       if (opt.gpu) extra += gpu.restMeshBytes() + gpu.palette().size_bytes();
       r.memoryBytes.push_back(static_cast<double>(m.total() + extra));
+      if (r.peakFrame < 0 || m.total() + extra > r.peakMemory.total() + r.peakMeshBytes) {
+        r.peakMemory = m, r.peakMeshBytes = extra, r.peakFrame = k;
+        r.peakAnimated = forest.animatedTrees();
+        r.peakMeshed = opt.gpu ? gpu.drawn().size() : forest.meshedTrees();
+      }
       if (k == walk.frames - 1) r.steadyMemory = m, r.steadyMeshBytes = extra;
     }
     double phys = 0, proc = 0, fixed = 0, culled = 0, physicalBranches = 0;
@@ -495,9 +504,16 @@ Json walkSummary(const WalkResult& r) {
     mem["peakBytes"] = *std::max_element(r.memoryBytes.begin(), r.memoryBytes.end());
     mem["steadyBytes"] = steady;
     mem["bytesPerTree"] = r.trees > 0 ? steady / static_cast<double>(r.trees) : 0.0;
-    mem["steady"] = {{"skeletons", m.skeletons}, {"leafCaches", m.leafCaches}, {"animation", m.animation},
-                     {"meshBuffers", m.meshBuffers + r.steadyMeshBytes}, {"other", m.other},
-                     {"residentTrees", m.residentTrees}, {"leafCachedTrees", m.leafCachedTrees}};
+    auto split = [](const core::ForestMemory& f, size_t meshBytes) {
+      return Json{{"skeletons", f.skeletons}, {"leafCaches", f.leafCaches}, {"animation", f.animation},
+                  {"meshBuffers", f.meshBuffers + meshBytes}, {"outputMesh", meshBytes}, {"other", f.other},
+                  {"residentTrees", f.residentTrees}, {"leafCachedTrees", f.leafCachedTrees}};
+    };
+    mem["steady"] = split(m, r.steadyMeshBytes);
+    mem["peak"] = split(r.peakMemory, r.peakMeshBytes);
+    mem["peakFrame"] = r.peakFrame;
+    mem["peakAnimatedTrees"] = r.peakAnimated;
+    mem["peakMeshedTrees"] = r.peakMeshed;
     mem["rssPeakBytes"] = static_cast<double>(r.rssPeak) - static_cast<double>(r.rssStart);
     mem["rssSteadyBytes"] = static_cast<double>(r.rssEnd) - static_cast<double>(r.rssStart);
     j["memory"] = mem;
@@ -598,6 +614,7 @@ int runBenchCommand(int argc, char** argv) {
   bool json = false;
   bool memoryOnly = false, unbounded = false;
   size_t idleMb = 4, leafCacheMb = 8;
+  size_t maxTrees = 16384;
   app.add_option("FOREST", file, "forest file (default: presets/forests/forest256.json)");
   app.add_option("--generate", generate, "instead: regenerate this species from seeds 1..256 at full detail");
   app.add_option("--frames", frames, "frames of the walk")->check(CLI::Range(8, 100000))->capture_default_str();
@@ -608,6 +625,8 @@ int runBenchCommand(int argc, char** argv) {
   app.add_flag("--memory", memoryOnly,
                "only the walks with LOD at 256, 1,024, 4,096 and 16,384 trees: memory, frame cost, stalls");
   app.add_flag("--unbounded", unbounded, "every tree keeps its skeleton and caches (ForestSettings::memory off)");
+  app.add_option("--max-trees", maxTrees, "with --memory: only the walks of at most this many trees")
+      ->check(CLI::Range(size_t{1}, size_t{1} << 30))->capture_default_str();
   app.add_option("--idle-mb", idleMb, "memory bound: MB of derived data kept for trees out of view")
       ->check(CLI::Range(size_t{0}, size_t{1} << 20))->capture_default_str();
   app.add_option("--leaf-cache-mb", leafCacheMb, "memory bound: MB of leaf caches")
@@ -645,6 +664,7 @@ int runBenchCommand(int argc, char** argv) {
     std::vector<double> counts, peaks, steadies, rssPeaks;
     for (int side : {1, 2, 4, 8}) {
       if (unbounded && side == 8) continue;
+      if (side > 1 && base.trees.size() * static_cast<size_t>(side * side) > maxTrees) continue;
       const core::ForestDesc tiled = tileForest(base, side);
       say(("walk of " + std::to_string(tiled.trees.size()) + " trees").c_str());
       const WalkResult reference = runWalk(base, walk, lod, &pool);
@@ -663,16 +683,25 @@ int runBenchCommand(int argc, char** argv) {
       if (!json) {
         const Json& m = row["withLod"]["memory"];
         const Json& st = row["withLod"]["stall"];
-        std::printf("%zu trees: %.2f ms/frame (%.2fx the 256-tree %.2f ms); memory peak %.1f MB, steady %.1f MB "
-                    "(%.0f B/tree; skeletons %.1f, leaf caches %.1f, animation %.1f, mesh %.1f, other %.1f MB; "
-                    "%zu resident), RSS peak %.1f MB; first frame %.0f ms, %zu triangles; p99/median %.2f\n",
+        auto splitText = [](const Json& sp) {
+          char buf[256];
+          std::snprintf(buf, sizeof buf,
+                        "skeletons %.1f, leaf caches %.1f, animation %.1f, mesh %.1f (output %.1f), other %.1f MB; %zu resident",
+                        sp["skeletons"].get<double>() / 1048576, sp["leafCaches"].get<double>() / 1048576,
+                        sp["animation"].get<double>() / 1048576, sp["meshBuffers"].get<double>() / 1048576,
+                        sp["outputMesh"].get<double>() / 1048576, sp["other"].get<double>() / 1048576,
+                        sp["residentTrees"].get<size_t>());
+          return std::string(buf);
+        };
+        std::printf("%zu trees: %.2f ms/frame (%.2fx the 256-tree %.2f ms); memory peak %.1f MB at frame %d (%s), "
+                    "%zu animated, %zu meshed; steady %.1f MB (%.0f B/tree; %s), RSS peak %.1f MB; first frame %.0f ms, %zu triangles; "
+                    "p99/median %.2f\n",
                     row["trees"].get<size_t>(), row["withLod"]["frameMs"].get<double>(),
                     row["lodFrameCostRatioTo256"].get<double>(), row["reference256FrameMs"].get<double>(),
-                    m["peakBytes"].get<double>() / 1048576, m["steadyBytes"].get<double>() / 1048576,
-                    m["bytesPerTree"].get<double>(), m["steady"]["skeletons"].get<double>() / 1048576,
-                    m["steady"]["leafCaches"].get<double>() / 1048576, m["steady"]["animation"].get<double>() / 1048576,
-                    m["steady"]["meshBuffers"].get<double>() / 1048576, m["steady"]["other"].get<double>() / 1048576,
-                    m["steady"]["residentTrees"].get<size_t>(), m["rssPeakBytes"].get<double>() / 1048576,
+                    m["peakBytes"].get<double>() / 1048576, m["peakFrame"].get<int>(), splitText(m["peak"]).c_str(),
+                    m["peakAnimatedTrees"].get<size_t>(), m["peakMeshedTrees"].get<size_t>(),
+                    m["steadyBytes"].get<double>() / 1048576, m["bytesPerTree"].get<double>(),
+                    splitText(m["steady"]).c_str(), m["rssPeakBytes"].get<double>() / 1048576,
                     st["firstFrameMs"].get<double>(), st["firstFrameTriangles"].get<size_t>(),
                     st["p99OverMedian"].get<double>());
       }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <memory>
 #include <vector>
 
@@ -21,6 +22,7 @@
 #include "lod/leaf_thinning.h"
 #include "lod/select_lod.h"
 #include "mesh/build_mesh.h"
+#include "mesh/rest_mesh.h"
 #include "parallel/thread_pool.h"
 
 #include "forest_walk.h"
@@ -169,7 +171,8 @@ TEST(ForestMemory, Bounded_ReducedAndRebuiltTreesGiveTheSameFrameBytes) {
   ba.lastFactor = bb.lastFactor = 1.0f;
   Mesh ma, mb;
   std::vector<uint8_t> wasResident(desc.trees.size(), 0), wasReduced(desc.trees.size(), 0);
-  size_t rebuilt = 0;
+  std::vector<uint8_t> leafArrayWasDropped(desc.trees.size(), 0);
+  size_t rebuilt = 0, droppedLeafArrays = 0, restoredLeafArrays = 0;
   std::optional<TreeId> held;
   for (int k = 0; k < 90; ++k) {
     const Camera cam = turningCamera(k);
@@ -212,6 +215,18 @@ TEST(ForestMemory, Bounded_ReducedAndRebuiltTreesGiveTheSameFrameBytes) {
         ASSERT_EQ(a.bounds(id).radius, b.bounds(id).radius);
         if (wasReduced[t] != 0) ++rebuilt, wasReduced[t] = 0;
         wasResident[t] = 1;
+        // A resident tree may hold its first leaf only (its leaf cache holds what it draws, or it is not drawn).
+        const size_t leaves = b.skeleton(id).leaves.size();
+        ASSERT_EQ(skeletonLeafCount(b.skeleton(id)), a.skeleton(id).leaves.size());
+        if (leaves < a.skeleton(id).leaves.size()) {
+          ASSERT_EQ(leaves, 1u);
+          ASSERT_EQ(b.skeleton(id).leaves.front().size, a.skeleton(id).leaves.front().size);
+          droppedLeafArrays += leafArrayWasDropped[t] == 0 ? 1 : 0;
+          leafArrayWasDropped[t] = 1;
+        } else if (leafArrayWasDropped[t] != 0) {
+          ASSERT_EQ(hashSkeleton(a.skeleton(id)), hashSkeleton(b.skeleton(id))) << "frame " << k << " tree " << t;
+          ++restoredLeafArrays, leafArrayWasDropped[t] = 0;
+        }
       } else {
         ASSERT_FALSE(b.treeAnimated(id));
         if (wasResident[t] != 0) wasReduced[t] = 1;
@@ -225,6 +240,8 @@ TEST(ForestMemory, Bounded_ReducedAndRebuiltTreesGiveTheSameFrameBytes) {
     }
   }
   EXPECT_GT(rebuilt, 10u) << "trees were reduced and rebuilt on the walk";
+  EXPECT_GT(droppedLeafArrays, 10u) << "resident trees dropped their Leaf arrays";
+  EXPECT_GT(restoredLeafArrays, 0u) << "trees coming near regenerated their Leaf arrays";
   EXPECT_LT(b.memoryUse().total(), a.memoryUse().total() / 3);
 }
 
@@ -376,6 +393,41 @@ TEST(ForestMemory, LeafCacheHeads_GiveTheSameMeshBytesAsAFullCacheAndNoCache) {
   }
   EXPECT_GT(compared, 10u);
   EXPECT_GT(beyondHead, 0u) << "some branches draw ranks the head does not hold";
+}
+
+TEST(ForestMemory, RestMeshes_AreTheSameFromAFullCacheTheHeadOnlyAndNoCache) {
+  Forest f(forest256());
+  const LodView view = makeLodView(turningCamera(10), kWidth, kHeight);
+  f.update(0.0, kStep, view);
+  Mesh all;
+  f.appendMesh(view, 0.6f, all);
+  size_t compared = 0, beyondHead = 0;
+  for (const TreeDraw& d : f.drawnTrees()) {
+    const Skeleton& s = f.skeleton(d.tree);
+    const auto lod = f.branchLod(d.tree);
+    std::vector<BranchIndex> drawn;
+    for (BranchIndex b = 0; b < lod.size(); ++b) {
+      if (lod[b].scale > 0.0f || lodLeavesDrawn(s, lod, b) > 0) drawn.push_back(b);
+      beyondHead += lodLeavesDrawn(s, lod, b) > LeafCache::kHeadRanks ? 1 : 0;
+    }
+    LeafCache heads;
+    cacheLeafHeads(s, heads);
+    auto build = [&](const LeafCache& cache) {
+      RestMesh r;
+      buildRestMesh(s, f.scale(d.tree), lod, drawn, cache, 4, r);
+      return r;
+    };
+    const RestMesh full = build(f.leafCache(d.tree)), head = build(heads), none = build(LeafCache{});
+    ASSERT_TRUE(test::sameMeshBytes(full.mesh, head.mesh)) << d.tree.value;
+    ASSERT_TRUE(test::sameMeshBytes(full.mesh, none.mesh)) << d.tree.value;
+    ASSERT_EQ(full.leaves.size(), head.leaves.size());
+    ASSERT_EQ(full.leaves.size(), none.leaves.size());
+    ASSERT_EQ(0, std::memcmp(full.leaves.data(), head.leaves.data(), full.leaves.size() * sizeof(RestLeaf)));
+    ASSERT_EQ(0, std::memcmp(full.leaves.data(), none.leaves.data(), full.leaves.size() * sizeof(RestLeaf)));
+    ++compared;
+  }
+  EXPECT_GT(compared, 10u);
+  EXPECT_GT(beyondHead, 0u);
 }
 
 }  // namespace
