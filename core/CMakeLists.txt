@@ -7,6 +7,7 @@ add_library(seedwood_core STATIC
   skeleton/generate_skeleton.cpp
   skeleton/centerline.cpp
   skeleton/forward_kinematics.cpp
+  skeleton/reach_bound.cpp
   view/camera.cpp
   view/frame_tree.cpp
   lod/lod_view.cpp

@@ -22,6 +22,7 @@
 #include "parallel/job_system.h"
 #include "skeleton/centerline.h"
 #include "skeleton/generate_skeleton.h"
+#include "skeleton/reach_bound.h"
 
 namespace seedwood::core {
 
@@ -138,6 +139,11 @@ void ForestImpl::rebuildTree(size_t i, bool regenerate) {
     tree.poseAtRest = true;
     tree.built = false;
     c.updated = 0;
+    // Until it is built, a sphere about its root holding every pose of every tree of its species (reach_bound.h):
+    // a tree whose sphere is out of view cannot be seen, and stays unbuilt.
+    const bool valid = tree.instance.species < desc.species.size();
+    c.bounds = BoundingSphere{tree.root.origin, valid ? treeBoundsRadiusBound(tree.species, tree.scale) : 0.0f};
+    c.hasTrunk = false;
     setPhysical(i);
     return;
   }
@@ -222,11 +228,14 @@ size_t ForestImpl::derivedBytes(const TreeRuntime& t) const {
 }
 
 void ForestImpl::buildNeeded(const LodView& view) {
-  // Trees never built have no cull record yet: build them all, in parallel, and reduce at once (in the same
-  // job) those this view does not need, so the forest never holds them all.
+  // Trees never built have only their species' bounding sphere: build those whose sphere this view sees, in
+  // parallel, and reduce at once (in the same job) those it does not need after all, so the forest never holds
+  // them all; the others stay unbuilt (their real bounds lie within that sphere, so this view cannot see them).
   building.clear();
   for (size_t i = 0; i < trees.size(); ++i) {
-    if (!trees[i].built) building.push_back(static_cast<uint32_t>(i));
+    if (trees[i].built) continue;
+    const TreeCull& c = cull[i];
+    if (!view.cull || sphereVisible(view, c.bounds.center, c.bounds.radius)) building.push_back(static_cast<uint32_t>(i));
   }
   if (building.empty()) return;
   restMassCoeff = settings.params.massCoeff;
@@ -813,6 +822,7 @@ ForestMemory ForestImpl::memoryUse() const {
   for (const WindPrimitive& w : desc.winds) m.other += bytes(w.trajectory.keys);
   for (const TreeRuntime& t : trees) {
     m.residentTrees += t.resident ? 1 : 0;
+    m.builtTrees += t.built ? 1 : 0;
     m.leafCachedTrees += t.leafCached ? 1 : 0;
     m.skeletons += bytes(t.skeleton.branches) + bytes(t.skeleton.leaves) + bytes(t.rest.gainFirst) +
                    bytes(t.rest.gainSecond) + bytes(t.rest.ground) + bytes(t.rest.area) + bytes(t.insertions.point) +

@@ -46,7 +46,8 @@ enum class BranchMode : uint8_t;  // animation/animate_tree.h
 /// every tree then keeps its skeleton, caches and pose from the desc change on, built up front.
 struct ForestMemorySettings {
   /// On: memory bounded by what is seen. A tree is built (skeleton, rest constants, insertions, frames) by the
-  /// first update that needs it, all such trees in parallel on the job system; a tree the last update did not
+  /// first update whose view may see it (a sphere its species bounds: skeleton/reach_bound.h), all such trees
+  /// in parallel on the job system; the others are not built at all. A tree the last update did not
   /// animate (culled or too small) keeps its derived data only while those of all such trees fit in
   /// `idleBytes`, least recently animated out first, and is then reduced to its compact state (animation
   /// state, cull record, its pose unless at rest). A grabbed tree or one holding physical records is animated
@@ -70,6 +71,7 @@ struct ForestMemorySettings {
 struct ForestMemory {
   size_t trees = 0;           ///< trees in the forest
   size_t residentTrees = 0;   ///< trees holding their skeleton and caches
+  size_t builtTrees = 0;      ///< trees built at least once (the others have never been in view)
   size_t leafCachedTrees = 0; ///< trees holding a leaf cache
   size_t skeletons = 0;       ///< skeletons and their pose-independent caches (rest constants, insertions, reach)
   size_t leafCaches = 0;      ///< leaf caches

@@ -83,10 +83,35 @@ void GpuForest::select(const Forest& forest, size_t i, const LodView& view, floa
             scratch.drawn);
 }
 
-size_t GpuForest::countAt(const Forest& forest, const LodView& view, float factor) {
+bool GpuForest::fresh(const Forest& forest, uint32_t i, const LodView& view, float factor) const {
+  // Whether tree i's rest mesh is kept at G = factor: built for this skeleton with bones and pins enough and
+  // its projected scale within the hysteresis of the one it was built at.
+  const TreeId t{i};
+  const Tree& tree = trees_[i];
+  const Skeleton& s = forest.skeleton(t);
+  const float h = std::max(settings_.hysteresis, 1.0f);
+  const float key = projectedScale(forest, t, view, factor);
+  const uint32_t bones = boneCountFor(s, forest.animation(t).restFrom);
+  return tree.builtKey > 0.0f && tree.rest.restFrames.size() == s.branches.size() &&
+         tree.rest.boneOf.size() == s.branches.size() && bones <= tree.rest.boneCount &&
+         pinnedDepths(forest.animation(t)) == tree.builtPins && key <= tree.builtKey * h && key * h >= tree.builtKey &&
+         tree.rest.scale == forest.scale(t);
+}
+
+size_t GpuForest::predictAt(const Forest& forest, const LodView& view, float factor) {
+  // The triangles this frame draws at G = factor: a kept rest mesh its own, a stale tree what a selection at G
+  // gives (its rest mesh is rebuilt at G, or kept if the selection draws the same).
   listDrawn(forest, view, factor);
   counted_.assign(forest.treeCount(), 0);
-  forEach(drawn_, [&](size_t i, unsigned thread) {
+  stale_.clear();
+  for (const uint32_t i : drawn_) {
+    if (fresh(forest, i, view, factor)) {
+      counted_[i] = trees_[i].rest.triangleCount();
+    } else {
+      stale_.push_back(i);
+    }
+  }
+  forEach(stale_, [&](size_t i, unsigned thread) {
     Scratch& scratch = scratch_[thread];
     select(forest, i, view, factor, scratch);
     const MeshCounts c = meshCounts(forest.skeleton(TreeId{static_cast<uint32_t>(i)}), scratch.lod, scratch.drawn);
@@ -97,6 +122,50 @@ size_t GpuForest::countAt(const Forest& forest, const LodView& view, float facto
   return total;
 }
 
+void GpuForest::solveBudget(const Forest& forest, const LodView& view, LodBudget& budget) {
+  // G is solved on this frame's predicted count (predictAt: the hysteresis included) before any rest mesh is
+  // built: secant steps in log G and log C, safeguarded by the bracket of counts below and above the target
+  // (kept rest meshes make C(G) a staircase, whose local slope can be near 0 or steep), up to eight counts on
+  // the first frame and four on the others (where the last frame's G is usually within the tolerance at once);
+  // the count nearest the target is drawn. Rest meshes follow G only past the hysteresis, so a feedback on the
+  // drawn count alone lagged the budget (a forest drawing 24,600 triangles at a 40,000 target).
+  const int passes = budgetStarted_ ? 4 : 8;
+  const double tolerance = budgetStarted_ ? 0.05 : 0.03;
+  const double target = static_cast<double>(std::max<size_t>(budget.targetTriangles, 1));
+  const double minG = budget.minFactor, maxG = budget.maxFactor;
+  double g = std::clamp(static_cast<double>(budget.factor), minG, maxG);
+  double lo = 0, cLo = 0, hi = 0, cHi = 0;  // bracket: C(lo) < target < C(hi) (0: none yet)
+  double best = g, bestError = 1e300;
+  size_t bestCount = 0;
+  for (int pass = 0; pass < passes; ++pass) {
+    const size_t count = predictAt(forest, view, static_cast<float>(g));
+    const double c = static_cast<double>(std::max<size_t>(count, 1));
+    const double error = std::fabs(std::log(c / target));
+    if (error < bestError) best = g, bestError = error, bestCount = count;
+    if (std::fabs(c / target - 1.0) <= tolerance) break;
+    if (c < target) {
+      lo = g, cLo = c;
+    } else {
+      hi = g, cHi = c;
+    }
+    double next;
+    if (lo > 0.0 && hi > 0.0) {
+      const double slope = std::log(cHi / cLo) / std::log(hi / lo);
+      next = slope > 1e-3 ? lo * std::pow(target / cLo, 1.0 / slope) : std::sqrt(lo * hi);
+      // Within the bracket, away from its ends; else its geometric middle.
+      if (!(next > lo * 1.0001 && next < hi * 0.9999)) next = std::sqrt(lo * hi);
+    } else {
+      next = g * (target / c);  // no bracket yet: slope 1 (C ∝ G, about what a forest's count does)
+    }
+    next = std::clamp(next, minG, maxG);
+    if (next == g) break;
+    g = next;
+  }
+  budget.factor = budget.lastFactor = static_cast<float>(best);
+  budget.lastTriangles = bestCount;
+  budgetStarted_ = true;
+}
+
 size_t GpuForest::run(const Forest& forest, const LodView& view, float factor, LodBudget* budget) {
   const size_t n = forest.treeCount();
   if (trees_.size() != n) {
@@ -105,51 +174,16 @@ size_t GpuForest::run(const Forest& forest, const LodView& view, float factor, L
   }
   scratch_.resize(jobs_ != nullptr ? jobs_->threadCount() : 1);
   if (budget != nullptr) {
-    if (!budgetStarted_) {
-      // The first frame holds the budget: G is solved on this frame's exact counts before any rest mesh is
-      // built (secant steps in log G and log C, as LodBudget's adaptive γ), up to eight counts.
-      double g = budget->factor, lastG = 0, lastC = 0;
-      for (int pass = 0; pass < 8; ++pass) {
-        const size_t count = countAt(forest, view, static_cast<float>(g));
-        const double c = static_cast<double>(std::max<size_t>(count, 1));
-        const double ratio = static_cast<double>(budget->targetTriangles) / c;
-        budget->factor = static_cast<float>(g);
-        budget->lastFactor = budget->factor;
-        budget->lastTriangles = count;
-        if (std::fabs(1.0 / ratio - 1.0) <= 0.03) break;
-        double slope = 1.0;
-        if (lastG > 0.0 && std::fabs(std::log(g / lastG)) > 1e-3) {
-          slope = std::clamp(std::log(c / lastC) / std::log(g / lastG), 0.25, 2.5);
-          budget->slope = static_cast<float>(slope);
-        }
-        lastG = g, lastC = c;
-        g = std::clamp(g * std::pow(ratio, 1.0 / slope), static_cast<double>(budget->minFactor),
-                       static_cast<double>(budget->maxFactor));
-        if (g == lastG) break;
-      }
-      budgetStarted_ = true;
-    } else {
-      budget->update(lastTriangles_);
-    }
+    solveBudget(forest, view, *budget);
     factor = budget->factor;
   }
   listDrawn(forest, view, factor);
 
   // Which rest meshes are stale: never built, a new skeleton, more bones needed than built, other pinned
   // depths, or the projected scale moved past the hysteresis.
-  const float h = std::max(settings_.hysteresis, 1.0f);
   stale_.clear();
   for (const uint32_t i : drawn_) {
-    const TreeId t{i};
-    Tree& tree = trees_[i];
-    const Skeleton& s = forest.skeleton(t);
-    const float key = projectedScale(forest, t, view, factor);
-    const uint32_t bones = boneCountFor(s, forest.animation(t).restFrom);
-    const bool fresh = tree.builtKey > 0.0f && tree.rest.restFrames.size() == s.branches.size() &&
-                       tree.rest.boneOf.size() == s.branches.size() && bones <= tree.rest.boneCount &&
-                       pinnedDepths(forest.animation(t)) == tree.builtPins && key <= tree.builtKey * h &&
-                       key * h >= tree.builtKey && tree.rest.scale == forest.scale(t);
-    if (!fresh) stale_.push_back(i);
+    if (!fresh(forest, i, view, factor)) stale_.push_back(i);
   }
   forEach(stale_, [&](size_t i, unsigned thread) {
     const TreeId t{static_cast<uint32_t>(i)};
@@ -198,7 +232,6 @@ size_t GpuForest::run(const Forest& forest, const LodView& view, float factor, L
     writeBranchPalette(forest.skeleton(t), tree.rest, forest.frames(t),
                        std::span<PaletteEntry>(palette_).subspan(tree.paletteAt, tree.rest.boneCount));
   });
-  lastTriangles_ = triangles;
   return triangles;
 }
 

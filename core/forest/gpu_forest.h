@@ -43,9 +43,9 @@ class GpuForest {
   void setJobSystem(JobSystem* jobs) { jobs_ = jobs; }
 
   /// After forest.update(…, view): picks the visible trees, rebuilds the rest meshes whose LOD moved past the
-  /// hysteresis (at the budget's G, which is advanced once by the triangles drawn: the previous frame's, or on
-  /// the first frame this one's, counted before any mesh is built) and writes every drawn tree's palette.
-  /// Returns the triangles drawn. No allocation once warm, apart from rest meshes that grow.
+  /// hysteresis (at the budget's G, solved every frame on this frame's predicted count before any mesh is
+  /// built: kept rest meshes count as they are, stale trees as their selection at G) and writes every drawn
+  /// tree's palette. Returns the triangles drawn. No allocation once warm, apart from rest meshes that grow.
   size_t prepare(const Forest& forest, const LodView& view, LodBudget& budget);
   /// The same at a fixed G.
   size_t prepare(const Forest& forest, const LodView& view, float globalFactor);
@@ -86,7 +86,9 @@ class GpuForest {
   };
   size_t run(const Forest& forest, const LodView& view, float factor, LodBudget* budget);
   void listDrawn(const Forest& forest, const LodView& view, float factor);
-  size_t countAt(const Forest& forest, const LodView& view, float factor);
+  [[nodiscard]] bool fresh(const Forest& forest, uint32_t i, const LodView& view, float factor) const;
+  size_t predictAt(const Forest& forest, const LodView& view, float factor);
+  void solveBudget(const Forest& forest, const LodView& view, LodBudget& budget);
   void select(const Forest& forest, size_t i, const LodView& view, float factor, Scratch& scratch) const;
   template <class Job>
   void forEach(std::span<const uint32_t> trees, Job&& job);
@@ -102,7 +104,6 @@ class GpuForest {
   std::vector<PaletteEntry> palette_;
   size_t rebuiltVertices_ = 0, rebuiltIndices_ = 0;
   bool budgetStarted_ = false;
-  size_t lastTriangles_ = 0;
 };
 
 }  // namespace seedwood::core

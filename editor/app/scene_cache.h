@@ -32,13 +32,8 @@ struct SceneCache {
   std::vector<LineVertex> lines;                     ///< this frame's overlay lines (capacity kept)
   std::vector<float> crowns;                         ///< m, horizontal reach of each tree's branches this frame
   core::LodBudget budget;                            ///< the LOD loop's state when the viewport draws with LOD
-  /// The GPU path's LOD loop: a fixed γ, since rest meshes follow G only past the hysteresis, and a slope
-  /// measured on that lagging count swung G (the 256-tree forest fell to 12,000 triangles at a 40,000 budget).
-  core::LodBudget gpuBudget = [] {
-    core::LodBudget b;
-    b.adaptiveGamma = false;
-    return b;
-  }();
+  /// The GPU path's LOD loop (GpuForest solves G on each frame's predicted count, the hysteresis included).
+  core::LodBudget gpuBudget;
   bool built = false;
   double lastTime = 0;                               ///< s, time of the last animate
   double updateMs = 0;                               ///< wall time of the last animate's Forest::update

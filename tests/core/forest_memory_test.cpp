@@ -23,6 +23,11 @@
 #include "lod/select_lod.h"
 #include "mesh/build_mesh.h"
 #include "mesh/rest_mesh.h"
+#include "lod/tree_bounds.h"
+#include "skeleton/forward_kinematics.h"
+#include "skeleton/generate_skeleton.h"
+#include "skeleton/pose.h"
+#include "skeleton/reach_bound.h"
 #include "parallel/thread_pool.h"
 
 #include "forest_walk.h"
@@ -203,6 +208,12 @@ TEST(ForestMemory, Bounded_ReducedAndRebuiltTreesGiveTheSameFrameBytes) {
     for (uint32_t t = 0; t < a.treeCount(); ++t) {
       const TreeId id{t};
       ASSERT_EQ(a.treeAnimated(id), b.treeAnimated(id)) << "frame " << k << " tree " << t;
+      // The sphere an unbuilt tree is culled by holds the tree's bounds in every pose of the walk (the grab too).
+      const TreeInstance& inst = desc.trees[t];
+      const glm::vec3 root = a.frames(id).empty() ? inst.transform.position : a.frames(id)[0].origin;
+      ASSERT_LE(glm::length(a.bounds(id).center - root) + a.bounds(id).radius,
+                treeBoundsRadiusBound(desc.species[inst.species].params, inst.transform.scale))
+          << "frame " << k << " tree " << t;
       if (b.treeResident(id)) {
         ASSERT_EQ(a.pose(id), b.pose(id)) << "frame " << k << " tree " << t;
         ASSERT_EQ(a.frames(id).size(), b.frames(id).size());
@@ -243,6 +254,54 @@ TEST(ForestMemory, Bounded_ReducedAndRebuiltTreesGiveTheSameFrameBytes) {
   EXPECT_GT(droppedLeafArrays, 10u) << "resident trees dropped their Leaf arrays";
   EXPECT_GT(restoredLeafArrays, 0u) << "trees coming near regenerated their Leaf arrays";
   EXPECT_LT(b.memoryUse().total(), a.memoryUse().total() / 3);
+}
+
+TEST(ForestMemory, ReachBound_HoldsEveryBranchOfEveryPresetSpeciesOverManySeeds) {
+  const ForestDesc desc = forest256();
+  ASSERT_FALSE(desc.species.empty());
+  for (const SpeciesEntry& sp : desc.species) {
+    const float bound = skeletonReachBound(sp.params);
+    float most = 0;
+    for (uint32_t seed = 1; seed <= 60; ++seed) {
+      const Skeleton s = generateSkeleton(sp.params, seed);
+      Pose pose;
+      restPose(s, pose);
+      std::vector<BranchFrame> frames;
+      forwardKinematics(s, pose, BranchFrame{}, 1.0f, frames);
+      std::vector<float> reach;
+      branchReach(s, 1.0f, maxLeafReach(s), reach);
+      for (size_t i = 0; i < s.branches.size(); ++i) most = std::max(most, glm::length(frames[i].origin) + reach[i]);
+      const BoundingSphere b = treeBounds(frames, reach);
+      ASSERT_LE(glm::length(b.center) + b.radius, treeBoundsRadiusBound(sp.params, 1.0f)) << seed;
+    }
+    EXPECT_LE(most, bound);
+    EXPECT_GT(most, 0.2f * bound) << "a bound that still culls";
+  }
+}
+
+TEST(ForestMemory, Bounded_TreesOutOfEveryViewSoFarAreNeverBuilt) {
+  // The turning walk starts at the forest's south-west corner looking north-east, then looks back: trees behind
+  // the walker at the start are built only once the walk turns (if then seen), and those never seen never are.
+  const ForestDesc desc = forest256();
+  Forest f(desc, bounded(0, size_t{2} << 20)), every(desc);
+  LodBudget budget, eb;
+  budget.targetTriangles = eb.targetTriangles = 100000;
+  Mesh mesh, em;
+  frame(f, turningCamera(0), 0.0, budget, mesh);
+  const size_t builtFirst = f.memoryUse().builtTrees;
+  EXPECT_GT(builtFirst, 0u);
+  EXPECT_LT(builtFirst, desc.trees.size()) << "trees no sphere of the first view reaches are not built";
+  std::vector<uint8_t> seen(desc.trees.size(), 0);
+  for (int k = 0; k < 45; ++k) {
+    frame(f, turningCamera(k), k * kStep, budget, mesh);
+    frame(every, turningCamera(k), k * kStep, eb, em);
+    for (uint32_t t = 0; t < f.treeCount(); ++t) seen[t] |= every.treeAnimated(TreeId{t}) ? 1 : 0;
+  }
+  size_t seenCount = 0;
+  for (const uint8_t v : seen) seenCount += v;
+  const ForestMemory m = f.memoryUse();
+  EXPECT_GT(m.builtTrees, builtFirst) << "the turn built the trees behind";
+  EXPECT_GE(m.builtTrees, seenCount) << "every tree animated by a forest keeping everything was built";
 }
 
 TEST(ForestMemory, Bounded_NeverReducesTheGrabbedTreeOrOneHoldingRecords) {

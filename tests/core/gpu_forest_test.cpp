@@ -127,5 +127,29 @@ TEST(GpuForest, FirstFrameHoldsTheBudget) {
   }
 }
 
+/// The rest meshes follow G only past the hysteresis: G is solved on each frame's predicted count, so the drawn
+/// triangles hold the budget every frame of the walk, and follow a new budget at once (the editor changes it as
+/// its frame cost moves). The old loop on the lagging drawn count drew 24,600 triangles at a 40,000 target.
+TEST(GpuForest, HoldsTheBudgetEveryFrameOfAWalkAndFollowsANewOne) {
+  Forest f(forest256());
+  GpuForest g;
+  LodBudget budget;
+  size_t within5 = 0, within10 = 0, frames = 0, rebuilt = 0;
+  for (int k = 0; k < 90; ++k) {
+    budget.targetTriangles = k < 45 ? 40000 : 80000;
+    const size_t drawn = gpuFrame(f, g, k, budget);
+    const double ratio = static_cast<double>(drawn) / static_cast<double>(budget.targetTriangles);
+    // A near tree's rest mesh is a step of several thousand triangles: a frame may miss by that step.
+    EXPECT_NEAR(ratio, 1.0, 0.20) << "frame " << k << ": " << drawn << " triangles for " << budget.targetTriangles;
+    within5 += std::fabs(ratio - 1.0) <= 0.05 ? 1 : 0;
+    within10 += std::fabs(ratio - 1.0) <= 0.10 ? 1 : 0;
+    rebuilt += g.rebuiltTrees();
+    ++frames;
+  }
+  EXPECT_GE(within10, frames * 9 / 10) << "frames within 10 %";
+  EXPECT_GE(within5, frames * 3 / 4) << "frames within 5 %";
+  EXPECT_LT(rebuilt, frames * f.treeCount() / 20) << "the hysteresis still keeps most rest meshes";
+}
+
 }  // namespace
 }  // namespace seedwood::core
