@@ -29,6 +29,7 @@ add_library(seedwood_core STATIC
   animation/physics_step.cpp
   animation/step_plan.cpp
   animation/animate_tree.cpp
+  animation/species_response.cpp
   parallel/thread_pool.cpp
   forest/forest.cpp
   forest/picking.cpp
@@ -70,6 +71,7 @@ set(SEEDWOOD_PUBLIC_HEADERS
   wind/animation_mode.h
   wind/wind_primitive.h
   animation/animation_params.h
+  animation/species_response.h
   parallel/job_system.h
   parallel/thread_pool.h
   forest/forest_desc.h

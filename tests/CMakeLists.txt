@@ -26,6 +26,7 @@ add_executable(seedwood_core_tests
   core/fuzz_regression_test.cpp
   core/species_binary_test.cpp
   core/curated_seeds_test.cpp
+  core/species_physics_test.cpp
   core/wind_field_table_test.cpp
   core/pack_test.cpp
   core/runtime_api_test.cpp

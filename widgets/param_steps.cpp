@@ -27,6 +27,7 @@ void forEachFloat(S& s, F f) {
 std::vector<SteppableParam> steppableParams(const core::SpeciesParams& s) {
   std::vector<SteppableParam> out;
   forEachFloat(s, [&](const float&, const core::FieldInfo& info, const std::string& pointer, int level) {
+    if (info.group == core::kPhysicsGroup) return;  // the response changes no picture
     std::string label = level < 0 ? std::string(info.label) : "Level " + std::to_string(level + 1) + ": " + std::string(info.label);
     out.push_back({pointer, std::move(label), info});
   });

@@ -232,6 +232,17 @@ EditResult drawSpeciesPanel(core::SpeciesParams& species, std::span<const core::
     result |= editor.result;
     ImGui::PopID();
   }
+  // The physical response: how this species' trees answer wind and grabs (no effect on the shape).
+  {
+    const std::string section = "/" + std::string(core::kPhysicsGroup);
+    const bool open = sectionHeader("Physics", section, state, ImGuiTreeNodeFlags_DefaultOpen);
+    result |= sectionMenu(species, state, section);
+    if (open) {
+      FieldEditor editor{{}, core::kPhysicsGroup, 0, problems, state, &species};
+      core::visitSpeciesFields(species, editor);
+      result |= editor.result;
+    }
+  }
   ImGui::PopItemWidth();
   return result;
 }

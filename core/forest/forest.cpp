@@ -17,6 +17,7 @@
 #include <glm/geometric.hpp>
 
 #include "forest/forest_impl.h"
+#include "animation/species_response.h"
 #include "forest/forest_state.h"
 #include "lod/leaf_thinning.h"
 #include "parallel/job_system.h"
@@ -397,7 +398,8 @@ void ForestImpl::setPhysical(size_t i) {
 }
 
 void ForestImpl::buildCaches(TreeRuntime& tree) {
-  buildProceduralRest(tree.skeleton, tree.root, tree.scale, settings.params, tree.rest);
+  buildProceduralRest(tree.skeleton, tree.root, tree.scale, speciesAnimationParams(settings.params, tree.species.physics),
+                      tree.rest);
   cacheInsertions(tree.skeleton, tree.insertions);
   branchReach(tree.skeleton, tree.scale, maxLeafReach(tree.skeleton), tree.reach);
   // Regenerating every frame, caching would pay for every leaf each frame, where the mesher computes only
@@ -452,7 +454,8 @@ void ForestImpl::update(double time, double dt, const LodView& view) {
     for (TreeRuntime& tree : trees) {
       if (!tree.resident) continue;
       restoreLeafArray(tree);  // the leaves' frontal area
-      buildProceduralRest(tree.skeleton, tree.root, tree.scale, settings.params, tree.rest);
+      buildProceduralRest(tree.skeleton, tree.root, tree.scale, speciesAnimationParams(settings.params, tree.species.physics),
+                          tree.rest);
     }
     restMassCoeff = settings.params.massCoeff;
     restLeafDrag = settings.params.leafDrag;
@@ -516,7 +519,8 @@ void ForestImpl::animateOne(size_t i, unsigned thread, double time, float dt, gl
   in.root = tree.root;
   in.scale = tree.scale;
   in.treeIndex = static_cast<uint32_t>(i);
-  in.params = &settings.params;
+  const AnimationParams params = speciesAnimationParams(settings.params, tree.species.physics);  // the species' response
+  in.params = &params;
   in.field = &field;
   in.centers = centers;
   in.time = time;

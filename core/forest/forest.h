@@ -84,7 +84,9 @@ struct ForestMemory {
 
 /// Runtime settings of a Forest (not saved in the desc).
 struct ForestSettings {
-  AnimationParams params;      ///< model constants and the integrator
+  /// Model constants and the integrator. Each tree animates with its species' physical response applied
+  /// (speciesAnimationParams: c_k, c_m scaled; dampingTime, grabForceLimit, settleTime, blendTime its own).
+  AnimationParams params;
   int physicalDepth = 0;       ///< n_phys of every tree without a grab: 0 = physics only for grabbed trees
   bool snapLodOnStart = true;  ///< the first update starts each tree at its LOD without a ramp
   bool animationLod = true;    ///< false: every tree animated at full depth, wind or not (E2 comparison)

@@ -502,6 +502,8 @@ Json speciesToJson(const SpeciesParams& s, bool withHeader) {
       levelsWritten = true;
     }
     lastGroup = info.group;
+    // The physical response only when one of its fields differs: species of earlier builds keep their bytes.
+    if (info.group == kPhysicsGroup && s.physics == SpeciesPhysics{}) return;
     if (info.group.empty()) top[std::string(info.key)] = fieldToJson(field);
     else top[std::string(info.group)][std::string(info.key)] = fieldToJson(field);
   });

@@ -27,6 +27,28 @@ std::size_t maxNameChars() {
   return n;
 }
 
+/// First byte of the optional physical response section; never a curated seed count (1 to kMaxCuratedSeeds).
+constexpr uint8_t kPhysicsSectionTag = 0x50;  // 'P'
+static_assert(kPhysicsSectionTag > kMaxCuratedSeeds);
+
+/// Calls f(float&, info) for each physics field of `s`, in table order.
+template <class S, class F>
+void visitPhysics(S& s, F f) {
+  visitSpeciesFields(s, [&](auto& field, const FieldInfo& info) {
+    if constexpr (std::is_same_v<std::remove_cvref_t<decltype(field)>, float>) {
+      if (info.group == kPhysicsGroup) f(field, info);
+    }
+  });
+}
+
+/// The defaults of the physics fields, in table order (at most 8: one mask byte).
+std::vector<float> physicsDefaults() {
+  std::vector<float> out;
+  const SpeciesParams d;
+  visitPhysics(d, [&](const float& v, const FieldInfo&) { out.push_back(v); });
+  return out;
+}
+
 uint32_t crc32Of(std::span<const uint8_t> bytes) {
   return static_cast<uint32_t>(::crc32(::crc32(0L, Z_NULL, 0), bytes.data(), static_cast<uInt>(bytes.size())));
 }
@@ -72,9 +94,28 @@ std::vector<uint8_t> encodeSpeciesBinary(const SpeciesParams& s) {
   w.u8(static_cast<uint8_t>(kSpeciesBinaryVersion));
   w.string(s.name);
   w.u8(static_cast<uint8_t>(std::clamp(s.levels, 0, kMaxLevels)));
-  visitSpeciesFields(s, [&](const auto& field, const FieldInfo&) { writeValue(w, field); });
+  visitSpeciesFields(s, [&](const auto& field, const FieldInfo& info) {
+    if (info.group != kPhysicsGroup) writeValue(w, field);
+  });
   for (int i = 0; i < std::clamp(s.levels, 0, kMaxLevels); ++i) {
     visitLevelFields(s.level[static_cast<std::size_t>(i)], [&](const auto& field, const FieldInfo&) { writeValue(w, field); });
+  }
+  // The physical response, only when a field differs from its default: the tag, a mask of the fields that
+  // follow (bit i: the i-th physics field of the table), then those fields. Without it: earlier builds' bytes.
+  if (!(s.physics == SpeciesPhysics{})) {
+    const std::vector<float> defaults = physicsDefaults();
+    uint8_t mask = 0;
+    std::size_t bit = 0;
+    visitPhysics(s, [&](const float& field, const FieldInfo&) {
+      if (field != defaults[bit]) mask = static_cast<uint8_t>(mask | (1u << bit));
+      ++bit;
+    });
+    w.u8(kPhysicsSectionTag);
+    w.u8(mask);
+    bit = 0;
+    visitPhysics(s, [&](const float& field, const FieldInfo&) {
+      if ((mask >> bit++) & 1u) w.decimalFloat(field);
+    });
   }
   // The curated seed list, only when non-empty: a species without one has the bytes of earlier builds.
   if (!s.curatedSeeds.empty()) {
@@ -120,10 +161,33 @@ Expected<SpeciesParams> decodeSpeciesBinary(std::span<const uint8_t> bytes, std:
     (void)r.string(s.name, maxNameChars(), "/name");
     uint8_t levels = 0;
     if (r.choice(levels, kMaxLevels + 1, "/levels")) s.levels = levels;
-    visitSpeciesFields(s, [&](auto& field, const FieldInfo& info) { readValue(r, field, fieldPointer(info, -1)); });
+    visitSpeciesFields(s, [&](auto& field, const FieldInfo& info) {
+      if (info.group != kPhysicsGroup) readValue(r, field, fieldPointer(info, -1));
+    });
     for (int i = 0; i < s.levels && r.ok(); ++i) {
       visitLevelFields(s.level[static_cast<std::size_t>(i)],
                        [&](auto& field, const FieldInfo& info) { readValue(r, field, fieldPointer(info, i)); });
+    }
+    if (r.ok() && !r.atEnd() && body[r.offset()] == kPhysicsSectionTag) {  // the optional physical response
+      uint8_t tag = 0, mask = 0;
+      (void)r.u8(tag, "/physics");
+      const std::size_t maskAt = r.offset();
+      const std::size_t fields = physicsDefaults().size();
+      if (r.u8(mask, "/physics") && (mask == 0 || (mask >> fields) != 0)) {
+        (void)r.failAt(maskAt, "/physics", "physics field mask " + std::to_string(mask) + " is not in [1, " +
+                                               std::to_string((1u << fields) - 1) + "]");
+      }
+      std::size_t bit = 0;
+      const std::vector<float> defaults = physicsDefaults();
+      visitPhysics(s, [&](float& field, const FieldInfo& info) {
+        const std::size_t i = bit++;
+        if (((mask >> i) & 1u) == 0 || !r.ok()) return;
+        const std::size_t at = r.offset();
+        const std::string p = fieldPointer(info, -1);
+        readValue(r, field, p);
+        // Canonical: a field at its default is never written (one species, one byte string).
+        if (r.ok() && field == defaults[i]) (void)r.failAt(at, p, "holds its default " + formatFloat(field) + ", which is never written");
+      });
     }
     if (r.ok() && !r.atEnd()) {  // the optional curated seed list: a count in [1, kMaxCuratedSeeds], then the seeds
       const std::string p = "/" + std::string(kCuratedSeedsInfo.key);

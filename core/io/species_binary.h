@@ -1,7 +1,8 @@
 #pragma once
 /// The compact binary form of a species seed (docs/seed-format.md, "Binary species"): a version
 /// byte, the name, the level count, the table's values in table order (core/species/param_table.h;
-/// colours as three numbers, only the used levels), the curated seed list when it is not empty (a varint
+/// colours as three numbers, only the used levels), the physical response when a field of it is not at its
+/// default (the tag 0x50, a mask byte of the fields present, those fields; absent in older seeds), the curated seed list when it is not empty (a varint
 /// count, then each seed as a varint; absent in older seeds, which still decode) and a CRC-32 of all that. Numbers are exact
 /// decimal floats (core/io/byte_writer.h): 0.55 takes 2 bytes, an arbitrary float 5, and decoding
 /// gives back the very same float. At most kMaxSpeciesBinaryBytes for any valid species.

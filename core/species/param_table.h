@@ -69,7 +69,17 @@ void visitSpeciesFields(P& s, V&& v) {
   v(s.leafColor, FieldInfo{"leaves", "color", "Leaf colour", "rgb", 0, 1, 0.05, 0.6, "Base leaf colour (linear RGB)."});
   v(s.leafColorVar, FieldInfo{"leaves", "colorVariation", "Colour ±", "", 0, 1, 0, 0.5, "Per-leaf variation of the leaf colour."});
   v(s.barkColor, FieldInfo{"bark", "color", "Bark colour", "rgb", 0, 1, 0.05, 0.5, "Bark colour (linear RGB)."});
+  // The physical response (group kPhysicsGroup): last, and written only when one of them is not its default.
+  v(s.physics.stiffnessScale, FieldInfo{"physics", "stiffnessScale", "Stiffness scale", "", 0.05, 20, 0.25, 4, "Scale of the joints' stiffness k: stiffer branches swing faster and less.", FieldScale::Log});
+  v(s.physics.massScale, FieldInfo{"physics", "massScale", "Mass scale", "", 0.05, 20, 0.25, 4, "Scale of the branches' mass m: heavier branches answer wind and grabs less.", FieldScale::Log});
+  v(s.physics.dampingTime, FieldInfo{"physics", "dampingTime", "Damping", "s", 0, 1, 0.01, 0.4, "Joint damping time: how fast a swing dies out (nu = damping x k).", FieldScale::Log});
+  v(s.physics.grabStrength, FieldInfo{"physics", "grabStrength", "Grab strength", "", 0.1, 20, 0.5, 12, "Cap of a grab's pull, in units of the grabbed branch's own spring force.", FieldScale::Log});
+  v(s.physics.settleTime, FieldInfo{"physics", "settleTime", "Settle time", "s", 0, 30, 0.2, 8, "After a release, physics goes on until the motion settles, at most this long."});
+  v(s.physics.blendTime, FieldInfo{"physics", "blendTime", "Blend back", "s", 0.05, 10, 0.1, 5, "Then the branches blend back to the procedural wind motion in this time."});
 }
+
+/// JSON group of the physical response fields (SpeciesParams::physics).
+inline constexpr std::string_view kPhysicsGroup = "physics";
 
 /// Most seeds a species' curated seed list may hold.
 inline constexpr std::size_t kMaxCuratedSeeds = 16;

@@ -32,6 +32,20 @@ struct LevelParams {
   bool operator==(const LevelParams&) const = default;
 };
 
+/// How trees of a species answer wind and grabs (docs/animation.md, "Per-species response"): scales of the
+/// model's constants and the species' own times. Changes no tree's shape. The defaults are the model's
+/// (docs/model.md §9), so a species without them animates exactly as before; files hold them only when one
+/// differs (param_table.h, group "physics").
+struct SpeciesPhysics {
+  float stiffnessScale = 1;    ///< × c_k (k = c_k d̄²/l): stiffer joints, faster and smaller swings
+  float massScale = 1;         ///< × c_m (m = c_m l d̄²): heavier branches answer the wind less
+  float dampingTime = 0.08f;   ///< β in ν = β k, s
+  float grabStrength = 6;      ///< cap of a grab's force, in units of the branch's k_g · l
+  float settleTime = 3;        ///< after a release, physics continues at most this long, s
+  float blendTime = 1.5f;      ///< then the physical→procedural blend back lasts this long, s
+  bool operator==(const SpeciesPhysics&) const = default;
+};
+
 /// A tree species: trunk, levels, noise, leaves and bark. Defaults make a broad tree.
 struct SpeciesParams {
   std::string name = "tree";   ///< display name
@@ -59,6 +73,8 @@ struct SpeciesParams {
   /// Seeds the designer kept (the editor's variation gallery stars them); a game or a scatter may draw its
   /// trees' seeds from them. Changes no tree. At most kMaxCuratedSeeds, no duplicates (param_table.h).
   std::vector<uint32_t> curatedSeeds;
+
+  SpeciesPhysics physics;      ///< physical response (no effect on the shape)
 
   bool operator==(const SpeciesParams&) const = default;
 };

@@ -45,15 +45,12 @@ void drawRenderSettings(App& app) {
                           static_cast<double>((app.scene.gpuDrawn ? app.scene.gpuBudget : app.scene.budget).factor));
     }
     ImGui::Separator();
-    ImGui::TextDisabled("Physics (runtime settings, not saved)");
+    ImGui::TextDisabled("Physics (editor setting, not saved)");
     core::AnimationParams& p = app.view.physics.params;
     const char* integrators[] = {"Explicit Euler (paper)", "Symplectic Euler", "Implicit Euler"};
     int integrator = static_cast<int>(p.integrator);
     if (ImGui::Combo("Integrator", &integrator, integrators, 3)) p.integrator = static_cast<core::Integrator>(integrator);
-    ImGui::SliderFloat("Grab strength", &p.grabForceLimit, 0.1f, 10.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Limit of the grab spring force, in units of the branch's own stiffness x length");
-    ImGui::SliderFloat("Blend back (s)", &p.blendTime, 0.1f, 5.0f, "%.2f");
-    ImGui::SliderFloat("Damping time (s)", &p.dampingTime, 0.005f, 0.5f, "%.3f", ImGuiSliderFlags_Logarithmic);
+    ImGui::TextDisabled("Stiffness, mass, damping, grab strength, settle\nand blend times: Species panel > Physics");
     ImGui::PopItemWidth();
     if (ImGui::Button("Defaults")) {
       s = RenderSettings{};

@@ -21,6 +21,7 @@ uint64_t thumbnailKey(const core::SpeciesParams& params, uint32_t seed) {
   core::SpeciesParams shape = params;
   shape.curatedSeeds.clear();
   shape.name.clear();
+  shape.physics = {};  // the response changes no picture
   uint64_t h = core::mix64(seed + 0x7A11ull);
   for (const uint8_t b : core::encodeSpeciesBinary(shape)) h = core::mix64(h ^ b);
   return h;

@@ -56,9 +56,10 @@ Decay runGust(AnimationMode mode, Integrator integ, double step, float beta, glm
   settings.physicalDepth = kDepthCount;
   settings.params.integrator = integ;
   settings.params.physicsStep = step;
-  settings.params.dampingTime = beta;
   const float gust = 4;
-  Forest f(gustForest(mode, force, gust), settings);
+  ForestDesc desc = gustForest(mode, force, gust);
+  desc.species[0].params.physics.dampingTime = beta;  // β is the species' (SpeciesPhysics)
+  Forest f(desc, settings);
   const double dt = 1.0 / 60.0;
   Decay out;
   float window = 0;
@@ -123,8 +124,10 @@ TEST(Physics, PaperEulerWithoutDampingDivergesAndTheRuntimeFallsBack) {
   settings.physicalDepth = kDepthCount;
   settings.params.integrator = Integrator::Paper;
   settings.params.physicsStep = 1.0 / 60.0;
-  settings.params.dampingTime = 0;
-  Forest f(gustForest(AnimationMode::Faithful, {0.5f, 0, 0}, 4), settings);
+  settings.params.dampingTime = 0;  // for the step plan below
+  ForestDesc desc = gustForest(AnimationMode::Faithful, {0.5f, 0, 0}, 4);
+  desc.species[0].params.physics.dampingTime = 0;  // the forest's trees take β from their species
+  Forest f(desc, settings);
   const Skeleton& s = f.skeleton(TreeId{0});
   const size_t n = s.branches.size();
 

@@ -13,6 +13,7 @@
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
 
+#include "animation/species_response.h"
 #include "animation/animate_tree.h"
 #include "animation/physical_store.h"
 #include "forest/forest.h"
@@ -96,8 +97,8 @@ Scenario randomScenario(uint64_t seed) {
   }
   sc.desc.camera.distance = 10;
   sc.settings.params.integrator = static_cast<Integrator>(r.below(3));
-  sc.settings.params.settleTime = r.uniform(0.0f, 3.0f);
-  sc.settings.params.blendTime = r.uniform(0.1f, 2.0f);
+  sc.desc.species[0].params.physics.settleTime = r.uniform(0.0f, 3.0f);  // the species' times (SpeciesPhysics)
+  sc.desc.species[0].params.physics.blendTime = r.uniform(0.1f, 2.0f);
   sc.spring = r.below(3) == 0;
   const glm::vec3 dir = glm::normalize(glm::vec3(r.symmetric(), r.symmetric(), r.symmetric()) + glm::vec3(0, 0, 1e-3f));
   sc.force = sc.spring ? logUniform(r, 0.01f, 100.0f) * tr.scale * dir : logUniform(r, 1e-2f, 1e6f) * dir;
@@ -129,7 +130,7 @@ Outcome run(const Scenario& sc) {
   const int grabDepth = s.branches[g].depth;
   size_t need = 0;  // records the grab needs: every branch of depth ≤ δ_g
   for (const Branch& b : s.branches) need += b.depth <= grabDepth ? 1 : 0;
-  const AnimationParams& p = sc.settings.params;
+  const AnimationParams p = speciesAnimationParams(sc.settings.params, sc.desc.species[0].params.physics);
   bool held = false;
   double t = 0, release = -1, largestStep = sc.dt;
   for (long k = 0; k < 200000; ++k) {

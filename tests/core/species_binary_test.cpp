@@ -70,7 +70,8 @@ TEST(SpeciesBinary, ShortDecimalsTakeOneByteAndOtherFloatsFive) {
   SpeciesParams s;
   s.name = "";
   s.levels = 0;
-  visitSpeciesFields(s, [](auto& field, const FieldInfo&) {
+  visitSpeciesFields(s, [](auto& field, const FieldInfo& info) {
+    if (info.group == kPhysicsGroup) return;  // at their defaults: no physics section
     if constexpr (std::is_same_v<std::remove_cvref_t<decltype(field)>, float>) field = 0;
     if constexpr (std::is_same_v<std::remove_cvref_t<decltype(field)>, Color>) field = {0, 0, 0};
   });
@@ -103,8 +104,10 @@ TEST(SpeciesBinary, WorstCaseValidSpeciesFitsIn1024Bytes) {
   }
   ASSERT_TRUE(validateSpecies(s).empty()) << validateSpecies(s)[0].pointer << " " << validateSpecies(s)[0].message;
   const std::vector<uint8_t> bytes = encodeSpeciesBinary(s);
-  // version, name (2-byte length + 256), levels, 19 numbers, 4 × (12 numbers + bool), CRC: the bound is loose.
-  EXPECT_LE(bytes.size(), 1u + 2 + 256 + 1 + 19 * 5 + 4 * (12 * 5 + 1) + 4);
+  // version, name (2-byte length + 256), levels, 19 numbers, 4 × (12 numbers + bool), the physics section (tag,
+  // mask, 6 numbers), CRC: the bound is loose.
+  EXPECT_NE(s.physics, SpeciesPhysics{});
+  EXPECT_LE(bytes.size(), 1u + 2 + 256 + 1 + 19 * 5 + 4 * (12 * 5 + 1) + 2 + 6 * 5 + 4);
   EXPECT_LE(bytes.size(), kMaxSpeciesBinaryBytes);
   const Expected<SpeciesParams> r = decodeSpeciesBinary(bytes, "worst");
   ASSERT_TRUE(r) << errorsOf(r);
@@ -209,6 +212,33 @@ TEST(SpeciesBinary, TheFuzzCorpusHoldsTheShippedSpeciesBinaryForms) {
     ++checked;
   }
   EXPECT_GE(checked, 6);
+}
+
+// The optional physical response section (tag 0x50, field mask, the fields not at their default): a mask
+// of no field or of a field the table lacks, and a field written at its default, are refused with the byte.
+TEST(SpeciesBinary, AMalformedPhysicsSectionIsRefusedWithItsByte) {
+  SpeciesParams s = handmade();
+  const std::vector<uint8_t> plain = encodeSpeciesBinary(s);
+  s.physics.settleTime = 0.5f;  // one byte: mantissa 5, one digit
+  const std::vector<uint8_t> good = encodeSpeciesBinary(s);
+  ASSERT_EQ(good.size(), plain.size() + 3);  // tag, mask, the value
+  const size_t tagAt = plain.size() - 4;
+  EXPECT_EQ(good[tagAt], 0x50);
+  ASSERT_TRUE(decodeSpeciesBinary(good, "good.bin"));
+  for (const uint8_t mask : {uint8_t{0}, uint8_t{0x40}}) {
+    std::vector<uint8_t> bad = bodyOf(good);
+    bad[tagAt + 1] = mask;
+    const Expected<SpeciesParams> r = decodeSpeciesBinary(sealed(bad), "bad.bin");
+    ASSERT_FALSE(r) << int{mask};
+    EXPECT_EQ(r.errors()[0].pointer, "/physics");
+    EXPECT_NE(r.errors()[0].message.find("byte " + std::to_string(tagAt + 1)), std::string::npos) << errorsOf(r);
+  }
+  std::vector<uint8_t> atDefault = bodyOf(good);
+  atDefault[tagAt + 2] = 3 * 2 * 8;  // the decimal 3 (zigzag 6, no digit): the default settle time
+  const Expected<SpeciesParams> r = decodeSpeciesBinary(sealed(atDefault), "bad.bin");
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.errors()[0].pointer, "/physics/settleTime");
+  EXPECT_NE(r.errors()[0].message.find("default"), std::string::npos) << errorsOf(r);
 }
 
 }  // namespace seedwood::core
