@@ -81,6 +81,8 @@ add_library(seedwood_editor_lib STATIC
   app/thumbnail_renderer.cpp
   app/variation_gallery.cpp
   app/preset_browser.cpp
+  app/plots_window.cpp
+  app/walk_mode.cpp
   app/branch_mode_overlay.cpp
   app/apply_authoring_edits.cpp
   app/scatter_trees.cpp

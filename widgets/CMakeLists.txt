@@ -13,6 +13,7 @@ add_library(seedwood_widgets STATIC
   wind_editor.cpp
   label_placer.cpp
   map_view.cpp
+  plot_history.cpp
   ui_probe.cpp
 )
 add_library(seedwood::widgets ALIAS seedwood_widgets)

@@ -12,6 +12,7 @@
 
 #include "app/apply_authoring_edits.h"
 #include "app/panels.h"
+#include "app/plots_window.h"
 #include "app/preset_browser.h"
 #include "app/scene_lines.h"
 #include "app/variation_gallery.h"
@@ -521,6 +522,7 @@ void runAppFrame(App& app, double realDt) {
   if (app.view.panels.species) edits |= drawSpeciesWindow(app, layout);
   edits |= drawVariationGallery(app);  // app/variation_gallery.h
   drawPresetBrowser(app);              // app/preset_browser.h
+  drawPlotsWindow(app);                // app/plots_window.h
   if (app.view.panels.inspector) edits |= drawInspector(app, layout);
   drawViewport(app, layout);
   if (app.view.panels.map) edits |= drawMap(app, layout);

@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "app/authoring_edit.h"
+#include "app/plots_window.h"
+#include "app/walk_mode.h"
 #include "widgets/species_panel.h"
 
 namespace seedwood::editor {
@@ -66,6 +68,8 @@ struct AuthoringState {
   PresetBrowserState presets;               ///< the preset browser window
   bool showBranchModes = false;             ///< the branch-mode overlay (app/branch_mode_overlay.h)
   std::array<int, 4> branchModeCounts{};    ///< what the overlay counted last frame: physical, blending, procedural, fixed
+  PlotsState plots;                         ///< the Plots window (app/plots_window.h)
+  WalkState walk;                           ///< walk mode: the first-person player (app/walk_mode.h)
 };
 
 }  // namespace seedwood::editor

@@ -171,6 +171,7 @@ void drawMainMenu(App& app) {
       tracked::MenuItem("Timeline", nullptr, &p.timeline);
       tracked::MenuItem("Render settings", nullptr, &p.renderSettings);
       tracked::MenuItem("Variation gallery", nullptr, &app.view.authoring.gallery.open);
+      tracked::MenuItem("Plots", nullptr, &app.view.authoring.plots.open);  // app/plots_window.h
       ImGui::Separator();
       tracked::MenuItem("Wind disks", nullptr, &app.view.showWinds);
       tracked::MenuItem("Trajectories", nullptr, &app.view.showTrajectories);

@@ -6,8 +6,10 @@
 #include "app/camera_controls.h"
 #include "app/panels.h"
 #include "app/scene_lines.h"
+#include "app/walk_mode.h"
 #include "app/script/tracked_items.h"
 #include "forest/picking.h"
+#include "widgets/ui_probe.h"
 
 namespace seedwood::editor {
 namespace {
@@ -24,6 +26,18 @@ bool toolButton(const char* label, bool active, const char* tip) {
 
 void toggleButton(const char* label, bool& value, const char* tip) {
   if (toolButton(label, value, tip)) value = !value;
+}
+
+void setWalking(App& app, bool on) {
+  WalkState& w = app.view.authoring.walk;
+  if (on && !w.active) {
+    enterWalk(w, app.view.camera);
+    app.view.camera = walkCamera(w, app.view.camera);
+    app.messages.status = "Walk mode: W/A/S/D move, drag looks, Ctrl+drag grabs, Esc leaves";
+  } else if (!on && w.active) {
+    app.view.camera = leaveWalk(w);
+    app.messages.status = "Orbit camera";
+  }
 }
 
 void drawToolbar(App& app) {
@@ -44,6 +58,13 @@ void drawToolbar(App& app) {
                "Colour each branch by how it is animated now (the paper's Fig. 3):\n"
                "physical (red), blending back (orange), procedural (green), fixed (grey).\n"
                "The selected or grabbed tree, else every tree of a small forest.");
+  ImGui::SameLine(0.0f, 2.0f);
+  bool walking = v.authoring.walk.active;
+  toggleButton("Walk", walking,
+               "Walk through the forest as a player: W/A/S/D move (Shift runs), drag looks around,\n"
+               "wheel sets the speed, Ctrl+drag grabs a branch, Esc leaves");
+  widgets::probeLastItem("viewport.walk");
+  if (walking != v.authoring.walk.active) setWalking(app, walking);
   ImGui::SameLine(0.0f, 16.0f);
   if (tracked::Button("Frame all")) app.actions.push_back({EditAction::Kind::FrameAll, 0, 0, {}});
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Fit the whole forest in the view (F)");
@@ -82,14 +103,33 @@ void handleInput(App& app, glm::vec2 px, bool hovered, bool active) {
       endGrab(app);
     }
   }
+  WalkState& walk = v.authoring.walk;
+  WalkInput step;
   if (v.orbiting) {
     if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
       v.dragTravel += std::abs(dx) + std::abs(dy);
-      if (v.dragTravel >= kClickTravel) orbitCamera(v.camera, dx, dy);
+      if (v.dragTravel >= kClickTravel) {
+        if (walk.active) step.lookPixels = {dx, dy};
+        else orbitCamera(v.camera, dx, dy);
+      }
     } else {
       if (v.dragTravel < kClickTravel) selectUnder(app, px);
       v.orbiting = false;
     }
+  }
+  if (walk.active) {  // app/walk_mode.h: the camera follows the walker
+    const bool keys = !io.WantTextInput && (hovered || active || ImGui::IsWindowFocused());
+    // Letter keys are GLFW key codes, ASCII capitals (as in app/main_menu.cpp).
+    step.forward = keys && ImGui::IsKeyDown('W');
+    step.back = keys && ImGui::IsKeyDown('S') && !io.KeyCtrl;
+    step.left = keys && ImGui::IsKeyDown('A') && !io.KeyCtrl;
+    step.right = keys && ImGui::IsKeyDown('D');
+    step.run = io.KeyShift;
+    step.wheel = hovered ? io.MouseWheel : 0.0f;
+    stepWalk(walk, step, io.DeltaTime);
+    v.camera = walkCamera(walk, v.camera);
+    if (keys && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) setWalking(app, false);
+    return;
   }
   if (active && (ImGui::IsMouseDown(ImGuiMouseButton_Right) || ImGui::IsMouseDown(ImGuiMouseButton_Middle))) {
     panCamera(v.camera, dx, dy, v.viewportSize.y);
@@ -115,6 +155,7 @@ void drawSpring(const App& app) {
 void drawHint(App& app, ImVec2 origin, ImVec2 size) {
   ImDrawList& dl = *ImGui::GetWindowDrawList();
   const char* text = app.view.grab.active ? "Holding a branch: release the mouse to let it settle"
+                     : app.view.authoring.walk.active ? "Walk: W/A/S/D move (Shift runs)   Drag: look   Wheel: speed   Ctrl+drag: grab   Esc: leave"
                      : app.view.tool == ViewportTool::Grab ? "Grab tool: drag a branch"
                      : "Drag: orbit   Right-drag: pan   Wheel: zoom   Ctrl+drag: grab a branch";
   const ImVec2 ts = ImGui::CalcTextSize(text);

@@ -805,3 +805,193 @@ TEST_F(Authoring, TheModeOverlayColoursTheGrabbedTreesBranchesPhysical) {
 
 }  // namespace
 }  // namespace seedwood::editor
+
+// ---------------------------------------------------------------------------------------------
+// The species' physical response (Species panel, section Physics), the Plots window and walk mode.
+
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+
+#include "app/plots_window.h"
+#include "app/walk_mode.h"
+#include "io/species_io.h"
+#include "widgets/plot_history.h"
+
+namespace seedwood::editor {
+namespace {
+
+TEST_F(Authoring, ThePhysicsSectionResetsAResponseFieldAsOneUndoStepAndSavesOnlyWhatDiffers) {
+  species().params.physics.settleTime = 0.5f;
+  commitEdit(app());
+  frames(2);
+  const size_t steps = app().history.undo.size();
+  for (const char* key : {"stiffnessScale", "massScale", "dampingTime", "grabStrength", "settleTime", "blendTime"}) {
+    EXPECT_TRUE(widgets::findProbe(std::string("field:/physics/") + key)) << key << " is drawn in the Physics section";
+  }
+  EXPECT_NE(core::writeSpecies(species().params).find("\"settleTime\": 0.5"), std::string::npos);
+  // The section is the panel's last: scroll the panel until the field is on screen.
+  const auto panel = widgets::findProbe("section:/trunk");
+  ASSERT_TRUE(panel);
+  for (int i = 0; i < 30 && widgets::findProbe("field:/physics/settleTime")->max.y > 780.0f; ++i) {
+    HeadlessInput in;
+    in.mouse = panel->center();
+    in.wheel = -2;
+    host.frame(in);
+  }
+  ASSERT_LT(widgets::findProbe("field:/physics/settleTime")->max.y, 780.0f);
+  ASSERT_TRUE(click("field:/physics/settleTime", 1));
+  ASSERT_TRUE(click("menu:reset")) << "the context menu opened";
+  frames(1);
+  EXPECT_EQ(species().params.physics, core::SpeciesPhysics{});
+  EXPECT_EQ(app().history.undo.size(), steps + 1) << "one undo step";
+  EXPECT_EQ(core::writeSpecies(species().params).find("\"physics\""), std::string::npos) << "defaults are not written";
+  undoEdit(app());
+  EXPECT_EQ(species().params.physics.settleTime, 0.5f);
+}
+
+TEST(PlotHistory, KeepsTheLastWindowOfSamplesAndMarks) {
+  widgets::PlotHistory h;
+  h.window = 10;
+  for (int i = 0; i <= 200; ++i) {
+    const float v[2] = {static_cast<float>(i), -static_cast<float>(i)};
+    widgets::pushSample(h, 0.1 * i, v);
+    if (i % 50 == 0) widgets::pushMark(h, 0.1 * i);
+  }
+  ASSERT_EQ(h.values.size(), 2u);
+  EXPECT_NEAR(h.times.back(), 20.0, 1e-9);
+  EXPECT_GE(h.times.front(), 10.0 - 1e-9);
+  EXPECT_LE(h.times.front(), 10.1 + 1e-9);
+  EXPECT_EQ(h.values[0].size(), h.times.size());
+  EXPECT_EQ(h.marks.size(), 3u) << "the marks at 10, 15 and 20 s";
+  float lo = 0, hi = 0;
+  widgets::valueRange(h, 1.0f, lo, hi);
+  EXPECT_EQ(lo, -200.0f);
+  EXPECT_EQ(hi, 200.0f);
+  const float v[2] = {1, 2};
+  widgets::pushSample(h, 5.0, v);  // time went back: a fresh history
+  EXPECT_EQ(h.times.size(), 1u);
+  EXPECT_TRUE(h.marks.empty());
+}
+
+/// Ctrl+drag on tree 0's branch nearest its trunk for `frames` frames; the input is left held.
+HeadlessInput holdBranch(HeadlessHost& host, const App& app, int frames) {
+  glm::vec2 px;
+  EXPECT_TRUE(branchScreenPoint(app, 0, px));
+  HeadlessInput in;
+  in.mouse = px;
+  in.ctrl = true;
+  host.frame(in);
+  in.buttons[0] = true;  // pressed on the branch, then dragged
+  host.frame(in);
+  for (int i = 1; i <= frames; ++i) {
+    in.mouse = px + glm::vec2(5.0f * static_cast<float>(std::min(i, 6)), -3.0f * static_cast<float>(std::min(i, 6)));
+    host.frame(in);
+  }
+  return in;
+}
+
+TEST_F(Authoring, ThePlotsFillAndMarkTheGrabbedBranchsModeSwitches) {
+  app().view.authoring.plots.open = true;
+  frames(5);
+  const PlotsState& p = app().view.authoring.plots;
+  EXPECT_GE(p.frameMs.times.size(), 5u);
+  ASSERT_EQ(p.modes.values.size(), 4u);
+  EXPECT_EQ(p.modes.values[0].back(), 0.0f) << "nothing physical before a grab";
+  EXPECT_GT(p.modes.values[2].back() + p.modes.values[3].back(), 0.0f);
+  EXPECT_EQ(p.switches, 0u);
+  EXPECT_TRUE(widgets::findProbe("plots.frame") && widgets::findProbe("plots.modes") && widgets::findProbe("plots.joint"));
+
+  // Held through the App's grab (the viewport's Ctrl+drag calls the same), the Plots window open over the view.
+  glm::vec2 px;
+  ASSERT_TRUE(branchScreenPoint(app(), 0, px));
+  ASSERT_TRUE(beginGrab(app(), px - app().view.viewportOrigin));
+  HeadlessInput in;
+  in.buttons[0] = true;  // held: the viewport keeps the grab while the button is down, dragging it to the cursor
+  in.ctrl = true;
+  for (int i = 1; i <= 12; ++i) {
+    in.mouse = px + glm::vec2(4.0f * static_cast<float>(std::min(i, 6)), -3.0f);
+    host.frame(in);
+  }
+  ASSERT_TRUE(app().view.grab.active);
+  EXPECT_EQ(p.tree, app().view.grab.tree);
+  EXPECT_EQ(p.branch, app().view.grab.branch) << "the plotted branch is the grabbed one";
+  EXPECT_EQ(p.lastMode, 0) << "physical while held";
+  EXPECT_GT(p.modes.values[0].back(), 0.0f);
+  ASSERT_GE(p.switches, 1u) << "procedural -> physical marked";
+  ASSERT_FALSE(p.joint.marks.empty());
+  float moved = 0;
+  for (const float v : p.joint.values[0]) moved = std::max(moved, std::fabs(v));
+  for (const float v : p.joint.values[1]) moved = std::max(moved, std::fabs(v));
+  EXPECT_GT(moved, 0.0f) << "the held branch's angles left rest";
+  const core::BranchIndex held = app().view.grab.branch;
+  endGrab(app());
+  frames(3);
+  EXPECT_EQ(p.branch, held) << "still the released branch";
+  EXPECT_EQ(p.joint.times.size(), p.joint.values[0].size());
+  EXPECT_LE(p.frameMs.times.back() - p.frameMs.times.front(), p.frameMs.window);
+}
+
+TEST(Walk, KeysMoveAlongTheHeadingAndTheCameraIsAtTheEye) {
+  WalkState w;
+  core::Camera orbit;
+  orbit.yaw = 90;  // looking along +x
+  enterWalk(w, orbit);
+  const glm::vec3 eye0 = core::cameraEye(orbit);
+  EXPECT_NEAR(w.position.x, eye0.x, 1e-4);
+  EXPECT_NEAR(w.position.y, eye0.y, 1e-4);
+  WalkInput in;
+  in.forward = true;
+  for (int i = 0; i < 60; ++i) stepWalk(w, in, 1.0f / 60.0f);  // one second at 1.5 m/s
+  EXPECT_NEAR(w.position.x - eye0.x, w.speed, 1e-3);
+  EXPECT_NEAR(w.position.y - eye0.y, 0.0f, 1e-3);
+  in = {};
+  in.right = true;
+  in.run = true;
+  stepWalk(w, in, 1.0f);  // heading +x: right is -y, three times the speed
+  EXPECT_NEAR(w.position.y - eye0.y, -3.0f * w.speed, 1e-3);
+  const core::Camera c = walkCamera(w, orbit);
+  const glm::vec3 eye = core::cameraEye(c);
+  EXPECT_NEAR(eye.x, w.position.x, 1e-4);
+  EXPECT_NEAR(eye.y, w.position.y, 1e-4);
+  EXPECT_NEAR(eye.z, w.eyeHeight, 1e-4);
+  EXPECT_GT(c.target.x, eye.x) << "looks along the heading";
+  in = {};
+  in.lookPixels = {0, -1000};  // a long drag up: looks up, to the limit
+  stepWalk(w, in, 0.0f);
+  EXPECT_EQ(w.look, 80.0f);
+  EXPECT_GT(walkCamera(w, orbit).target.z, w.eyeHeight);
+  EXPECT_EQ(leaveWalk(w), orbit);
+  EXPECT_FALSE(w.active);
+}
+
+TEST_F(Authoring, WalkModeMovesThePlayerWithWAndStillGrabs) {
+  ASSERT_TRUE(click("viewport.walk"));
+  const WalkState& w = app().view.authoring.walk;
+  ASSERT_TRUE(w.active);
+  EXPECT_NEAR(core::cameraEye(app().view.camera).z, w.eyeHeight, 1e-3) << "the viewport sees from the player's eye";
+  frames(2);  // the player stands where the orbit eye was, the tree ahead: walk towards it with W
+  const glm::vec2 before = w.position;
+  HeadlessInput in;
+  in.mouse = app().view.viewportOrigin + 0.5f * app().view.viewportSize;
+  for (int i = 0; i < 10; ++i) {
+    in.key = 'W';
+    host.frame(in);
+  }
+  EXPECT_GT(glm::length(w.position - before), 0.01f) << "W walked";
+  const glm::vec2 heading{std::sin(glm::radians(w.heading)), std::cos(glm::radians(w.heading))};
+  EXPECT_GT(glm::dot(w.position - before, heading), 0.0f) << "forwards";
+  frames(1);
+  HeadlessInput held = holdBranch(host, app(), 6);
+  EXPECT_TRUE(app().view.grab.active) << "Ctrl+drag grabs a branch from the player's eye; " << app().messages.status;
+  held.buttons[0] = false;
+  host.frame(held);
+  in = {};
+  in.mouse = app().view.viewportOrigin + 0.5f * app().view.viewportSize;
+  in.key = 256;  // GLFW_KEY_ESCAPE
+  host.frame(in);
+  EXPECT_FALSE(w.active) << "Esc leaves walk mode";
+  EXPECT_EQ(app().view.camera, app().view.authoring.walk.orbit) << "back to the orbit camera";
+}
+
+}  // namespace
+}  // namespace seedwood::editor
