@@ -49,6 +49,17 @@ void valueRange(const PlotHistory& h, float minSpan, float& lo, float& hi) {
 }
 
 void drawHistoryPlot(std::string_view id, const PlotHistory& h, const PlotStyle& style, ImVec2 size) {
+  // The legend on its own line above the plot (each series' latest value), so it never covers the bounds.
+  for (size_t k = 0; k < h.values.size(); ++k) {
+    const char* label = k < style.labels.size() ? style.labels[k] : "";
+    char value[32];
+    std::snprintf(value, sizeof value, style.format, static_cast<double>(h.values[k].empty() ? 0.0f : h.values[k].back()));
+    const ImU32 color = k < style.colors.size() ? style.colors[k] : IM_COL32(220, 220, 220, 255);
+    if (k > 0) ImGui::SameLine(0.0f, 0.6f * ImGui::GetFontSize());
+    ImGui::PushStyleColor(ImGuiCol_Text, color);
+    ImGui::Text("%s %s", label, value);
+    ImGui::PopStyleColor();
+  }
   const ImVec2 p0 = ImGui::GetCursorScreenPos();
   ImGui::InvisibleButton(std::string(id).c_str(), size);
   probeLastItem(id);
@@ -73,24 +84,12 @@ void drawHistoryPlot(std::string_view id, const PlotHistory& h, const PlotStyle&
     const ImU32 color = k < style.colors.size() ? style.colors[k] : IM_COL32(220, 220, 220, 255);
     if (points.size() > 1) dl->AddPolyline(points.data(), static_cast<int>(points.size()), color, ImDrawFlags_None, 1.5f);
   }
-  // The axis bounds at the left, the legend with the latest values at the top right.
+  // The axis bounds at the left.
   char text[64];
   std::snprintf(text, sizeof text, style.format, static_cast<double>(hi));
   dl->AddText(ImVec2(p0.x + 3.0f, p0.y + 1.0f), IM_COL32(150, 155, 165, 255), text);
   std::snprintf(text, sizeof text, style.format, static_cast<double>(lo));
   dl->AddText(ImVec2(p0.x + 3.0f, p1.y - ImGui::GetFontSize() - 1.0f), IM_COL32(150, 155, 165, 255), text);
-  float right = p1.x - 4.0f;
-  for (size_t k = h.values.size(); k-- > 0;) {
-    const char* label = k < style.labels.size() ? style.labels[k] : "";
-    char value[32];
-    std::snprintf(value, sizeof value, style.format, static_cast<double>(h.values[k].empty() ? 0.0f : h.values[k].back()));
-    const std::string entry = std::string(label) + " " + value;
-    const float w = ImGui::CalcTextSize(entry.c_str()).x;
-    right -= w;
-    const ImU32 color = k < style.colors.size() ? style.colors[k] : IM_COL32(220, 220, 220, 255);
-    dl->AddText(ImVec2(right, p0.y + 1.0f), color, entry.c_str());
-    right -= 10.0f;
-  }
   dl->PopClipRect();
 }
 

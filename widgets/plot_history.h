@@ -35,8 +35,8 @@ struct PlotStyle {
   float minSpan = 1.0f;         ///< the vertical axis spans at least this
 };
 
-/// Draws `h` as lines over its window (the latest sample at the right edge), marks as vertical lines and a
-/// legend with each series' latest value, in a `size` px box (names it `id` for ui_probe).
+/// Draws a legend line (each series' label and latest value), then `h` as lines over its window (the latest
+/// sample at the right edge) with the marks as vertical lines, in a `size` px box (named `id` for ui_probe).
 void drawHistoryPlot(std::string_view id, const PlotHistory& h, const PlotStyle& style, ImVec2 size);
 
 }  // namespace seedwood::widgets

@@ -71,6 +71,7 @@ constexpr const char* kShortcuts[][2] = {
     {"Click", "select a tree"},  {"Ctrl + drag", "grab a branch"}, {"G", "grab tool"},
     {"F", "frame all"},          {"Space", "play / pause"},       {"Del", "delete selection"},
     {"Ctrl+D", "duplicate tree"}, {"Ctrl+Z / Ctrl+Y", "undo / redo"}, {"Ctrl+S", "save"},
+    {"Walk (toolbar)", "WASD, drag looks"},
 };
 
 void drawShortcutSheet() {

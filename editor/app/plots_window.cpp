@@ -14,12 +14,20 @@
 namespace seedwood::editor {
 namespace {
 
+constexpr int kGrabbedNow = -2;  // PlotsState::lastMode of a branch grabbed this frame
+
 /// The branch to plot: the held one, else the last one plotted while its tree exists, else the selected
 /// tree's trunk.
 void pickBranch(App& app, PlotsState& p) {
   const core::Forest& forest = app.scene.forest;
   if (app.view.grab.active) {
-    if (p.tree != app.view.grab.tree || p.branch != app.view.grab.branch) p.lastMode = -1;
+    if (p.tree != app.view.grab.tree || p.branch != app.view.grab.branch) {
+      // A new grab: its branch's history starts here, at the procedural -> physical switch it makes.
+      p.joint.times.clear();
+      p.joint.values.clear();
+      p.joint.marks.clear();
+      p.lastMode = kGrabbedNow;
+    }
     p.tree = app.view.grab.tree;
     p.branch = app.view.grab.branch;
     return;
@@ -62,7 +70,7 @@ void samplePlots(App& app, double realDt) {
   constexpr float kDeg = 180.0f / std::numbers::pi_v<float>;
   const float angles[2] = {(pose.theta[p.branch] - core::restTheta(b)) * kDeg, (pose.phi[p.branch] - b.phi0) * kDeg};
   const int mode = legendIndex(forest.branchMode(p.tree, p.branch));
-  if (p.lastMode >= 0 && mode != p.lastMode) {
+  if ((p.lastMode >= 0 && mode != p.lastMode) || p.lastMode == kGrabbedNow) {
     widgets::pushMark(p.joint, p.time);
     widgets::pushMark(p.modes, p.time);
     ++p.switches;
@@ -77,13 +85,13 @@ void drawPlotsWindow(App& app) {
   samplePlots(app, ImGui::GetIO().DeltaTime);
   const float em = ImGui::GetFontSize();
   // First use: at the viewport's top right, away from the subject framed in its centre.
-  const ImVec2 size(std::min(em * 26.0f, std::max(app.view.viewportSize.x * 0.45f, em * 18.0f)), em * 25.0f);
+  const ImVec2 size(std::min(em * 30.0f, std::max(app.view.viewportSize.x * 0.45f, em * 18.0f)), em * 27.5f);
   ImGui::SetNextWindowSize(size, ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowPos(ImVec2(app.view.viewportOrigin.x + app.view.viewportSize.x - size.x - 8.0f, app.view.viewportOrigin.y + 8.0f),
                           ImGuiCond_FirstUseEver);
   if (ImGui::Begin("Plots", &p.open, ImGuiWindowFlags_NoSavedSettings)) {
     const float w = ImGui::GetContentRegionAvail().x;
-    const float h = std::max(em * 4.5f, (ImGui::GetContentRegionAvail().y - 6.0f * em) / 3.0f);
+    const float h = std::max(em * 3.5f, (ImGui::GetContentRegionAvail().y - 10.5f * em) / 3.0f);
     ImGui::Text("Frame time (ms), last %.0f s", p.frameMs.window);
     static const char* const kFrame[] = {"ms"};
     static const ImU32 kFrameColor[] = {IM_COL32(120, 180, 250, 255)};
@@ -95,7 +103,7 @@ void drawPlotsWindow(App& app) {
     widgets::drawHistoryPlot("plots.modes", p.modes, {kModes, kModeColors, "%.0f", 4.0f}, ImVec2(w, h));
 
     const char* mode = p.lastMode == 0 ? "physical" : p.lastMode == 1 ? "blending" : p.lastMode == 2 ? "procedural" : "fixed";
-    ImGui::Text("Tree %u, branch %u: joint angles from rest (deg), now %s", p.tree.value, p.branch, p.lastMode < 0 ? "-" : mode);
+    ImGui::Text("Branch %u of tree %u, deg from rest: %s", p.branch, p.tree.value, p.lastMode < 0 ? "-" : mode);
     if (ImGui::IsItemHovered()) {
       ImGui::SetTooltip("The branch last grabbed (Ctrl+drag in the viewport), else the selected tree's trunk.\n"
                         "Yellow lines: the moments it switched animation mode.");

@@ -22,7 +22,7 @@ struct PlotsState {
   widgets::PlotHistory joint;            ///< two series: the branch's θ − θ0 and φ − φ0, degrees
   core::TreeId tree{0};                  ///< the branch plotted: the last grabbed, else the selected tree's trunk
   core::BranchIndex branch = 0;
-  int lastMode = -1;                     ///< its mode (legend index) in the last sample, −1 before any
+  int lastMode = -1;                     ///< its mode (legend index) in the last sample, −1 before any, −2 just grabbed
   uint32_t switches = 0;                 ///< mode switches of that branch marked so far
 };
 

@@ -63,6 +63,13 @@ bool readSpeciesByType(core::JsonReader& reader, const core::Json& j, const std:
       }
     }
   }
+  if (const core::Json* seeds = core::JsonReader::find(j, core::kCuratedSeedsInfo.key); seeds && seeds->is_array()) {
+    const std::string p = core::jsonPointerChild(pointer, core::kCuratedSeedsInfo.key);
+    for (size_t i = 0; i < seeds->size() && i < core::kMaxCuratedSeeds; ++i) {  // kept, not lost by a script or a recovery
+      uint32_t seed = 0;
+      if (reader.readUint32((*seeds)[i], core::jsonPointerIndex(p, i), seed)) s.curatedSeeds.push_back(seed);
+    }
+  }
   if (reader.errors().size() != before) return false;
   out = std::move(s);
   return true;
@@ -76,7 +83,17 @@ core::Json documentJson(const core::ForestDesc& f) {
   }
   if (embedded.species.empty()) embedded.trees.clear();
   core::Expected<core::Json> j = core::parseJsonText(core::writeForest(embedded), "document");
-  return j ? std::move(j).value() : core::Json::object();
+  if (!j) return core::Json::object();
+  core::Json out = std::move(j).value();
+  // The physical response is written only when it differs from the defaults: scripts see (and set) it always.
+  for (size_t i = 0; i < embedded.species.size() && out.contains("species") && i < out["species"].size(); ++i) {
+    core::visitSpeciesFields(embedded.species[i].params, [&](const auto& field, const core::FieldInfo& info) {
+      if constexpr (std::is_same_v<std::remove_cvref_t<decltype(field)>, float>) {
+        if (info.group == core::kPhysicsGroup) out["species"][i]["params"][std::string(info.group)][std::string(info.key)] = field;
+      }
+    });
+  }
+  return out;
 }
 
 bool applyDocumentJson(const core::Json& j, core::ForestDesc& doc, std::string* error) {
