@@ -83,6 +83,7 @@ add_library(seedwood_editor_lib STATIC
   app/preset_browser.cpp
   app/plots_window.cpp
   app/walk_mode.cpp
+  app/viewport_wind.cpp
   app/branch_mode_overlay.cpp
   app/apply_authoring_edits.cpp
   app/scatter_trees.cpp

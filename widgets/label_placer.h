@@ -16,10 +16,14 @@ class LabelPlacer {
   void reserve(ImVec2 min, ImVec2 max) { placed_.push_back({min, max}); }
   [[nodiscard]] size_t placedCount() const { return placed_.size(); }
 
- private:
+  /// A screen rectangle taken by a label or reserved.
   struct Box {
     ImVec2 min, max;
   };
+  /// Everything placed or reserved so far, in order.
+  [[nodiscard]] const std::vector<Box>& boxes() const { return placed_; }
+
+ private:
   std::vector<Box> placed_;
 };
 

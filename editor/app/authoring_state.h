@@ -8,6 +8,7 @@
 
 #include "app/authoring_edit.h"
 #include "app/plots_window.h"
+#include "app/viewport_wind.h"
 #include "app/walk_mode.h"
 #include "widgets/species_panel.h"
 
@@ -70,6 +71,7 @@ struct AuthoringState {
   std::array<int, 4> branchModeCounts{};    ///< what the overlay counted last frame: physical, blending, procedural, fixed
   PlotsState plots;                         ///< the Plots window (app/plots_window.h)
   WalkState walk;                           ///< walk mode: the first-person player (app/walk_mode.h)
+  ViewportWindState viewportWind;           ///< the viewport's wind labels and disk handles (app/viewport_wind.h)
 };
 
 }  // namespace seedwood::editor

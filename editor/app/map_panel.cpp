@@ -4,6 +4,7 @@
 #include <imgui.h>
 
 #include "app/panels.h"
+#include "app/script/tracked_items.h"
 #include "math/rng.h"
 #include "widgets/map_view.h"
 #include "widgets/ui_probe.h"
@@ -54,7 +55,7 @@ void drawToolbar(App& app) {
   toolButton("Place", "map.tool.place", widgets::MapTool::Place, view, "Click to place a tree of the chosen species");
   toolButton("Path", "map.tool.path", widgets::MapTool::Path, view,
              "Click points: a new trajectory for the selected wind");
-  ImGui::Checkbox("Field", &view.showField);
+  tracked::Checkbox("Field", &view.showField);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("The wind field at the current time, sampled on a grid");
   ImGui::TextDisabled("Scatter");
   ImGui::SameLine();

@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 
 #include "mesh/mesh.h"
+#include "app/viewport_wind.h"
 #include "wind/trajectory.h"
 
 namespace seedwood::editor {
@@ -71,7 +72,9 @@ void drawWind(std::vector<LineVertex>& out, const core::WindPrimitive& w, double
   circle(out, c, w.radius, color, 96);
   circle(out, c, w.radius * (1.0f - std::clamp(w.edgeSoftness, 0.0f, 1.0f)), selected ? kWindSelected : kPath, 96);
   const glm::vec3 lift{0, 0, 1.5f};
-  if (w.kind == core::WindKind::Disk) {
+  if (w.kind == core::WindKind::Disk && selected) {
+    arrow(out, c + lift, forceArrowTip(w, c), color);  // where its viewport handle is (app/viewport_wind.h)
+  } else if (w.kind == core::WindKind::Disk) {
     const float len = glm::length(w.force);
     if (len > 1e-4f) arrow(out, c + lift, c + lift + w.force / len * std::min(w.radius * 0.7f, 2.0f + len * 2.5f), color);
   } else {
@@ -107,6 +110,7 @@ void buildSceneLines(const core::ForestDesc& doc, const core::Forest& forest, st
       drawWind(out, doc.winds[i], time, selected, view.showTrajectories);
     }
   }
+  appendViewportWindLines(doc, view, time, out);  // the wind sock, the field at tree height
   if (view.showSelection && selection.kind == Selection::Kind::Tree && selection.index < forest.treeCount()) {
     const auto frames = forest.frames(core::TreeId{selection.index});
     const glm::vec3 base = frames.empty() ? glm::vec3(0.0f) : frames[0].origin;

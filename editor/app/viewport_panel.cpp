@@ -6,6 +6,7 @@
 #include "app/camera_controls.h"
 #include "app/panels.h"
 #include "app/scene_lines.h"
+#include "app/viewport_wind.h"
 #include "app/walk_mode.h"
 #include "app/script/tracked_items.h"
 #include "forest/picking.h"
@@ -155,7 +156,7 @@ void drawSpring(const App& app) {
 void drawHint(App& app, ImVec2 origin, ImVec2 size) {
   ImDrawList& dl = *ImGui::GetWindowDrawList();
   const char* text = app.view.grab.active ? "Holding a branch: release the mouse to let it settle"
-                     : app.view.authoring.walk.active ? "Walk: W/A/S/D move (Shift runs)   Drag: look   Wheel: speed   Ctrl+drag: grab   Esc: leave"
+                     : app.view.authoring.walk.active ? "WASD: walk (Shift: run)   Drag: look   Ctrl+drag: grab   Esc: leave"
                      : app.view.tool == ViewportTool::Grab ? "Grab tool: drag a branch"
                      : "Drag: orbit   Right-drag: pan   Wheel: zoom   Ctrl+drag: grab a branch";
   const ImVec2 ts = ImGui::CalcTextSize(text);
@@ -194,7 +195,10 @@ void drawViewport(App& app, const PanelLayout& layout) {
     const bool hovered = ImGui::IsItemHovered(), active = ImGui::IsItemActive();
     app.view.viewportHovered = hovered;
     const ImVec2 mouse = ImGui::GetIO().MousePos;
-    handleInput(app, {mouse.x - origin.x, mouse.y - origin.y}, hovered, active);
+    // The wind labels and the selected disk's handles first: a drag on a handle neither orbits nor grabs.
+    if (!drawViewportWind(app, {origin.x, origin.y}, {size.x, size.y})) {
+      handleInput(app, {mouse.x - origin.x, mouse.y - origin.y}, hovered, active);
+    }
     drawSpring(app);
     drawBranchModeOverlay(app, {origin.x, origin.y}, {size.x, size.y});
     drawHint(app, origin, size);

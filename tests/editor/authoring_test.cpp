@@ -45,14 +45,28 @@ class Authoring : public ::testing::Test {
   bool click(const std::string& name, int button = 0) {
     const auto rect = widgets::findProbe(name);
     if (!rect) return false;
+    clickAt(rect->center(), button);
+    return true;
+  }
+  /// Hovers `p` (screen px) for a frame, then presses and releases mouse button `button` there (Ctrl held if
+  /// `ctrl`); returns the input, released, for the frames that follow.
+  HeadlessInput clickAt(glm::vec2 p, int button = 0, bool ctrl = false) {
     HeadlessInput in;
-    in.mouse = rect->center();
+    in.mouse = p;
+    in.ctrl = ctrl;
     host.frame(in);  // hover
     in.buttons[button] = true;
     host.frame(in);
     in.buttons[button] = false;
     host.frame(in);
-    return true;
+    return in;
+  }
+  /// Adds a wind disk at the camera target (selected) and frames the map on it.
+  void addWindOnMap() {
+    app().actions.push_back({EditAction::Kind::AddWind, 0, 0, {}});
+    frames(1);
+    app().view.map.fitted = false;
+    frames(2);
   }
   core::SpeciesEntry& species() { return app().document.forest.species[app().selection.species]; }
   HeadlessHost host;
@@ -351,10 +365,7 @@ TEST_F(Authoring, BoxSelectThenDeleteRemovesTheTreesInsideAsOneStep) {
 }
 
 TEST_F(Authoring, DraggingAWindRadiusHandleChangesTheRadiusAsOneUndoStep) {
-  app().actions.push_back({EditAction::Kind::AddWind, 0, 0, {}});
-  frames(1);
-  app().view.map.fitted = false;
-  frames(2);
+  addWindOnMap();
   ASSERT_EQ(app().selection.kind, Selection::Kind::Wind);
   const core::WindPrimitive w = app().document.forest.winds[0];
   const size_t steps = app().history.undo.size();
@@ -372,10 +383,7 @@ TEST_F(Authoring, DraggingAWindRadiusHandleChangesTheRadiusAsOneUndoStep) {
 }
 
 TEST_F(Authoring, ClickingAWindPathInsertsAKeyAndRightClickDeletesIt) {
-  app().actions.push_back({EditAction::Kind::AddWind, 0, 0, {}});
-  frames(1);
-  app().view.map.fitted = false;
-  frames(2);
+  addWindOnMap();
   const core::Trajectory path = app().document.forest.winds[0].trajectory;
   ASSERT_EQ(path.keys.size(), 2u);
   // A third of the way along the straight path, off the disk's centre and handles.
@@ -383,13 +391,7 @@ TEST_F(Authoring, ClickingAWindPathInsertsAKeyAndRightClickDeletesIt) {
   const glm::vec2 s = widgets::mapToScreen(app().view.map, p);
   ASSERT_TRUE(onCanvas(app().view.map, s));
   app().clock.time = 0.0;
-  HeadlessInput in;
-  in.mouse = s;
-  host.frame(in);
-  in.buttons[0] = true;
-  host.frame(in);
-  in.buttons[0] = false;
-  host.frame(in);
+  HeadlessInput in = clickAt(s);
   const core::Trajectory& now = app().document.forest.winds[0].trajectory;
   ASSERT_EQ(now.keys.size(), 3u);
   EXPECT_GT(now.keys[1].time, now.keys[0].time);
@@ -410,13 +412,7 @@ TEST_F(Authoring, PlaceToolPutsATreeWhereClicked) {
   const glm::vec2 s = glm::floor(widgets::mapToScreen(app().view.map, target));
   ASSERT_TRUE(onCanvas(app().view.map, s));
   const size_t n = app().document.forest.trees.size();
-  HeadlessInput in;
-  in.mouse = s;
-  host.frame(in);
-  in.buttons[0] = true;
-  host.frame(in);
-  in.buttons[0] = false;
-  host.frame(in);
+  clickAt(s);
   ASSERT_EQ(app().document.forest.trees.size(), n + 1);
   const glm::vec2 at(app().document.forest.trees.back().transform.position);
   EXPECT_NEAR(glm::distance(at, widgets::mapToWorld(app().view.map, s)), 0.0f, 1e-3f);
@@ -735,14 +731,7 @@ TEST_F(Authoring, CtrlClickTypesAPulsationAboveTheSliderUpToTheLoaderRange) {
   const auto slider = widgets::findProbe("wind:pulsation");
   ASSERT_TRUE(slider) << "the wind inspector shows the pulsation slider";
   const size_t steps = app().history.undo.size();
-  HeadlessInput in;
-  in.mouse = slider->center();
-  in.ctrl = true;
-  host.frame(in);
-  in.buttons[0] = true;
-  host.frame(in);
-  in.buttons[0] = false;
-  host.frame(in);  // Ctrl+click: the slider becomes a text field with its text selected
+  HeadlessInput in = clickAt(slider->center(), 0, true);  // Ctrl+click: the slider becomes a text field, its text selected
   in.ctrl = false;
   for (const char c : std::string("80")) {
     ImGui::GetIO().AddInputCharacter(static_cast<unsigned>(c));
@@ -768,6 +757,24 @@ TEST_F(Authoring, CtrlClickTypesAPulsationAboveTheSliderUpToTheLoaderRange) {
 namespace seedwood::editor {
 namespace {
 
+/// Ctrl+drag on a branch of tree 0 (branchScreenPoint: depth 2 nearest the view's centre): pressed on it, then
+/// dragged for `frames` frames; the input is returned still held.
+HeadlessInput holdBranch(HeadlessHost& host, const App& app, int frames) {
+  glm::vec2 px;
+  EXPECT_TRUE(branchScreenPoint(app, 0, px));
+  HeadlessInput in;
+  in.mouse = px;
+  in.ctrl = true;
+  host.frame(in);
+  in.buttons[0] = true;  // pressed on the branch, then dragged
+  host.frame(in);
+  for (int i = 1; i <= frames; ++i) {
+    in.mouse = px + glm::vec2(5.0f * static_cast<float>(std::min(i, 6)), -3.0f * static_cast<float>(std::min(i, 6)));
+    host.frame(in);
+  }
+  return in;
+}
+
 TEST_F(Authoring, TheModeOverlayColoursTheGrabbedTreesBranchesPhysical) {
   app().view.authoring.showBranchModes = true;
   frames(2);
@@ -775,17 +782,7 @@ TEST_F(Authoring, TheModeOverlayColoursTheGrabbedTreesBranchesPhysical) {
   EXPECT_EQ(still[0], 0) << "nothing is physical before a grab";
   EXPECT_GT(still[2] + still[3], 0) << "the tree's branches are drawn";
 
-  glm::vec2 px;
-  ASSERT_TRUE(branchScreenPoint(app(), 0, px));
-  HeadlessInput in;  // Ctrl+drag on the branch, held while the overlay is looked at
-  in.mouse = px;
-  in.ctrl = true;
-  host.frame(in);
-  in.buttons[0] = true;
-  for (int i = 1; i <= 6; ++i) {
-    in.mouse = px + glm::vec2(5.0f * static_cast<float>(i), -3.0f * static_cast<float>(i));
-    host.frame(in);
-  }
+  HeadlessInput in = holdBranch(host, app(), 6);  // Ctrl+drag on the branch, held while the overlay is looked at
   ASSERT_TRUE(app().view.grab.active) << "the branch is held";
   const std::array<int, 4> held = app().view.authoring.branchModeCounts;
   EXPECT_GT(held[0], 0) << "the grabbed branch and its ancestors are physical";
@@ -871,23 +868,6 @@ TEST(PlotHistory, KeepsTheLastWindowOfSamplesAndMarks) {
   widgets::pushSample(h, 5.0, v);  // time went back: a fresh history
   EXPECT_EQ(h.times.size(), 1u);
   EXPECT_TRUE(h.marks.empty());
-}
-
-/// Ctrl+drag on tree 0's branch nearest its trunk for `frames` frames; the input is left held.
-HeadlessInput holdBranch(HeadlessHost& host, const App& app, int frames) {
-  glm::vec2 px;
-  EXPECT_TRUE(branchScreenPoint(app, 0, px));
-  HeadlessInput in;
-  in.mouse = px;
-  in.ctrl = true;
-  host.frame(in);
-  in.buttons[0] = true;  // pressed on the branch, then dragged
-  host.frame(in);
-  for (int i = 1; i <= frames; ++i) {
-    in.mouse = px + glm::vec2(5.0f * static_cast<float>(std::min(i, 6)), -3.0f * static_cast<float>(std::min(i, 6)));
-    host.frame(in);
-  }
-  return in;
 }
 
 TEST_F(Authoring, ThePlotsFillAndMarkTheGrabbedBranchsModeSwitches) {
@@ -991,6 +971,103 @@ TEST_F(Authoring, WalkModeMovesThePlayerWithWAndStillGrabs) {
   host.frame(in);
   EXPECT_FALSE(w.active) << "Esc leaves walk mode";
   EXPECT_EQ(app().view.camera, app().view.authoring.walk.orbit) << "back to the orbit camera";
+}
+
+}  // namespace
+}  // namespace seedwood::editor
+
+// ---------------------------------------------------------------------------------------------
+// The wind in the viewport (app/viewport_wind.h): the selected disk's handles and the labels.
+
+#include "app/viewport_wind.h"
+
+namespace seedwood::editor {
+namespace {
+
+bool inViewport(const App& app, glm::vec2 p) {
+  const glm::vec2 o = app.view.viewportOrigin, s = app.view.viewportSize;
+  return p.x > o.x + 10 && p.y > o.y + 10 && p.x < o.x + s.x - 10 && p.y < o.y + s.y - 40 && !onCanvas(app.view.map, p);
+}
+
+/// Adds a still wind disk at the camera target (selected), small enough that its handles are in view (4 m, force
+/// 0.5: the arrow's tip 3.25 m from the centre), and lets the viewport draw them.
+void addSelectedWind(App& app, HeadlessHost& host) {
+  app.actions.push_back({EditAction::Kind::AddWind, 0, 0, {}});
+  host.frame({});
+  core::WindPrimitive& w = app.document.forest.winds.back();
+  w.radius = 4.0f;
+  w.force = {0.5f, 0.0f, 0.0f};
+  w.trajectory.keys = {{0.0f, glm::vec2(app.view.camera.target)}};  // still, at the camera target
+  commitEdit(app);
+  for (int i = 0; i < 3; ++i) host.frame({});
+}
+
+TEST_F(Authoring, DraggingTheViewportRadiusHandleChangesTheRadiusAsOneUndoStep) {
+  addSelectedWind(app(), host);
+  ASSERT_EQ(app().selection.kind, Selection::Kind::Wind);
+  const ViewportWindState& st = app().view.authoring.viewportWind;
+  ASSERT_TRUE(st.handlesShown);
+  const core::WindPrimitive w = app().document.forest.winds[0];
+  const size_t steps = app().history.undo.size();
+  const glm::vec2 grip = st.radiusHandle;
+  ASSERT_TRUE(inViewport(app(), grip)) << grip.x << ", " << grip.y;
+  glm::vec2 centre;
+  ASSERT_TRUE(projectToScreen(app(), {core::trajectoryCenter(w.trajectory, app().clock.time), 0.06f}, centre));
+  const glm::vec2 out = glm::normalize(grip - centre);
+  drag(host, grip, grip + 30.0f * out);
+  const core::WindPrimitive& now = app().document.forest.winds[0];
+  EXPECT_GT(now.radius, w.radius + 0.1f) << "dragged outwards: a larger disk";
+  EXPECT_EQ(now.force, w.force) << "only the radius";
+  EXPECT_EQ(now.trajectory, w.trajectory);
+  EXPECT_FALSE(app().view.grab.active) << "a handle drag grabs nothing";
+  EXPECT_EQ(app().history.undo.size(), steps + 1) << "one drag, one undo step";
+  undoEdit(app());
+  EXPECT_EQ(app().document.forest.winds[0].radius, w.radius);
+}
+
+TEST_F(Authoring, DraggingTheViewportForceArrowAimsTheWindAsOneUndoStep) {
+  addSelectedWind(app(), host);
+  const ViewportWindState& st = app().view.authoring.viewportWind;
+  ASSERT_TRUE(st.handlesShown);
+  const core::WindPrimitive w = app().document.forest.winds[0];
+  const core::Camera camera = app().view.camera;
+  const size_t steps = app().history.undo.size();
+  const glm::vec2 grip = st.forceHandle;
+  ASSERT_TRUE(inViewport(app(), grip)) << grip.x << ", " << grip.y;
+  drag(host, grip, grip + glm::vec2(0.0f, -40.0f));  // up the screen: away from the camera
+  const core::WindPrimitive& now = app().document.forest.winds[0];
+  EXPECT_NE(now.force, w.force);
+  EXPECT_EQ(now.force.z, w.force.z) << "the arrow's plane is horizontal";
+  EXPECT_EQ(now.radius, w.radius) << "only the force";
+  EXPECT_EQ(app().view.camera, camera) << "the drag did not orbit";
+  EXPECT_EQ(app().history.undo.size(), steps + 1);
+  // The arrow is drawn where the handle was let go: its tip meets the cursor's ground point again.
+  const glm::vec3 c{core::trajectoryCenter(now.trajectory, app().clock.time), 0.06f};
+  glm::vec2 tip;
+  ASSERT_TRUE(projectToScreen(app(), forceArrowTip(now, c), tip));
+  EXPECT_LT(glm::length(tip - (grip + glm::vec2(0.0f, -40.0f))), 3.0f);
+  undoEdit(app());
+  EXPECT_EQ(app().document.forest.winds[0].force, w.force);
+}
+
+TEST_F(Authoring, ViewportWindLabelsNeverOverprint) {
+  for (int i = 0; i < 6; ++i) app().actions.push_back({EditAction::Kind::AddWind, 0, 0, {}});
+  frames(1);
+  ASSERT_EQ(app().document.forest.winds.size(), 6u);
+  for (core::WindPrimitive& w : app().document.forest.winds) {
+    w.trajectory.keys = {{0.0f, glm::vec2(app().view.camera.target)}};  // all six at one place: their names collide
+  }
+  commitEdit(app());
+  frames(2);
+  const std::vector<glm::vec4>& labels = app().view.authoring.viewportWind.labels;
+  ASSERT_GE(labels.size(), 3u) << "the sock's and several winds' labels are drawn";
+  for (size_t a = 0; a < labels.size(); ++a) {
+    for (size_t b = 0; b < a; ++b) {
+      const bool overlap = labels[a].x < labels[b].z && labels[a].z > labels[b].x && labels[a].y < labels[b].w &&
+                           labels[a].w > labels[b].y;
+      EXPECT_FALSE(overlap) << "labels " << a << " and " << b;
+    }
+  }
 }
 
 }  // namespace
