@@ -212,6 +212,23 @@ TEST(SpeciesBinary, TheFuzzCorpusHoldsTheShippedSpeciesBinaryForms) {
     ++checked;
   }
   EXPECT_GE(checked, 6);
+  // And one with the optional physics section (no shipped species has one).
+  Expected<SpeciesParams> oak = loadSpeciesFile(std::string(SEEDWOOD_PRESETS_DIR) + "/species/oak.json");
+  ASSERT_TRUE(oak);
+  SpeciesParams withPhysics = oak.value();
+  withPhysics.physics.stiffnessScale = 2;
+  withPhysics.physics.settleTime = 0.5f;
+  withPhysics.physics.blendTime = 0.4f;
+  const std::vector<uint8_t> expected = encodeSpeciesBinary(withPhysics);
+  const std::filesystem::path seed = dir / "oak-physics.swseed";
+  if (update) {
+    std::ofstream(seed, std::ios::binary).write(reinterpret_cast<const char*>(expected.data()),
+                                                static_cast<std::streamsize>(expected.size()));
+  }
+  std::ifstream in(seed, std::ios::binary);
+  const std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_TRUE(bytes.size() == expected.size() && std::memcmp(bytes.data(), expected.data(), expected.size()) == 0)
+      << seed << " is out of date";
 }
 
 // The optional physical response section (tag 0x50, field mask, the fields not at their default): a mask
