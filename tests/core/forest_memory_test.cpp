@@ -481,6 +481,7 @@ TEST(ForestMemory, RestMeshes_AreTheSameFromAFullCacheTheHeadOnlyAndNoCache) {
     ASSERT_TRUE(test::sameMeshBytes(full.mesh, none.mesh)) << d.tree.value;
     ASSERT_EQ(full.leaves.size(), head.leaves.size());
     ASSERT_EQ(full.leaves.size(), none.leaves.size());
+    if (full.leaves.empty()) continue;  // memcmp takes no null pointer, even for no bytes
     ASSERT_EQ(0, std::memcmp(full.leaves.data(), head.leaves.data(), full.leaves.size() * sizeof(RestLeaf)));
     ASSERT_EQ(0, std::memcmp(full.leaves.data(), none.leaves.data(), full.leaves.size() * sizeof(RestLeaf)));
     ++compared;
