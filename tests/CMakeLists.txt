@@ -56,6 +56,7 @@ if(TARGET seedwood_editor_lib)
     editor/atomic_file_test.cpp
     editor/hostile_cli_test.cpp
     editor/workflow_test.cpp
+    editor/layout_test.cpp
     editor/authoring_test.cpp
     editor/gltf_export_test.cpp
     editor/gltf_shader_test.cpp

@@ -515,7 +515,7 @@ void runAppFrame(App& app, double realDt) {
   // 1. Panels draw and edit values in place (registering their items for scripts); structural edits are queued.
   beginItemFrame();
   const ImGuiIO& io = ImGui::GetIO();
-  const PanelLayout layout = computeLayout(io.DisplaySize, app.view.panels, ImGui::GetFontSize());
+  const PanelLayout layout = computeLayout(io.DisplaySize, app.view.panels, app.view.sizes, currentLayoutMetrics());
   widgets::EditResult edits;
   drawMainMenu(app);
   if (app.view.panels.outliner) edits |= drawOutliner(app, layout);
@@ -529,6 +529,7 @@ void runAppFrame(App& app, double realDt) {
   if (app.view.panels.timeline) drawTimeline(app, layout);
   if (app.view.panels.renderSettings) drawRenderSettings(app);
   drawStatusBar(app, layout);
+  drawSplitters(app, layout);
   drawMessageModal(app);
 
   // 2. Structural edits, after every panel has drawn.

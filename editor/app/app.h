@@ -76,6 +76,11 @@ struct FrameStats {
   double lastStart = -1;   ///< s, steady clock at the last frame's start
 };
 
+/// Frames the UI needs before it is complete (hosts run them before a `--frames N` count): ImGui sizes
+/// tables and auto-fitting windows from the frame before, and the viewport's image is drawn after the panel
+/// that shows it.
+inline constexpr int kWarmUpFrames = 2;
+
 /// The editor. Members are independent; functions below take the App and do one thing each.
 struct App {
   Document document;

@@ -46,7 +46,12 @@ bool HeadlessHost::create(int width, int height, std::string* error, float uiSca
     return false;
   }
   appReady_ = true;
+  app_.view.uiScale = uiScale;
   return initApp(app_, error);
+}
+
+void HeadlessHost::warmUp(int frames) {
+  for (int i = 0; i < frames; ++i) frame({}, 0.0);
 }
 
 void HeadlessHost::frame(const HeadlessInput& input, double dt) {

@@ -36,6 +36,9 @@ class HeadlessHost {
   [[nodiscard]] bool create(int width, int height, std::string* error, float uiScale = 1.0f);
   /// Runs one App frame with `input`, `dt` seconds after the previous one, and draws the UI.
   void frame(const HeadlessInput& input = {}, double dt = 1.0 / 60.0);
+  /// Frames that lay the UI out without advancing time (tables size their columns, the viewport gets its
+  /// first image): what a `--frames 1` screenshot needs before its frame.
+  void warmUp(int frames = kWarmUpFrames);
   /// The last frame, RGBA8, rows top-down.
   [[nodiscard]] std::vector<uint8_t> readRgba() const { return context_.readRgba(); }
   [[nodiscard]] int width() const { return context_.width(); }

@@ -92,7 +92,7 @@ void drawShortcutSheet() {
 
 widgets::EditResult drawInspector(App& app, const PanelLayout& layout) {
   widgets::EditResult result;
-  if (beginPanel("Inspector", layout.rightPos, layout.rightSize)) {
+  if (beginPanel("Inspector", layout.inspector.pos, layout.inspector.size)) {
     const Selection sel = app.selection;
     core::ForestDesc& f = app.document.forest;
     switch (sel.kind) {

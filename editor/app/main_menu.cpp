@@ -168,10 +168,18 @@ void drawMainMenu(App& app) {
       tracked::MenuItem("Species", nullptr, &p.species);
       tracked::MenuItem("Inspector", nullptr, &p.inspector);
       tracked::MenuItem("Map", nullptr, &p.map);
+      if (tracked::BeginMenu("Map placement")) {  // app/layout.cpp
+        drawMapPlacementItems(app);
+        ImGui::EndMenu();
+      }
       tracked::MenuItem("Timeline", nullptr, &p.timeline);
       tracked::MenuItem("Render settings", nullptr, &p.renderSettings);
       tracked::MenuItem("Variation gallery", nullptr, &app.view.authoring.gallery.open);
       tracked::MenuItem("Plots", nullptr, &app.view.authoring.plots.open);  // app/plots_window.h
+      if (tracked::MenuItem("Reset layout")) {
+        app.view.panels = PanelVisibility{};
+        app.view.sizes = PanelSizes{};
+      }
       ImGui::Separator();
       tracked::MenuItem("Wind disks", nullptr, &app.view.showWinds);
       tracked::MenuItem("Trajectories", nullptr, &app.view.showTrajectories);

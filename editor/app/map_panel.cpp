@@ -35,13 +35,13 @@ Selection fromMapItem(const widgets::MapItem& m, const App& app) {
 
 bool toolButton(const char* label, const char* probe, widgets::MapTool tool, widgets::MapView& view, const char* tip) {
   const bool on = view.tool == tool;
+  sameLineOrWrap(buttonWidth(label));  // app/layout.cpp: wraps at large UI scales
   if (on) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
   const bool clicked = ImGui::SmallButton(label);
   if (on) ImGui::PopStyleColor();
   widgets::probeLastItem(probe);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tip);
   if (clicked) view.tool = tool;
-  ImGui::SameLine();
   return clicked;
 }
 
@@ -49,21 +49,23 @@ bool toolButton(const char* label, const char* probe, widgets::MapTool tool, wid
 void drawToolbar(App& app) {
   widgets::MapView& view = app.view.map;
   if (ImGui::SmallButton("Fit")) view.fitted = false;
-  ImGui::SameLine();
   toolButton("Select", "map.tool.select", widgets::MapTool::Select, view,
              "Click selects, Shift/Ctrl+click adds, drag on the ground box-selects, drag moves");
   toolButton("Place", "map.tool.place", widgets::MapTool::Place, view, "Click to place a tree of the chosen species");
   toolButton("Path", "map.tool.path", widgets::MapTool::Path, view,
              "Click points: a new trajectory for the selected wind");
+  sameLineOrWrap(ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::CalcTextSize("Field").x);
   tracked::Checkbox("Field", &view.showField);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("The wind field at the current time, sampled on a grid");
   ImGui::TextDisabled("Scatter");
-  ImGui::SameLine();
   toolButton("Rect", "map.tool.scatter-rect", widgets::MapTool::ScatterRect, view,
              "Drag a rectangle: it fills with trees of the chosen species");
   toolButton("Circle", "map.tool.scatter-circle", widgets::MapTool::ScatterCircle, view,
              "Drag from a centre outwards: the circle fills with trees");
-  ImGui::TextDisabled("t = %.1f s", app.clock.time);
+  char time[32];
+  std::snprintf(time, sizeof time, "t = %.1f s", app.clock.time);
+  sameLineOrWrap(ImGui::CalcTextSize(time).x);
+  ImGui::TextDisabled("%s", time);
   if (view.tool == widgets::MapTool::ScatterRect || view.tool == widgets::MapTool::ScatterCircle) {
     ScatterRequest& s = app.view.authoring.scatter;
     const float w = ImGui::GetFontSize() * 4.5f;
@@ -88,12 +90,9 @@ void drawToolbar(App& app) {
 
 widgets::EditResult drawMap(App& app, const PanelLayout& layout) {
   widgets::EditResult result;
-  ImGui::SetNextWindowBgAlpha(0.92f);
-  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(4, 4));
-  const bool open = beginPanel("Map", layout.mapPos, layout.mapSize,
-                               ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse, true);
-  ImGui::PopStyleVar();
-  if (open) {
+  if (beginMapPanel(app, layout)) {  // docked, floating or collapsed: app/layout.cpp
+    drawMapPlacementButton(app);
+    ImGui::SameLine();
     widgets::MapItem selected = toMapItem(app.selection);
     const widgets::MapItem before = selected;
     drawToolbar(app);

@@ -36,8 +36,7 @@ bool section(const char* title, const char* addTip, bool* add) {
 widgets::EditResult drawOutliner(App& app, const PanelLayout& layout) {
   const core::ForestDesc& f = app.document.forest;
   Selection& sel = app.selection;
-  const float height = app.view.panels.species ? layout.outlinerHeight : layout.leftSize.y;
-  if (beginPanel("Outliner", layout.leftPos, ImVec2(layout.leftSize.x, height))) {
+  if (beginPanel("Outliner", layout.outliner.pos, layout.outliner.size)) {
     bool add = false;
     char label[160];
     if (section("Trees", "Add a tree of the selected species (Edit > Add tree)", &add)) {

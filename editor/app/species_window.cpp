@@ -36,10 +36,7 @@ void drawSizeMeter(const core::SpeciesParams& params) {
 
 widgets::EditResult drawSpeciesWindow(App& app, const PanelLayout& layout) {
   widgets::EditResult result;
-  const float top = app.view.panels.outliner ? layout.outlinerHeight : 0.0f;
-  const ImVec2 pos(layout.leftPos.x, layout.leftPos.y + top);
-  const ImVec2 size(layout.leftSize.x, layout.leftSize.y - top);
-  if (beginPanel("Species", pos, size)) {
+  if (beginPanel("Species", layout.species.pos, layout.species.size)) {
     core::ForestDesc& f = app.document.forest;
     const uint32_t index = app.selection.species;
     if (index >= f.species.size()) {

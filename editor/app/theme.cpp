@@ -1,5 +1,6 @@
 #include "app/theme.h"
 
+#include <algorithm>
 #include <filesystem>
 
 #include <imgui.h>
@@ -15,6 +16,11 @@ constexpr const char* kFontCandidates[] = {
 ImVec4 rgb(int r, int g, int b, float a = 1.0f) { return ImVec4(r / 255.0f, g / 255.0f, b / 255.0f, a); }
 
 }  // namespace
+
+float chooseUiScale(float requested, float monitorScale) {
+  const float scale = requested > 0.0f ? requested : monitorScale > 0.0f ? monitorScale : 1.0f;
+  return std::clamp(scale, 0.5f, 3.0f);
+}
 
 void applyTheme(float scale) {
   ImGuiIO& io = ImGui::GetIO();

@@ -8,4 +8,8 @@ namespace seedwood::editor {
 /// the font atlas.
 void applyTheme(float scale = 1.0f);
 
+/// The UI scale to use: `requested` (the --ui-scale flag or the setting) when > 0, else the monitor's
+/// content scale (GLFW; 1 when unknown), clamped to 0.5 .. 3. Pure.
+[[nodiscard]] float chooseUiScale(float requested, float monitorScale);
+
 }  // namespace seedwood::editor

@@ -43,6 +43,22 @@ struct PanelVisibility {
   bool renderSettings = false;
 };
 
+/// Where the map is: docked at the bottom of a side column, floating over the viewport, or collapsed to a
+/// bar in its side column.
+enum class MapPlacement : uint8_t { Docked, Floating, Collapsed };
+
+/// The sizes the user set with the splitters and the map's placement (app/layout.cpp). 0 = the default.
+struct PanelSizes {
+  float leftWidth = 0;           ///< px, the Outliner / Species column
+  float rightWidth = 0;          ///< px, the Inspector column
+  float outlinerShare = 0.40f;   ///< of the left column's height (with the Species panel below)
+  float mapShare = 0.42f;        ///< of its side column's height, docked
+  MapPlacement map = MapPlacement::Docked;
+  bool mapLeft = false;          ///< docked or collapsed in the left column, else the right one
+  glm::vec2 floatPos{-1.0f};     ///< px, floating map's top-left (< 0: top-right corner of the viewport)
+  glm::vec2 floatSize{0.0f};     ///< px, floating map's size (0: the default)
+};
+
 /// The Open / Save As dialog (a path field and the forest files nearby).
 struct FileDialog {
   bool requested = false;  ///< open the popup next frame
@@ -95,6 +111,7 @@ struct ViewState {
   ViewportQuality quality;
   core::ForestSettings physics = viewportForestSettings();  ///< runtime settings of the Forest (integrator, LOD, ...)
   PanelVisibility panels;
+  PanelSizes sizes;                    ///< splitters and the map's placement
   ViewportTool tool = ViewportTool::Select;
   bool showWinds = true;               ///< wind disks and force arrows in the viewport
   bool showTrajectories = true;

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 
 #include <imgui.h>
@@ -46,34 +47,37 @@ void drawToolbar(App& app) {
   if (toolButton("Select", v.tool == ViewportTool::Select, "Click a tree to select it, drag to orbit (Ctrl+drag grabs)")) {
     v.tool = ViewportTool::Select;
   }
-  ImGui::SameLine(0.0f, 2.0f);
+  sameLineOrWrap(buttonWidth("Grab"), 2.0f);  // app/layout.cpp: the toolbar wraps instead of overflowing
   if (toolButton("Grab", v.tool == ViewportTool::Grab, "Drag a branch: physics takes over where you pull (G)")) {
     v.tool = ViewportTool::Grab;
   }
-  ImGui::SameLine(0.0f, 16.0f);
+  sameLineOrWrap(buttonWidth("Winds"), 16.0f);
   toggleButton("Winds", v.showWinds, "Show wind disks and force arrows");
-  ImGui::SameLine(0.0f, 2.0f);
+  sameLineOrWrap(buttonWidth("Paths"), 2.0f);
   toggleButton("Paths", v.showTrajectories, "Show wind trajectories and their keys");
-  ImGui::SameLine(0.0f, 2.0f);
+  sameLineOrWrap(buttonWidth("Modes"), 2.0f);
   toggleButton("Modes", v.authoring.showBranchModes,
                "Colour each branch by how it is animated now (the paper's Fig. 3):\n"
                "physical (red), blending back (orange), procedural (green), fixed (grey).\n"
                "The selected or grabbed tree, else every tree of a small forest.");
-  ImGui::SameLine(0.0f, 2.0f);
+  sameLineOrWrap(buttonWidth("Walk"), 2.0f);
   bool walking = v.authoring.walk.active;
   toggleButton("Walk", walking,
                "Walk through the forest as a player: W/A/S/D move (Shift runs), drag looks around,\n"
                "wheel sets the speed, Ctrl+drag grabs a branch, Esc leaves");
   widgets::probeLastItem("viewport.walk");
   if (walking != v.authoring.walk.active) setWalking(app, walking);
-  ImGui::SameLine(0.0f, 16.0f);
+  sameLineOrWrap(buttonWidth("Frame all"), 16.0f);
   if (tracked::Button("Frame all")) app.actions.push_back({EditAction::Kind::FrameAll, 0, 0, {}});
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Fit the whole forest in the view (F)");
-  ImGui::SameLine();
   const bool faithful = app.document.forest.animationMode == core::AnimationMode::Faithful;
   const char* mode = faithful ? "paper-faithful animation" : "Seedwood default animation";
-  ImGui::SetCursorPosX(ImGui::GetWindowContentRegionMax().x - ImGui::CalcTextSize(mode).x - 10.0f);
+  // Right-aligned after the buttons, or on a line of its own when it does not fit beside them.
+  const float width = ImGui::CalcTextSize(mode).x;
+  sameLineOrWrap(width + 16.0f);
+  ImGui::SetCursorPosX(std::max(ImGui::GetCursorPosX(), ImGui::GetWindowContentRegionMax().x - width - 10.0f));
   ImGui::TextDisabled("%s", mode);
+  registerItem("##viewport.mode");
 }
 
 void selectUnder(App& app, glm::vec2 px) {
@@ -159,7 +163,12 @@ void drawHint(App& app, ImVec2 origin, ImVec2 size) {
                      : app.view.authoring.walk.active ? "WASD: walk (Shift: run)   Drag: look   Ctrl+drag: grab   Esc: leave"
                      : app.view.tool == ViewportTool::Grab ? "Grab tool: drag a branch"
                      : "Drag: orbit   Right-drag: pan   Wheel: zoom   Ctrl+drag: grab a branch";
+  if (ImGui::CalcTextSize(text).x + 32.0f > size.x && !app.view.grab.active && app.view.tool == ViewportTool::Select) {
+    text = "Drag: orbit   Right: pan   Ctrl+drag: grab";  // a narrow viewport (large UI scale)
+  }
   const ImVec2 ts = ImGui::CalcTextSize(text);
+  registerRect("##viewport.hint", {origin.x + 4.0f, origin.y + size.y - ts.y - 13.0f},
+               {origin.x + 16.0f + ts.x, origin.y + size.y - 7.0f});
   const ImVec2 p(origin.x + 10.0f, origin.y + size.y - ts.y - 10.0f);
   dl.AddRectFilled(ImVec2(p.x - 6, p.y - 3), ImVec2(p.x + ts.x + 6, p.y + ts.y + 3), IM_COL32(20, 22, 26, 150), 4.0f);
   dl.AddText(p, app.view.grab.active ? IM_COL32(255, 140, 110, 255) : IM_COL32(220, 224, 228, 200), text);
@@ -169,7 +178,7 @@ void drawHint(App& app, ImVec2 origin, ImVec2 size) {
 
 void drawViewport(App& app, const PanelLayout& layout) {
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
-  const bool open = beginPanel("Viewport", layout.centrePos, layout.centreSize,
+  const bool open = beginPanel("Viewport", layout.viewport.pos, layout.viewport.size,
                                ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse |
                                    ImGuiWindowFlags_NoTitleBar);
   ImGui::PopStyleVar();

@@ -1,5 +1,6 @@
 #include "app/window.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "render/gl.h"  // before GLFW: glad must be the only GL header
@@ -71,7 +72,10 @@ int runWindow(const WindowOptions& options, App& app, const std::string& file) {
   ImGui::CreateContext();
   session.imguiContext = true;
   ImGui::GetIO().IniFilename = nullptr;  // layout lives in ViewState, not in a stray imgui.ini
-  applyTheme(options.uiScale);
+  float monitorX = 1.0f, monitorY = 1.0f;
+  glfwGetWindowContentScale(session.window, &monitorX, &monitorY);  // HiDPI monitors: 1.5, 2, ...
+  app.view.uiScale = chooseUiScale(options.uiScale, std::max(monitorX, monitorY));
+  applyTheme(app.view.uiScale);
   session.imguiGlfw = ImGui_ImplGlfw_InitForOpenGL(session.window, true);
   session.imguiOpenGl = session.imguiGlfw && ImGui_ImplOpenGL3_Init("#version 330 core");
   if (!session.imguiOpenGl) {
@@ -104,7 +108,10 @@ int runWindow(const WindowOptions& options, App& app, const std::string& file) {
     if (options.script != nullptr) options.script->injectInput(ImGui::GetIO());
     ImGui::NewFrame();
     const double now = glfwGetTime();
-    runAppFrame(app, now - last);
+    // The first frames lay the UI out without advancing time (kWarmUpFrames); --frames
+    // counts the frames after them, so a `--frames 1` screenshot is complete.
+    const bool warmUp = frameIndex < kWarmUpFrames && options.maxFrames > 0;
+    runAppFrame(app, warmUp ? 0.0 : now - last);
     last = now;
     if (const std::string title = windowTitle(app); title != shownTitle) {
       glfwSetWindowTitle(session.window, title.c_str());
@@ -127,7 +134,7 @@ int runWindow(const WindowOptions& options, App& app, const std::string& file) {
       }
       options.script->afterFrame(app);
     }
-    const bool lastFrame = (options.maxFrames > 0 && frameIndex + 1 >= options.maxFrames) ||
+    const bool lastFrame = (options.maxFrames > 0 && frameIndex + 1 >= options.maxFrames + kWarmUpFrames) ||
                            (options.script != nullptr && options.script->done());
     if (lastFrame && !options.screenshotPath.empty()) {
       const std::vector<uint8_t> rgba = readFramebufferRgba(0, width, height);

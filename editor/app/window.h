@@ -16,7 +16,7 @@ struct WindowOptions {
   int maxFrames = 0;               ///< > 0: close after this many frames (tests, screenshots); 0 runs until closed
   std::string screenshotPath;      ///< non-empty with maxFrames > 0: the last frame is saved there as PNG
   bool vsync = true;
-  float uiScale = 1.0f;            ///< font and metrics scale of the theme
+  float uiScale = 0.0f;            ///< font and metrics scale of the theme; 0: the monitor's content scale
   ScriptRunner* script = nullptr;  ///< a script to run (its input after GLFW's, its screenshots from the window)
 };
 

@@ -16,6 +16,7 @@
 #include "app/app.h"
 #include "app/headless_host.h"
 #include "app/script/script_runner.h"
+#include "app/theme.h"
 #include "app/window.h"
 #include "cli/commands.h"
 #include "cli/parse_args.h"
@@ -44,7 +45,7 @@ struct EditorArgs {
   bool headless = false;
   bool demoGrab = false;
   std::string select;  ///< "tree:N" or "wind:N"
-  float uiScale = 1.0f;
+  float uiScale = 0.0f;  ///< 0: the monitor's content scale in a window, 1 headless
   int lodBudget = 0;   ///< > 0: the viewport starts with levels of detail held to this many triangles
   std::string script;  ///< a script of steps to run (docs/scripting.md)
   std::string benchJson;  ///< headless: write per-frame timings (median, p95) here
@@ -130,7 +131,7 @@ bool findGrabPoint(const App& app, glm::vec2& out) {
 int runHeadless(const EditorArgs& args) {
   HeadlessHost host;
   std::string error;
-  if (!host.create(args.width, args.height, &error, args.uiScale)) {
+  if (!host.create(args.width, args.height, &error, chooseUiScale(args.uiScale, 1.0f))) {
     std::fprintf(stderr, "seedwood: %s\n", error.c_str());
     return kExitInvalidInput;
   }
@@ -153,6 +154,7 @@ int runHeadless(const EditorArgs& args) {
   int code = kExitOk;
   std::optional<ScriptRunner> script = loadScript(args, &code);
   if (code != kExitOk) return code;
+  if (args.benchJson.empty()) host.warmUp();  // complete screenshots from the first counted frame
   if (script) {
     host.setScript(&*script);
     // The script runs until it quits (or fails); --frames, if given, bounds it.
@@ -259,7 +261,7 @@ int runEditorCommand(int argc, char** argv) {
   cli.add_option("--screenshot", args.screenshot, "with --frames: save the last frame to this PNG");
   cli.add_option("--width", args.width, "window width in pixels")->check(CLI::Range(320, 8192));
   cli.add_option("--height", args.height, "window height in pixels")->check(CLI::Range(240, 8192));
-  cli.add_option("--ui-scale", args.uiScale, "font and spacing scale")->check(CLI::Range(0.5f, 3.0f));
+  cli.add_option("--ui-scale", args.uiScale, "font and spacing scale (default: the monitor's content scale; 1 headless)")->check(CLI::Range(0.5f, 3.0f));
   cli.add_flag("--headless", args.headless, "no window: run the frames offscreen (OSMesa); needs --frames or --script");
   cli.add_option("--bench-json", args.benchJson, "headless: run --frames N and write the frame times (median, p95 ms of "
                  "the frame, update, mesh, upload + GL) to this JSON file");
