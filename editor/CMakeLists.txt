@@ -54,6 +54,7 @@ target_link_libraries(seedwood_export PUBLIC seedwood_core PkgConfig::STB PRIVAT
 # --- The editor library. The source list is the table of contents.
 add_library(seedwood_editor_lib STATIC
   platform/atomic_file.cpp
+  platform/process_identity.cpp
   export/gltf_export.cpp
   render/shaders.cpp
   render/link_program.cpp
@@ -70,6 +71,9 @@ add_library(seedwood_editor_lib STATIC
   app/scene_cache.cpp
   app/open_job.cpp
   app/autosave.cpp
+  app/recent_files.cpp
+  app/shortcuts.cpp
+  app/help_menu.cpp
   app/scene_lines.cpp
   app/viewport_target.cpp
   app/theme.cpp

@@ -113,6 +113,6 @@ if(SEEDWOOD_BUILD_FUZZERS)
   # Recovery files: the reader with the document code it needs (no GL, no ImGui either).
   seedwood_add_fuzzer(recovery fuzz/fuzz_recovery.cpp ${PROJECT_SOURCE_DIR}/editor/app/autosave.cpp
     ${PROJECT_SOURCE_DIR}/editor/app/document.cpp ${PROJECT_SOURCE_DIR}/editor/app/script/document_json.cpp
-    ${PROJECT_SOURCE_DIR}/editor/platform/atomic_file.cpp)
+    ${PROJECT_SOURCE_DIR}/editor/platform/atomic_file.cpp ${PROJECT_SOURCE_DIR}/editor/platform/process_identity.cpp)
   target_include_directories(seedwood_fuzz_recovery PRIVATE ${PROJECT_SOURCE_DIR}/editor)
 endif()

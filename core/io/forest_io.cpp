@@ -138,7 +138,7 @@ void readSpeciesEntry(ForestReader& fr, const Json& j, const std::string& p, con
       r.error(jsonPointerChild(p, "path"), "cannot load " + quoteForMessage(e.path) + ": " + found.errors()[0].message);
       return;
     }
-    Expected<SpeciesParams> species = parseSpecies(found.value().text, found.value().name);
+    Expected<SpeciesParams> species = readSpeciesText(found.value().text, found.value().name, r.speciesProblems());
     warnings.insert(warnings.end(), species.warnings.begin(), species.warnings.end());
     if (!species) {
       for (const LoadError& err : species.errors()) r.addError(err);
@@ -225,8 +225,10 @@ void readGlobalWind(ForestReader& fr, const Json& j, const std::string& p, Globa
 
 }  // namespace
 
-Expected<ForestDesc> readForestJson(const Json& top, const std::string& fileName, const SpeciesResolver& resolve) {
+Expected<ForestDesc> readForestJson(const Json& top, const std::string& fileName, const SpeciesResolver& resolve,
+                                    std::vector<LoadError>* speciesProblems) {
   JsonReader r(fileName);
+  r.keepSpeciesProblems(speciesProblems);
   ForestReader fr{r};
   std::vector<LoadError> speciesWarnings;
   ForestDesc f;
@@ -270,7 +272,12 @@ Expected<ForestDesc> readForestJson(const Json& top, const std::string& fileName
     }
     if (const Json* g = fr.object(top, "", "globalWind")) readGlobalWind(fr, *g, "/globalWind", f.globalWind);
     if (r.errors().empty()) {
-      const double bytes = estimateForestBytes(f);
+      // Repair mode: species out of range run as the defaults (what the editor shows until fixed).
+      ForestDesc runs = f;
+      for (SpeciesEntry& e : runs.species) {
+        if (speciesProblems != nullptr && !validateSpecies(e.params).empty()) e.params = SpeciesParams{};
+      }
+      const double bytes = estimateForestBytes(runs);
       if (bytes > kMaxForestBytes) {
         r.error("/trees", "this forest would need up to " + formatDouble(std::round(bytes / (1 << 20))) + " MB with every tree at full detail (limit " +
                               formatDouble(kMaxForestBytes / (1 << 20)) + " MB, estimated from each species' largest tree): use fewer trees or lighter species");

@@ -5,6 +5,7 @@
 #include <cassert>
 #include <charconv>
 #include <cmath>
+#include <exception>
 #include <iterator>
 #include <limits>
 #include <type_traits>
@@ -603,10 +604,37 @@ bool readSpeciesJson(JsonReader& reader, const Json& j, const std::string& point
   }
   if (failed()) return false;
 
-  for (const Problem& problem : validateSpecies(s)) reader.error(pointer + problem.pointer, problem.message);
+  for (const Problem& problem : validateSpecies(s)) {
+    if (std::vector<LoadError>* keep = reader.speciesProblems()) {
+      keep->push_back(LoadError{reader.file(), pointer + problem.pointer, problem.message});
+    } else {
+      reader.error(pointer + problem.pointer, problem.message);
+    }
+  }
   if (failed()) return false;
   out = std::move(s);
   return true;
+}
+
+Expected<SpeciesParams> readSpeciesText(std::string_view text, std::string_view fileName,
+                                        std::vector<LoadError>* speciesProblems) {
+  if (text.size() > kMaxSpeciesFileBytes) {
+    return Expected<SpeciesParams>::failure({LoadError{std::string(fileName), "", "species is " + std::to_string(text.size()) +
+                                                           " bytes, more than the " + std::to_string(kMaxSpeciesFileBytes) + " allowed"}});
+  }
+  Expected<Json> doc = parseJsonText(text, fileName, JsonLimits{.maxValues = kMaxSpeciesJsonValues});
+  if (!doc) return Expected<SpeciesParams>::failure(doc.errors());
+  try {
+    JsonReader reader{std::string(fileName)};
+    reader.keepSpeciesProblems(speciesProblems);
+    SpeciesParams s;
+    const bool ok = readSpeciesJson(reader, doc.value(), "", true, s);
+    Expected<SpeciesParams> result = ok ? Expected<SpeciesParams>(std::move(s)) : Expected<SpeciesParams>::failure(reader.errors());
+    result.warnings = reader.takeWarnings();
+    return result;
+  } catch (const std::exception& e) {  // allocation failures only: every JSON access above is checked
+    return Expected<SpeciesParams>::failure({LoadError{std::string(fileName), "", std::string("cannot read: ") + e.what()}});
+  }
 }
 
 }  // namespace seedwood::core

@@ -67,9 +67,14 @@ class JsonReader {
   [[nodiscard]] std::vector<LoadError> takeWarnings() { return std::move(warnings_); }
   /// The file name errors are labelled with.
   [[nodiscard]] const std::string& file() const { return file_; }
+  /// Repair mode (the editor opening a broken file): species values that fail validateSpecies are kept
+  /// and listed in `*sink` instead of being errors. Null (the default): they are errors.
+  void keepSpeciesProblems(std::vector<LoadError>* sink) { speciesProblems_ = sink; }
+  [[nodiscard]] std::vector<LoadError>* speciesProblems() const { return speciesProblems_; }
 
  private:
   std::string file_;
+  std::vector<LoadError>* speciesProblems_ = nullptr;
   std::vector<LoadError> errors_;
   std::vector<LoadError> warnings_;
 };
@@ -108,10 +113,16 @@ struct JsonLimits {
 /// labelled …"): a mislabelled forest must not validate as a default species.
 bool readSpeciesJson(JsonReader& reader, const Json& j, const std::string& pointer, bool requireHeader,
                      SpeciesParams& out);
+/// A species file's text, parsed and read (parseSpecies); `speciesProblems` non-null: repair mode
+/// (JsonReader::keepSpeciesProblems). Never throws.
+[[nodiscard]] Expected<SpeciesParams> readSpeciesText(std::string_view text, std::string_view fileName,
+                                                      std::vector<LoadError>* speciesProblems);
 /// The top-level keys of a species object ("format", "version", "levels", the groups and ungrouped fields).
 [[nodiscard]] std::vector<std::string_view> speciesTopLevelKeys();
 /// Reads a parsed forest document (parseForest after parsing; load_scene, which parses once).
 /// A species field at its top is an error. Never throws but for allocation failures.
-[[nodiscard]] Expected<ForestDesc> readForestJson(const Json& top, const std::string& fileName, const SpeciesResolver& resolve);
+/// `speciesProblems` non-null: repair mode (JsonReader::keepSpeciesProblems), for the forest's species too.
+[[nodiscard]] Expected<ForestDesc> readForestJson(const Json& top, const std::string& fileName, const SpeciesResolver& resolve,
+                                                  std::vector<LoadError>* speciesProblems = nullptr);
 
 }  // namespace seedwood::core

@@ -39,6 +39,11 @@ ForestDesc singleTreeForest(const SpeciesEntry& species, uint32_t seed) {
 }
 
 Expected<Scene> loadSceneFile(const std::string& path, uint32_t seed, const SpeciesPathRules& rules) {
+  return loadSceneFile(path, seed, rules, nullptr);
+}
+
+Expected<Scene> loadSceneFile(const std::string& path, uint32_t seed, const SpeciesPathRules& rules,
+                              std::vector<LoadError>* speciesProblems) {
   // Read and parse once (a forest's limits, the larger), then read the document its label names.
   Expected<std::string> text = readTextFile(path, kMaxForestFileBytes);
   if (!text) return Expected<Scene>::failure(text.errors());
@@ -58,6 +63,7 @@ Expected<Scene> loadSceneFile(const std::string& path, uint32_t seed, const Spec
                                                                  " bytes, more than the " + std::to_string(kMaxSpeciesFileBytes) + " allowed"}});
       }
       JsonReader reader(path);
+      reader.keepSpeciesProblems(speciesProblems);
       SpeciesParams params;
       if (!readSpeciesJson(reader, top, "", true, params)) {
         Expected<Scene> out = Expected<Scene>::failure(reader.errors());
@@ -71,7 +77,7 @@ Expected<Scene> loadSceneFile(const std::string& path, uint32_t seed, const Spec
     }
     // Anything else is read as a forest, whose loader reports a wrong or missing format precisely.
     const std::string baseDir = std::filesystem::path(path).parent_path().string();
-    Expected<ForestDesc> forest = readForestJson(top, path, fileSpeciesResolver(baseDir, rules));
+    Expected<ForestDesc> forest = readForestJson(top, path, fileSpeciesResolver(baseDir, rules), speciesProblems);
     if (!forest) {
       Expected<Scene> out = Expected<Scene>::failure(forest.errors());
       out.warnings = forest.warnings;

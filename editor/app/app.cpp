@@ -248,6 +248,36 @@ void adaptBudget(App& app) {
   lod.triangleBudget = static_cast<int>(budget);
 }
 
+/// After an open: a file opened for repair lists its problems in the modal (the fields are red in the
+/// Species panel; the trees show the defaults until the values are fixed).
+void announceRepairs(App& app, const std::string& path) {
+  const std::vector<core::LoadError>& repairs = app.document.repairs;
+  if (repairs.empty()) return;
+  app.messages.modalTitle = "Opened " + path + " for repair";
+  const bool one = repairs.size() == 1;
+  app.messages.modalText = std::to_string(repairs.size()) + (one ? " value is" : " values are") +
+                           " out of range: kept and marked red in the Species panel. The trees of that species "
+                           "show the default species until " + (one ? "it is" : "they are") +
+                           " fixed; the file cannot be saved until then.\n\n" + core::formatErrors(repairs);
+  app.messages.status = "Opened " + path + " for repair: " + std::to_string(repairs.size()) +
+                        (repairs.size() == 1 ? " value" : " values") + " out of range";
+}
+
+/// Clears a status message kStatusSeconds after it was last set (a new message starts its time again).
+void expireStatus(Messages& m, double dt) {
+  if (m.status != m.statusSeen) {
+    m.statusSeen = m.status;
+    m.statusAge = 0.0;
+    return;
+  }
+  if (m.status.empty()) return;
+  m.statusAge += std::max(dt, 0.0);
+  if (m.statusAge >= kStatusSeconds) {
+    m.status.clear();
+    m.statusSeen.clear();
+  }
+}
+
 }  // namespace
 
 bool initApp(App& app, std::string* error) {
@@ -299,6 +329,8 @@ bool openInApp(App& app, const std::string& path) {
   }
   adoptDocument(app, std::move(doc).value());
   app.messages.status = "Opened " + path;
+  noteRecentFile(app.recent, path);
+  announceRepairs(app, path);
   return true;
 }
 
@@ -341,6 +373,8 @@ bool finishOpen(App& app) {
   if (std::optional<Document>& doc = job->document()) {
     adoptDocument(app, std::move(*doc), std::make_unique<SceneCache>(std::move(job->scene())));
     app.messages.status = "Opened " + job->path();
+    noteRecentFile(app.recent, job->path());
+    announceRepairs(app, job->path());
   } else if (!job->error().empty()) {
     app.messages.modalTitle = "Could not open " + job->path();
     app.messages.modalText = job->error();
@@ -402,6 +436,7 @@ bool saveFromApp(App& app, const std::string& path, const SaveRequest& request) 
   // Saving may rebase species paths: that is not an undoable edit, so it becomes the committed state.
   app.history.current = app.document.forest;
   app.messages.status = "Saved " + target;
+  noteRecentFile(app.recent, target);
   if (app.messages.afterSave) {
     app.actions.push_back(*app.messages.afterSave);
     app.messages.afterSave.reset();
@@ -509,6 +544,7 @@ void runAppFrame(App& app, double realDt) {
     app.stats.shownMs = app.stats.shownMs <= 0.0 ? app.stats.frameMs : 0.9 * app.stats.shownMs + 0.1 * app.stats.frameMs;
   }
   app.stats.lastStart = start;
+  expireStatus(app.messages, realDt);
   finishOpen(app);
   const core::Camera cameraBefore = app.view.camera;
 

@@ -15,6 +15,7 @@
 #include "app/edit_action.h"
 #include "app/history.h"
 #include "app/open_job.h"
+#include "app/recent_files.h"
 #include "app/scene_cache.h"
 #include "app/selection.h"
 #include "app/view_state.h"
@@ -59,11 +60,16 @@ enum class LeaveAnswer : uint8_t {
 struct Messages {
   std::string modalTitle;  ///< non-empty: the modal is open
   std::string modalText;
-  std::string status;      ///< shown in the status bar
+  std::string status;      ///< shown in the status bar until kStatusSeconds after it was last changed
+  std::string statusSeen;  ///< `status` when its age started
+  double statusAge = 0;    ///< s the status has been shown (frame time)
   std::optional<EditAction> confirmDiscard;  ///< New / Open / Quit waiting for "discard unsaved changes?"
   std::optional<SavePrompt> savePrompt;      ///< a save waiting for an answer
   std::optional<EditAction> afterSave;       ///< "Save first": the New / Open / Quit to resume once saved
 };
+
+/// How long a status message stays in the status bar (s).
+inline constexpr double kStatusSeconds = 8.0;
 
 /// Wall-clock cost of the frames, for the status bar and `seedwood edit --bench-json`.
 struct FrameStats {
@@ -99,6 +105,7 @@ struct App {
   uint32_t drawnGpuEpoch = 0;  ///< scene.gpuEpoch the renderer's rest meshes belong to
   bool backgroundOpen = false;     ///< File > Open reads and builds off the UI thread (the window sets it)
   Autosave autosave;               ///< recovery files of unsaved work (app/autosave.h)
+  RecentFiles recent;              ///< File > Open Recent (app/recent_files.h); the window persists it
   std::unique_ptr<OpenJob> opening;  ///< a document being opened in the background
   /// What the viewport texture shows (GPU path): when this frame's would be the same, it is not redrawn.
   struct ViewportImageKey {

@@ -55,7 +55,7 @@ std::string defaultRecoveryDirectory() {
   return (fs::temp_directory_path(ec) / "seedwood-recovery").string();
 }
 
-std::string recoveryFileFor(const std::string& directory, const std::string& documentPath) {
+std::string recoveryFileFor(const std::string& directory, const std::string& documentPath, int64_t ownerPid) {
   std::string name = "untitled";
   std::string key = "untitled";
   if (!documentPath.empty()) {
@@ -69,12 +69,14 @@ std::string recoveryFileFor(const std::string& directory, const std::string& doc
   for (const unsigned char c : key) h = (h ^ c) * 1099511628211ull;
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
-  return (fs::path(directory) / (name + "-" + hex + kSuffix)).string();
+  const std::string owner = ownerPid != 0 ? "-p" + std::to_string(ownerPid) : std::string();
+  return (fs::path(directory) / (name + "-" + hex + owner + kSuffix)).string();
 }
 
-bool writeRecovery(const std::string& file, const Document& doc, std::string* error) {
+bool writeRecovery(const std::string& file, const Document& doc, std::string* error, const ProcessIdentity& owner) {
   core::Json j;
   j["seedwoodRecovery"] = 1;
+  j["owner"] = {{"pid", owner.pid}, {"start", owner.startTime}, {"host", owner.host}};
   j["path"] = doc.path;
   j["kind"] = kindName(doc.kind);
   j["savedAt"] = secondsSinceEpoch();
@@ -115,6 +117,14 @@ core::Expected<Recovery> parseRecovery(std::string_view text, const std::string&
   r.file = file;
   r.documentPath = string("path", "");
   r.savedAt = number("savedAt") != nullptr ? number("savedAt")->get<double>() : 0.0;
+  if (const core::Json* o = core::JsonReader::find(j, "owner"); o != nullptr && o->is_object()) {
+    const core::Json* pid = core::JsonReader::find(*o, "pid");
+    const core::Json* start = core::JsonReader::find(*o, "start");
+    const core::Json* host = core::JsonReader::find(*o, "host");
+    if (pid != nullptr && pid->is_number_integer()) r.owner.pid = pid->get<int64_t>();
+    if (start != nullptr && start->is_number_unsigned()) r.owner.startTime = start->get<uint64_t>();
+    if (host != nullptr && host->is_string()) r.owner.host = host->get<std::string>();
+  }
   Document& doc = r.document;
   doc.path = r.documentPath;
   doc.kind = kindFrom(string("kind", "forest"));
@@ -187,11 +197,13 @@ void autosaveTick(Autosave& a, const Document& doc, double now) {
   if (a.dirtySince < 0) a.dirtySince = now;
   if (now - a.dirtySince < a.intervalSeconds) return;
   a.dirtySince = now;  // the next write after another interval of changes
-  const std::string file = recoveryFileFor(a.directory.empty() ? defaultRecoveryDirectory() : a.directory, doc.path);
+  // This editor's own file (its pid in the name): a restored one of a dead editor is replaced by it.
+  static const ProcessIdentity self = currentProcess();
+  const std::string file = recoveryFileFor(a.directory.empty() ? defaultRecoveryDirectory() : a.directory, doc.path, self.pid);
   if (file == a.file && doc.forest == a.written) return;
   if (!a.file.empty() && file != a.file) dropRecovery(a);
   std::string error;
-  if (!writeRecovery(file, doc, &error)) {
+  if (!writeRecovery(file, doc, &error, self)) {
     a.lastError = error;
     return;
   }
@@ -204,7 +216,11 @@ void autosaveTick(Autosave& a, const Document& doc, double now) {
 size_t findRecoveries(Autosave& a) {
   a.offered.clear();
   for (const std::string& f : listRecoveryFiles(a.directory.empty() ? defaultRecoveryDirectory() : a.directory)) {
-    if (auto r = readRecovery(f)) a.offered.push_back(std::move(r).value());
+    auto r = readRecovery(f);
+    if (!r) continue;
+    const ProcessIdentity& owner = r.value().owner;
+    if (owner.pid != 0 && owner.pid != currentProcess().pid && processAlive(owner)) continue;  // another editor's live file
+    a.offered.push_back(std::move(r).value());
   }
   return a.offered.size();
 }

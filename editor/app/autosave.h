@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/document.h"
+#include "platform/process_identity.h"
 #include "io/load_result.h"
 
 namespace seedwood::editor {
@@ -17,17 +18,21 @@ struct Recovery {
   std::string documentPath;  ///< the document's own file ("" = untitled)
   Document document;         ///< the document as autosaved: `forest` is the unsaved state, `saved` the file's
   double savedAt = 0;        ///< s since the epoch, when autosave wrote it
+  ProcessIdentity owner;     ///< the editor that wrote it (pid 0: a file written before owners were recorded)
 };
 
 /// Where recovery files go: $SEEDWOOD_RECOVERY_DIR, else $XDG_STATE_HOME/seedwood/recovery, else
 /// ~/.local/state/seedwood/recovery, else the temporary folder's seedwood-recovery.
 [[nodiscard]] std::string defaultRecoveryDirectory();
-/// The recovery file of the document at `documentPath` in `directory`: NAME-HASH.recovery.json, the hash of the
-/// absolute path keeping two documents of one name apart ("untitled" for a new document). Pure.
-[[nodiscard]] std::string recoveryFileFor(const std::string& directory, const std::string& documentPath);
-/// Writes `doc` to `file` atomically (its path, kind, species files and the forest with every species
-/// embedded, out-of-range values included). Returns false with `*error` set.
-[[nodiscard]] bool writeRecovery(const std::string& file, const Document& doc, std::string* error);
+/// The recovery file of the document at `documentPath` in `directory`: NAME-HASH[-pPID].recovery.json, the hash
+/// of the absolute path keeping two documents of one name apart ("untitled" for a new document), the
+/// owner's pid (when given) two editors on the same document. Pure.
+[[nodiscard]] std::string recoveryFileFor(const std::string& directory, const std::string& documentPath,
+                                          int64_t ownerPid = 0);
+/// Writes `doc` to `file` atomically (its path, kind, species files, the forest with every species
+/// embedded, out-of-range values included, and its `owner`). Returns false with `*error` set.
+[[nodiscard]] bool writeRecovery(const std::string& file, const Document& doc, std::string* error,
+                                 const ProcessIdentity& owner = currentProcess());
 /// Reads a recovery file back. The document's `saved` state is its own file as it is on disk now (or empty
 /// when it has none), so the restored document is dirty until saved. Errors name the file.
 [[nodiscard]] core::Expected<Recovery> readRecovery(const std::string& file);
@@ -56,7 +61,9 @@ void autosaveTick(Autosave& a, const Document& doc, double now);
 /// Removes the current recovery file (clean exit, the document was left or saved).
 void dropRecovery(Autosave& a);
 /// Fills `a.offered` with the recovery files left by an editor that did not exit cleanly (unreadable ones are
-/// skipped). Returns how many.
+/// skipped). A file whose owner still runs (another editor, open at the same time) is live, not left: it is
+/// not offered; once that editor died (killed, crashed, or its pid now names another process) it is.
+/// Returns how many.
 size_t findRecoveries(Autosave& a);
 
 }  // namespace seedwood::editor

@@ -10,6 +10,7 @@
 #include "io/seed_pack.h"
 #include "io/species_io.h"
 #include "platform/atomic_file.h"
+#include "species/validate_species.h"
 
 namespace seedwood::editor {
 namespace {
@@ -72,13 +73,36 @@ Document newDocument() {
 
 core::Expected<Document> openDocument(const std::string& path) {
   core::Expected<core::Scene> scene = core::loadSceneFile(path);
-  if (!scene) return core::Expected<Document>::failure(scene.errors());
+  std::vector<core::LoadError> repairs;
+  if (!scene) {
+    // Only species values out of range? Then open it to be repaired; else the errors of the strict load.
+    core::Expected<core::Scene> lenient = core::loadSceneFile(path, 1, {}, &repairs);
+    if (!lenient || repairs.empty()) return core::Expected<Document>::failure(scene.errors());
+    scene = std::move(lenient);
+  }
   Document doc;
+  doc.repairs = std::move(repairs);
+  if (!doc.repairs.empty() && scene.value().kind == core::DocumentKind::Species) {
+    // Framed on the tree it shows (the defaults), not on the broken values.
+    core::SpeciesEntry shown = scene.value().forest.species[0];
+    shown.params = core::SpeciesParams{};
+    scene.value().forest.camera = core::singleTreeForest(shown, 1).camera;
+  }
   doc.kind = scene.value().kind;
   doc.forest = std::move(scene).value().forest;
   doc.path = path;
   doc.saved = doc.forest;
   return doc;
+}
+
+std::string speciesProblemsText(const core::ForestDesc& forest) {
+  std::string out;
+  for (const core::SpeciesEntry& s : forest.species) {
+    for (const core::Problem& p : core::validateSpecies(s.params)) {
+      out += "species '" + s.id + "': " + p.pointer + " " + p.message + "\n";
+    }
+  }
+  return out;
 }
 
 std::vector<std::string> speciesSaveDrops(const Document& doc) {
@@ -159,6 +183,12 @@ SavePlan planSave(const Document& doc, const std::string& path, core::DocumentKi
 bool saveDocument(Document& doc, const std::string& path, const SaveOptions& options, std::string* error) {
   if (path.empty()) {
     if (error) *error = "no file name";
+    return false;
+  }
+  // A file the loader would refuse is never written: species values out of range are fixed first
+  // (docs/user-guide.md, "Opening a broken file"); the autosave keeps such work meanwhile.
+  if (const std::string problems = speciesProblemsText(doc.forest); !problems.empty()) {
+    if (error) *error = "values out of range (marked red in the Species panel); fix them to save:\n" + problems;
     return false;
   }
   const core::DocumentKind kind = options.kind.value_or(doc.kind);

@@ -16,6 +16,9 @@ struct Document {
   std::string path;                                 ///< file it was opened from or saved to; "" = untitled
   core::DocumentKind kind = core::DocumentKind::Forest;  ///< a species file saves as a species file
   core::ForestDesc saved;                           ///< `forest` as last opened or saved
+  /// Opened for repair: the species values that were out of range in the file (kept in `forest`, marked
+  /// red in the Species panel; the trees show the defaults until they are fixed). Empty for sound files.
+  std::vector<core::LoadError> repairs;
 };
 
 /// Whether `doc` has changes not yet saved.
@@ -53,8 +56,14 @@ struct SaveOptions {
 /// A new untitled forest: one embedded default species, one tree, one wind. Pure.
 [[nodiscard]] Document newDocument();
 
-/// Loads a species or forest file (core::loadSceneFile). Errors name file, JSON pointer and reason.
+/// Loads a species or forest file (core::loadSceneFile). Errors name file, JSON pointer and reason. A file
+/// whose only faults are species values out of range opens for repair: the values are kept and listed in
+/// Document::repairs (docs/user-guide.md, "Opening a broken file"). Anything else wrong still fails.
 [[nodiscard]] core::Expected<Document> openDocument(const std::string& path);
+
+/// The species problems of `forest` as one message per line ("species 'oak': /levels/0/children must be
+/// in [0, 12], got 80"), empty when every species is valid: what refuses a save. Pure.
+[[nodiscard]] std::string speciesProblemsText(const core::ForestDesc& forest);
 
 /// What a species save of `doc` would lose: everything but the first species' parameters that differs from
 /// the document as opened (trees added, moved or re-seeded, winds, other species, global wind). Pure.

@@ -3,6 +3,7 @@
 
 #include "app/apply_authoring_edits.h"
 #include "app/panels.h"
+#include "app/shortcuts.h"
 #include "app/script/tracked_items.h"
 #include "widgets/ui_probe.h"
 #include "widgets/tree_editor.h"
@@ -66,26 +67,8 @@ widgets::EditResult windInspector(App& app, uint32_t index) {
   return r.edit;
 }
 
-constexpr const char* kShortcuts[][2] = {
-    {"Drag", "orbit"},           {"Right / middle drag", "pan"},  {"Wheel", "zoom"},
-    {"Click", "select a tree"},  {"Ctrl + drag", "grab a branch"}, {"G", "grab tool"},
-    {"F", "frame all"},          {"Space", "play / pause"},       {"Del", "delete selection"},
-    {"Ctrl+D", "duplicate tree"}, {"Ctrl+Z / Ctrl+Y", "undo / redo"}, {"Ctrl+S", "save"},
-    {"Walk (toolbar)", "WASD, drag looks"},
-};
-
 void drawShortcutSheet() {
-  if (!ImGui::CollapsingHeader("Mouse and keys", ImGuiTreeNodeFlags_DefaultOpen)) return;
-  if (ImGui::BeginTable("shortcuts", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
-    for (const auto& row : kShortcuts) {
-      ImGui::TableNextRow();
-      ImGui::TableNextColumn();
-      ImGui::TextUnformatted(row[0]);
-      ImGui::TableNextColumn();
-      ImGui::TextDisabled("%s", row[1]);
-    }
-    ImGui::EndTable();
-  }
+  if (ImGui::CollapsingHeader("Mouse and keys", ImGuiTreeNodeFlags_DefaultOpen)) drawShortcutTables();  // app/shortcuts.h
 }
 
 }  // namespace

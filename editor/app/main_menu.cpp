@@ -6,17 +6,16 @@
 #include <imgui_stdlib.h>
 
 #include "app/export_pack.h"
+#include "app/help_menu.h"
 #include "app/panels.h"
+#include "app/recent_files.h"
+#include "app/shortcuts.h"
 #include "app/script/tracked_items.h"
 #include "app/species_menu.h"
 #include "export/export_gltf_window.h"
 
 namespace seedwood::editor {
 namespace {
-
-/// Letter keys: the GLFW backend indexes io.KeysDown by GLFW key codes, which are ASCII for letters (the
-/// headless host maps them the same way).
-bool pressed(char key) { return ImGui::IsKeyPressed(static_cast<int>(key), false); }
 
 void queue(App& app, EditAction::Kind kind, uint32_t index = 0) { app.actions.push_back(EditAction{kind, index, 0, {}}); }
 
@@ -28,41 +27,46 @@ void requestFileDialog(App& app, bool saving) {
   d.path = app.document.path.empty() ? std::string("untitled.forest.json") : app.document.path;
 }
 
-void handleShortcuts(App& app) {
-  const ImGuiIO& io = ImGui::GetIO();
-  if (io.WantTextInput || !io.KeyCtrl) {
-    if (!io.WantTextInput && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Delete), false)) {
-      if (app.selection.kind == Selection::Kind::Tree && app.view.map.trees.size() > 1) {
+void runShortcut(App& app, ShortcutCommand command) {
+  const bool tree = app.selection.kind == Selection::Kind::Tree;
+  switch (command) {
+    case ShortcutCommand::New: requestLeave(app, {EditAction::Kind::New, 0, 0, {}}); break;
+    case ShortcutCommand::Open: requestFileDialog(app, false); break;
+    case ShortcutCommand::Save:
+      if (app.document.path.empty()) requestFileDialog(app, true); else queue(app, EditAction::Kind::Save);
+      break;
+    case ShortcutCommand::SaveAs: requestFileDialog(app, true); break;
+    case ShortcutCommand::Quit: requestLeave(app, {EditAction::Kind::Quit, 0, 0, {}}); break;
+    case ShortcutCommand::Undo: queue(app, EditAction::Kind::Undo); break;
+    case ShortcutCommand::Redo: queue(app, EditAction::Kind::Redo); break;
+    case ShortcutCommand::DuplicateTree:
+      if (tree) queue(app, EditAction::Kind::DuplicateTree, app.selection.index);
+      break;
+    case ShortcutCommand::Delete:
+      if (tree && app.view.map.trees.size() > 1) {
         app.view.authoring.edits.push_back({AuthoringEdit::Kind::DeleteTrees, 0, 0, {}, app.view.map.trees, {}, {}});
-      } else if (app.selection.kind == Selection::Kind::Tree) {
+      } else if (tree) {
         queue(app, EditAction::Kind::RemoveTree, app.selection.index);
       }
       if (app.selection.kind == Selection::Kind::Wind) queue(app, EditAction::Kind::RemoveWind, app.selection.index);
-    }
-    if (!io.WantTextInput && !io.KeyCtrl && pressed('F')) queue(app, EditAction::Kind::FrameAll);
-    if (!io.WantTextInput && !io.KeyCtrl && pressed('G')) {
+      break;
+    case ShortcutCommand::FrameAll: queue(app, EditAction::Kind::FrameAll); break;
+    case ShortcutCommand::GrabTool:
       app.view.tool = app.view.tool == ViewportTool::Grab ? ViewportTool::Select : ViewportTool::Grab;
-    }
-    if (!io.WantTextInput && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space), false)) {
-      app.clock.playing = !app.clock.playing;
-    }
-    return;
+      break;
+    case ShortcutCommand::PlayPause: app.clock.playing = !app.clock.playing; break;
+    case ShortcutCommand::ShortcutSheet: app.view.help.shortcuts = true; break;
   }
-  if (pressed('Z')) queue(app, io.KeyShift ? EditAction::Kind::Redo : EditAction::Kind::Undo);
-  if (pressed('Y')) queue(app, EditAction::Kind::Redo);
-  if (pressed('N')) requestLeave(app, {EditAction::Kind::New, 0, 0, {}});
-  if (pressed('O')) requestFileDialog(app, false);
-  if (pressed('S')) {
-    if (io.KeyShift || app.document.path.empty()) {
-      requestFileDialog(app, true);
-    } else {
-      queue(app, EditAction::Kind::Save);
-    }
+}
+
+/// The keys of the one shortcut table (app/shortcuts.h), never while a text field has the keyboard. The GLFW
+/// backend indexes io.KeysDown by GLFW key codes (the headless host and scripts do the same).
+void handleShortcuts(App& app) {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.WantTextInput) return;
+  for (const Shortcut& s : keyboardShortcuts()) {
+    if (s.ctrl == io.KeyCtrl && s.shift == io.KeyShift && ImGui::IsKeyPressed(s.key, false)) runShortcut(app, s.command);
   }
-  if (pressed('D') && app.selection.kind == Selection::Kind::Tree) {
-    queue(app, EditAction::Kind::DuplicateTree, app.selection.index);
-  }
-  if (pressed('Q')) requestLeave(app, {EditAction::Kind::Quit, 0, 0, {}});
 }
 
 /// JSON files next to the document and in the presets, for the file dialog.
@@ -135,6 +139,17 @@ void drawMainMenu(App& app) {
     if (tracked::BeginMenu("File")) {
       if (tracked::MenuItem("New", "Ctrl+N")) requestLeave(app, {EditAction::Kind::New, 0, 0, {}});
       if (tracked::MenuItem("Open...", "Ctrl+O")) requestFileDialog(app, false);
+      if (tracked::BeginMenu("Open Recent", !app.recent.paths.empty())) {  // app/recent_files.h
+        std::string chosen;
+        for (const std::string& p : app.recent.paths) {
+          std::error_code ec;
+          if (tracked::MenuItem(p.c_str(), nullptr, false, std::filesystem::exists(p, ec))) chosen = p;
+        }
+        ImGui::Separator();
+        if (tracked::MenuItem("Clear recent files")) clearRecentFiles(app.recent);
+        if (!chosen.empty()) requestLeave(app, {EditAction::Kind::Open, 0, 0, chosen});
+        ImGui::EndMenu();
+      }
       if (tracked::MenuItem("Browse presets...")) app.view.authoring.presets.open = true;  // app/preset_browser.h
       if (tracked::MenuItem("Save", "Ctrl+S")) {
         if (app.document.path.empty()) requestFileDialog(app, true); else queue(app, EditAction::Kind::Save);
@@ -200,8 +215,10 @@ void drawMainMenu(App& app) {
       if (tracked::MenuItem("Store camera in document")) queue(app, EditAction::Kind::StoreCamera);
       ImGui::EndMenu();
     }
+    drawHelpMenu(app);  // app/help_menu.h
     ImGui::EndMainMenuBar();
   }
+  drawHelpWindows(app);
   drawFileDialog(app);
   drawExportGltfWindow(app);
 }

@@ -168,7 +168,7 @@ void drawMessageModal(App& app) {
     ImGui::TextUnformatted(m.modalText.c_str());
     ImGui::PopTextWrapPos();
     ImGui::Spacing();
-    ImGui::TextDisabled("The current document was kept as it was.");
+    if (m.modalTitle.rfind("Could not", 0) == 0) ImGui::TextDisabled("The current document was kept as it was.");
     ImGui::Spacing();
     if (tracked::Button("OK", ImVec2(ImGui::GetFontSize() * 6.0f, 0)) ||
         ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter)) ||

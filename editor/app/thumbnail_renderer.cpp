@@ -73,13 +73,7 @@ bool ThumbnailRenderer::render(uint64_t key, const ThumbnailScene& scene, std::s
   if (slot == slots_.end() && slots_.size() < capacity_) {
     Slot fresh;
     glGenTextures(1, &fresh.texture);
-    glBindTexture(GL_TEXTURE_2D, fresh.texture);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, size_, size_, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    glBindTexture(GL_TEXTURE_2D, 0);
+    allocateColorTexture(fresh.texture, size_, size_);  // app/viewport_target.h: the target's own format
     slots_.push_back(fresh);
     slot = slots_.end() - 1;
   } else if (slot == slots_.end()) {
@@ -95,23 +89,13 @@ bool ThumbnailRenderer::render(uint64_t key, const ThumbnailScene& scene, std::s
   renderer_.draw(scene.mesh, scene.camera, size_, size_, settings);
   target_.end();
 
-  // Copy the resolved picture into the slot's own texture.
-  GLint previousRead = 0;
-  glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &previousRead);
-  if (copyFbo_ == 0) glGenFramebuffers(1, &copyFbo_);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, copyFbo_);
-  glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, target_.texture(), 0);
-  glBindTexture(GL_TEXTURE_2D, slot->texture);
-  glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 0, 0, size_, size_);
-  glBindTexture(GL_TEXTURE_2D, 0);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(previousRead));
+  target_.copyTo(slot->texture);  // the slot keeps its own copy of the picture
   ++renders_;
   return true;
 }
 
 ThumbnailRenderer::~ThumbnailRenderer() {
   for (const Slot& s : slots_) glDeleteTextures(1, &s.texture);
-  if (copyFbo_ != 0) glDeleteFramebuffers(1, &copyFbo_);
 }
 
 unsigned ThumbnailRenderer::texture(uint64_t key) {

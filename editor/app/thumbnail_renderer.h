@@ -68,8 +68,7 @@ class ThumbnailRenderer {
   size_t capacity_;
   bool ready_ = false;
   Renderer renderer_;
-  ViewportTarget target_;   ///< drawn into, then copied into the slot's texture
-  GLuint copyFbo_ = 0;      ///< reads target_'s resolved texture for the copy
+  ViewportTarget target_;   ///< drawn into, then copied into the slot's texture (ViewportTarget::copyTo)
   std::vector<Slot> slots_;
   uint64_t renders_ = 0, clock_ = 0;
 };

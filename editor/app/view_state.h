@@ -59,6 +59,13 @@ struct PanelSizes {
   glm::vec2 floatSize{0.0f};     ///< px, floating map's size (0: the default)
 };
 
+/// The Help menu's windows.
+struct HelpWindows {
+  bool shortcuts = false;       ///< the keyboard shortcut sheet
+  bool about = false;
+  bool gettingStarted = false;
+};
+
 /// The Open / Save As dialog (a path field and the forest files nearby).
 struct FileDialog {
   bool requested = false;  ///< open the popup next frame
@@ -123,6 +130,7 @@ struct ViewState {
   bool viewportHovered = false;
   GrabGesture grab;
   FileDialog fileDialog;
+  HelpWindows help;
   bool orbiting = false;               ///< a left drag in the viewport that is not a grab
   float dragTravel = 0;                ///< px moved since the press: a click selects, a drag orbits
   AuthoringState authoring;            ///< authoring tools (app/authoring_state.h)

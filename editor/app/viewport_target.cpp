@@ -6,6 +6,16 @@
 
 namespace seedwood::editor {
 
+void allocateColorTexture(GLuint texture, int width, int height) {
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glBindTexture(GL_TEXTURE_2D, 0);
+}
+
 ViewportTarget::~ViewportTarget() { shutdown(); }
 
 void ViewportTarget::begin(int width, int height, int samples) {
@@ -32,13 +42,7 @@ void ViewportTarget::begin(int width, int height, int samples) {
   if (width != width_ || height != height_) {
     width_ = width;
     height_ = height;
-    glBindTexture(GL_TEXTURE_2D, texture_);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    glBindTexture(GL_TEXTURE_2D, 0);
+    allocateColorTexture(texture_, width, height);
     glBindFramebuffer(GL_FRAMEBUFFER, resolveFbo_);
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_, 0);
 
@@ -54,7 +58,21 @@ void ViewportTarget::end() {
   glBindFramebuffer(GL_FRAMEBUFFER, previousFbo_);
 }
 
+void ViewportTarget::copyTo(GLuint texture) {
+  GLint previousRead = 0;
+  glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &previousRead);
+  if (copyFbo_ == 0) glGenFramebuffers(1, &copyFbo_);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, copyFbo_);
+  glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_, 0);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 0, 0, width_, height_);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(previousRead));
+}
+
 void ViewportTarget::shutdown() {
+  if (copyFbo_ != 0) glDeleteFramebuffers(1, &copyFbo_);
+  copyFbo_ = 0;
   if (texture_ == 0) return;
   glDeleteFramebuffers(1, &msFbo_);
   glDeleteFramebuffers(1, &resolveFbo_);

@@ -5,7 +5,12 @@
 
 namespace seedwood::editor {
 
-/// An offscreen colour + depth target of a given size, with a resolved RGBA8 texture.
+/// Allocates `texture` as a width x height RGBA8 texture, linear filtering, clamped: the resolved picture of
+/// a ViewportTarget and the copies kept of it (app/thumbnail_renderer.h). Leaves no texture bound.
+void allocateColorTexture(GLuint texture, int width, int height);
+
+/// An offscreen colour + depth target of a given size, with a resolved RGBA8 texture: the viewport draws
+/// into one, the thumbnails (app/thumbnail_renderer.h) into another and keep copies of its picture.
 class ViewportTarget {
  public:
   ViewportTarget() = default;
@@ -18,6 +23,9 @@ class ViewportTarget {
   void begin(int width, int height, int samples = 4);
   /// Resolves what was drawn into the texture and binds again the framebuffer bound before begin().
   void end();
+  /// Copies the resolved picture (after end()) into `texture`, allocated by allocateColorTexture at this
+  /// target's size. Keeps the bound framebuffers.
+  void copyTo(GLuint texture);
   /// The resolved colour texture (0 before the first begin()).
   [[nodiscard]] GLuint texture() const { return texture_; }
   [[nodiscard]] int width() const { return width_; }
@@ -29,6 +37,7 @@ class ViewportTarget {
   GLuint msFbo_ = 0, msColor_ = 0, msDepth_ = 0;
   GLuint resolveFbo_ = 0, texture_ = 0;
   GLuint previousFbo_ = 0;
+  GLuint copyFbo_ = 0;  ///< reads the resolved texture for copyTo
   int width_ = 0, height_ = 0, samples_ = 0;
 };
 

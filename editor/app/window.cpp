@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 
 #include "render/gl.h"  // before GLFW: glad must be the only GL header
 #define GLFW_INCLUDE_NONE
@@ -11,6 +12,7 @@
 #include <backends/imgui_impl_opengl3.h>
 
 #include "app/app.h"
+#include "app/recent_files.h"
 #include "app/script/script_runner.h"
 #include "app/theme.h"
 #include "render/image_io.h"
@@ -92,7 +94,11 @@ int runWindow(const WindowOptions& options, App& app, const std::string& file) {
   // A large forest opens in the background with a progress bar; scripts start on the loaded document.
   app.backgroundOpen = options.script == nullptr;
   app.autosave.enabled = true;
-  if (options.script == nullptr) findRecoveries(app.autosave);  // offered in a modal (message_modal.cpp)
+  if (options.script == nullptr) findRecoveries(app.autosave);
+  // Recent files persist in the user's state folder; scripts (tests) only where SEEDWOOD_STATE_DIR points.
+  if (options.script == nullptr || std::getenv("SEEDWOOD_STATE_DIR") != nullptr) {
+    app.recent = loadRecentFiles(defaultRecentFilesPath());
+  }  // offered in a modal (message_modal.cpp)
   if (!file.empty()) startOpen(app, file);  // a failure shows in the modal, over a new document
 
   double last = glfwGetTime();

@@ -140,6 +140,9 @@ int runHeadless(const EditorArgs& args) {
     std::fputs(app.messages.modalText.c_str(), stderr);
     return kExitInvalidInput;
   }
+  if (!app.document.repairs.empty()) {
+    std::fprintf(stderr, "seedwood: %s\n%s", app.messages.modalTitle.c_str(), app.messages.modalText.c_str());
+  }
   applyViewArgs(args, app);
   // Headless runs are for looking (screenshots, scripts): full-quality images. Only the benchmark measures
   // the interactive cheap mode a software renderer uses while things move.
@@ -282,7 +285,9 @@ int runEditorCommand(int argc, char** argv) {
     std::fputs("seedwood edit: --headless and --demo-grab need --frames N (or --script)\n", stderr);
     return kExitUsage;
   }
-  const auto probe = core::loadSceneFile(args.file);  // the command line reports a bad file and stops
+  // The command line reports a file that does not open and stops; one with species values out of range
+  // opens for repair (app/document.h).
+  const auto probe = openDocument(args.file);
   if (!probe) {
     std::fputs(core::formatErrors(probe.errors()).c_str(), stderr);
     return kExitInvalidInput;

@@ -21,6 +21,12 @@
 #include "app/app.h"
 #include "app/autosave.h"
 #include "app/headless_host.h"
+#include "app/help_menu.h"
+#include "app/recent_files.h"
+#include "app/script/item_registry.h"
+#include "app/shortcuts.h"
+#include "platform/process_identity.h"
+#include "version.h"
 #include "app/script/script_runner.h"
 #include "io/forest_io.h"
 #include "skeleton/skeleton.h"
@@ -559,6 +565,12 @@ TEST(Recovery, AfterSigkillTheNextStartOffersTheLastAutosavedState) {
     usleep(100000);
     files = listRecoveryFiles(recovery.string());
   }
+  {
+    // A second editor started while the first runs: the first one's recovery file is live, not offered.
+    Autosave second;
+    second.directory = recovery.string();
+    EXPECT_EQ(findRecoveries(second), 0u) << "offered the live recovery file of an editor still running";
+  }
   kill(pid, SIGKILL);
   int status = 0;
   waitpid(pid, &status, 0);
@@ -710,6 +722,247 @@ TEST(ScriptCommand, EndToEndInARealWindowEditsAddsAWindGrabsSavesAndScreenshots)
   EXPECT_LT(treeInSky, 0.98) << "some sky is visible";
   EXPECT_GT(share(rgba, w, h, 0.0, 0.15, 0.1, 0.9, panel), 0.5) << "the left panels";
   EXPECT_GT(share(rgba, w, h, 0.85, 1.0, 0.1, 0.9, panel), 0.5) << "the inspector";
+}
+
+// ---------------------------------------------------------------------------------------------
+// Recent files, status messages, Help
+
+TEST_F(Workflow, RecentFilesAreNewestFirstWithoutDuplicatesAndPersistAcrossStarts) {
+  const fs::path dir = presetCopy("recent");
+  const std::string list = (dir / "state" / "recent.json").string();
+  app().recent = loadRecentFiles(list);  // missing: empty, no error
+  EXPECT_TRUE(app().recent.paths.empty());
+  const std::string oak = fs::absolute(dir / "species" / "oak.json").lexically_normal().string();
+  const std::string grove = fs::absolute(dir / "forests" / "grove.json").lexically_normal().string();
+  ASSERT_TRUE(openInApp(app(), oak));
+  ASSERT_TRUE(openInApp(app(), grove));
+  ASSERT_TRUE(openInApp(app(), oak));
+  EXPECT_EQ(app().recent.paths, (std::vector<std::string>{oak, grove}));
+  const std::string copy = (dir / "forests" / "copy.forest.json").string();
+  ASSERT_TRUE(openInApp(app(), grove));
+  ASSERT_TRUE(saveFromApp(app(), copy));
+  const std::string copyAbs = fs::absolute(copy).lexically_normal().string();
+  EXPECT_EQ(app().recent.paths, (std::vector<std::string>{copyAbs, grove, oak}));
+  // The next start reads the same list from the state folder.
+  EXPECT_EQ(loadRecentFiles(list).paths, app().recent.paths);
+  // At most ten, the oldest dropped.
+  RecentFiles many;
+  for (int i = 0; i < 14; ++i) noteRecentFile(many, "/tmp/f" + std::to_string(i) + ".json");
+  ASSERT_EQ(many.paths.size(), kMaxRecentFiles);
+  EXPECT_EQ(many.paths.front(), "/tmp/f13.json");
+  EXPECT_EQ(many.paths.back(), "/tmp/f4.json");
+  // A damaged list is an empty one, never an error at start.
+  { std::ofstream(list) << "{\"recent\": [1, 2"; }
+  EXPECT_TRUE(loadRecentFiles(list).paths.empty());
+
+  // File > Open Recent opens the entry through the menus.
+  ASSERT_TRUE(openInApp(app(), oak));
+  app().recent.paths = {grove, oak};
+  const std::string error = runScript(host, "[{\"click\": \"File\"}, {\"click\": \"Open Recent\"}, {\"click\": \"" + grove +
+                                                "\"}, {\"wait_frames\": 2}, {\"expect\": \"/editor/path\", \"contains\": \"grove.json\"}]");
+  EXPECT_EQ(error, "");
+  EXPECT_EQ(fs::path(app().document.path).filename(), "grove.json");
+}
+
+TEST_F(Workflow, StatusMessagesExpireAfterTheirTimeAndANewOneStartsAgain) {
+  app().messages.status = "Saved somewhere";
+  for (int i = 0; i < 7; ++i) host.frame({}, 1.0);
+  EXPECT_EQ(app().messages.status, "Saved somewhere") << "still shown after 6 s";
+  app().messages.status = "Opened another";  // a new message starts its time again
+  for (int i = 0; i < 5; ++i) host.frame({}, 1.0);
+  EXPECT_EQ(app().messages.status, "Opened another");
+  for (int i = 0; i < 5; ++i) host.frame({}, 1.0);
+  EXPECT_EQ(app().messages.status, "") << "gone " << kStatusSeconds << " s after it was set";
+}
+
+TEST_F(Workflow, TheShortcutTableDrivesTheKeysAndTheHelpMenuShowsItAndTheVersion) {
+  // Every shortcut is found by its own key and modifiers: no two share a chord.
+  for (const Shortcut& s : keyboardShortcuts()) EXPECT_EQ(findShortcut(s.key, s.ctrl, s.shift), &s) << s.keys;
+  ASSERT_TRUE(openInApp(app(), (kPresets / "forests" / "grove.json").string()));
+  // A few keys through the host's input, dispatched from the table.
+  const auto press = [&](const char* keys) {
+    const Shortcut* found = nullptr;
+    for (const Shortcut& s : keyboardShortcuts()) {
+      if (std::string(s.keys) == keys) found = &s;
+    }
+    ASSERT_NE(found, nullptr) << keys;
+    HeadlessInput in;
+    in.key = found->key;
+    in.ctrl = found->ctrl;
+    in.shift = found->shift;
+    host.frame(in);
+    host.frame();
+  };
+  press("F1");
+  EXPECT_TRUE(app().view.help.shortcuts);
+  press("G");
+  EXPECT_EQ(app().view.tool, ViewportTool::Grab);
+  const bool playing = app().clock.playing;
+  press("Space");
+  EXPECT_NE(app().clock.playing, playing);
+  app().selection = {Selection::Kind::Tree, 0, app().document.forest.trees[0].species};
+  const size_t trees = app().document.forest.trees.size();
+  press("Ctrl+D");
+  EXPECT_EQ(app().document.forest.trees.size(), trees + 1);
+  press("Ctrl+Z");
+  EXPECT_EQ(app().document.forest.trees.size(), trees);
+  press("Ctrl+Shift+Z");
+  EXPECT_EQ(app().document.forest.trees.size(), trees + 1);
+
+  // Help > About shows core's version.
+  EXPECT_EQ(aboutVersion(), std::string("Seedwood ") + SEEDWOOD_VERSION_STRING);
+  EXPECT_EQ(runScript(host, R"([{"click": "Help"}, {"click": "About Seedwood"}, {"wait_frames": 2}])"), "");
+  EXPECT_TRUE(app().view.help.about);
+  const RegisteredItem* v = findItem("##about.version");
+  ASSERT_NE(v, nullptr) << "the About window is drawn";
+  EXPECT_EQ(runScript(host, R"([{"click": "Help"}, {"click": "Getting started"}, {"wait_frames": 1}])"), "");
+  EXPECT_TRUE(app().view.help.gettingStarted);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Opening a broken file to repair it
+
+/// oak.json with its first level's trunk length out of range (and `children` of level 0 when `two`).
+fs::path brokenOak(const fs::path& dir, bool two = false) {
+  std::string text = readAll(kPresets / "species" / "oak.json");
+  const auto replace = [&](const std::string& a, const std::string& b) {
+    const size_t at = text.find(a);
+    ASSERT_NE(at, std::string::npos) << a;
+    text.replace(at, a.size(), b);
+  };
+  replace("\"length\": 3.6", "\"length\": -4");
+  if (two) replace("\"children\": 6", "\"children\": 900");
+  const fs::path out = dir / "species" / "oak.json";
+  std::ofstream(out, std::ios::binary) << text;
+  return out;
+}
+
+TEST_F(Workflow, ABrokenSpeciesFileOpensForRepairWithItsProblemsListedAndCannotBeSavedUntilFixed) {
+  const fs::path dir = presetCopy("repair_species");
+  const fs::path oak = brokenOak(dir, true);
+  ASSERT_FALSE(core::loadSceneFile(oak.string())) << "the strict loader refuses it";
+  ASSERT_TRUE(openInApp(app(), oak.string()));
+  const Document& doc = app().document;
+  ASSERT_EQ(doc.repairs.size(), 2u) << core::formatErrors(doc.repairs);
+  EXPECT_EQ(doc.repairs[0].pointer, "/trunk/length");
+  EXPECT_EQ(doc.repairs[1].pointer, "/levels/0/children");
+  EXPECT_EQ(doc.forest.species[0].params.trunkLength, -4.0f) << "the value is kept to be fixed";
+  EXPECT_NE(app().messages.modalTitle.find("for repair"), std::string::npos);
+  EXPECT_NE(app().messages.modalText.find("/levels/0/children"), std::string::npos) << app().messages.modalText;
+  frames(2);
+  // The fields are marked (the Species panel draws scene.problems red) and the tree is the defaults'.
+  ASSERT_EQ(app().scene.problems.size(), 1u);
+  EXPECT_EQ(app().scene.problems[0].size(), 2u);
+  EXPECT_EQ(app().scene.applied.species[0].params, core::SpeciesParams{});
+  EXPECT_EQ(app().scene.forest.treeCount(), 1u);
+
+  // Not saved while broken: the file stays as it was.
+  const std::string before = readAll(oak);
+  app().messages = {};
+  EXPECT_FALSE(saveFromApp(app(), ""));
+  EXPECT_NE(app().messages.modalText.find("/trunk/length"), std::string::npos) << app().messages.modalText;
+  EXPECT_EQ(readAll(oak), before);
+
+  // Fixed in the panel's edit path: it saves and loads strictly again.
+  app().document.forest.species[0].params.trunkLength = 3.0f;
+  app().document.forest.species[0].params.level[0].children = 6;
+  app().messages = {};
+  ASSERT_TRUE(saveFromApp(app(), "")) << app().messages.modalText;
+  const auto back = core::loadSceneFile(oak.string());
+  ASSERT_TRUE(back) << core::formatErrors(back.errors());
+  EXPECT_EQ(back.value().forest.species[0].params.trunkLength, 3.0f);
+}
+
+TEST_F(Workflow, AForestWhoseSpeciesFileIsBrokenOpensForRepairInTheBackgroundToo) {
+  const fs::path dir = presetCopy("repair_forest");
+  brokenOak(dir);
+  const std::string grove = (dir / "forests" / "grove.json").string();
+  app().backgroundOpen = true;
+  startOpen(app(), grove);
+  for (int i = 0; i < 2000 && app().opening; ++i) host.frame();
+  ASSERT_EQ(app().document.path, grove) << app().messages.modalText;
+  ASSERT_EQ(app().document.repairs.size(), 1u);
+  EXPECT_NE(app().document.repairs[0].file.find("oak.json"), std::string::npos) << "names the species file";
+  EXPECT_NE(app().messages.modalTitle.find("for repair"), std::string::npos);
+  frames(1);
+  size_t invalid = 0;
+  for (const auto& p : app().scene.problems) invalid += p.empty() ? 0 : 1;
+  EXPECT_EQ(invalid, 1u) << "only the oak is marked";
+  EXPECT_EQ(app().scene.forest.treeCount(), app().document.forest.trees.size()) << "every tree is generated";
+}
+
+TEST_F(Workflow, FilesThatAreNotTheFormatStillGiveTheError) {
+  const fs::path dir = tempDir("repair_not_format");
+  const std::pair<const char*, const char*> cases[] = {
+      {"text.json", "this is not json"},
+      {"other.json", R"({"format": "something.else", "version": 1})"},
+      {"typed.json", R"({"format": "seedwood.species", "version": 1, "trunk": {"length": "long"}})"},
+  };
+  for (const auto& [name, text] : cases) {
+    const fs::path p = dir / name;
+    std::ofstream(p, std::ios::binary) << text;
+    app().messages = {};
+    EXPECT_FALSE(openInApp(app(), p.string())) << name;
+    EXPECT_NE(app().messages.modalTitle.find("Could not open"), std::string::npos) << name;
+    EXPECT_TRUE(app().document.repairs.empty());
+  }
+}
+
+TEST(RepairCommand, TheCommandLineOpensABrokenFileForRepairAndRefusesANonSeedwoodFile) {
+  const fs::path dir = presetCopy("repair_cli");
+  const fs::path oak = brokenOak(dir);
+  const Outcome broken = seedwood_test::runSeedwood("edit " + quoted(oak) + " --headless --frames 1");
+  EXPECT_EQ(broken.code, 0) << broken.out;
+  EXPECT_NE(broken.out.find("for repair"), std::string::npos) << broken.out;
+  EXPECT_NE(broken.out.find("/trunk/length"), std::string::npos) << broken.out;
+  const fs::path junk = dir / "junk.json";
+  std::ofstream(junk) << "[1, 2, 3]";
+  const Outcome bad = seedwood_test::runSeedwood("edit " + quoted(junk) + " --headless --frames 1");
+  EXPECT_NE(bad.code, 0) << bad.out;
+  EXPECT_NE(bad.out.find("junk.json"), std::string::npos) << bad.out;
+}
+
+TEST(Recovery, AnotherLiveEditorsFileIsNotOfferedAndBecomesStaleWhenItsOwnerDiesOrItsPidIsReused) {
+  const fs::path dir = presetCopy("recovery_owner");
+  const fs::path recovery = dir / "recovery";
+  auto opened = openDocument((dir / "forests" / "grove.json").string());
+  ASSERT_TRUE(opened);
+  Document doc = std::move(opened).value();
+  doc.forest.trees[0].seed = 31;
+  const pid_t child = fork();  // stands for another editor: a process that runs until killed
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    execl("/bin/sleep", "sleep", "120", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  ProcessIdentity owner{child, 0, currentProcess().host};
+  for (int i = 0; i < 100 && owner.startTime == 0; ++i) {
+    owner.startTime = processStartTime(child);
+    usleep(10000);
+  }
+  EXPECT_TRUE(processAlive(owner));
+  std::string error;
+  ASSERT_TRUE(writeRecovery(recoveryFileFor(recovery.string(), doc.path, child), doc, &error, owner)) << error;
+  // The same pid with another start time: the pid was reused by an unrelated process, the owner is gone.
+  ProcessIdentity reused = owner;
+  reused.startTime += 12345;
+  Document other = doc;
+  other.path = (dir / "forests" / "other.json").string();
+  ASSERT_TRUE(writeRecovery(recoveryFileFor(recovery.string(), other.path, child), other, &error, reused)) << error;
+  // Two editors on the same document write two files (the pid in the name).
+  EXPECT_NE(recoveryFileFor(recovery.string(), doc.path, child), recoveryFileFor(recovery.string(), doc.path, child + 1));
+
+  Autosave a;
+  a.directory = recovery.string();
+  ASSERT_EQ(findRecoveries(a), 1u) << "only the file whose owner is gone";
+  EXPECT_EQ(a.offered[0].documentPath, other.path);
+  EXPECT_EQ(a.offered[0].owner.pid, child);
+
+  kill(child, SIGKILL);
+  int status = 0;
+  waitpid(child, &status, 0);
+  EXPECT_FALSE(processAlive(owner));
+  ASSERT_EQ(findRecoveries(a), 2u) << "stale once its owner died";
 }
 
 }  // namespace
