@@ -248,14 +248,19 @@ bool beginMapPanel(App& app, const PanelLayout& layout) {
 void drawMapPlacementItems(App& app) {
   PanelSizes& s = app.view.sizes;
   bool& shown = app.view.panels.map;
+  const auto place = [&](MapPlacement p, bool left) {
+    shown = true;
+    s.map = p;
+    s.mapLeft = left;
+  };
   const bool docked = shown && s.map == MapPlacement::Docked;
-  if (tracked::MenuItem("Dock left##map", nullptr, docked && s.mapLeft)) shown = true, s.map = MapPlacement::Docked, s.mapLeft = true;
-  if (tracked::MenuItem("Dock right##map", nullptr, docked && !s.mapLeft)) shown = true, s.map = MapPlacement::Docked, s.mapLeft = false;
+  if (tracked::MenuItem("Dock left##map", nullptr, docked && s.mapLeft)) place(MapPlacement::Docked, true);
+  if (tracked::MenuItem("Dock right##map", nullptr, docked && !s.mapLeft)) place(MapPlacement::Docked, false);
   if (tracked::MenuItem("Float over the viewport##map", nullptr, shown && s.map == MapPlacement::Floating)) {
-    shown = true, s.map = MapPlacement::Floating;
+    place(MapPlacement::Floating, s.mapLeft);
   }
   if (tracked::MenuItem("Collapse##map", nullptr, shown && s.map == MapPlacement::Collapsed)) {
-    shown = true, s.map = MapPlacement::Collapsed;
+    place(MapPlacement::Collapsed, s.mapLeft);
   }
   if (tracked::MenuItem("Hide##map", nullptr, !shown)) shown = false;
 }
