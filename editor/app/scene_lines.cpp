@@ -6,13 +6,13 @@
 #include <glm/geometric.hpp>
 
 #include "mesh/mesh.h"
+#include "app/line_shapes.h"
 #include "app/viewport_wind.h"
 #include "wind/trajectory.h"
 
 namespace seedwood::editor {
 namespace {
 
-constexpr float kGroundLift = 0.06f;  // m: above the ground disk, so lines do not z-fight
 constexpr float kTwoPi = 6.2831853f;
 
 const uint32_t kWind = core::packColor(0.25f, 0.62f, 0.95f);
@@ -20,11 +20,6 @@ const uint32_t kWindSelected = core::packColor(1.0f, 0.78f, 0.30f);
 const uint32_t kPath = core::packColor(0.20f, 0.45f, 0.70f);
 const uint32_t kSelection = core::packColor(1.0f, 0.78f, 0.30f);
 const uint32_t kSpring = core::packColor(1.0f, 0.35f, 0.25f);
-
-void segment(std::vector<LineVertex>& out, glm::vec3 a, glm::vec3 b, uint32_t color) {
-  out.push_back({a, color});
-  out.push_back({b, color});
-}
 
 void circle(std::vector<LineVertex>& out, glm::vec3 c, float r, uint32_t color, int n = 64) {
   for (int i = 0; i < n; ++i) {
@@ -34,19 +29,7 @@ void circle(std::vector<LineVertex>& out, glm::vec3 c, float r, uint32_t color, 
   }
 }
 
-void arrow(std::vector<LineVertex>& out, glm::vec3 from, glm::vec3 to, uint32_t color) {
-  segment(out, from, to, color);
-  const glm::vec3 d = to - from;
-  const float len = glm::length(d);
-  if (len < 1e-3f) return;
-  const glm::vec3 dir = d / len;
-  glm::vec3 side = glm::cross(dir, glm::vec3(0, 0, 1));
-  if (glm::length(side) < 1e-3f) side = glm::vec3(1, 0, 0);
-  side = glm::normalize(side);
-  const float h = std::min(1.2f, len * 0.3f);
-  segment(out, to, to - dir * h + side * h * 0.5f, color);
-  segment(out, to, to - dir * h - side * h * 0.5f, color);
-}
+constexpr float kArrowHead = 1.2f;  // m, the longest arrow head
 
 void drawWind(std::vector<LineVertex>& out, const core::WindPrimitive& w, double time, bool selected, bool path) {
   const uint32_t color = selected ? kWindSelected : kWind;
@@ -73,10 +56,12 @@ void drawWind(std::vector<LineVertex>& out, const core::WindPrimitive& w, double
   circle(out, c, w.radius * (1.0f - std::clamp(w.edgeSoftness, 0.0f, 1.0f)), selected ? kWindSelected : kPath, 96);
   const glm::vec3 lift{0, 0, 1.5f};
   if (w.kind == core::WindKind::Disk && selected) {
-    arrow(out, c + lift, forceArrowTip(w, c), color);  // where its viewport handle is (app/viewport_wind.h)
+    arrow(out, c + lift, forceArrowTip(w, c), color, kArrowHead);  // where its viewport handle is (app/viewport_wind.h)
   } else if (w.kind == core::WindKind::Disk) {
     const float len = glm::length(w.force);
-    if (len > 1e-4f) arrow(out, c + lift, c + lift + w.force / len * std::min(w.radius * 0.7f, 2.0f + len * 2.5f), color);
+    if (len > 1e-4f) {
+      arrow(out, c + lift, c + lift + w.force / len * std::min(w.radius * 0.7f, 2.0f + len * 2.5f), color, kArrowHead);
+    }
   } else {
     const float sign = w.force.x < 0.0f ? -1.0f : 1.0f;
     for (int i = 0; i < 6; ++i) {
@@ -84,7 +69,7 @@ void drawWind(std::vector<LineVertex>& out, const core::WindPrimitive& w, double
       const glm::vec3 radial{std::cos(a), std::sin(a), 0};
       const glm::vec3 p = c + lift + radial * w.radius * 0.55f;
       const glm::vec3 d = w.kind == core::WindKind::Blast ? radial : sign * glm::vec3(-radial.y, radial.x, 0);
-      arrow(out, p, p + d * std::min(3.0f, w.radius * 0.25f), color);
+      arrow(out, p, p + d * std::min(3.0f, w.radius * 0.25f), color, kArrowHead);
     }
   }
 }

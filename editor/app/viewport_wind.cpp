@@ -9,6 +9,7 @@
 #include <imgui.h>
 
 #include "app/app.h"
+#include "app/line_shapes.h"
 #include "io/forest_io.h"
 #include "mesh/mesh.h"
 #include "view/camera.h"
@@ -19,27 +20,10 @@
 namespace seedwood::editor {
 namespace {
 
-constexpr float kGroundLift = 0.06f;  // as app/scene_lines.cpp
 constexpr float kHandlePixels = 9.0f;
 constexpr float kArrowBase = 2.0f, kArrowPerForce = 2.5f;
 
-void segment(std::vector<LineVertex>& out, glm::vec3 a, glm::vec3 b, uint32_t color) {
-  out.push_back({a, color});
-  out.push_back({b, color});
-}
-
-void arrow(std::vector<LineVertex>& out, glm::vec3 from, glm::vec3 to, uint32_t color) {
-  segment(out, from, to, color);
-  const glm::vec3 d = to - from;
-  const float len = glm::length(d);
-  if (len < 1e-3f) return;
-  const glm::vec3 dir = d / len;
-  glm::vec3 side = glm::cross(dir, glm::vec3(0, 0, 1));
-  side = glm::length(side) < 1e-3f ? glm::vec3(1, 0, 0) : glm::normalize(side);
-  const float h = std::min(0.6f, len * 0.3f);
-  segment(out, to, to - dir * h + side * h * 0.5f, color);
-  segment(out, to, to - dir * h - side * h * 0.5f, color);
-}
+constexpr float kArrowHead = 0.6f;  // m, the longest arrow head of the field arrows
 
 /// Where the wind sock stands: a few metres before the first corner of the trees (the origin without trees).
 glm::vec2 sockPosition(const core::ForestDesc& doc) {
@@ -138,7 +122,7 @@ void appendViewportWindLines(const core::ForestDesc& doc, const ViewState& view,
       if (len < 1e-3f) continue;
       const glm::vec3 d = glm::vec3(glm::vec2(force) / len, 0.0f) * std::min(0.45f * cell, 0.5f + 1.5f * len);
       const glm::vec3 p{x, y, height};
-      arrow(out, p - 0.5f * d, p + 0.5f * d, color);
+      arrow(out, p - 0.5f * d, p + 0.5f * d, color, kArrowHead);
     }
   }
 }
