@@ -89,6 +89,7 @@ add_library(seedwood_editor_lib STATIC
   app/walk_mode.cpp
   app/viewport_wind.cpp
   app/branch_mode_overlay.cpp
+  app/stiffness_overlay.cpp
   app/apply_authoring_edits.cpp
   app/scatter_trees.cpp
   app/species_menu.cpp

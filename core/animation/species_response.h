@@ -1,8 +1,8 @@
 #pragma once
 /// The model constants one tree animates with: the forest's (ForestSettings::params) with its species'
 /// physical response applied (SpeciesParams::physics; docs/animation.md, "Per-species response").
-#include "animation/animation_params.h"
-#include "species/species_params.h"
+#include <seedwood/animation/animation_params.h>
+#include <seedwood/species/species_params.h>
 
 namespace seedwood::core {
 

@@ -69,6 +69,8 @@ struct AuthoringState {
   PresetBrowserState presets;               ///< the preset browser window
   bool showBranchModes = false;             ///< the branch-mode overlay (app/branch_mode_overlay.h)
   std::array<int, 4> branchModeCounts{};    ///< what the overlay counted last frame: physical, blending, procedural, fixed
+  bool showStiffness = false;               ///< the stiffness overlay (app/stiffness_overlay.h); one overlay at a time
+  std::array<float, 2> stiffnessRange{};    ///< what it showed last frame: softest and stiffest k, N·m/rad
   PlotsState plots;                         ///< the Plots window (app/plots_window.h)
   WalkState walk;                           ///< walk mode: the first-person player (app/walk_mode.h)
   ViewportWindState viewportWind;           ///< the viewport's wind labels and disk handles (app/viewport_wind.h)

@@ -199,7 +199,13 @@ void drawMainMenu(App& app) {
       tracked::MenuItem("Wind disks", nullptr, &app.view.showWinds);
       tracked::MenuItem("Trajectories", nullptr, &app.view.showTrajectories);
       tracked::MenuItem("Selection outline", nullptr, &app.view.showSelection);
-      tracked::MenuItem("Branch modes overlay", nullptr, &app.view.authoring.showBranchModes);  // app/branch_mode_overlay.h
+      AuthoringState& au = app.view.authoring;  // one overlay at a time
+      if (tracked::MenuItem("Branch modes overlay", nullptr, &au.showBranchModes) && au.showBranchModes) {  // app/branch_mode_overlay.h
+        au.showStiffness = false;
+      }
+      if (tracked::MenuItem("Stiffness overlay", nullptr, &au.showStiffness) && au.showStiffness) {  // app/stiffness_overlay.h
+        au.showBranchModes = false;
+      }
       ImGui::Separator();
       core::AnimationMode& mode = app.document.forest.animationMode;
       if (tracked::MenuItem("Animation: Seedwood default", nullptr, mode == core::AnimationMode::Default)) {

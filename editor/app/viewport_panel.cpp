@@ -4,6 +4,7 @@
 #include <imgui.h>
 
 #include "app/branch_mode_overlay.h"
+#include "app/stiffness_overlay.h"
 #include "app/camera_controls.h"
 #include "app/panels.h"
 #include "app/scene_lines.h"
@@ -56,10 +57,17 @@ void drawToolbar(App& app) {
   sameLineOrWrap(buttonWidth("Paths"), 2.0f);
   toggleButton("Paths", v.showTrajectories, "Show wind trajectories and their keys");
   sameLineOrWrap(buttonWidth("Modes"), 2.0f);
+  const bool modesBefore = v.authoring.showBranchModes, stiffnessBefore = v.authoring.showStiffness;
   toggleButton("Modes", v.authoring.showBranchModes,
                "Colour each branch by how it is animated now (the paper's Fig. 3):\n"
                "physical (red), blending back (orange), procedural (green), fixed (grey).\n"
                "The selected or grabbed tree, else every tree of a small forest.");
+  if (v.authoring.showBranchModes && !modesBefore) v.authoring.showStiffness = false;  // one overlay at a time
+  sameLineOrWrap(buttonWidth("Stiffness"), 2.0f);
+  toggleButton("Stiffness", v.authoring.showStiffness,
+               "Colour each branch by its joint stiffness k, softest blue to stiffest yellow (log scale):\n"
+               "where a grab or the wind bends the tree most. Same trees as Modes.");
+  if (v.authoring.showStiffness && !stiffnessBefore) v.authoring.showBranchModes = false;
   sameLineOrWrap(buttonWidth("Walk"), 2.0f);
   bool walking = v.authoring.walk.active;
   toggleButton("Walk", walking,
@@ -210,6 +218,7 @@ void drawViewport(App& app, const PanelLayout& layout) {
     }
     drawSpring(app);
     drawBranchModeOverlay(app, {origin.x, origin.y}, {size.x, size.y});
+    drawStiffnessOverlay(app, {origin.x, origin.y}, {size.x, size.y});
     drawHint(app, origin, size);
   }
   ImGui::End();

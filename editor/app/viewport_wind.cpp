@@ -142,7 +142,7 @@ bool drawViewportWind(App& app, glm::vec2 origin, glm::vec2 size) {
   // Labels: each wind's name above its disk centre, the global wind's at the sock; none overprints another.
   widgets::LabelPlacer labels;
   labels.reserve({origin.x, origin.y + size.y - 34.0f}, {origin.x + size.x * 0.75f, origin.y + size.y});  // the hint
-  if (app.view.authoring.showBranchModes) labels.reserve({origin.x, origin.y}, {origin.x + 240.0f, origin.y + 120.0f});  // the legend
+  if (app.view.authoring.showBranchModes || app.view.authoring.showStiffness) labels.reserve({origin.x, origin.y}, {origin.x + 240.0f, origin.y + 120.0f});  // the legend
   const auto label = [&](glm::vec3 world, ImU32 color, const std::string& text) {
     glm::vec2 s;
     if (!projectToScreen(app, world, s)) return;

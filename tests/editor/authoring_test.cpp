@@ -1072,3 +1072,58 @@ TEST_F(Authoring, ViewportWindLabelsNeverOverprint) {
 
 }  // namespace
 }  // namespace seedwood::editor
+
+// ---------------------------------------------------------------------------------------------
+// The stiffness overlay (app/stiffness_overlay.h).
+
+#include "app/stiffness_overlay.h"
+#include "forest/forest.h"
+
+namespace seedwood::editor {
+namespace {
+
+TEST_F(Authoring, TheStiffnessOverlayRampsFromTheTwigsToTheTrunk) {
+  app().view.authoring.showStiffness = true;
+  frames(2);
+  const std::array<float, 2> range = app().view.authoring.stiffnessRange;
+  EXPECT_GT(range[0], 0.0f);
+  EXPECT_GT(range[1], 100.0f * range[0]) << "twigs are orders of magnitude softer than the trunk";
+  std::vector<StiffnessSegment> segments;
+  appendStiffnessSegments(app().scene.forest, core::TreeId{0}, segments);
+  ASSERT_GT(segments.size(), 10u);
+  // The trunk is the stiffest branch of its tree, and each depth is softer on average than the one above.
+  float stiffest = 0;
+  std::array<double, 8> sum{};
+  std::array<int, 8> count{};
+  for (const StiffnessSegment& s : segments) {
+    stiffest = std::max(stiffest, s.stiffness);
+    sum[std::min(s.depth, 7)] += s.stiffness;
+    ++count[std::min(s.depth, 7)];
+  }
+  EXPECT_EQ(segments[0].stiffness, stiffest);
+  for (int d = 1; d < 8 && count[d] > 0; ++d) EXPECT_LT(sum[d] / count[d], sum[d - 1] / count[d - 1]) << "depth " << d;
+  // The ramp: blue at the soft end, yellow at the stiff end, on a log scale.
+  EXPECT_EQ(stiffnessPosition(range[0], range[0], range[1]), 0.0f);
+  EXPECT_EQ(stiffnessPosition(range[1], range[0], range[1]), 1.0f);
+  EXPECT_NEAR(stiffnessPosition(std::sqrt(range[0] * range[1]), range[0], range[1]), 0.5f, 1e-3f);
+  EXPECT_EQ(stiffnessColor(0.0f), IM_COL32(70, 110, 235, 255));
+  EXPECT_EQ(stiffnessColor(1.0f), IM_COL32(250, 225, 60, 255));
+}
+
+TEST(StiffnessOverlay, FollowsTheSpeciesStiffnessScale) {
+  core::ForestDesc desc;
+  desc.species.push_back(core::SpeciesEntry{"t", "", core::SpeciesParams{}});
+  desc.trees.push_back(core::TreeInstance{0, 3, core::Transform{}});
+  core::ForestDesc stiffer = desc;
+  stiffer.species[0].params.physics.stiffnessScale = 2;
+  core::Forest a(desc), b(stiffer);
+  std::vector<StiffnessSegment> sa, sb;
+  appendStiffnessSegments(a, core::TreeId{0}, sa);
+  appendStiffnessSegments(b, core::TreeId{0}, sb);
+  ASSERT_EQ(sa.size(), sb.size());
+  ASSERT_FALSE(sa.empty());
+  for (size_t i = 0; i < sa.size(); ++i) EXPECT_NEAR(sb[i].stiffness / sa[i].stiffness, 2.0f, 1e-5f) << i;
+}
+
+}  // namespace
+}  // namespace seedwood::editor
