@@ -15,20 +15,6 @@
 namespace seedwood::core {
 namespace {
 
-ForestDesc windyTree(AnimationMode mode, glm::vec3 force) {
-  ForestDesc d;
-  d.species.push_back(SpeciesEntry{"t", "", test::modelTree()});
-  d.trees.push_back(TreeInstance{0, 1, Transform{}});
-  WindPrimitive w;
-  w.radius = 40;
-  w.force = force;
-  w.pulsation = std::numbers::pi_v<float>;
-  d.winds.push_back(w);
-  d.animationMode = mode;
-  d.camera.distance = 10;
-  return d;
-}
-
 constexpr TreeId kTree{0};
 
 float maxAbsDiff(const Pose& a, const Pose& b) {
@@ -47,8 +33,8 @@ TEST(Hybrid, DefaultModePhysicalFollowsProceduralWithin2e3) {
     ForestSettings phys;
     phys.physicalDepth = kDepthCount;
     phys.params.integrator = integ;
-    Forest a(windyTree(AnimationMode::Default, {0.825f, 0.3f, 0}), phys);
-    Forest b(windyTree(AnimationMode::Default, {0.825f, 0.3f, 0}));
+    Forest a(test::modelTreeForest(AnimationMode::Default, glm::vec3(0.825f, 0.3f, 0)), phys);
+    Forest b(test::modelTreeForest(AnimationMode::Default, glm::vec3(0.825f, 0.3f, 0)));
     float worst = 0, amplitude = 0;
     const double dt = 1.0 / 60.0;
     for (int k = 0; k <= 600; ++k) {
@@ -71,8 +57,8 @@ TEST(Hybrid, DefaultModePhysicalFollowsProceduralWithin2e3) {
 TEST(Hybrid, SwitchesAreContinuousAndReversible) {
   for (AnimationMode mode : {AnimationMode::Faithful, AnimationMode::Default}) {
     const glm::vec3 force = mode == AnimationMode::Faithful ? glm::vec3(0.05f, 0.02f, 0) : glm::vec3(0.825f, 0.3f, 0);
-    Forest f(windyTree(mode, force));
-    Forest twin(windyTree(mode, force));  // always procedural
+    Forest f(test::modelTreeForest(mode, force));
+    Forest twin(test::modelTreeForest(mode, force));  // always procedural
     const double dt = 1.0 / 60.0;
     const float T_B = f.settings().params.blendTime;
     const Skeleton& s = f.skeleton(kTree);
@@ -158,7 +144,7 @@ TEST(Hybrid, SwitchesAreContinuousAndReversible) {
 TEST(Hybrid, GrabbedBranchFollowsThePullAndReleaseFreesRecords) {
   for (AnimationMode mode : {AnimationMode::Default, AnimationMode::Faithful}) {
     const glm::vec3 force = mode == AnimationMode::Faithful ? glm::vec3(0.05f, 0, 0) : glm::vec3(0.825f, 0, 0);
-    Forest f(windyTree(mode, force));
+    Forest f(test::modelTreeForest(mode, force));
     const Skeleton& s = f.skeleton(kTree);
     const double dt = 1.0 / 60.0;
     int frame = 0;
@@ -227,7 +213,7 @@ TEST(Hybrid, GrabbedBranchFollowsThePullAndReleaseFreesRecords) {
 
 // The CLI's constant-force pull: the tip moves along the force, the grabbed depth is physical.
 TEST(Hybrid, ConstantForcePullMovesTheTipAlongTheForce) {
-  ForestDesc d = windyTree(AnimationMode::Default, {0.825f, 0, 0});
+  ForestDesc d = test::modelTreeForest(AnimationMode::Default, glm::vec3(0.825f, 0, 0));
   d.winds.clear();  // no wind: any motion is the pull's
   Forest f(d);
   const Skeleton& s = f.skeleton(kTree);
@@ -261,7 +247,7 @@ namespace seedwood::core {
 // joints past it are written only when the last pose had them moving. Whatever the history, every fixed
 // joint must hold exactly its rest angles, bit for bit, and the mobile ones must move.
 TEST(Hybrid, FixedJointsHoldTheirRestAnglesExactlyAsTheMobileDepthsChange) {
-  Forest f(windyTree(AnimationMode::Default, glm::vec3(30, 0, 0)));
+  Forest f(test::modelTreeForest(AnimationMode::Default, glm::vec3(30, 0, 0)));
   const Skeleton& s = f.skeleton(kTree);
   Camera cam = f.desc().camera;
   int mobileMin = kDepthCount, mobileMax = 0;
@@ -340,7 +326,7 @@ TEST(Hybrid, ReleaseInStrongWindHandsBackWithinSettlePlusBlendTime) {
         const glm::vec3 force = (mode == AnimationMode::Faithful ? 0.05f : 0.825f) * wind * glm::vec3(1, 0.3f, 0);
         ForestSettings settings;
         settings.params.integrator = integ;
-        Forest f(windyTree(mode, force), settings);
+        Forest f(test::modelTreeForest(mode, force), settings);
         const Skeleton& s = f.skeleton(kTree);
         const BranchIndex limb = s.branches[0].firstChild;
         const double dt = 1.0 / 60.0;

@@ -417,12 +417,18 @@ TEST(ForestMemory, Bounded_TheFirstFrameHoldsTheBudget) {
   }
 }
 
-TEST(ForestMemory, LeafCacheHeads_GiveTheSameMeshBytesAsAFullCacheAndNoCache) {
-  Forest f(forest256());
+/// One updated and meshed frame of `f` from turningCamera(10) at G 0.6: its drawnTrees(), branchLod and
+/// leaf caches are then those of a drawn frame.
+void meshOneFrame(Forest& f) {
   const LodView view = makeLodView(turningCamera(10), kWidth, kHeight);
   f.update(0.0, kStep, view);
   Mesh all;
   f.appendMesh(view, 0.6f, all);
+}
+
+TEST(ForestMemory, LeafCacheHeads_GiveTheSameMeshBytesAsAFullCacheAndNoCache) {
+  Forest f(forest256());
+  meshOneFrame(f);
   size_t compared = 0, beyondHead = 0;
   for (const TreeDraw& d : f.drawnTrees()) {
     const Skeleton& s = f.skeleton(d.tree);
@@ -456,10 +462,7 @@ TEST(ForestMemory, LeafCacheHeads_GiveTheSameMeshBytesAsAFullCacheAndNoCache) {
 
 TEST(ForestMemory, RestMeshes_AreTheSameFromAFullCacheTheHeadOnlyAndNoCache) {
   Forest f(forest256());
-  const LodView view = makeLodView(turningCamera(10), kWidth, kHeight);
-  f.update(0.0, kStep, view);
-  Mesh all;
-  f.appendMesh(view, 0.6f, all);
+  meshOneFrame(f);
   size_t compared = 0, beyondHead = 0;
   for (const TreeDraw& d : f.drawnTrees()) {
     const Skeleton& s = f.skeleton(d.tree);

@@ -119,31 +119,13 @@ TEST(SpeciesPhysics, BadValuesAreRefusedWithFilePointerAndRange) {
   EXPECT_EQ(u.warnings[0].pointer, "/physics/springiness");
 }
 
-ForestDesc stillTree(const SpeciesPhysics& physics, AnimationMode mode, glm::vec3 wind = {}) {
-  ForestDesc d;
-  SpeciesParams s = test::modelTree();
-  s.physics = physics;
-  d.species.push_back(SpeciesEntry{"t", "", s});
-  d.trees.push_back(TreeInstance{0, 1, Transform{}});
-  if (wind != glm::vec3(0)) {
-    WindPrimitive w;
-    w.radius = 40;
-    w.force = wind;
-    w.pulsation = std::numbers::pi_v<float>;
-    d.winds.push_back(w);
-  }
-  d.animationMode = mode;
-  d.camera.distance = 10;
-  return d;
-}
-
 constexpr TreeId kTree{0};
 constexpr double kDt = 1.0 / 60.0;
 
 /// Pulls the first limb of the tree for 1 s, releases it, and returns how long after the release the tree
 /// was procedural again (no grab phase, no records), or -1 after 20 s.
 double handBack(const SpeciesPhysics& physics) {
-  Forest f(stillTree(physics, AnimationMode::Faithful));
+  Forest f(test::modelTreeForest(AnimationMode::Faithful, std::nullopt, physics));
   const BranchIndex limb = f.skeleton(kTree).branches[0].firstChild;
   double released = -1;
   for (long k = 0; k < 60 * 30; ++k) {
@@ -202,8 +184,8 @@ TEST(SpeciesPhysics, TwiceTheMassHalvesTheProceduralSwing) {
   SpeciesPhysics heavy;
   heavy.massScale = 2;
   const glm::vec3 wind(0.05f, 0.02f, 0);
-  Forest light(stillTree(SpeciesPhysics{}, AnimationMode::Faithful, wind));
-  Forest twice(stillTree(heavy, AnimationMode::Faithful, wind));
+  Forest light(test::modelTreeForest(AnimationMode::Faithful, wind));
+  Forest twice(test::modelTreeForest(AnimationMode::Faithful, wind, heavy));
   const float a = largestDeviation(light, 4), b = largestDeviation(twice, 4);
   std::printf("largest procedural deviation: mass x1 %.5f rad, mass x2 %.5f rad (ratio %.4f)\n", a, b, b / a);
   ASSERT_GT(a, 1e-4f);
@@ -216,7 +198,7 @@ TEST(SpeciesPhysics, TwiceTheStiffnessAboutHalvesAHeldDeflection) {
   auto deflection = [](float stiffnessScale) {
     SpeciesPhysics p;
     p.stiffnessScale = stiffnessScale;
-    Forest f(stillTree(p, AnimationMode::Default));
+    Forest f(test::modelTreeForest(AnimationMode::Default, std::nullopt, p));
     const BranchIndex limb = f.skeleton(kTree).branches[0].firstChild;
     f.update(0, 0, unculledView(f.desc().camera));
     EXPECT_TRUE(f.pull(kTree, limb, {0, 0, -2}));

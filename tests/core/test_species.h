@@ -1,5 +1,11 @@
 #pragma once
 // Small hand-made species for core tests: exact counts when variation and noise are off.
+#include <numbers>
+#include <optional>
+
+#include <glm/vec3.hpp>
+
+#include "forest/forest_desc.h"
 #include "species/species_params.h"
 
 namespace seedwood::core::test {
@@ -59,6 +65,26 @@ inline SpeciesParams modelTree() {
     p.insertMax = 0.95f;
   }
   return s;
+}
+
+/// modelTree (with `physics`) alone in a forest, seed 1, camera at 10 m, animated in `mode`; with `wind`, a
+/// 40 m disk of that force pulsing at π rad/s over it (a zero force still makes the disk).
+inline ForestDesc modelTreeForest(AnimationMode mode, std::optional<glm::vec3> wind, const SpeciesPhysics& physics = {}) {
+  ForestDesc d;
+  SpeciesParams s = modelTree();
+  s.physics = physics;
+  d.species.push_back(SpeciesEntry{"t", "", s});
+  d.trees.push_back(TreeInstance{0, 1, Transform{}});
+  if (wind) {
+    WindPrimitive w;
+    w.radius = 40;
+    w.force = *wind;
+    w.pulsation = std::numbers::pi_v<float>;
+    d.winds.push_back(w);
+  }
+  d.animationMode = mode;
+  d.camera.distance = 10;
+  return d;
 }
 
 }  // namespace seedwood::core::test
