@@ -19,6 +19,7 @@ add_library(seedwood_core STATIC
   mesh/rest_mesh.cpp
   mesh/branch_palette.cpp
   mesh/pose_rest_mesh.cpp
+  mesh/packed_rest_mesh.cpp
   forest/gpu_forest.cpp
   wind/trajectory.cpp
   wind/wind_field.cpp
@@ -92,11 +93,14 @@ target_include_directories(seedwood_core PUBLIC
   $<INSTALL_INTERFACE:include>)
 find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)  # CRC-32 and deflate of seed packs (core/io/seed_pack.h)
+# meshoptimizer: the quantized vertices of the GPU path (core/mesh/packed_rest_mesh.h). Linked only: its
+# MESHOPTIMIZER_API definition is for building the library itself, and its header is in the system path.
+find_package(meshoptimizer REQUIRED)
 # nlohmann-json is used inside the library only (io/json_reader.h is not installed): a consumer needs GLM
-# and threads (and zlib at link time, for the static library), nothing else.
+# and threads (and zlib and meshoptimizer at link time, for the static library), nothing else.
 target_link_libraries(seedwood_core
   PUBLIC glm::glm Threads::Threads
-  PRIVATE ZLIB::ZLIB $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:seedwood_warnings>)
+  PRIVATE ZLIB::ZLIB $<LINK_ONLY:meshoptimizer::meshoptimizer> $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:seedwood_warnings>)
 # Determinism: results must not depend on whether the compiler fuses a*b+c into an FMA (GCC and Clang
 # spell it -ffp-contract=off; MSVC does not contract under its default /fp:precise).
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
@@ -122,7 +126,7 @@ foreach(header IN LISTS SEEDWOOD_PUBLIC_HEADERS)
 endforeach()
 install(EXPORT seedwoodTargets NAMESPACE seedwood:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/seedwood)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/seedwoodConfig.cmake
-     "include(CMakeFindDependencyMacro)\nfind_dependency(glm)\nfind_dependency(Threads)\nfind_dependency(ZLIB)\n"
+     "include(CMakeFindDependencyMacro)\nfind_dependency(glm)\nfind_dependency(Threads)\nfind_dependency(ZLIB)\nfind_dependency(meshoptimizer)\n"
      "include(\${CMAKE_CURRENT_LIST_DIR}/seedwoodTargets.cmake)\n")
 # 0.x: a minor release may break the API, so a consumer asking for 0.1 accepts 0.1.z only.
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/seedwoodConfigVersion.cmake

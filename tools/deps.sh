@@ -3,6 +3,7 @@
 set -euo pipefail
 SEEDWOOD_PACKAGES=(cmake g++ make pkg-config libimgui-dev libglfw3-dev libglm-dev libosmesa6-dev nlohmann-json3-dev
   libstb-dev libtinygltf-dev python3-glad libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev xvfb xauth zlib1g-dev
+  libmeshoptimizer-dev  # quantized GPU-path vertices (core/mesh/packed_rest_mesh.h)
   clang libclang-rt-14-dev)  # clang + libFuzzer runtime: tools/fuzz
 missing=()
 for p in "${SEEDWOOD_PACKAGES[@]}"; do

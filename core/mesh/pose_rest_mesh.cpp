@@ -54,4 +54,45 @@ void poseRestMesh(const RestMesh& rest, std::span<const PaletteEntry> palette, M
   appendIndices(leaves, out.leaves, leafAt);
 }
 
+void poseRestLeaf(const PackedRestMesh& rest, const PackedLeaf& leaf, const PaletteEntry& e, glm::vec2 uv,
+                  glm::vec3& position, glm::vec3& normal) {
+  const RestLeaf decoded{rest.position(leaf.point),        rest.droopSin,
+                         decodeOctahedral(leaf.tangent),   decodeHalf(leaf.length),
+                         decodeOctahedral(leaf.lean) * rest.droopCos, decodeHalf(leaf.halfWidth),
+                         decodeOctahedral(leaf.across),    0};
+  poseRestLeaf(decoded, e, uv, position, normal);
+}
+
+void poseRestMesh(const PackedRestMesh& rest, std::span<const PaletteEntry> palette, Mesh& out) {
+  const size_t barkAt = out.bark.vertices.size();
+  out.bark.vertices.resize(barkAt + rest.bark.size());
+  for (size_t v = 0; v < rest.bark.size(); ++v) {
+    const PackedBarkVertex& r = rest.bark[v];
+    const PaletteEntry& e = palette[r.bone];
+    out.bark.vertices[barkAt + v] =
+        MeshVertex{rotateByQuaternion(e.rotation, rest.position(r.position)) + glm::vec3(e.translation) +
+                       glm::vec3(e.barkShift),
+                   rotateByQuaternion(e.rotation, decodeOctahedral(r.normal)),
+                   glm::vec2(decodeHalf(r.uv[0]), decodeHalf(r.uv[1])), r.color};
+  }
+  const size_t indexAt = out.bark.indices.size();
+  out.bark.indices.resize(indexAt + rest.indexCount());
+  for (size_t k = 0; k < rest.indices16.size(); ++k) out.bark.indices[indexAt + k] = rest.indices16[k] + static_cast<uint32_t>(barkAt);
+  for (size_t k = 0; k < rest.indices32.size(); ++k) out.bark.indices[indexAt + k] = rest.indices32[k] + static_cast<uint32_t>(barkAt);
+
+  // Each quad as the CPU mesher writes it: corners (0,0) (1,0) (1,1) (0,1), triangles 0 1 2 and 0 2 3.
+  constexpr glm::vec2 kCorners[4] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  for (const PackedLeaf& leaf : rest.leaves) {
+    const auto base = static_cast<uint32_t>(out.leaves.vertices.size());
+    for (const glm::vec2 uv : kCorners) {
+      MeshVertex o;
+      poseRestLeaf(rest, leaf, palette[leaf.bone], uv, o.position, o.normal);
+      o.uv = uv;
+      o.color = leaf.color;
+      out.leaves.vertices.push_back(o);
+    }
+    for (const uint32_t k : {0u, 1u, 2u, 0u, 2u, 3u}) out.leaves.indices.push_back(base + k);
+  }
+}
+
 }  // namespace seedwood::core

@@ -825,7 +825,7 @@ int runBenchCommand(int argc, char** argv) {
     g["meanUploadRatio"] = g["meanUploadBytesPerFrame"].get<double>() / walkSummary(cpuWalk)["meanUploadBytesPerFrame"].get<double>();
     g["identicalOutputOneAndNThreads"] = gpuIdentical;
     g["bytesPerVertex"] = {{"cpuMesh", sizeof(core::MeshVertex)}, {"cpuIndex", sizeof(uint32_t)},
-                           {"gpuBarkVertex", kRestBarkVertexBytes}, {"gpuIndex", sizeof(uint32_t)},
+                           {"gpuBarkVertex", kRestBarkVertexBytes}, {"gpuIndex", kRestIndexBytes},
                            {"gpuLeafQuad", kRestLeafBytes}, {"cpuLeafQuad", 4 * sizeof(core::MeshVertex) + 6 * sizeof(uint32_t)},
                            {"paletteEntry", sizeof(core::PaletteEntry)}};
     j["gpuPath"] = g;

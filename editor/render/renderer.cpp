@@ -75,18 +75,6 @@ void growBounds(Bounds& b, const core::MeshPart& part) {
 constexpr GLint kShadowTextureUnit = 1;
 constexpr GLint kPaletteTextureUnit = 2;
 
-/// One leaf instance of the GPU path, 64 bytes: core::RestLeaf without its droop (a per-tree uniform), with its
-/// palette entry and colour (kRestLeafVertexShader's attributes 0..5).
-struct GpuLeaf {
-  glm::vec4 pointLength;
-  glm::vec4 tangentHalf;
-  glm::vec3 lean;
-  uint32_t bone;
-  glm::vec3 across;
-  uint32_t color;
-};
-static_assert(sizeof(GpuLeaf) == kRestLeafBytes);
-
 }  // namespace
 
 Renderer::~Renderer() { shutdown(); }
@@ -112,15 +100,15 @@ bool Renderer::init(std::string* error) {
        {kGlslVersion, kGlslCommon, kGlslLighting, kBarkFragmentShader}},
       {&leafProgram_, "leaf", {kGlslVersion, kGlslCommon, kGlslMeshOutput, kMeshVertexShader},
        {kGlslVersion, kGlslCommon, kGlslLighting, kGlslLeafShape, kLeafFragmentShader}},
-      {&restBarkProgram_, "rest bark", {kGlslVersion, kGlslCommon, kGlslMeshOutput, kGlslPalette, kRestBarkVertexShader},
+      {&restBarkProgram_, "rest bark", {kGlslVersion, kGlslCommon, kGlslMeshOutput, kGlslPalette, kGlslPackedRest, kRestBarkVertexShader},
        {kGlslVersion, kGlslCommon, kGlslLighting, kBarkFragmentShader}},
-      {&restLeafProgram_, "rest leaf", {kGlslVersion, kGlslCommon, kGlslMeshOutput, kGlslPalette, kRestLeafVertexShader},
+      {&restLeafProgram_, "rest leaf", {kGlslVersion, kGlslCommon, kGlslMeshOutput, kGlslPalette, kGlslPackedRest, kRestLeafVertexShader},
        {kGlslVersion, kGlslCommon, kGlslLighting, kGlslLeafShape, kLeafFragmentShader}},
       {&restShadowBarkProgram_, "rest bark shadow",
-       {kGlslVersion, kGlslCommon, kGlslMeshOutput, kGlslPalette, kRestBarkVertexShader},
+       {kGlslVersion, kGlslCommon, kGlslMeshOutput, kGlslPalette, kGlslPackedRest, kRestBarkVertexShader},
        {kGlslVersion, kShadowBarkFragmentShader}},
       {&restShadowLeafProgram_, "rest leaf shadow",
-       {kGlslVersion, kGlslCommon, kGlslMeshOutput, kGlslPalette, kRestLeafVertexShader},
+       {kGlslVersion, kGlslCommon, kGlslMeshOutput, kGlslPalette, kGlslPackedRest, kRestLeafVertexShader},
        {kGlslVersion, kGlslLeafShape, kShadowLeafFragmentShader}},
       {&shadowBarkProgram_, "bark shadow", {kGlslVersion, kShadowVertexShader},
        {kGlslVersion, kShadowBarkFragmentShader}},
@@ -213,7 +201,7 @@ void Renderer::forgetRestMeshes() {
   for (GpuRestTree& t : restTrees_) {
     if (!t.uploaded) continue;
     for (GLuint* vao : {&t.barkVao, &t.leafVao}) glDeleteVertexArrays(1, vao);
-    for (GLuint* buffer : {&t.barkVbo, &t.boneVbo, &t.barkIbo, &t.leafVbo}) glDeleteBuffers(1, buffer);
+    for (GLuint* buffer : {&t.barkVbo, &t.barkIbo, &t.leafVbo}) glDeleteBuffers(1, buffer);
   }
   restTrees_.clear();
 }
@@ -228,42 +216,41 @@ void Renderer::uploadPart(GpuMesh& gpu, const core::MeshPart& part) {
 }
 
 void Renderer::uploadRestTree(GpuRestTree& tree, const core::RestMesh& rest, uint32_t version) {
+  const auto offset = [](size_t bytes) { return reinterpret_cast<const void*>(bytes); };
   if (!tree.uploaded) {
     glGenVertexArrays(1, &tree.barkVao);
     glGenVertexArrays(1, &tree.leafVao);
-    for (GLuint* buffer : {&tree.barkVbo, &tree.boneVbo, &tree.barkIbo, &tree.leafVbo}) glGenBuffers(1, buffer);
-    const auto offset = [](size_t bytes) { return reinterpret_cast<const void*>(bytes); };
+    for (GLuint* buffer : {&tree.barkVbo, &tree.barkIbo, &tree.leafVbo}) glGenBuffers(1, buffer);
     glBindVertexArray(tree.barkVao);
     glBindBuffer(GL_ARRAY_BUFFER, tree.barkVbo);
-    setMeshVertexLayout();
-    glBindBuffer(GL_ARRAY_BUFFER, tree.boneVbo);
-    glEnableVertexAttribArray(4);
-    glVertexAttribIPointer(4, 1, GL_UNSIGNED_SHORT, sizeof(uint16_t), offset(0));
+    using V = core::PackedBarkVertex;
+    constexpr GLsizei kBarkStride = sizeof(V);
+    glVertexAttribPointer(0, 3, GL_UNSIGNED_SHORT, GL_TRUE, kBarkStride, offset(offsetof(V, position)));
+    glVertexAttribPointer(1, 2, GL_SHORT, GL_TRUE, kBarkStride, offset(offsetof(V, normal)));
+    glVertexAttribPointer(2, 2, GL_HALF_FLOAT, GL_FALSE, kBarkStride, offset(offsetof(V, uv)));
+    glVertexAttribPointer(3, 4, GL_UNSIGNED_BYTE, GL_TRUE, kBarkStride, offset(offsetof(V, color)));
+    glVertexAttribIPointer(4, 1, GL_UNSIGNED_SHORT, kBarkStride, offset(offsetof(V, bone)));
+    for (GLuint a = 0; a < 5; ++a) glEnableVertexAttribArray(a);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, tree.barkIbo);
     glBindVertexArray(tree.leafVao);
     glBindBuffer(GL_ARRAY_BUFFER, tree.leafVbo);
-    constexpr GLsizei kStride = sizeof(GpuLeaf);
-    glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, kStride, offset(offsetof(GpuLeaf, pointLength)));
-    glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, kStride, offset(offsetof(GpuLeaf, tangentHalf)));
-    glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, kStride, offset(offsetof(GpuLeaf, lean)));
-    glVertexAttribPointer(3, 3, GL_FLOAT, GL_FALSE, kStride, offset(offsetof(GpuLeaf, across)));
-    glVertexAttribIPointer(4, 1, GL_UNSIGNED_INT, kStride, offset(offsetof(GpuLeaf, bone)));
-    glVertexAttribPointer(5, 4, GL_UNSIGNED_BYTE, GL_TRUE, kStride, offset(offsetof(GpuLeaf, color)));
-    for (GLuint a = 0; a < 6; ++a) {
+    using L = core::PackedLeaf;
+    constexpr GLsizei kStride = sizeof(L);
+    glVertexAttribPointer(0, 3, GL_UNSIGNED_SHORT, GL_TRUE, kStride, offset(offsetof(L, point)));
+    glVertexAttribPointer(1, 2, GL_SHORT, GL_TRUE, kStride, offset(offsetof(L, tangent)));
+    glVertexAttribPointer(2, 2, GL_SHORT, GL_TRUE, kStride, offset(offsetof(L, lean)));
+    glVertexAttribPointer(3, 2, GL_SHORT, GL_TRUE, kStride, offset(offsetof(L, across)));
+    glVertexAttribIPointer(4, 1, GL_UNSIGNED_SHORT, kStride, offset(offsetof(L, bone)));
+    glVertexAttribPointer(5, 4, GL_UNSIGNED_BYTE, GL_TRUE, kStride, offset(offsetof(L, color)));
+    glVertexAttribPointer(6, 2, GL_HALF_FLOAT, GL_FALSE, kStride, offset(offsetof(L, length)));
+    for (GLuint a = 0; a < 7; ++a) {
       glEnableVertexAttribArray(a);
       glVertexAttribDivisor(a, 1);
     }
     tree.uploaded = true;
   }
-  const core::MeshPart& bark = rest.mesh.bark;
-  std::vector<uint16_t> bones(bark.vertices.size());
-  for (size_t v = 0; v < bones.size(); ++v) bones[v] = static_cast<uint16_t>(rest.boneOf[rest.barkBranch[v]]);
-  std::vector<GpuLeaf> leaves(rest.leaves.size());
-  for (size_t q = 0; q < leaves.size(); ++q) {
-    const core::RestLeaf& l = rest.leaves[q];
-    leaves[q] = GpuLeaf{glm::vec4(l.point, l.length), glm::vec4(l.tangent, l.halfWidth), l.lean, rest.boneOf[l.branch],
-                        l.across, rest.mesh.leaves.vertices[4 * q].color};
-  }
+  core::PackedRestMesh& packed = packed_;
+  core::packRestMesh(rest, packed);
   glBindVertexArray(tree.barkVao);
   const auto fill = [](GLenum target, size_t bytes, const void* data) {
     glBufferData(target, static_cast<GLsizeiptr>(bytes), bytes > 0 ? data : nullptr, GL_STATIC_DRAW);
@@ -271,17 +258,21 @@ void Renderer::uploadRestTree(GpuRestTree& tree, const core::RestMesh& rest, uin
   };
   size_t bytes = 0;
   glBindBuffer(GL_ARRAY_BUFFER, tree.barkVbo);
-  bytes += fill(GL_ARRAY_BUFFER, bark.vertices.size() * sizeof(core::MeshVertex), bark.vertices.data());
-  glBindBuffer(GL_ARRAY_BUFFER, tree.boneVbo);
-  bytes += fill(GL_ARRAY_BUFFER, bones.size() * sizeof(uint16_t), bones.data());
-  bytes += fill(GL_ELEMENT_ARRAY_BUFFER, bark.indices.size() * sizeof(uint32_t), bark.indices.data());
+  bytes += fill(GL_ARRAY_BUFFER, packed.bark.size() * sizeof(core::PackedBarkVertex), packed.bark.data());
+  tree.wideIndices = !packed.indices32.empty();
+  bytes += tree.wideIndices
+               ? fill(GL_ELEMENT_ARRAY_BUFFER, packed.indices32.size() * sizeof(uint32_t), packed.indices32.data())
+               : fill(GL_ELEMENT_ARRAY_BUFFER, packed.indices16.size() * sizeof(uint16_t), packed.indices16.data());
   glBindVertexArray(tree.leafVao);
   glBindBuffer(GL_ARRAY_BUFFER, tree.leafVbo);
-  bytes += fill(GL_ARRAY_BUFFER, leaves.size() * sizeof(GpuLeaf), leaves.data());
-  tree.barkIndices = static_cast<GLsizei>(bark.indices.size());
-  tree.leafCount = static_cast<GLsizei>(leaves.size());
+  bytes += fill(GL_ARRAY_BUFFER, packed.leaves.size() * sizeof(core::PackedLeaf), packed.leaves.data());
+  tree.barkIndices = static_cast<GLsizei>(packed.indexCount());
+  tree.leafCount = static_cast<GLsizei>(packed.leaves.size());
   tree.version = version;
-  tree.droopSin = rest.leaves.empty() ? 0.0f : rest.leaves.front().droopSin;
+  tree.droopSin = packed.droopSin;
+  tree.droopCos = packed.droopCos;
+  tree.boxMin = packed.boxMin;
+  tree.boxExtent = packed.boxExtent;
   CasterBounds b;
   for (const core::MeshPart* part : {&rest.mesh.bark, &rest.mesh.leaves}) {
     for (const core::MeshVertex& v : part->vertices) b.min = glm::min(b.min, v.position), b.max = glm::max(b.max, v.position);
@@ -494,16 +485,21 @@ void Renderer::drawTrees(bool bark, bool shadow, GLuint program) {
   setInt(program, "uPalette", kPaletteTextureUnit);
   const GLint base = glGetUniformLocation(program, "uPaletteBase");
   const GLint droop = glGetUniformLocation(program, "uDroopSin");
+  const GLint droopCos = glGetUniformLocation(program, "uDroopCos");
+  const GLint boxMin = glGetUniformLocation(program, "uBoxMin");
+  const GLint boxExtent = glGetUniformLocation(program, "uBoxExtent");
   for (const uint32_t i : restSource_->drawn()) {
     const GpuRestTree& tree = restTrees_[i];
+    if (bark ? tree.barkIndices == 0 : tree.leafCount == 0) continue;
     glUniform1i(base, static_cast<GLint>(restSource_->paletteOffset(core::TreeId{i})));
+    glUniform3fv(boxMin, 1, glm::value_ptr(tree.boxMin));
+    glUniform3fv(boxExtent, 1, glm::value_ptr(tree.boxExtent));
     if (bark) {
-      if (tree.barkIndices == 0) continue;
       glBindVertexArray(tree.barkVao);
-      glDrawElements(GL_TRIANGLES, tree.barkIndices, GL_UNSIGNED_INT, nullptr);
+      glDrawElements(GL_TRIANGLES, tree.barkIndices, tree.wideIndices ? GL_UNSIGNED_INT : GL_UNSIGNED_SHORT, nullptr);
     } else {
-      if (tree.leafCount == 0) continue;
       glUniform1f(droop, tree.droopSin);
+      glUniform1f(droopCos, tree.droopCos);
       glBindVertexArray(tree.leafVao);
       glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, tree.leafCount);
     }

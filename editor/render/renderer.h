@@ -11,18 +11,23 @@
 #include "forest/gpu_forest.h"
 #include "view/camera.h"
 #include "mesh/mesh.h"
+#include "mesh/packed_rest_mesh.h"
 #include "render/gl.h"
 #include "render/line_vertex.h"
 #include "render/render_settings.h"
 
 namespace seedwood::editor {
 
-/// Bytes the GPU path's renderer stores per bark vertex (MeshVertex + a 16-bit bone) and per leaf quad.
-inline constexpr size_t kRestBarkVertexBytes = sizeof(core::MeshVertex) + sizeof(uint16_t);
-inline constexpr size_t kRestLeafBytes = 64;
-/// What Renderer::draw(gpu, …) uploads when this rest mesh is (re)built: bark vertices and indices, leaf instances.
+/// Bytes the GPU path's renderer stores per bark vertex, per bark index (of a tree with at most 65,536 bark
+/// vertices; 4 above) and per leaf quad: the packed format of core/mesh/packed_rest_mesh.h.
+inline constexpr size_t kRestBarkVertexBytes = sizeof(core::PackedBarkVertex);
+inline constexpr size_t kRestIndexBytes = sizeof(uint16_t);
+inline constexpr size_t kRestLeafBytes = sizeof(core::PackedLeaf);
+/// What Renderer::draw(gpu, …) uploads when this rest mesh is (re)built: bark vertices and indices, leaf
+/// instances (PackedRestMesh::uploadBytes of its packRestMesh, without packing it).
 [[nodiscard]] inline size_t restMeshUploadBytes(const core::RestMesh& rest) {
-  return rest.mesh.bark.vertices.size() * kRestBarkVertexBytes + rest.mesh.bark.indices.size() * sizeof(uint32_t) +
+  const size_t vertices = rest.mesh.bark.vertices.size();
+  return vertices * kRestBarkVertexBytes + rest.mesh.bark.indices.size() * (vertices <= 65536 ? kRestIndexBytes : 4) +
          rest.leaves.size() * kRestLeafBytes;
 }
 
@@ -77,10 +82,13 @@ class Renderer {
     GLsizei indexCount = 0;
   };
 
-  /// A tree's rest mesh on the GPU: bark (MeshVertex + a bone per vertex) and leaf instances.
+  /// A tree's rest mesh on the GPU, packed (core/mesh/packed_rest_mesh.h): bark vertices and leaf instances.
   struct GpuRestTree {
-    GLuint barkVao = 0, barkVbo = 0, boneVbo = 0, barkIbo = 0, leafVao = 0, leafVbo = 0;
+    GLuint barkVao = 0, barkVbo = 0, barkIbo = 0, leafVao = 0, leafVbo = 0;
     GLsizei barkIndices = 0, leafCount = 0;
+    bool wideIndices = false;  ///< 32-bit bark indices (more than 65,536 bark vertices), else 16-bit
+    glm::vec3 boxMin{0.0f}, boxExtent{0.0f};  ///< the packed positions' box
+    float droopCos = 1;
     uint32_t version = 0;
     bool uploaded = false;
     glm::vec3 center{0.0f};  ///< tree-local centre of its bounding box
@@ -111,6 +119,7 @@ class Renderer {
   GLuint shadowBarkProgram_ = 0, shadowLeafProgram_ = 0, lineProgram_ = 0;
   GLuint restBarkProgram_ = 0, restLeafProgram_ = 0, restShadowBarkProgram_ = 0, restShadowLeafProgram_ = 0;
   std::vector<GpuRestTree> restTrees_;         ///< per tree of the forest drawn by the GPU path
+  core::PackedRestMesh packed_;                ///< scratch of uploadRestTree (capacity kept)
   const core::GpuForest* restSource_ = nullptr;  ///< during draw(gpu, …): the trees to draw
   GLuint paletteBuffer_ = 0, paletteTexture_ = 0;
   size_t paletteCapacity_ = 0;  ///< bytes

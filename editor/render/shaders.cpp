@@ -188,44 +188,62 @@ vec3 paletteTranslation(uint bone) { return texelFetch(uPalette, 3 * (uPaletteBa
 vec3 paletteBarkShift(uint bone) { return texelFetch(uPalette, 3 * (uPaletteBase + int(bone)) + 2).xyz; }
 )glsl";
 
+const char* const kGlslPackedRest = R"glsl(
+// The compact rest-mesh vertices (core/mesh/packed_rest_mesh.h, docs/gpu-path.md): positions unsigned 16-bit
+// normalised in the tree's rest box, unit vectors as octahedral signed 16-bit normalised pairs, sizes and
+// bark uv as half floats (GL does the normalisation and the half floats; core's decodeOctahedral is this code).
+uniform vec3 uBoxMin;
+uniform vec3 uBoxExtent;
+vec3 restPosition(vec3 unit) { return uBoxMin + unit * uBoxExtent; }
+vec3 octahedralDecode(vec2 e) {
+  vec3 v = vec3(e, 1.0 - abs(e.x) - abs(e.y));
+  float t = max(-v.z, 0.0);
+  v.x += v.x >= 0.0 ? -t : t;
+  v.y += v.y >= 0.0 ? -t : t;
+  return normalize(v);
+}
+)glsl";
+
 const char* const kRestBarkVertexShader = R"glsl(
-layout(location = 0) in vec3 aPosition;   // tree-local rest
-layout(location = 1) in vec3 aNormal;
-layout(location = 2) in vec2 aUv;
+layout(location = 0) in vec3 aPosition;   // tree-local rest, unorm16 in the box
+layout(location = 1) in vec2 aNormal;     // octahedral
+layout(location = 2) in vec2 aUv;         // half floats
 layout(location = 3) in vec4 aColor;
 layout(location = 4) in uint aBone;
 void main() {
   vec4 q = paletteRotation(aBone);
-  vec3 world = rotateByQuaternion(q, aPosition) + paletteTranslation(aBone) + paletteBarkShift(aBone);
-  emitMeshVertex(world, rotateByQuaternion(q, aNormal), aUv, aColor);
+  vec3 world = rotateByQuaternion(q, restPosition(aPosition)) + paletteTranslation(aBone) + paletteBarkShift(aBone);
+  emitMeshVertex(world, rotateByQuaternion(q, octahedralDecode(aNormal)), aUv, aColor);
 }
 )glsl";
 
 const char* const kRestLeafVertexShader = R"glsl(
 // One instance per leaf quad, drawn as a 4-vertex strip; the quad is rebuilt as core/mesh/build_mesh.cpp's
 // writeLeaf does (core/mesh/pose_rest_mesh.cpp is this code on the CPU).
-layout(location = 0) in vec4 aPointLength;     // attachment point (tree-local rest), quad length
-layout(location = 1) in vec4 aTangentHalf;     // branch tangent there, half width
-layout(location = 2) in vec3 aLean;            // leaf direction before the droop
-layout(location = 3) in vec3 aAcross;          // side when the leaf points along the branch
+layout(location = 0) in vec3 aPoint;           // attachment point (tree-local rest), unorm16 in the box
+layout(location = 1) in vec2 aTangent;         // branch tangent there, octahedral
+layout(location = 2) in vec2 aLean;            // leaf direction before the droop (unit; times uDroopCos)
+layout(location = 3) in vec2 aAcross;          // side when the leaf points along the branch
 layout(location = 4) in uint aBone;
 layout(location = 5) in vec4 aColor;
+layout(location = 6) in vec2 aSize;            // quad length, half width (m, half floats)
 uniform float uDroopSin;
+uniform float uDroopCos;
 void main() {
   // Strip (0,1) (0,0) (1,1) (1,0): counter-clockwise like the CPU quads, split along the same diagonal.
   vec2 uv = vec2(float(gl_VertexID >> 1), float(1 - (gl_VertexID & 1)));
   vec4 q = paletteRotation(aBone);
-  vec3 p = rotateByQuaternion(q, aPointLength.xyz) + paletteTranslation(aBone);
-  vec3 t = rotateByQuaternion(q, aTangentHalf.xyz);
-  vec3 u = rotateByQuaternion(q, aLean);
+  vec3 p = rotateByQuaternion(q, restPosition(aPoint)) + paletteTranslation(aBone);
+  vec3 t = rotateByQuaternion(q, octahedralDecode(aTangent));
+  vec3 u = rotateByQuaternion(q, octahedralDecode(aLean) * uDroopCos);
   u.z -= uDroopSin;
   vec3 c = cross(u, t);
   float uu = dot(u, u), cc = dot(c, c);
   vec3 dir = u * inversesqrt(uu);
-  vec3 side = cc > 1e-8 * uu ? c * inversesqrt(cc) : rotateByQuaternion(q, aAcross);
+  vec3 side = cc > 1e-8 * uu ? c * inversesqrt(cc) : rotateByQuaternion(q, octahedralDecode(aAcross));
   vec3 normal = cross(side, dir);
   if (normal.z < 0.0) normal = -normal;
-  vec3 world = p + (uv.y * aPointLength.w) * dir + ((2.0 * uv.x - 1.0) * aTangentHalf.w) * side;
+  vec3 world = p + (uv.y * aSize.x) * dir + ((2.0 * uv.x - 1.0) * aSize.y) * side;
   emitMeshVertex(world, normal, uv, aColor);
 }
 )glsl";

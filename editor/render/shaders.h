@@ -22,9 +22,14 @@ extern const char* const kGlslMeshOutput;
 extern const char* const kMeshVertexShader;
 /// The GPU path's branch palette (docs/gpu-path.md): uPalette, uPaletteBase, rotateByQuaternion.
 extern const char* const kGlslPalette;
-/// GPU path, bark: rest-mesh vertex (MeshVertex attributes 0..3, bone at 4) bent by the palette.
+/// The GPU path's compact vertices (core/mesh/packed_rest_mesh.h): uBoxMin, uBoxExtent, restPosition,
+/// octahedralDecode.
+extern const char* const kGlslPackedRest;
+/// GPU path, bark: packed rest-mesh vertex (PackedBarkVertex, attributes 0..4) bent by the palette; needs
+/// kGlslPalette and kGlslPackedRest.
 extern const char* const kRestBarkVertexShader;
-/// GPU path, leaves: one instance per rest leaf quad, rebuilt in the world from the palette.
+/// GPU path, leaves: one instance per packed rest leaf quad (PackedLeaf, attributes 0..6), rebuilt in the world
+/// from the palette.
 extern const char* const kRestLeafVertexShader;
 /// Lit bark with a procedural streak pattern and derivative bump.
 extern const char* const kBarkFragmentShader;

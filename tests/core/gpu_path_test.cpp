@@ -2,12 +2,14 @@
 // shader does, against the CPU mesher for the same pose and LOD.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
+#include <meshoptimizer.h>
 
 #include "view/camera.h"
 #include "io/species_io.h"
@@ -16,6 +18,7 @@
 #include "lod/select_lod.h"
 #include "mesh/branch_palette.h"
 #include "mesh/build_mesh.h"
+#include "mesh/packed_rest_mesh.h"
 #include "mesh/pose_rest_mesh.h"
 #include "mesh/rest_mesh.h"
 #include "skeleton/generate_skeleton.h"
@@ -40,6 +43,11 @@ Pose swayedPose(const Skeleton& s, size_t moving, float amount) {
 
 struct Compared {
   float position = 0, normal = 0;
+  // The packed format only:
+  float uv = 0;          ///< largest |uv difference| / max(|uv|, 1) (else uv must be equal)
+  float size = 0;        ///< m, the packed rest box's diagonal
+  float leafLength = 0;  ///< the largest position difference of a leaf corner over its bound (≤ 1 passes)
+  float bark = 0;        ///< the largest position difference of a bark vertex
 };
 
 /// Largest position and normal differences; uv, colour and indices must match exactly.
@@ -86,8 +94,46 @@ Case makeCase(const SpeciesParams& sp, uint32_t seed, float distance, size_t mov
   return c;
 }
 
-/// The CPU mesher's output and the rest mesh posed by its palette, for a second pose of `c`.
-Compared poseBoth(const Case& c, size_t moving, uint32_t bones, Mesh* cpuOut = nullptr) {
+// The compact format (core/mesh/packed_rest_mesh.h, docs/gpu-path.md "Quantized vertices"): posed from its
+// quantized vertices, decoded as the shader decodes them, the tree equals the CPU mesh of the same pose within
+// the quantization: bark positions within kPositionBound of the tree's size (unorm16 in the rest box: at most
+// 7.6e-6 of the box's diagonal, and float rounding); leaf corners within that plus kLeafBound of the quad's
+// length (its half-float length and width, 2^-11 relative, and octahedral directions); normals within 1e-3
+// (octahedral 16-bit is 1e-4 for a unit vector; a leaf's side is a cross product that can amplify it); uv
+// within 2^-11 relative (half floats); colours and triangles exactly.
+constexpr float kPositionBound = 1e-5f, kLeafBound = 1e-3f;
+
+/// Largest position, normal and relative uv differences of the posed packed rest mesh `a` against the CPU mesh
+/// `b`; colour and indices must match exactly.
+Compared compareQuantized(const Mesh& a, const Mesh& b, float size) {
+  Compared c;
+  for (const auto part : {&Mesh::bark, &Mesh::leaves}) {
+    const MeshPart& x = a.*part;
+    const MeshPart& y = b.*part;
+    EXPECT_EQ(x.vertices.size(), y.vertices.size());
+    EXPECT_TRUE(std::equal(x.indices.begin(), x.indices.end(), y.indices.begin(), y.indices.end()));
+    for (size_t v = 0; v < std::min(x.vertices.size(), y.vertices.size()); ++v) {
+      const float d = glm::length(x.vertices[v].position - y.vertices[v].position);
+      c.position = std::max(c.position, d);
+      if (part == &Mesh::bark) {
+        c.bark = std::max(c.bark, d);
+      } else {
+        const size_t q = v & ~size_t{3};  // the quad's base-left corner; its tip-left is q + 3
+        const float length = glm::length(y.vertices[q + 3].position - y.vertices[q].position);
+        c.leafLength = std::max(c.leafLength, d / (kPositionBound * size + kLeafBound * length));
+      }
+      c.normal = std::max(c.normal, glm::length(x.vertices[v].normal - y.vertices[v].normal));
+      const glm::vec2 du = glm::abs(x.vertices[v].uv - y.vertices[v].uv) / glm::max(glm::abs(y.vertices[v].uv), 1.0f);
+      c.uv = std::max({c.uv, du.x, du.y});
+      EXPECT_EQ(x.vertices[v].color, y.vertices[v].color);
+    }
+  }
+  return c;
+}
+
+/// The CPU mesher's output and the rest mesh posed by its palette, for a second pose of `c`; with `packed`,
+/// the rest mesh packed (packRestMesh) and posed from its quantized vertices (compareQuantized).
+Compared poseBoth(const Case& c, size_t moving, uint32_t bones, Mesh* cpuOut = nullptr, bool packed = false) {
   RestMesh rest;
   buildRestMesh(c.skeleton, c.scale, c.lod, c.drawn, c.cache, bones, rest);
   std::vector<BranchFrame> frames;
@@ -95,13 +141,25 @@ Compared poseBoth(const Case& c, size_t moving, uint32_t bones, Mesh* cpuOut = n
   std::vector<PaletteEntry> palette(rest.boneCount);
   writeBranchPalette(c.skeleton, rest, frames, palette);
   Mesh gpu;
-  poseRestMesh(rest, palette, gpu);
+  PackedRestMesh compact;
+  if (packed) {
+    packRestMesh(rest, compact);
+    poseRestMesh(compact, palette, gpu);
+  } else {
+    poseRestMesh(rest, palette, gpu);
+  }
   std::vector<BranchLod> lod;
   rebaseLod(c.skeleton, frames, rest.lod, lod);
   Mesh cpu;
   buildMesh(c.skeleton, frames, c.scale, lod, c.cache, cpu);
   EXPECT_GT(cpu.triangleCount(), 0u);
   EXPECT_EQ(gpu.triangleCount(), cpu.triangleCount());
+  if (packed) {
+    Compared r = compareQuantized(gpu, cpu, glm::length(compact.boxExtent));
+    r.size = glm::length(compact.boxExtent);
+    if (cpuOut != nullptr) *cpuOut = std::move(cpu);
+    return r;
+  }
   if (cpuOut != nullptr) *cpuOut = std::move(cpu);
   const Compared r = compare(gpu, cpu);
   return r;
@@ -172,6 +230,110 @@ TEST(GpuPath, RestMeshCarriesBranchesAndBonesConsistently) {
   buildRestMesh(c.skeleton, c.scale, c.lod, c.drawn, c.cache, bones, again);
   EXPECT_EQ(again.barkBranch, rest.barkBranch);
   EXPECT_EQ(0, std::memcmp(again.leaves.data(), rest.leaves.data(), rest.leaves.size() * sizeof(RestLeaf)));
+}
+
+
+TEST(GpuPath, PackedRestMeshEqualsTheCpuMeshWithinItsQuantization) {
+  const auto oak = loadSpeciesFile(std::string(SEEDWOOD_PRESETS_DIR) + "/species/oak.json");
+  ASSERT_TRUE(oak.ok());
+  float worst = 0, worstLeaf = 0;
+  for (const SpeciesParams& sp : {test::naturalSpecies(), oak.value()}) {
+    for (const float distance : {15.0f, 60.0f, 200.0f}) {
+      const Case c = makeCase(sp, 7, distance, 1000000);
+      const Compared d = poseBoth(c, 1000000, static_cast<uint32_t>(c.skeleton.branches.size()), nullptr, true);
+      ASSERT_GT(d.size, 1.0f);
+      worst = std::max(worst, d.bark / d.size);
+      worstLeaf = std::max(worstLeaf, d.leafLength);
+      EXPECT_LT(d.bark, kPositionBound * d.size) << "distance " << distance << ", tree " << d.size << " m";
+      EXPECT_LT(d.leafLength, 1.0f) << "a leaf corner beyond its bound, distance " << distance;
+      EXPECT_LT(d.normal, 1e-3f) << distance;
+      EXPECT_LE(d.uv, 1.0f / 2048.0f) << distance;
+      // Not a test that cannot fail: the quantization is there (positions are not the float ones).
+      EXPECT_GT(d.position, 1e-6f * d.size) << distance;
+    }
+  }
+  RecordProperty("largestBarkErrorOverTreeSize", std::to_string(worst));
+  RecordProperty("largestLeafErrorOverBound", std::to_string(worstLeaf));
+  std::printf("bark error / tree size <= %g, leaf corner error / its bound <= %g\n", worst, worstLeaf);
+  // Fixed subtrees (few bones) through the packed format too.
+  const Case c = makeCase(test::naturalSpecies(), 3, 40.0f, 0);
+  uint32_t moving = 0;
+  while (moving < c.skeleton.branches.size() && c.skeleton.branches[moving].depth < 2) ++moving;
+  const Compared d = poseBoth(c, moving, boneCountFor(c.skeleton, moving), nullptr, true);
+  EXPECT_LT(d.bark, kPositionBound * d.size);
+  EXPECT_LT(d.leafLength, 1.0f);
+}
+
+TEST(GpuPath, PackedVerticesAre20And28BytesWith16BitIndices) {
+  const Case c = makeCase(test::naturalSpecies(), 5, 30.0f, 0);
+  RestMesh rest;
+  buildRestMesh(c.skeleton, c.scale, c.lod, c.drawn, c.cache, 4, rest);
+  PackedRestMesh packed;
+  packRestMesh(rest, packed);
+  ASSERT_EQ(packed.bark.size(), rest.mesh.bark.vertices.size());
+  ASSERT_EQ(packed.leaves.size(), rest.leaves.size());
+  ASSERT_GT(packed.leaves.size(), 0u);
+  EXPECT_TRUE(packed.indices32.empty());
+  EXPECT_EQ(packed.indices16.size(), rest.mesh.bark.indices.size());
+  EXPECT_EQ(packed.uploadBytes(), packed.bark.size() * 20 + packed.indices16.size() * 2 + packed.leaves.size() * 28);
+  for (size_t v = 0; v < packed.bark.size(); ++v) ASSERT_EQ(packed.bark[v].bone, rest.boneOf[rest.barkBranch[v]]) << v;
+  for (size_t q = 0; q < packed.leaves.size(); ++q) ASSERT_EQ(packed.leaves[q].bone, rest.boneOf[rest.leaves[q].branch]) << q;
+  // Every point inside the box, and the box's corners reached.
+  glm::vec3 lo(1e30f), hi(-1e30f);
+  for (const PackedBarkVertex& v : packed.bark) {
+    const glm::vec3 p = packed.position(v.position);
+    lo = glm::min(lo, p), hi = glm::max(hi, p);
+  }
+  EXPECT_LT(glm::length(lo - packed.boxMin), 1e-6f * glm::length(packed.boxExtent) + 1e-6f);
+  EXPECT_LE(hi.z, packed.boxMin.z + packed.boxExtent.z + 1e-5f);
+  // Packing again into the same buffers gives the same bytes.
+  PackedRestMesh again = packed;
+  packRestMesh(rest, again);
+  EXPECT_EQ(0, std::memcmp(again.bark.data(), packed.bark.data(), packed.bark.size() * sizeof(PackedBarkVertex)));
+  EXPECT_EQ(0, std::memcmp(again.leaves.data(), packed.leaves.data(), packed.leaves.size() * sizeof(PackedLeaf)));
+  EXPECT_EQ(again.indices16, packed.indices16);
+
+  // A tree with more than 65,536 bark vertices keeps 32-bit indices.
+  RestMesh big;
+  big.mesh.bark.vertices.assign(70000, MeshVertex{glm::vec3(1, 2, 3), glm::vec3(0, 0, 1), glm::vec2(0.5f, 2.0f), 0xff336699u});
+  big.mesh.bark.vertices.back().position = glm::vec3(-1, 5, 9);
+  big.mesh.bark.indices = {0, 1, 69999};
+  big.barkBranch.assign(70000, 0);
+  big.boneOf = {0};
+  big.boneCount = 1;
+  packRestMesh(big, packed);
+  EXPECT_TRUE(packed.indices16.empty());
+  EXPECT_EQ(packed.indices32, (std::vector<uint32_t>{0, 1, 69999}));
+  EXPECT_EQ(packed.position(packed.bark.back().position), glm::vec3(-1, 5, 9));
+  EXPECT_EQ(decodeHalf(packed.bark[0].uv[1]), 2.0f);
+}
+
+TEST(GpuPath, OctahedralDecodingMatchesMeshoptimizerAndRoundTrips) {
+  // Unit vectors over the sphere (a Fibonacci lattice), both poles and the axes: the shader's decoding
+  // (decodeOctahedral) against meshoptimizer's own decoder, and against the vector encoded.
+  std::vector<glm::vec3> dirs = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  for (int k = 0; k < 2000; ++k) {
+    const float z = 1.0f - 2.0f * (static_cast<float>(k) + 0.5f) / 2000.0f;
+    const float r = std::sqrt(1.0f - z * z), a = 2.39996323f * static_cast<float>(k);
+    dirs.emplace_back(r * std::cos(a), r * std::sin(a), z);
+  }
+  std::vector<float> in;
+  for (const glm::vec3& d : dirs) in.insert(in.end(), {d.x, d.y, d.z, 0.0f});
+  std::vector<int16_t> encoded(in.size());
+  meshopt_encodeFilterOct(encoded.data(), dirs.size(), 8, 16, in.data());
+  std::vector<int16_t> decoded = encoded;
+  meshopt_decodeFilterOct(decoded.data(), dirs.size(), 8);
+  float worst = 0, worstVsLibrary = 0;
+  for (size_t k = 0; k < dirs.size(); ++k) {
+    const glm::vec3 ours = decodeOctahedral(&encoded[4 * k]);
+    const glm::vec3 library = glm::vec3(decoded[4 * k], decoded[4 * k + 1], decoded[4 * k + 2]) / 32767.0f;
+    worst = std::max(worst, glm::length(ours - dirs[k]));
+    worstVsLibrary = std::max(worstVsLibrary, glm::length(ours - library));
+    EXPECT_NEAR(glm::length(ours), 1.0f, 1e-6f);
+  }
+  EXPECT_LT(worst, 1e-4f) << "octahedral 16-bit: within 1e-4 of the vector encoded";
+  EXPECT_LT(worstVsLibrary, 1e-4f) << "the library rounds its decoded vector to 16 bits";
+  RecordProperty("largestOctahedralError", std::to_string(worst));
 }
 
 }  // namespace

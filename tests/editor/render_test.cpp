@@ -14,6 +14,7 @@
 #include "forest/forest.h"
 #include "lod/lod_budget.h"
 #include "lod/lod_view.h"
+#include "mesh/packed_rest_mesh.h"
 #include "mesh/pose_rest_mesh.h"
 #include "io/load_scene.h"
 #include "render/image_io.h"
@@ -215,7 +216,9 @@ TEST(Render, LodUnderATightBudgetLooksLikeFullDetail) {
 // The GPU path through the shader against the same rest meshes bent on the CPU (poseRestMesh, the CPU mesher's
 // output for that pose and LOD within 1e-5 m) drawn by the CPU path: the grove in wind, a few frames in, under
 // LOD, shadows on over the same fixed area (the GPU path fits its shadow map to the trees' bounding spheres, the
-// CPU path to the mesh's box). Set SEEDWOOD_RENDER_OUT to a folder to keep both images.
+// CPU path to the mesh's box). The GPU path draws the packed rest meshes (core/mesh/packed_rest_mesh.h); so
+// the image is also held against the packed meshes posed on the CPU (poseRestMesh of packRestMesh: the shader's
+// decoding), which must be closer still. Set SEEDWOOD_RENDER_OUT to a folder to keep the images.
 TEST(Render, GpuPathMatchesCpuMeshingOfTheSamePose) {
   constexpr int kW = 480, kH = 270;
   const auto scene = core::loadSceneFile(std::string(SEEDWOOD_PRESETS_DIR) + "/forests/grove.json");
@@ -231,11 +234,15 @@ TEST(Render, GpuPathMatchesCpuMeshingOfTheSamePose) {
     gpu.prepare(forest, view, budget);
   }
   ASSERT_GT(gpu.drawn().size(), 1u);
-  core::Mesh posed;
+  core::Mesh posed, posedPacked;
   size_t bones = 0;
+  core::PackedRestMesh packed;
   for (const uint32_t i : gpu.drawn()) {
     const core::RestMesh& rest = gpu.restMesh(core::TreeId{i});
-    core::poseRestMesh(rest, gpu.palette().subspan(gpu.paletteOffset(core::TreeId{i}), rest.boneCount), posed);
+    const auto palette = gpu.palette().subspan(gpu.paletteOffset(core::TreeId{i}), rest.boneCount);
+    core::poseRestMesh(rest, palette, posed);
+    core::packRestMesh(rest, packed);
+    core::poseRestMesh(packed, palette, posedPacked);
     bones += rest.boneCount;
   }
   ASSERT_GT(bones, gpu.drawn().size()) << "the trees sway: more than one palette entry per tree";
@@ -247,6 +254,8 @@ TEST(Render, GpuPathMatchesCpuMeshingOfTheSamePose) {
   ASSERT_TRUE(renderer.init(&error)) << error;
   RenderSettings settings;
   settings.shadowRadius = 40.0f;
+  renderer.draw(posedPacked, desc.camera, kW, kH, settings);
+  const std::vector<uint8_t> cpuPacked = ctx.readRgba();
   renderer.draw(posed, desc.camera, kW, kH, settings);
   const std::vector<uint8_t> cpu = ctx.readRgba();
   const size_t cpuBytes = renderer.stats().uploadedBytes;
@@ -270,20 +279,30 @@ TEST(Render, GpuPathMatchesCpuMeshingOfTheSamePose) {
   }
   ASSERT_EQ(image.size(), cpu.size());
   EXPECT_EQ(image, first);
-  double sum = 0;
-  size_t far = 0, changed = 0;
-  for (size_t i = 0; i < image.size(); ++i) {
-    if (i % 4 == 3) continue;
-    const int d = std::abs(int(image[i]) - int(cpu[i]));
-    sum += d;
-    far += d > 40;
-    changed += d > 0;
-  }
-  const double channels = kW * kH * 3.0;
-  RecordProperty("meanChannelDifference", std::to_string(sum / channels));
-  RecordProperty("shareOfVeryDifferentChannels", std::to_string(static_cast<double>(far) / channels));
-  EXPECT_LT(sum / channels, 0.5) << "mean channel difference (of 255)";
-  EXPECT_LT(static_cast<double>(far) / channels, 0.002) << "share of channels more than 40 apart";
+  struct Difference {
+    double mean = 0, far = 0;
+  };
+  const auto difference = [&](const std::vector<uint8_t>& a, const std::vector<uint8_t>& b) {
+    double sum = 0;
+    size_t far = 0;
+    for (size_t i = 0; i < a.size(); ++i) {
+      if (i % 4 == 3) continue;
+      const int d = std::abs(int(a[i]) - int(b[i]));
+      sum += d;
+      far += d > 40;
+    }
+    const double channels = kW * kH * 3.0;
+    return Difference{sum / channels, static_cast<double>(far) / channels};
+  };
+  const Difference toFloat = difference(image, cpu), toPacked = difference(image, cpuPacked);
+  RecordProperty("meanChannelDifference", std::to_string(toFloat.mean));
+  RecordProperty("shareOfVeryDifferentChannels", std::to_string(toFloat.far));
+  RecordProperty("meanChannelDifferenceToPackedOnCpu", std::to_string(toPacked.mean));
+  EXPECT_LT(toFloat.mean, 0.5) << "mean channel difference (of 255)";
+  EXPECT_LT(toFloat.far, 0.002) << "share of channels more than 40 apart";
+  EXPECT_LT(toPacked.mean, 0.5) << "mean channel difference (of 255) to the packed meshes posed on the CPU";
+  EXPECT_LT(toPacked.far, 0.002);
+  EXPECT_LE(toPacked.mean, toFloat.mean) << "the shader decodes as core's decoding does";
 }
 
 }  // namespace seedwood::editor
