@@ -239,6 +239,7 @@ void ForestImpl::buildNeeded(const LodView& view) {
     if (!view.cull || sphereVisible(view, c.bounds.center, c.bounds.radius)) building.push_back(static_cast<uint32_t>(i));
   }
   if (building.empty()) return;
+  stats.firstBuilds += building.size();
   restMassCoeff = settings.params.massCoeff;
   restLeafDrag = settings.params.leafDrag;
   forEach(building, [&](size_t i, unsigned) {
@@ -319,8 +320,10 @@ void ForestImpl::boundLeafCaches() {
     if (!t.leafCached || t.leafHeadOnly != head) {
       t.leafHeadOnly = head;
       building.push_back(i);
+      stats.leafArrays += t.leafArrayDropped ? 1 : 0;
     }
   }
+  stats.leafCaches += building.size();
   forEach(building, [&](size_t i, unsigned) {
     TreeRuntime& t = trees[i];
     t.leaves = LeafCache{};  // a head replacing a full cache gives its bytes back
@@ -382,6 +385,7 @@ void ForestImpl::boundLeafArrays() {
   for (const uint32_t i : meshed) {
     if (trees[i].leafArrayDropped && !leavesCovered(trees[i])) building.push_back(i);
   }
+  stats.leafArrays += building.size();
   forEach(building, [&](size_t i, unsigned) { restoreLeafArray(trees[i]); });
 }
 
@@ -461,6 +465,7 @@ void ForestImpl::update(double time, double dt, const LodView& view) {
     restLeafDrag = settings.params.leafDrag;
   }
   ++frame;
+  stats = ForestBuildStats{};
   if (bounded()) buildNeeded(view);
   const WindField field{desc.winds, &desc.globalWind, desc.animationMode};
   centers.resize(desc.winds.size());
@@ -485,6 +490,7 @@ void ForestImpl::update(double time, double dt, const LodView& view) {
       if (!trees[i].resident) building.push_back(i);
       branches = std::max<size_t>(branches, trees[i].branchCount);
     }
+    stats.rebuilds += building.size();
     forEach(building, [&](size_t i, unsigned) { makeResident(i); });
     if (branches > reservedBranches) reserveScratches();
   }
@@ -931,9 +937,11 @@ void Forest::makeResident(TreeId t) {
   impl_->makeResident(t.value);
   impl_->reserveScratches();
 }
+ForestBuildStats Forest::buildStats() const { return impl_->stats; }
 size_t Forest::animatedTrees() const { return impl_->animatedTrees; }
 size_t Forest::meshedTrees() const { return impl_->meshed.size(); }
 std::span<const TreeDraw> Forest::drawnTrees() const { return impl_->draws; }
+std::span<const uint32_t> Forest::animatedTreeList() const { return impl_->active; }
 bool Forest::treeAnimated(TreeId t) const { return impl_->cull[t.value].updated != 0; }
 std::span<const BranchLod> Forest::branchLod(TreeId t) const {
   const ForestImpl& f = *impl_;

@@ -82,6 +82,16 @@ struct ForestMemory {
   bool operator==(const ForestMemory&) const = default;
 };
 
+/// What the last update and the appendMesh after it built (ForestSettings::memory.boundByView): the work behind
+/// a frame that stalls. Forest::buildStats(), for benchmarks.
+struct ForestBuildStats {
+  size_t firstBuilds = 0;   ///< trees built for the first time (their view may see them)
+  size_t rebuilds = 0;      ///< reduced trees made resident again
+  size_t leafArrays = 0;    ///< Leaf arrays regenerated
+  size_t leafCaches = 0;    ///< leaf caches (heads or full) built
+  bool operator==(const ForestBuildStats&) const = default;
+};
+
 /// Runtime settings of a Forest (not saved in the desc).
 struct ForestSettings {
   /// Model constants and the integrator. Each tree animates with its species' physical response applied
@@ -230,12 +240,16 @@ class Forest {
   /// an update finds it idle beyond the memory bound.
   void makeResident(TreeId t);
 
+  /// What the last update and appendMesh built (memory.boundByView).
+  [[nodiscard]] ForestBuildStats buildStats() const;
   /// Trees animated by the last update.
   [[nodiscard]] size_t animatedTrees() const;
   /// Trees meshed by the last appendMesh (culled trees cost nothing).
   [[nodiscard]] size_t meshedTrees() const;
   /// The trees of the last appendMesh, in tree order, with their ranges in its output mesh.
   [[nodiscard]] std::span<const TreeDraw> drawnTrees() const;
+  /// The trees animated by the last update, in tree order (those treeAnimated gives true for).
+  [[nodiscard]] std::span<const uint32_t> animatedTreeList() const;
   /// Whether tree `t` was animated by the last update (false: culled, state untouched).
   [[nodiscard]] bool treeAnimated(TreeId t) const;
   /// The LOD chosen for each branch of tree `t` by the last LOD appendMesh (empty if it was culled).

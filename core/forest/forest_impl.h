@@ -134,6 +134,7 @@ struct ForestImpl {
   size_t reservedBranches = 0;     // the branches every thread's animation scratch has room for
   std::vector<uint32_t> building;  // trees the current update builds (memory.boundByView)
   std::vector<uint32_t> lru;       // scratch of the memory bound: idle trees or cached leaves, oldest first
+  ForestBuildStats stats;          // of the last update and appendMesh
   float lodFactor = 0;  // G of the last LOD meshing (0: none, or the last meshing was at a fixed detail)
 };
 

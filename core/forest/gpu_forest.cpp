@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include <glm/geometric.hpp>
 
@@ -57,11 +58,23 @@ size_t GpuForest::restMeshBytes() const {
   return bytes;
 }
 
-void GpuForest::listDrawn(const Forest& forest, const LodView& view, float factor) {
-  drawn_.clear();
-  for (uint32_t i = 0; i < forest.treeCount(); ++i) {
+size_t GpuForest::scratchBytes() const {
+  auto bytes = [](const auto& v) { return v.capacity() * sizeof(typename std::decay_t<decltype(v)>::value_type); };
+  size_t n = bytes(trees_) + bytes(scratch_) + bytes(drawn_) + bytes(rebuiltList_) + bytes(counted_) + bytes(palette_);
+  for (const Pass* p : {&pass_, &best_}) {
+    n += bytes(p->drawn) + bytes(p->stale) + bytes(p->selections);
+    for (const Selection& sel : p->selections) n += bytes(sel.lod) + bytes(sel.drawn);
+  }
+  for (const Scratch& sc : scratch_) n += bytes(sc.mustKeep);
+  return n;
+}
+
+void GpuForest::listDrawn(const Forest& forest, const LodView& view, float factor, std::vector<uint32_t>& out) const {
+  // Over the trees the last update animated (a list in tree order), not every tree of the forest.
+  out.clear();
+  for (const uint32_t i : forest.animatedTreeList()) {
     const TreeId t{i};
-    if (!forest.treeAnimated(t) || forest.skeleton(t).branches.empty()) continue;
+    if (forest.skeleton(t).branches.empty()) continue;
     const BoundingSphere b = forest.bounds(t);
     if (!sphereVisible(view, b.center, b.radius)) continue;
     // A tree whose trunk LOD drops is not drawn (exactly what selectLod gives), unless it has pinned depths.
@@ -69,18 +82,19 @@ void GpuForest::listDrawn(const Forest& forest, const LodView& view, float facto
         trunkDropped(forest.skeleton(t), forest.frames(t), forest.scale(t), view, factor, forest.settings().lod)) {
       continue;
     }
-    drawn_.push_back(i);
+    out.push_back(i);
   }
 }
 
-void GpuForest::select(const Forest& forest, size_t i, const LodView& view, float factor, Scratch& scratch) const {
+void GpuForest::select(const Forest& forest, size_t i, const LodView& view, float factor, Scratch& scratch,
+                       Selection& out) const {
   const TreeId t{static_cast<uint32_t>(i)};
   const Skeleton& s = forest.skeleton(t);
   const uint32_t pins = pinnedDepths(forest.animation(t));
   scratch.mustKeep.resize(pins != 0 ? s.branches.size() : 0);
   for (size_t b = 0; b < scratch.mustKeep.size(); ++b) scratch.mustKeep[b] = (pins >> s.branches[b].depth) & 1u;
-  selectLod(s, forest.frames(t), forest.scale(t), view, factor, forest.settings().lod, scratch.mustKeep, scratch.lod,
-            scratch.drawn);
+  selectLod(s, forest.frames(t), forest.scale(t), view, factor, forest.settings().lod, scratch.mustKeep, out.lod,
+            out.drawn);
 }
 
 bool GpuForest::fresh(const Forest& forest, uint32_t i, const LodView& view, float factor) const {
@@ -88,37 +102,43 @@ bool GpuForest::fresh(const Forest& forest, uint32_t i, const LodView& view, flo
   // its projected scale within the hysteresis of the one it was built at.
   const TreeId t{i};
   const Tree& tree = trees_[i];
+  if (tree.builtKey <= 0.0f) return false;
   const Skeleton& s = forest.skeleton(t);
   const float h = std::max(settings_.hysteresis, 1.0f);
   const float key = projectedScale(forest, t, view, factor);
+  if (!(key <= tree.builtKey * h && key * h >= tree.builtKey)) return false;
   const uint32_t bones = boneCountFor(s, forest.animation(t).restFrom);
-  return tree.builtKey > 0.0f && tree.rest.restFrames.size() == s.branches.size() &&
-         tree.rest.boneOf.size() == s.branches.size() && bones <= tree.rest.boneCount &&
-         pinnedDepths(forest.animation(t)) == tree.builtPins && key <= tree.builtKey * h && key * h >= tree.builtKey &&
+  return tree.rest.restFrames.size() == s.branches.size() && tree.rest.boneOf.size() == s.branches.size() &&
+         bones <= tree.rest.boneCount && pinnedDepths(forest.animation(t)) == tree.builtPins &&
          tree.rest.scale == forest.scale(t);
 }
 
 size_t GpuForest::predictAt(const Forest& forest, const LodView& view, float factor) {
   // The triangles this frame draws at G = factor: a kept rest mesh its own, a stale tree what a selection at G
-  // gives (its rest mesh is rebuilt at G, or kept if the selection draws the same).
-  listDrawn(forest, view, factor);
-  counted_.assign(forest.treeCount(), 0);
-  stale_.clear();
-  for (const uint32_t i : drawn_) {
+  // gives (its rest mesh is rebuilt at G from that same selection, or kept if it draws the same). The pass
+  // keeps its lists and selections: the pass drawn needs no second selection.
+  Pass& p = pass_;
+  p.factor = factor;
+  listDrawn(forest, view, factor, p.drawn);
+  p.stale.clear();
+  size_t total = 0;
+  for (const uint32_t i : p.drawn) {
     if (fresh(forest, i, view, factor)) {
-      counted_[i] = trees_[i].rest.triangleCount();
+      total += trees_[i].rest.triangleCount();
     } else {
-      stale_.push_back(i);
+      p.stale.push_back(i);
     }
   }
-  forEach(stale_, [&](size_t i, unsigned thread) {
-    Scratch& scratch = scratch_[thread];
-    select(forest, i, view, factor, scratch);
-    const MeshCounts c = meshCounts(forest.skeleton(TreeId{static_cast<uint32_t>(i)}), scratch.lod, scratch.drawn);
-    counted_[i] = (c.barkIndices + c.leafIndices) / 3;
+  if (p.selections.size() < p.stale.size()) p.selections.resize(p.stale.size());
+  counted_.resize(p.stale.size());
+  parallelFor(jobs_, p.stale.size(), [&](size_t k, unsigned thread) {
+    const uint32_t i = p.stale[k];
+    Selection& sel = p.selections[k];
+    select(forest, i, view, factor, scratch_[thread], sel);
+    const MeshCounts c = meshCounts(forest.skeleton(TreeId{i}), sel.lod, sel.drawn);
+    counted_[k] = (c.barkIndices + c.leafIndices) / 3;
   });
-  size_t total = 0;
-  for (const uint32_t i : drawn_) total += counted_[i];
+  for (const size_t c : counted_) total += c;
   return total;
 }
 
@@ -141,7 +161,10 @@ void GpuForest::solveBudget(const Forest& forest, const LodView& view, LodBudget
     const size_t count = predictAt(forest, view, static_cast<float>(g));
     const double c = static_cast<double>(std::max<size_t>(count, 1));
     const double error = std::fabs(std::log(c / target));
-    if (error < bestError) best = g, bestError = error, bestCount = count;
+    if (error < bestError) {
+      best = g, bestError = error, bestCount = count;
+      best_.swap(pass_);  // keep this pass's lists and selections for the build
+    }
     if (std::fabs(c / target - 1.0) <= tolerance) break;
     if (c < target) {
       lo = g, cLo = c;
@@ -161,6 +184,7 @@ void GpuForest::solveBudget(const Forest& forest, const LodView& view, LodBudget
     if (next == g) break;
     g = next;
   }
+  pass_.swap(best_);  // the pass drawn
   budget.factor = budget.lastFactor = static_cast<float>(best);
   budget.lastTriangles = bestCount;
   budgetStarted_ = true;
@@ -176,39 +200,37 @@ size_t GpuForest::run(const Forest& forest, const LodView& view, float factor, L
   if (budget != nullptr) {
     solveBudget(forest, view, *budget);
     factor = budget->factor;
+  } else {
+    predictAt(forest, view, factor);
   }
-  listDrawn(forest, view, factor);
+  drawn_.swap(pass_.drawn);
 
-  // Which rest meshes are stale: never built, a new skeleton, more bones needed than built, other pinned
-  // depths, or the projected scale moved past the hysteresis.
-  stale_.clear();
-  for (const uint32_t i : drawn_) {
-    if (!fresh(forest, i, view, factor)) stale_.push_back(i);
-  }
-  forEach(stale_, [&](size_t i, unsigned thread) {
-    const TreeId t{static_cast<uint32_t>(i)};
+  // The stale rest meshes (never built, a new skeleton, more bones needed than built, other pinned depths, or
+  // the projected scale moved past the hysteresis) from the selections the drawn pass counted.
+  const std::span<const uint32_t> stale = pass_.stale;
+  parallelFor(jobs_, stale.size(), [&](size_t k, unsigned) {
+    const uint32_t i = stale[k];
+    const TreeId t{i};
     Tree& tree = trees_[i];
-    Scratch& scratch = scratch_[thread];
-    select(forest, i, view, factor, scratch);
+    const Selection& sel = pass_.selections[k];
     const Skeleton& s = forest.skeleton(t);
     const uint32_t bones = boneCountFor(s, forest.animation(t).restFrom);
     const uint32_t pins = pinnedDepths(forest.animation(t));
     tree.stale = 1;
     if (tree.builtKey > 0.0f && tree.rest.restFrames.size() == s.branches.size() && bones <= tree.rest.boneCount &&
         pins == tree.builtPins && tree.rest.scale == forest.scale(t) &&
-        sameDrawing(s, tree.rest, scratch.lod, settings_.scaleTolerance)) {
+        sameDrawing(s, tree.rest, sel.lod, settings_.scaleTolerance)) {
       tree.builtKey = projectedScale(forest, t, view, factor);  // the same drawing: keep the rest mesh
       tree.stale = 0;
       return;
     }
-    buildRestMesh(s, forest.scale(t), scratch.lod, scratch.drawn, forest.leafCache(t),
-                  boneCountFor(s, forest.animation(t).restFrom), tree.rest);
+    buildRestMesh(s, forest.scale(t), sel.lod, sel.drawn, forest.leafCache(t), bones, tree.rest);
     tree.builtKey = projectedScale(forest, t, view, factor);
-    tree.builtPins = pinnedDepths(forest.animation(t));
+    tree.builtPins = pins;
     ++tree.version;
   });
   rebuiltList_.clear();
-  for (const uint32_t i : stale_) {
+  for (const uint32_t i : stale) {
     if (trees_[i].stale != 0) rebuiltList_.push_back(i);
   }
   rebuiltVertices_ = rebuiltIndices_ = 0;

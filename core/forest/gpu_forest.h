@@ -69,6 +69,8 @@ class GpuForest {
   [[nodiscard]] size_t rebuiltIndices() const { return rebuiltIndices_; }
   /// Bytes held by every rest mesh (capacities).
   [[nodiscard]] size_t restMeshBytes() const;
+  /// Bytes of the per-frame lists and the stale trees' selections kept from the budget solve (capacities).
+  [[nodiscard]] size_t scratchBytes() const;
 
  private:
   struct Tree {
@@ -81,15 +83,30 @@ class GpuForest {
   };
   struct Scratch {
     std::vector<uint8_t> mustKeep;
+  };
+  /// A stale tree's selection at a pass's G (kept for the build when that pass is the one drawn).
+  struct Selection {
     std::vector<BranchLod> lod;
     std::vector<BranchIndex> drawn;
   };
+  /// What one pass at one G found: the trees drawn, the stale ones, and each stale tree's selection.
+  struct Pass {
+    float factor = 0;
+    std::vector<uint32_t> drawn;
+    std::vector<uint32_t> stale;
+    std::vector<Selection> selections;  // one per stale tree, in stale order (capacities reused)
+    void swap(Pass& o) noexcept {
+      std::swap(factor, o.factor);
+      drawn.swap(o.drawn), stale.swap(o.stale), selections.swap(o.selections);
+    }
+  };
   size_t run(const Forest& forest, const LodView& view, float factor, LodBudget* budget);
-  void listDrawn(const Forest& forest, const LodView& view, float factor);
+  void listDrawn(const Forest& forest, const LodView& view, float factor, std::vector<uint32_t>& out) const;
   [[nodiscard]] bool fresh(const Forest& forest, uint32_t i, const LodView& view, float factor) const;
   size_t predictAt(const Forest& forest, const LodView& view, float factor);
   void solveBudget(const Forest& forest, const LodView& view, LodBudget& budget);
-  void select(const Forest& forest, size_t i, const LodView& view, float factor, Scratch& scratch) const;
+  void select(const Forest& forest, size_t i, const LodView& view, float factor, Scratch& scratch,
+              Selection& out) const;
   template <class Job>
   void forEach(std::span<const uint32_t> trees, Job&& job);
 
@@ -98,9 +115,10 @@ class GpuForest {
   std::vector<Tree> trees_;
   std::vector<Scratch> scratch_;
   std::vector<uint32_t> drawn_;
-  std::vector<uint32_t> stale_;
+  Pass pass_;   // the last pass counted (predictAt)
+  Pass best_;   // the budget solve's best pass so far
   std::vector<uint32_t> rebuiltList_;
-  std::vector<size_t> counted_;
+  std::vector<size_t> counted_;  // per stale tree of pass_: its triangles at the pass's G
   std::vector<PaletteEntry> palette_;
   size_t rebuiltVertices_ = 0, rebuiltIndices_ = 0;
   bool budgetStarted_ = false;

@@ -190,6 +190,7 @@ struct WalkResult {
   std::vector<double> physical, procedural, fixed, culledTrees, physicsSteps, physicalBranchSteps;
   std::vector<size_t> trianglesPerFrame;
   std::vector<double> uploadBytes, meshUploadBytes, paletteBytes, rebuiltTrees;  // per frame, what the renderer sends
+  std::vector<core::ForestBuildStats> builds;  // per frame: what the forest built (Forest::buildStats)
   std::vector<double> memoryBytes;  // per frame: Forest::memoryUse().total() + output mesh (+ rest meshes), capacities
   core::ForestMemory steadyMemory;  // memoryUse() after the last frame
   core::ForestMemory peakMemory;    // memoryUse() after the frame of the largest total
@@ -288,6 +289,7 @@ WalkResult runWalk(const core::ForestDesc& desc, const Walk& walk, const WalkOpt
     r.lodMs.push_back(lodMs);
     r.meshMs.push_back(meshMs);
     r.frameMs.push_back(updateMs + lodMs + meshMs);
+    r.builds.push_back(forest.buildStats());
     if (opt.gpu) {
       size_t restBytes = 0, vertices = 0;
       for (const uint32_t t : gpu.rebuilt()) restBytes += restMeshUploadBytes(gpu.restMesh(core::TreeId{t}));
@@ -313,7 +315,7 @@ WalkResult runWalk(const core::ForestDesc& desc, const Walk& walk, const WalkOpt
     {
       const core::ForestMemory m = forest.memoryUse();
       size_t extra = meshCapacityBytes(mesh);
-      if (opt.gpu) extra += gpu.restMeshBytes() + gpu.palette().size_bytes();
+      if (opt.gpu) extra += gpu.restMeshBytes() + gpu.scratchBytes();
       r.memoryBytes.push_back(static_cast<double>(m.total() + extra));
       if (r.peakFrame < 0 || m.total() + extra > r.peakMemory.total() + r.peakMeshBytes) {
         r.peakMemory = m, r.peakMeshBytes = extra, r.peakFrame = k;
@@ -527,6 +529,24 @@ Json walkSummary(const WalkResult& r) {
     j["stall"] = {{"firstFrameMs", r.frameMs.front()}, {"p99Ms", p99}, {"maxMs", later.back()},
                   {"p99OverMedian", med > 0 ? p99 / med : 0.0}, {"maxOverMedian", med > 0 ? later.back() / med : 0.0},
                   {"firstFrameTriangles", r.trianglesPerFrame.empty() ? 0 : r.trianglesPerFrame.front()}};
+    // The slowest later frames and what the forest built in them (the work behind a stall).
+    std::vector<size_t> slow(r.frameMs.size() - 1);
+    for (size_t k = 0; k < slow.size(); ++k) slow[k] = k + 1;
+    std::sort(slow.begin(), slow.end(), [&](size_t a, size_t b) { return r.frameMs[a] > r.frameMs[b]; });
+    Json worst = Json::array();
+    for (size_t k = 0; k < std::min<size_t>(5, slow.size()); ++k) {
+      const size_t f = slow[k];
+      const core::ForestBuildStats& b = r.builds[f];
+      worst.push_back({{"frame", f}, {"ms", r.frameMs[f]}, {"overMedian", med > 0 ? r.frameMs[f] / med : 0.0},
+                       {"firstBuilds", b.firstBuilds}, {"rebuilds", b.rebuilds}, {"leafArrays", b.leafArrays},
+                       {"leafCaches", b.leafCaches}});
+    }
+    j["stall"]["slowest"] = worst;
+    size_t first = 0, rebuilt = 0, arrays = 0, caches = 0;
+    for (const core::ForestBuildStats& b : r.builds) {
+      first += b.firstBuilds, rebuilt += b.rebuilds, arrays += b.leafArrays, caches += b.leafCaches;
+    }
+    j["builds"] = {{"firstBuilds", first}, {"rebuilds", rebuilt}, {"leafArrays", arrays}, {"leafCaches", caches}};
   }
   return j;
 }
@@ -612,9 +632,9 @@ int runBenchCommand(int argc, char** argv) {
   unsigned threads = 0;
   size_t budget = 200000;
   bool json = false;
-  bool memoryOnly = false, unbounded = false;
+  bool memoryOnly = false, unbounded = false, gpuOnly = false;
   size_t idleMb = 4, leafCacheMb = 8;
-  size_t maxTrees = 16384;
+  size_t maxTrees = 16384, onlyTrees = 0;
   app.add_option("FOREST", file, "forest file (default: presets/forests/forest256.json)");
   app.add_option("--generate", generate, "instead: regenerate this species from seeds 1..256 at full detail");
   app.add_option("--frames", frames, "frames of the walk")->check(CLI::Range(8, 100000))->capture_default_str();
@@ -624,9 +644,12 @@ int runBenchCommand(int argc, char** argv) {
   app.add_flag("--json", json, "print the results as JSON");
   app.add_flag("--memory", memoryOnly,
                "only the walks with LOD at 256, 1,024, 4,096 and 16,384 trees: memory, frame cost, stalls");
+  app.add_flag("--gpu-only", gpuOnly, "only the 256-tree walk on the GPU path and CPU meshing, back to back");
   app.add_flag("--unbounded", unbounded, "every tree keeps its skeleton and caches (ForestSettings::memory off)");
   app.add_option("--max-trees", maxTrees, "with --memory: only the walks of at most this many trees")
       ->check(CLI::Range(size_t{1}, size_t{1} << 30))->capture_default_str();
+  app.add_option("--only-trees", onlyTrees, "with --memory: only the walk of this many trees (256, 1024, 4096, 16384)")
+      ->check(CLI::Range(size_t{0}, size_t{1} << 30));
   app.add_option("--idle-mb", idleMb, "memory bound: MB of derived data kept for trees out of view")
       ->check(CLI::Range(size_t{0}, size_t{1} << 20))->capture_default_str();
   app.add_option("--leaf-cache-mb", leafCacheMb, "memory bound: MB of leaf caches")
@@ -665,6 +688,7 @@ int runBenchCommand(int argc, char** argv) {
     for (int side : {1, 2, 4, 8}) {
       if (unbounded && side == 8) continue;
       if (side > 1 && base.trees.size() * static_cast<size_t>(side * side) > maxTrees) continue;
+      if (onlyTrees != 0 && base.trees.size() * static_cast<size_t>(side * side) != onlyTrees) continue;
       const core::ForestDesc tiled = tileForest(base, side);
       say(("walk of " + std::to_string(tiled.trees.size()) + " trees").c_str());
       const WalkResult reference = runWalk(base, walk, lod, &pool);
@@ -729,6 +753,42 @@ int runBenchCommand(int argc, char** argv) {
   gpuPath.gpu = true;
   WalkOptions gpuHashed = gpuPath;
   gpuHashed.hash = true;
+
+  if (gpuOnly) {
+    // The GPU-path comparison alone (the figures of the full bench's gpuPath block, without the other walks).
+    const WalkResult gpuWalk = runWalk(base, walk, gpuPath, &pool);
+    const WalkResult cpuWalk = runWalk(base, walk, lod, &pool);
+    Json j;
+    j["forest"] = file;
+    j["frames"] = frames;
+    j["threads"] = n;
+    j["budget"] = budget;
+    j["memorySettings"] = memorySettings;
+    Json g = walkSummary(gpuWalk);
+    g["budget"] = budgetSummary(gpuWalk, budget);
+    g["cpuMeshing"] = walkSummary(cpuWalk);
+    g["cpuMeshingFrameMs"] = median(cpuWalk.frameMs);
+    g["cpuFrameRatio"] = median(gpuWalk.frameMs) / median(cpuWalk.frameMs);
+    g["uploadRatio"] = median(gpuWalk.uploadBytes) / median(cpuWalk.uploadBytes);
+    g["perFrame"] = {{"frameMs", gpuWalk.frameMs}, {"updateMs", gpuWalk.updateMs}, {"prepareMs", gpuWalk.meshMs},
+                     {"rebuiltTrees", gpuWalk.rebuiltTrees}, {"cpuMeshingFrameMs", cpuWalk.frameMs}};
+    for (const core::ForestBuildStats& b : gpuWalk.builds) {
+      g["perFrame"]["builds"].push_back({b.firstBuilds, b.rebuilds, b.leafArrays, b.leafCaches});
+    }
+    j["gpuPath"] = g;
+    if (json) {
+      std::printf("%s\n", j.dump(2).c_str());
+    } else {
+      std::printf("GPU path: %.2f ms/frame (update %.2f, prepare %.2f; p99/median %.2f) against CPU meshing %.2f "
+                  "(update %.2f, LOD %.2f, mesh %.2f; p99/median %.2f): %.3fx; upload %.3fx\n",
+                  g["frameMs"].get<double>(), g["updateMs"].get<double>(), g["meshMs"].get<double>(),
+                  g["stall"]["p99OverMedian"].get<double>(), g["cpuMeshingFrameMs"].get<double>(),
+                  g["cpuMeshing"]["updateMs"].get<double>(), g["cpuMeshing"]["lodMs"].get<double>(),
+                  g["cpuMeshing"]["meshMs"].get<double>(), g["cpuMeshing"]["stall"]["p99OverMedian"].get<double>(),
+                  g["cpuFrameRatio"].get<double>(), g["uploadRatio"].get<double>());
+    }
+    return kExitOk;
+  }
 
   say("256-tree walk with LOD");
   const WalkResult withLod = runWalk(base, walk, lod, &pool);
