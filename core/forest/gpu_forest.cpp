@@ -15,6 +15,8 @@
 namespace seedwood::core {
 namespace {
 
+constexpr uint8_t kBuild = 0, kKeep = 1, kDefer = 2;  // what the build does with a stale tree of the drawn pass
+
 /// Depths that are physical or blending (docs/model.md §2.6: never pruned), one bit per depth.
 uint32_t pinnedDepths(const TreeAnimation& a) {
   uint32_t pins = 0;
@@ -60,9 +62,10 @@ size_t GpuForest::restMeshBytes() const {
 
 size_t GpuForest::scratchBytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(typename std::decay_t<decltype(v)>::value_type); };
-  size_t n = bytes(trees_) + bytes(scratch_) + bytes(drawn_) + bytes(rebuiltList_) + bytes(counted_) + bytes(palette_);
+  size_t n = bytes(trees_) + bytes(scratch_) + bytes(drawn_) + bytes(rebuiltList_) +
+             bytes(deferredList_) + bytes(counted_) + bytes(moved_) + bytes(order_) + bytes(palette_);
   for (const Pass* p : {&pass_, &best_}) {
-    n += bytes(p->drawn) + bytes(p->stale) + bytes(p->selections);
+    n += bytes(p->drawn) + bytes(p->stale) + bytes(p->selections) + bytes(p->action);
     for (const Selection& sel : p->selections) n += bytes(sel.lod) + bytes(sel.drawn);
   }
   for (const Scratch& sc : scratch_) n += bytes(sc.mustKeep);
@@ -115,8 +118,9 @@ bool GpuForest::fresh(const Forest& forest, uint32_t i, const LodView& view, flo
 
 size_t GpuForest::predictAt(const Forest& forest, const LodView& view, float factor) {
   // The triangles this frame draws at G = factor: a kept rest mesh its own, a stale tree what a selection at G
-  // gives (its rest mesh is rebuilt at G from that same selection, or kept if it draws the same). The pass
-  // keeps its lists and selections: the pass drawn needs no second selection.
+  // gives (its rest mesh is rebuilt at G from that same selection, kept if it draws the same, or deferred within
+  // the rebuild allowance: then its own). The pass keeps its lists and selections: the pass drawn needs no
+  // second selection.
   Pass& p = pass_;
   p.factor = factor;
   listDrawn(forest, view, factor, p.drawn);
@@ -129,15 +133,55 @@ size_t GpuForest::predictAt(const Forest& forest, const LodView& view, float fac
       p.stale.push_back(i);
     }
   }
-  if (p.selections.size() < p.stale.size()) p.selections.resize(p.stale.size());
-  counted_.resize(p.stale.size());
-  parallelFor(jobs_, p.stale.size(), [&](size_t k, unsigned thread) {
+  const size_t n = p.stale.size();
+  if (p.selections.size() < n) p.selections.resize(n);
+  p.action.resize(n);
+  counted_.resize(n);
+  moved_.resize(n);
+  const float h = std::max(settings_.hysteresis, 1.0f);
+  const float mustMove = 2.0f * std::log(h);
+  parallelFor(jobs_, n, [&](size_t k, unsigned thread) {
     const uint32_t i = p.stale[k];
+    const TreeId t{i};
     Selection& sel = p.selections[k];
     select(forest, i, view, factor, scratch_[thread], sel);
-    const MeshCounts c = meshCounts(forest.skeleton(TreeId{i}), sel.lod, sel.drawn);
+    const Skeleton& s = forest.skeleton(t);
+    const MeshCounts c = meshCounts(s, sel.lod, sel.drawn);
     counted_[k] = (c.barkIndices + c.leafIndices) / 3;
+    const Tree& tree = trees_[i];
+    const bool valid = tree.builtKey > 0.0f && tree.rest.restFrames.size() == s.branches.size() &&
+                       tree.rest.boneOf.size() == s.branches.size() &&
+                       boneCountFor(s, forest.animation(t).restFrom) <= tree.rest.boneCount &&
+                       pinnedDepths(forest.animation(t)) == tree.builtPins && tree.rest.scale == forest.scale(t);
+    p.action[k] = valid && sameDrawing(s, tree.rest, sel.lod, settings_.scaleTolerance) ? kKeep : kBuild;
+    const float moved = valid ? std::fabs(std::log(projectedScale(forest, t, view, factor) / tree.builtKey)) : -1.0f;
+    moved_[k] = moved >= mustMove ? -1.0f : moved;
   });
+  if (settings_.rebuildTriangles > 0) {
+    // The allowance: builds that must happen first, then the optional ones, most moved first (at least one).
+    size_t spent = 0;
+    order_.clear();
+    for (size_t k = 0; k < n; ++k) {
+      if (p.action[k] != kBuild) continue;
+      if (moved_[k] < 0.0f) {
+        spent += counted_[k];
+      } else {
+        order_.push_back(static_cast<uint32_t>(k));
+      }
+    }
+    std::sort(order_.begin(), order_.end(), [&](uint32_t a, uint32_t b) {
+      return moved_[a] != moved_[b] ? moved_[a] > moved_[b] : a < b;
+    });
+    for (size_t r = 0; r < order_.size(); ++r) {
+      const uint32_t k = order_[r];
+      if (r == 0 || spent + counted_[k] <= settings_.rebuildTriangles) {
+        spent += counted_[k];
+      } else {
+        p.action[k] = kDefer;
+        counted_[k] = trees_[p.stale[k]].rest.triangleCount();
+      }
+    }
+  }
   for (const size_t c : counted_) total += c;
   return total;
 }
@@ -212,26 +256,26 @@ size_t GpuForest::run(const Forest& forest, const LodView& view, float factor, L
     const uint32_t i = stale[k];
     const TreeId t{i};
     Tree& tree = trees_[i];
-    const Selection& sel = pass_.selections[k];
-    const Skeleton& s = forest.skeleton(t);
-    const uint32_t bones = boneCountFor(s, forest.animation(t).restFrom);
-    const uint32_t pins = pinnedDepths(forest.animation(t));
-    tree.stale = 1;
-    if (tree.builtKey > 0.0f && tree.rest.restFrames.size() == s.branches.size() && bones <= tree.rest.boneCount &&
-        pins == tree.builtPins && tree.rest.scale == forest.scale(t) &&
-        sameDrawing(s, tree.rest, sel.lod, settings_.scaleTolerance)) {
+    tree.stale = 0;
+    if (pass_.action[k] == kDefer) return;  // drawn as it is this frame, rebuilt on a later one
+    if (pass_.action[k] == kKeep) {
       tree.builtKey = projectedScale(forest, t, view, factor);  // the same drawing: keep the rest mesh
-      tree.stale = 0;
       return;
     }
-    buildRestMesh(s, forest.scale(t), sel.lod, sel.drawn, forest.leafCache(t), bones, tree.rest);
+    const Selection& sel = pass_.selections[k];
+    const Skeleton& s = forest.skeleton(t);
+    tree.stale = 1;
+    buildRestMesh(s, forest.scale(t), sel.lod, sel.drawn, forest.leafCache(t),
+                  boneCountFor(s, forest.animation(t).restFrom), tree.rest);
     tree.builtKey = projectedScale(forest, t, view, factor);
-    tree.builtPins = pins;
+    tree.builtPins = pinnedDepths(forest.animation(t));
     ++tree.version;
   });
   rebuiltList_.clear();
-  for (const uint32_t i : stale) {
-    if (trees_[i].stale != 0) rebuiltList_.push_back(i);
+  deferredList_.clear();
+  for (size_t k = 0; k < stale.size(); ++k) {
+    if (trees_[stale[k]].stale != 0) rebuiltList_.push_back(stale[k]);
+    if (pass_.action[k] == kDefer) deferredList_.push_back(stale[k]);
   }
   rebuiltVertices_ = rebuiltIndices_ = 0;
   for (const uint32_t i : rebuiltList_) {

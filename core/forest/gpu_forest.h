@@ -26,6 +26,12 @@ struct GpuForestSettings {
   /// branch scale (σ) moved by more than this. Otherwise the rest mesh is kept (a near tree at full detail
   /// stays as it is while the camera walks up to it).
   float scaleTolerance = 0.05f;
+  /// At most this many triangles of optional rest-mesh rebuilds per frame (0: no limit), to spread the cost of a
+  /// walk over frames. Optional: a rest mesh valid for the tree (skeleton, bones, pinned depths) whose projected
+  /// scale has moved past the hysteresis but within its square; it keeps drawing its current LOD (counted as it is
+  /// by the budget) for another frame, the most moved rebuilt first and at least one a frame. Rest meshes never
+  /// built, of another skeleton or pins, short of bones or moved past hysteresis² are always built.
+  size_t rebuildTriangles = 0;
   bool operator==(const GpuForestSettings&) const = default;
 };
 
@@ -63,6 +69,9 @@ class GpuForest {
 
   /// The trees whose rest mesh the last prepare rebuilt (a renderer uploads these), in tree order.
   [[nodiscard]] std::span<const uint32_t> rebuilt() const { return rebuiltList_; }
+  /// The trees whose rebuild the last prepare deferred (GpuForestSettings::rebuildTriangles), in tree order: drawn
+  /// with their current rest mesh.
+  [[nodiscard]] std::span<const uint32_t> deferred() const { return deferredList_; }
   /// Of the last prepare: rest meshes rebuilt, their vertices and indices.
   [[nodiscard]] size_t rebuiltTrees() const { return rebuiltList_.size(); }
   [[nodiscard]] size_t rebuiltVertices() const { return rebuiltVertices_; }
@@ -95,9 +104,10 @@ class GpuForest {
     std::vector<uint32_t> drawn;
     std::vector<uint32_t> stale;
     std::vector<Selection> selections;  // one per stale tree, in stale order (capacities reused)
+    std::vector<uint8_t> action;        // per stale tree: kBuild, kKeep (draws the same) or kDefer
     void swap(Pass& o) noexcept {
       std::swap(factor, o.factor);
-      drawn.swap(o.drawn), stale.swap(o.stale), selections.swap(o.selections);
+      drawn.swap(o.drawn), stale.swap(o.stale), selections.swap(o.selections), action.swap(o.action);
     }
   };
   size_t run(const Forest& forest, const LodView& view, float factor, LodBudget* budget);
@@ -118,7 +128,10 @@ class GpuForest {
   Pass pass_;   // the last pass counted (predictAt)
   Pass best_;   // the budget solve's best pass so far
   std::vector<uint32_t> rebuiltList_;
+  std::vector<uint32_t> deferredList_;
   std::vector<size_t> counted_;  // per stale tree of pass_: its triangles at the pass's G
+  std::vector<float> moved_;     // per stale tree of pass_: |log(scale / built scale)|, < 0 when it must be built
+  std::vector<uint32_t> order_;  // optional rebuilds of pass_, most moved first
   std::vector<PaletteEntry> palette_;
   size_t rebuiltVertices_ = 0, rebuiltIndices_ = 0;
   bool budgetStarted_ = false;

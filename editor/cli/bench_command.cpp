@@ -175,6 +175,9 @@ core::ForestDesc tileForest(const core::ForestDesc& base, int side) {
   return out;
 }
 
+/// The GPU walk's rest-mesh rebuild allowance: optional rebuilds of at most this share of the budget per frame.
+constexpr size_t kRebuildShare = 8;
+
 struct WalkOptions {
   bool lod = true;               // geometric LOD + budget + animation LOD; false: full detail, all depths mobile
   bool cull = true;              // frustum culling; false: every tree animated and meshed (the paper's no LOD)
@@ -222,6 +225,7 @@ WalkResult runWalk(const core::ForestDesc& desc, const Walk& walk, const WalkOpt
   core::Mesh mesh;
   core::GpuForest gpu;
   gpu.setJobSystem(pool);
+  gpu.settings().rebuildTriangles = opt.budget / kRebuildShare;
   WordHash hash;
   // Branch count per depth of each tree, for the mode census (taken outside the timers, when a tree is first
   // seen animated: a forest bounded by the view builds its trees when they are needed).
@@ -770,6 +774,7 @@ int runBenchCommand(int argc, char** argv) {
     g["cpuMeshingFrameMs"] = median(cpuWalk.frameMs);
     g["cpuFrameRatio"] = median(gpuWalk.frameMs) / median(cpuWalk.frameMs);
     g["uploadRatio"] = median(gpuWalk.uploadBytes) / median(cpuWalk.uploadBytes);
+    g["rebuildTriangles"] = budget / kRebuildShare;
     g["perFrame"] = {{"frameMs", gpuWalk.frameMs}, {"updateMs", gpuWalk.updateMs}, {"prepareMs", gpuWalk.meshMs},
                      {"rebuiltTrees", gpuWalk.rebuiltTrees}, {"cpuMeshingFrameMs", cpuWalk.frameMs}};
     for (const core::ForestBuildStats& b : gpuWalk.builds) {
@@ -884,6 +889,7 @@ int runBenchCommand(int argc, char** argv) {
     g["uploadRatio"] = median(gpuWalk.uploadBytes) / median(cpuWalk.uploadBytes);
     g["meanUploadRatio"] = g["meanUploadBytesPerFrame"].get<double>() / walkSummary(cpuWalk)["meanUploadBytesPerFrame"].get<double>();
     g["identicalOutputOneAndNThreads"] = gpuIdentical;
+    g["rebuildTriangles"] = budget / kRebuildShare;
     g["bytesPerVertex"] = {{"cpuMesh", sizeof(core::MeshVertex)}, {"cpuIndex", sizeof(uint32_t)},
                            {"gpuBarkVertex", kRestBarkVertexBytes}, {"gpuIndex", kRestIndexBytes},
                            {"gpuLeafQuad", kRestLeafBytes}, {"cpuLeafQuad", 4 * sizeof(core::MeshVertex) + 6 * sizeof(uint32_t)},

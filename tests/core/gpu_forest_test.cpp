@@ -151,5 +151,43 @@ TEST(GpuForest, HoldsTheBudgetEveryFrameOfAWalkAndFollowsANewOne) {
   EXPECT_LT(rebuilt, frames * f.treeCount() / 20) << "the hysteresis still keeps most rest meshes";
 }
 
+/// A rebuild allowance spreads the optional rebuilds of a walk over frames: some are deferred, a deferred tree is
+/// drawn with the rest mesh it had, the budget still holds, the output is the same on 1 and 2 threads, and once
+/// the camera stops every deferred rebuild catches up.
+TEST(GpuForest, RebuildAllowance_DefersOptionalRebuildsThatCatchUpOnceTheCameraStops) {
+  const ForestDesc desc = forest256();
+  ThreadPool two(2);
+  Forest a(desc), b(desc);
+  GpuForest ga, gb;
+  b.setJobSystem(&two);
+  gb.setJobSystem(&two);
+  ga.settings().rebuildTriangles = gb.settings().rebuildTriangles = 4000;
+  LodBudget ba, bb;
+  ba.targetTriangles = bb.targetTriangles = 80000;
+  size_t deferred = 0;
+  std::vector<uint32_t> versions(desc.trees.size());
+  for (int k = 0; k < 110; ++k) {
+    const int at = std::min(k, 70);  // the camera stops at frame 70
+    for (uint32_t i = 0; k > 0 && i < versions.size(); ++i) versions[i] = ga.restVersion(TreeId{i});
+    const size_t drawn = gpuFrame(a, ga, at, ba);
+    ASSERT_EQ(drawn, gpuFrame(b, gb, at, bb)) << k;
+    ASSERT_TRUE(std::equal(ga.deferred().begin(), ga.deferred().end(), gb.deferred().begin(), gb.deferred().end()));
+    ASSERT_TRUE(sameBytes(ga.palette().data(), gb.palette().data(), ga.palette().size_bytes())) << k;
+    if (k > 0) {
+      EXPECT_NEAR(static_cast<double>(drawn) / 80000.0, 1.0, 0.20) << "frame " << k;
+    }
+    for (const uint32_t i : ga.deferred()) {
+      EXPECT_EQ(ga.restVersion(TreeId{i}), versions[i]) << "a deferred tree keeps its rest mesh";
+      EXPECT_TRUE(std::binary_search(ga.drawn().begin(), ga.drawn().end(), i)) << "and is drawn with it";
+      EXPECT_GT(ga.restMesh(TreeId{i}).triangleCount(), 0u);
+    }
+    if (k < 70) deferred += ga.deferred().size();
+    if (k >= 100) {
+      EXPECT_TRUE(ga.deferred().empty()) << "frame " << k << ": still deferring at a still camera";
+    }
+  }
+  EXPECT_GT(deferred, 10u) << "the walk defers rebuilds";
+}
+
 }  // namespace
 }  // namespace seedwood::core
