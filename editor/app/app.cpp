@@ -223,7 +223,7 @@ void renderViewport(App& app, bool moving) {
   }
   app.viewport.begin(w, h, q.samplesUsed);
   RenderSettings settings = app.view.render;
-  if (cheap) settings.shadowFilter = 0;
+  if (cheap) settings.shadowFilter = 0, settings.shadowReuseFrames = 2;
   if (app.scene.gpuDrawn) {
     if (app.drawnGpuEpoch != app.scene.gpuEpoch) {
       app.renderer.forgetRestMeshes();  // a new GpuForest: its versions start over
@@ -237,10 +237,14 @@ void renderViewport(App& app, bool moving) {
 }
 
 /// The adaptive budget: scaled towards the frame-time target by the square root of the ratio, at most
-/// 15 % a frame, so one slow frame (a regeneration) does not collapse the detail.
+/// 15 % a frame, so one slow frame (a regeneration) does not collapse the detail. On a software renderer the
+/// cost is the whole last frame on the wall clock (drawing the UI is a third of it there), elsewhere the
+/// scene's part (update, mesh, viewport), which a vsync wait does not inflate.
 void adaptBudget(App& app) {
   ViewportLod& lod = app.view.lod;
-  const double cost = app.stats.updateMs + app.stats.meshMs + app.stats.viewportMs;
+  const double cost = app.view.quality.softwareRenderer && app.stats.frameMs > 0.0
+                          ? app.stats.frameMs
+                          : app.stats.updateMs + app.stats.meshMs + app.stats.viewportMs;
   if (!lod.enabled || !lod.adaptive || cost <= 0.0) return;
   const double ratio = std::clamp(std::sqrt(static_cast<double>(lod.targetMs) / cost), 0.85, 1.15);
   const double budget = std::clamp(lod.triangleBudget * ratio, static_cast<double>(lod.minBudget),
@@ -297,7 +301,7 @@ void useInteractiveDefaults(App& app) {
   ViewportLod& lod = app.view.lod;
   lod.enabled = true;
   lod.adaptive = true;
-  lod.targetMs = app.view.quality.softwareRenderer ? 40.0f : 16.0f;
+  lod.targetMs = app.view.quality.softwareRenderer ? 45.0f : 16.0f;  // software: the whole frame (adaptBudget)
   lod.triangleBudget = app.view.quality.softwareRenderer ? 120000 : 400000;
   if (app.view.quality.softwareRenderer) app.view.render.shadowMapSize = 1024;
 }

@@ -81,7 +81,8 @@ struct ViewportLod {
   int triangleBudget = 150000;         ///< C*, triangles per frame
   bool adaptive = false;               ///< the budget follows the frame cost to hold `targetMs` (the paper's
                                        ///< feedback loop, on time instead of triangles)
-  float targetMs = 40.0f;              ///< frame cost (update + mesh + viewport), ms, the adaptive budget holds
+  float targetMs = 40.0f;              ///< frame cost (update + mesh + viewport; on a software renderer the whole
+                                       ///< frame), ms, the adaptive budget holds
   int minBudget = 40000;               ///< adaptive budget bounds: near trees keep their twigs and small leaves
   int maxBudget = 1000000;
   bool gpuPath = true;                 ///< draw with the GPU path (docs/gpu-path.md): rest meshes uploaded when

@@ -200,11 +200,7 @@ void drawViewport(App& app, const PanelLayout& layout) {
     size.y = std::floor(std::max(size.y, 1.0f));
     app.view.viewportOrigin = {origin.x, origin.y};
     app.view.viewportSize = {size.x, size.y};
-    if (app.viewport.texture() != 0) {
-      ImGui::GetWindowDrawList()->AddImage(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(app.viewport.texture())),
-                                           origin, ImVec2(origin.x + size.x, origin.y + size.y), ImVec2(0, 1),
-                                           ImVec2(1, 0));
-    }
+    app.viewport.addImage(*ImGui::GetWindowDrawList(), origin, ImVec2(origin.x + size.x, origin.y + size.y));
     ImGui::InvisibleButton("##viewport", size,
                            ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
                                ImGuiButtonFlags_MouseButtonMiddle);

@@ -3,6 +3,7 @@
 #include "render/multisample_storage.h"
 
 #include <algorithm>
+#include <cstdint>
 
 namespace seedwood::editor {
 
@@ -81,6 +82,14 @@ void ViewportTarget::shutdown() {
   glDeleteTextures(1, &texture_);
   msFbo_ = resolveFbo_ = msColor_ = msDepth_ = texture_ = 0;
   width_ = height_ = 0;
+}
+
+void ViewportTarget::addImage(ImDrawList& list, ImVec2 min, ImVec2 max) const {
+  if (texture_ == 0) return;
+  // ImGui's OpenGL 3 backend runs user callbacks in order between its draw commands.
+  list.AddCallback([](const ImDrawList*, const ImDrawCmd*) { glDisable(GL_BLEND); }, nullptr);
+  list.AddImage(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(texture_)), min, max, ImVec2(0, 1), ImVec2(1, 0));
+  list.AddCallback([](const ImDrawList*, const ImDrawCmd*) { glEnable(GL_BLEND); }, nullptr);
 }
 
 }  // namespace seedwood::editor

@@ -1,6 +1,8 @@
 #pragma once
 /// The 3D viewport's render target: a multisampled framebuffer the Renderer draws into, resolved into a
 /// texture that the Viewport window shows with ImGui::Image. Needs a current GL 3.3 context. Not copyable.
+#include <imgui.h>
+
 #include "render/gl.h"
 
 namespace seedwood::editor {
@@ -26,6 +28,9 @@ class ViewportTarget {
   /// Copies the resolved picture (after end()) into `texture`, allocated by allocateColorTexture at this
   /// target's size. Keeps the bound framebuffers.
   void copyTo(GLuint texture);
+  /// Adds the resolved picture to `list` over [min, max], drawn opaque: blending is off for it (the picture
+  /// covers what is under it; on a software renderer a blended full-viewport quad costs a read per pixel).
+  void addImage(ImDrawList& list, ImVec2 min, ImVec2 max) const;
   /// The resolved colour texture (0 before the first begin()).
   [[nodiscard]] GLuint texture() const { return texture_; }
   [[nodiscard]] int width() const { return width_; }

@@ -14,6 +14,10 @@ struct RenderSettings {
   int shadowMapSize = 2048;                   ///< texels per side, in [256, 8192]
   float shadowRadius = 0.0f;                  ///< m; 0 fits the mesh bounds, > 0: this radius around cam.target
   int shadowFilter = 1;                       ///< PCF kernel radius in taps (each a 2x2 hardware PCF): 1 = 3x3, 0 = one tap
+  /// Frames in a row the shadow map may be kept although its casters moved (same light and size): 0 draws it
+  /// whenever they move, 1 every other frame, 2 every third (the viewport's cheap mode on a software renderer
+  /// while things move: the shadows of swaying leaves at most two frames late).
+  int shadowReuseFrames = 0;
   glm::vec3 skyZenith{0.06f, 0.18f, 0.56f};   ///< sky colour straight up
   glm::vec3 skyHorizon{0.56f, 0.64f, 0.76f};  ///< sky colour at the horizon; also the fog colour
   glm::vec3 groundColor{0.075f, 0.12f, 0.03f}; ///< albedo of the grass

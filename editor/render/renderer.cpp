@@ -192,12 +192,13 @@ void Renderer::shutdown() {
   if (shadowFbo_ != 0) glDeleteFramebuffers(1, &shadowFbo_);
   if (shadowTexture_ != 0) glDeleteTextures(1, &shadowTexture_);
   shadowFbo_ = shadowTexture_ = 0;
-  shadowSize_ = 0;
+  shadowSize_ = lastShadowSize_ = 0;
   initialized_ = false;
 }
 
 void Renderer::forgetRestMeshes() {
   shadowKey_.valid = false;
+  lastShadowSize_ = 0;
   for (GpuRestTree& t : restTrees_) {
     if (!t.uploaded) continue;
     for (GLuint* vao : {&t.barkVao, &t.leafVao}) glDeleteVertexArrays(1, vao);
@@ -445,6 +446,8 @@ void Renderer::draw(const core::GpuForest& gpu, const core::Camera& cam, int wid
   const uint32_t treeCount = drawn.empty() ? 0 : drawn.back() + 1;
   if (restTrees_.size() < treeCount) restTrees_.resize(treeCount);
   CasterBounds bounds;
+  const glm::vec3 eye = core::cameraEye(cam);
+  nearness_.clear();
   for (const uint32_t i : drawn) {
     const core::TreeId t{i};
     GpuRestTree& tree = restTrees_[i];
@@ -457,7 +460,12 @@ void Renderer::draw(const core::GpuForest& gpu, const core::Camera& cam, int wid
     const glm::vec3 c = core::rotateByQuaternion(e.rotation, tree.center) + glm::vec3(e.translation);
     bounds.min = glm::min(bounds.min, c - 1.05f * tree.radius);
     bounds.max = glm::max(bounds.max, c + 1.05f * tree.radius);
+    nearness_.emplace_back(std::max(glm::length(c - eye) - tree.radius, 0.0f), i);
   }
+  // The colour pass draws the nearest trees first: what they hide fails the depth test before it is shaded.
+  std::sort(nearness_.begin(), nearness_.end());
+  nearFirst_.clear();
+  for (const auto& [distance, i] : nearness_) nearFirst_.push_back(i);
   glBindBuffer(GL_TEXTURE_BUFFER, paletteBuffer_);
   streamBuffer(GL_TEXTURE_BUFFER, gpu.palette().size_bytes(), gpu.palette().data(), paletteCapacity_);
   glBindBuffer(GL_TEXTURE_BUFFER, 0);
@@ -481,14 +489,13 @@ void Renderer::drawTrees(bool bark, bool shadow, GLuint program) {
     glDrawElements(GL_TRIANGLES, part.indexCount, GL_UNSIGNED_INT, nullptr);
     return;
   }
-  (void)shadow;
   setInt(program, "uPalette", kPaletteTextureUnit);
   const GLint base = glGetUniformLocation(program, "uPaletteBase");
   const GLint droop = glGetUniformLocation(program, "uDroopSin");
   const GLint droopCos = glGetUniformLocation(program, "uDroopCos");
   const GLint boxMin = glGetUniformLocation(program, "uBoxMin");
   const GLint boxExtent = glGetUniformLocation(program, "uBoxExtent");
-  for (const uint32_t i : restSource_->drawn()) {
+  for (const uint32_t i : shadow ? restSource_->drawn() : std::span<const uint32_t>(nearFirst_)) {
     const GpuRestTree& tree = restTrees_[i];
     if (bark ? tree.barkIndices == 0 : tree.leafCount == 0) continue;
     glUniform1i(base, static_cast<GLint>(restSource_->paletteOffset(core::TreeId{i})));
@@ -527,9 +534,20 @@ void Renderer::drawFrame(const CasterBounds& bounds, const core::Camera& cam, in
     stats_.shadowRadius = fitShadow(bounds, cam, s, lightViewProj);
     shadowTexelWorld = 2.0f * stats_.shadowRadius / static_cast<float>(shadowSize_);
     stats_.shadowReused = shadowUpToDate(lightViewProj);
-    if (!stats_.shadowReused) drawShadowPass(lightViewProj);
+    if (!stats_.shadowReused && shadowAge_ < s.shadowReuseFrames && lastShadowLight_ == lightViewProj &&
+        lastShadowSize_ == shadowSize_) {
+      ++shadowAge_;  // a moving scene on a software renderer: last frame's shadows, one frame late
+      stats_.shadowStale = true;
+      shadowKey_.valid = false;  // the map does not hold this frame's casters
+    } else if (!stats_.shadowReused) {
+      drawShadowPass(lightViewProj);
+      shadowAge_ = 0;
+      lastShadowLight_ = lightViewProj;
+      lastShadowSize_ = shadowSize_;
+    }
   } else {
     shadowKey_.valid = false;
+    lastShadowSize_ = 0;  // the map is not kept up to date meanwhile
   }
   glActiveTexture(GL_TEXTURE0 + kShadowTextureUnit);
   glBindTexture(GL_TEXTURE_2D, shadowTexture_);
@@ -549,25 +567,10 @@ void Renderer::drawFrame(const CasterBounds& bounds, const core::Camera& cam, in
   glClear(GL_DEPTH_BUFFER_BIT | (s.drawSky ? 0u : GL_COLOR_BUFFER_BIT));
   glDisable(GL_CULL_FACE);
 
-  if (s.drawSky) {
-    glDisable(GL_DEPTH_TEST);
-    bindScene(skyProgram_);
-    setMat4(skyProgram_, "uInvViewProj", glm::inverse(viewProj));
-    glBindVertexArray(emptyVao_);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-  }
-
+  // Opaque geometry front to back, so the costly fragments behind it are never shaded (early depth test: a
+  // software renderer shades every fragment it draws): trees, then the ground, then the sky where nothing is.
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
-  if (s.drawGround) {
-    const float radius = std::min(2.5f * std::max(s.fogDistance, 1.0f), 0.8f * cam.farPlane);
-    bindScene(groundProgram_);
-    glUniform2f(glGetUniformLocation(groundProgram_, "uGroundCenter"), eye.x, eye.y);
-    setFloat(groundProgram_, "uGroundRadius", radius);
-    glBindVertexArray(emptyVao_);
-    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
-  }
-
   if (hasCasters) {
     const GLuint bark = restSource_ != nullptr ? restBarkProgram_ : barkProgram_;
     glEnable(GL_CULL_FACE);
@@ -592,6 +595,26 @@ void Renderer::drawFrame(const CasterBounds& bounds, const core::Camera& cam, in
     drawTrees(false, false, leaf);
     glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE);
     glDisable(GL_SAMPLE_ALPHA_TO_ONE);
+  }
+
+  if (s.drawGround) {
+    const float radius = std::min(2.5f * std::max(s.fogDistance, 1.0f), 0.8f * cam.farPlane);
+    bindScene(groundProgram_);
+    glUniform2f(glGetUniformLocation(groundProgram_, "uGroundCenter"), eye.x, eye.y);
+    setFloat(groundProgram_, "uGroundRadius", radius);
+    glBindVertexArray(emptyVao_);
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+  }
+
+  if (s.drawSky) {  // at the far plane (depth 1), drawn where the depth buffer is still clear
+    glDepthFunc(GL_LEQUAL);
+    glDepthMask(GL_FALSE);
+    bindScene(skyProgram_);
+    setMat4(skyProgram_, "uInvViewProj", glm::inverse(viewProj));
+    glBindVertexArray(emptyVao_);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDepthMask(GL_TRUE);
+    glDepthFunc(GL_LESS);
   }
 
   if (lineVertexCount_ > 0) {

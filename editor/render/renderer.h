@@ -6,6 +6,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include <utility>
 #include <vector>
 
 #include "forest/gpu_forest.h"
@@ -39,6 +40,7 @@ struct RenderStats {
   size_t meshBytes = 0;          ///< of which vertex + index bytes (CPU path: the whole mesh; GPU path: rebuilt rest meshes)
   size_t paletteBytes = 0;       ///< of which branch palette bytes (GPU path)
   bool shadowReused = false;     ///< GPU path: nothing that casts moved, the last shadow map was kept
+  bool shadowStale = false;      ///< the casters moved but last frame's shadow map was kept (shadowReuseFrames)
   float shadowRadius = 0.0f;     ///< m, radius the shadow map covered (0 when shadows were off)
 };
 
@@ -120,6 +122,8 @@ class Renderer {
   GLuint restBarkProgram_ = 0, restLeafProgram_ = 0, restShadowBarkProgram_ = 0, restShadowLeafProgram_ = 0;
   std::vector<GpuRestTree> restTrees_;         ///< per tree of the forest drawn by the GPU path
   core::PackedRestMesh packed_;                ///< scratch of uploadRestTree (capacity kept)
+  std::vector<std::pair<float, uint32_t>> nearness_;  ///< draw(gpu, …): (distance, tree), scratch
+  std::vector<uint32_t> nearFirst_;            ///< draw(gpu, …): the drawn trees, nearest first (colour pass)
   const core::GpuForest* restSource_ = nullptr;  ///< during draw(gpu, …): the trees to draw
   GLuint paletteBuffer_ = 0, paletteTexture_ = 0;
   size_t paletteCapacity_ = 0;  ///< bytes
@@ -141,6 +145,9 @@ class Renderer {
   } shadowKey_;
   /// Whether the shadow map already holds this frame's casters (and records them as held when not).
   bool shadowUpToDate(const glm::mat4& lightViewProj);
+  glm::mat4 lastShadowLight_{0.0f};  ///< the light of the last shadow pass drawn
+  int lastShadowSize_ = 0;
+  int shadowAge_ = 0;                ///< frames the shadow map has been kept although its casters moved
   RenderStats stats_;
 };
 

@@ -66,7 +66,9 @@ vec3 skyRadiance(vec3 dir) {
   if (dir.z < 0.0) sky = uSkyHorizon * mix(1.0, 0.8, clamp(-dir.z * 3.0, 0.0, 1.0));
   float mu = max(dot(dir, uSunDir), 0.0);
   float haze = 1.0 - 0.7 * up;
-  sky += uSunRadiance * (0.05 * pow(mu, 5.0) + 0.12 * pow(mu, 48.0)) * haze;
+  // mu^5 and mu^48 by multiplications: pow is exp2(y log2 x), several times dearer on a software renderer.
+  float mu2 = mu * mu, mu3 = mu2 * mu, mu6 = mu3 * mu3, mu12 = mu6 * mu6, mu24 = mu12 * mu12;
+  sky += uSunRadiance * (0.05 * mu3 * mu2 + 0.12 * mu24 * mu24) * haze;
   return sky;
 }
 
@@ -133,8 +135,10 @@ float leafSilhouette(vec2 uv, float shape) {
   float x = abs(uv.x * 2.0 - 1.0);
   float t = (uv.y - kPetiole) / (1.0 - kPetiole);
   float tc = clamp(t, 0.0, 1.0);
-  float peak = pow(k.x / (k.x + k.y), k.x) * pow(k.y / (k.x + k.y), k.y);
-  float halfWidth = k.z * pow(tc, k.x) * pow(1.0 - tc, k.y) / peak;
+  // W t^a (1-t)^b / peak as one exp2 of logarithms (pow is exp2(y log2 x): 4 pows cost twice as much on a
+  // software renderer); t is kept off 0 and 1, where the blade test below is false anyway.
+  float logPeak = k.x * log2(k.x / (k.x + k.y)) + k.y * log2(k.y / (k.x + k.y));
+  float halfWidth = k.z * exp2(k.x * log2(max(tc, 1e-7)) + k.y * log2(max(1.0 - tc, 1e-7)) - logPeak);
   float blade = t > 0.0 && t < 1.0 ? halfWidth - x : -1.0;
   float petiole = uv.y < kPetiole + 0.03 ? 0.045 * (1.0 - shape * 0.3) - x : -1.0;
   return max(blade, petiole);
@@ -341,11 +345,13 @@ void main() {
 
   vec3 diffuse = uSunRadiance * max(ndl, 0.0);
   // Light through the leaf: yellower, strongest when looking towards the sun.
-  float forward = pow(max(dot(-v, uSunDir), 0.0), 3.0);
+  float toSun = max(dot(-v, uSunDir), 0.0);
+  float forward = toSun * toSun * toSun;
   vec3 transmitted = uSunRadiance * max(-ndl, 0.0) * uTranslucency * (0.45 + 1.2 * forward)
                    * vec3(1.0, 1.1, 0.55);
   vec3 h = normalize(uSunDir + v);
-  float sheen = 0.04 * pow(max(dot(n, h), 0.0), 24.0) * step(0.0, ndl);
+  float nh = max(dot(n, h), 0.0), nh3 = nh * nh * nh, nh6 = nh3 * nh3, nh12 = nh6 * nh6;
+  float sheen = 0.04 * nh12 * nh12 * step(0.0, ndl);   // (n.h)^24
   vec3 radiance = albedo * ((diffuse + transmitted) * shadow + ambientLight(n) * 0.85)
                 + uSunRadiance * sheen * shadow;
   fragColor = displayColor(applyFog(radiance, vWorldPos, 0.0), uAlphaToCoverage ? alpha : 1.0);
@@ -383,7 +389,7 @@ out vec2 vNdc;
 void main() {
   const vec2 kCorners[3] = vec2[3](vec2(-1.0, -1.0), vec2(3.0, -1.0), vec2(-1.0, 3.0));
   vNdc = kCorners[gl_VertexID];
-  gl_Position = vec4(vNdc, 0.0, 1.0);
+  gl_Position = vec4(vNdc, 1.0, 1.0);   // depth 1: drawn last, only where nothing else is
 }
 )glsl";
 

@@ -305,4 +305,54 @@ TEST(Render, GpuPathMatchesCpuMeshingOfTheSamePose) {
   EXPECT_LE(toPacked.mean, toFloat.mean) << "the shader decodes as core's decoding does";
 }
 
+// RenderSettings::shadowReuseFrames (the viewport's cheap mode on a software renderer): while the grove sways,
+// the shadow map is drawn on one frame in three and kept, stale, on the two after; at 0 it is drawn whenever the
+// casters move; once they stop, a stale map is drawn again, never kept as if it held them.
+TEST(Render, ShadowMapIsKeptAtMostShadowReuseFramesWhileTheTreesMove) {
+  constexpr int kW = 160, kH = 90;
+  const auto scene = core::loadSceneFile(std::string(SEEDWOOD_PRESETS_DIR) + "/forests/grove.json");
+  ASSERT_TRUE(scene.ok()) << core::formatErrors(scene.errors());
+  const core::ForestDesc& desc = scene.value().forest;
+  core::Forest forest(desc);
+  core::GpuForest gpu;
+  core::LodBudget budget;
+  budget.targetTriangles = 20000;
+  const core::LodView view = core::makeLodView(desc.camera, kW, kH);
+  OffscreenContext ctx;
+  std::string error;
+  ASSERT_TRUE(ctx.create(kW, kH, &error)) << error;
+  Renderer renderer;
+  ASSERT_TRUE(renderer.init(&error)) << error;
+  RenderSettings settings;
+  settings.shadowRadius = 40.0f;  // the same light every frame
+  int frame = 0;
+  const auto drawFrame = [&](bool move) {
+    if (move) {
+      ++frame;
+      forest.update(frame / 30.0, 1 / 30.0, view);
+      gpu.prepare(forest, view, budget);
+    }
+    renderer.draw(gpu, desc.camera, kW, kH, settings);
+    return renderer.stats();
+  };
+  for (const int reuse : {0, 2}) {
+    settings.shadowReuseFrames = reuse;
+    renderer.forgetRestMeshes();
+    std::string pattern;
+    for (int k = 0; k < 9; ++k) {
+      const RenderStats st = drawFrame(true);
+      EXPECT_FALSE(st.shadowReused) << "the trees sway: the casters moved";
+      pattern += st.shadowStale ? 's' : 'D';
+    }
+    EXPECT_EQ(pattern, reuse == 0 ? "DDDDDDDDD" : "DssDssDss") << "D: drawn, s: kept stale";
+  }
+  // The trees stop after a stale frame: the next frame draws the map (it did not hold them), then keeps it.
+  EXPECT_TRUE(renderer.stats().shadowStale);
+  const RenderStats still = drawFrame(false);
+  EXPECT_FALSE(still.shadowStale);
+  EXPECT_FALSE(still.shadowReused) << "the stale map is drawn again";
+  EXPECT_TRUE(drawFrame(false).shadowReused) << "nothing moved since: kept, up to date";
+  renderer.shutdown();
+}
+
 }  // namespace seedwood::editor
