@@ -22,6 +22,7 @@
 #include "lod/leaf_thinning.h"
 #include "parallel/job_system.h"
 #include "skeleton/centerline.h"
+#include "skeleton/generate_leaves.h"
 #include "skeleton/generate_skeleton.h"
 #include "skeleton/reach_bound.h"
 
@@ -136,6 +137,7 @@ void ForestImpl::rebuildTree(size_t i, bool regenerate) {
     // Bounded by the view: built by the first update that needs it (buildNeeded), in parallel with the others.
     tree.resident = true;  // so that reduce frees what it holds
     reduce(i);
+    c.built = 0;
     tree.pose = Pose{};
     tree.poseAtRest = true;
     tree.built = false;
@@ -159,6 +161,7 @@ void ForestImpl::rebuildTree(size_t i, bool regenerate) {
   restPose(tree.skeleton, tree.pose);
   tree.poseAtRest = true;
   tree.resident = tree.built = true;
+  c.resident = c.built = 1;
   tree.branchCount = static_cast<uint32_t>(tree.skeleton.branches.size());
   updateFrames(i);
   tree.framesAtRest = true;
@@ -188,6 +191,8 @@ void ForestImpl::makeResident(size_t i) {
   if (tree.poseAtRest) restPose(tree.skeleton, tree.pose);
   updateFrames(i);
   tree.resident = true;
+  cull[i].resident = 1;
+  cull[i].built = 1;
   if (!tree.built) {
     TreeCull& c = cull[i];
     c.hasTrunk = !tree.skeleton.branches.empty();
@@ -202,6 +207,7 @@ void ForestImpl::reduce(size_t i) {
   // Assigning fresh values releases the buffers (clear() would keep their capacity).
   TreeRuntime& tree = trees[i];
   if (!tree.resident) return;
+  tree.reducedBytes = derivedBytes(tree);
   tree.skeleton = Skeleton{};
   tree.rest = ProceduralRest{};
   tree.insertions = InsertionCache{};
@@ -214,6 +220,8 @@ void ForestImpl::reduce(size_t i) {
   tree.mustKeep = std::vector<uint8_t>();
   if (tree.poseAtRest) tree.pose = Pose{};
   tree.resident = false;
+  cull[i].resident = 0;
+  tree.builtAhead = false;
 }
 
 size_t ForestImpl::derivedBytes(const TreeRuntime& t) const {
@@ -232,24 +240,85 @@ void ForestImpl::buildNeeded(const LodView& view) {
   // Trees never built have only their species' bounding sphere: build those whose sphere this view sees, in
   // parallel, and reduce at once (in the same job) those it does not need after all, so the forest never holds
   // them all; the others stay unbuilt (their real bounds lie within that sphere, so this view cannot see them).
+  // Building ahead (memory.aheadMargin), a few of those near the view are built too, and kept while near it.
   building.clear();
+  ahead.clear();
+  const float margin = settings.memory.aheadMargin;
   for (size_t i = 0; i < trees.size(); ++i) {
-    if (trees[i].built) continue;
     const TreeCull& c = cull[i];
-    if (!view.cull || sphereVisible(view, c.bounds.center, c.bounds.radius)) building.push_back(static_cast<uint32_t>(i));
+    if (c.built != 0) continue;
+    if (!view.cull || sphereVisible(view, c.bounds.center, c.bounds.radius)) {
+      building.push_back(static_cast<uint32_t>(i));
+    } else if (margin > 0.0f && sphereVisible(view, c.bounds.center, c.bounds.radius + margin)) {
+      ahead.emplace_back(glm::length(c.bounds.center - view.eye), static_cast<uint32_t>(i));
+    }
   }
+  const size_t needed = building.size();
+  const size_t aheadCount = std::min<size_t>(ahead.size(), settings.memory.buildsAhead);
+  std::partial_sort(ahead.begin(), ahead.begin() + static_cast<std::ptrdiff_t>(aheadCount), ahead.end());
+  for (size_t k = 0; k < aheadCount; ++k) building.push_back(ahead[k].second);
   if (building.empty()) return;
   stats.firstBuilds += building.size();
+  stats.ahead += aheadCount;
   restMassCoeff = settings.params.massCoeff;
   restLeafDrag = settings.params.leafDrag;
-  forEach(building, [&](size_t i, unsigned) {
+  parallelFor(jobs, building.size(), [&](size_t k, unsigned) {
+    const uint32_t i = building[k];
     makeResident(i);
     trees[i].branchCount = static_cast<uint32_t>(trees[i].skeleton.branches.size());
     const TreeCull& c = cull[i];
-    const bool needed = !view.cull || c.physical != 0 ||
-                        (sphereVisible(view, c.bounds.center, c.bounds.radius) &&
-                         !(lodFactor > 0.0f && trunkTooSmall(i, view, 2.0f * lodFactor)));
-    if (!needed) reduce(i);
+    const bool need = !view.cull || c.physical != 0 ||
+                      (sphereVisible(view, c.bounds.center, c.bounds.radius) &&
+                       !(lodFactor > 0.0f && trunkTooSmall(i, view, 2.0f * lodFactor)));
+    if (need) return;
+    if (k >= needed || nearView(i, view)) {
+      trees[i].builtAhead = true;  // near the view: kept for when it is needed
+      trees[i].lastUsed = frame;
+    } else {
+      reduce(i);
+    }
+  });
+}
+
+bool ForestImpl::nearView(size_t i, const LodView& view) const {
+  // Within memory.aheadMargin of the view and, after a LOD meshing, not so small that its trunk would drop at
+  // three times the last G: a tree the walk is about to need.
+  const float margin = settings.memory.aheadMargin;
+  if (margin <= 0.0f) return false;
+  const TreeCull& c = cull[i];
+  if (!sphereVisible(view, c.bounds.center, c.bounds.radius + margin)) return false;
+  return !(lodFactor > 0.0f && trunkTooSmall(i, view, 3.0f * lodFactor));
+}
+
+void ForestImpl::buildAhead(const LodView& view, size_t allowance) {
+  // Reduced trees near the view (nearView), nearest first, rebuilt ahead of need while the idle trees' derived
+  // data has room for them (idleBytes, each at the bytes it held when reduced); resident ones near it are kept
+  // (their clock is this update's), so the idle bound releases the trees behind the camera first.
+  ahead.clear();
+  size_t idle = idleAfterBound;  // the last update's idle trees (boundIdle holds the bound itself)
+  for (size_t i = 0; i < trees.size(); ++i) {
+    const TreeCull& c = cull[i];
+    if (c.updated != 0 || c.built == 0 || !nearView(i, view)) continue;
+    if (c.resident != 0) {
+      trees[i].lastUsed = frame;
+    } else {
+      ahead.emplace_back(glm::length(c.bounds.center - view.eye), static_cast<uint32_t>(i));
+    }
+  }
+  std::sort(ahead.begin(), ahead.end());
+  building.clear();
+  for (const auto& [distance, i] : ahead) {
+    if (building.size() >= allowance || idle + trees[i].reducedBytes > settings.memory.idleBytes) break;
+    idle += trees[i].reducedBytes;
+    building.push_back(i);
+  }
+  if (building.empty()) return;
+  stats.rebuilds += building.size();
+  stats.ahead += building.size();
+  forEach(building, [&](size_t i, unsigned) {
+    makeResident(i);
+    trees[i].builtAhead = true;
+    trees[i].lastUsed = frame;
   });
 }
 
@@ -260,10 +329,11 @@ void ForestImpl::boundIdle() {
   size_t bytes = 0;
   for (size_t i = 0; i < trees.size(); ++i) {
     const TreeRuntime& t = trees[i];
-    if (!t.resident || cull[i].updated != 0 || cull[i].physical != 0) continue;
+    if (cull[i].resident == 0 || cull[i].updated != 0 || cull[i].physical != 0) continue;
     lru.push_back(static_cast<uint32_t>(i));
     bytes += derivedBytes(t);
   }
+  idleAfterBound = bytes;
   if (bytes <= settings.memory.idleBytes) return;
   std::sort(lru.begin(), lru.end(), [&](uint32_t a, uint32_t b) {
     return trees[a].lastUsed != trees[b].lastUsed ? trees[a].lastUsed < trees[b].lastUsed : a < b;
@@ -273,6 +343,7 @@ void ForestImpl::boundIdle() {
     bytes -= derivedBytes(trees[i]);
     reduce(i);
   }
+  idleAfterBound = bytes;
 }
 
 void ForestImpl::boundLeafCaches() {
@@ -339,6 +410,7 @@ void ForestImpl::boundLeafCaches() {
   lru.clear();
   size_t held = 0;
   for (size_t i = 0; i < trees.size(); ++i) {
+    if (cull[i].resident == 0) continue;  // a reduced tree holds no cache
     const TreeRuntime& t = trees[i];
     if (!t.leafCached) continue;
     held += leafCacheBytes(t.skeleton, t.leafHeadOnly);
@@ -368,12 +440,12 @@ void ForestImpl::dropLeafArray(TreeRuntime& t) {
 }
 
 void ForestImpl::restoreLeafArray(TreeRuntime& t) {
-  // A pure function of species and seed: the regenerated leaves are those dropped, bit for bit.
+  // A pure function of species, seed and the branches: the regenerated leaves are those dropped, bit for bit
+  // (generateLeaves: the generator's leaf pass alone, without generating the branches again).
   if (!t.leafArrayDropped) return;
-  Skeleton fresh;
-  generateSkeleton(t.species, t.instance.seed, fresh);
-  fresh.leaves.shrink_to_fit();
-  t.skeleton.leaves = std::move(fresh.leaves);
+  std::vector<Leaf> leaves;
+  generateLeaves(t.species, t.instance.seed, t.skeleton, leaves);
+  t.skeleton.leaves = std::move(leaves);
   t.leafArrayDropped = false;
 }
 
@@ -492,6 +564,10 @@ void ForestImpl::update(double time, double dt, const LodView& view) {
     }
     stats.rebuilds += building.size();
     forEach(building, [&](size_t i, unsigned) { makeResident(i); });
+    if (settings.memory.aheadMargin > 0.0f && stats.ahead < settings.memory.buildsAhead) {
+      buildAhead(view, settings.memory.buildsAhead - stats.ahead);
+      for (const uint32_t i : building) branches = std::max<size_t>(branches, trees[i].branchCount);
+    }
     if (branches > reservedBranches) reserveScratches();
   }
   const glm::vec3 eye = view.eye;
@@ -808,7 +884,9 @@ void ForestImpl::meshTrees(const LodView& view, const MeshDetail* detail, Mesh& 
   if (boundLeaves) {
     for (size_t i = 0; i < trees.size(); ++i) {
       TreeRuntime& t = trees[i];
-      if (t.resident && !t.leafArrayDropped && (cull[i].meshed == 0 || leavesCovered(t))) dropLeafArray(t);
+      if (cull[i].resident == 0) continue;
+      if (cull[i].meshed != 0) t.builtAhead = false;
+      if (t.resident && !t.leafArrayDropped && !t.builtAhead && (cull[i].meshed == 0 || leavesCovered(t))) dropLeafArray(t);
     }
   }
 }
@@ -938,6 +1016,15 @@ void Forest::makeResident(TreeId t) {
   impl_->reserveScratches();
 }
 ForestBuildStats Forest::buildStats() const { return impl_->stats; }
+void Forest::restoreLeafArrays(std::span<const uint32_t> trees) {
+  ForestImpl& f = *impl_;
+  f.building.clear();
+  for (const uint32_t i : trees) {
+    if (i < f.trees.size() && f.trees[i].resident && f.trees[i].leafArrayDropped) f.building.push_back(i);
+  }
+  f.stats.leafArrays += f.building.size();
+  f.forEach(f.building, [&](size_t i, unsigned) { f.restoreLeafArray(f.trees[i]); });
+}
 size_t Forest::animatedTrees() const { return impl_->animatedTrees; }
 size_t Forest::meshedTrees() const { return impl_->meshed.size(); }
 std::span<const TreeDraw> Forest::drawnTrees() const { return impl_->draws; }

@@ -64,6 +64,13 @@ struct ForestMemorySettings {
   bool boundByView = false;
   size_t idleBytes = size_t{4} << 20;        ///< derived data of trees not animated by the last update
   size_t leafCacheBytes = size_t{8} << 20;   ///< leaf caches of meshed trees
+  /// Building ahead, to spread a walk's builds over frames (0: off): besides the trees an update needs, it builds (or
+  /// rebuilds, if reduced) up to `buildsAhead` trees, nearest first, whose sphere lies within this many metres of
+  /// the view (and, after a LOD meshing, whose trunk would not drop at three times its G); a tree so built is kept
+  /// (not animated) while it stays there, within `idleBytes`, and keeps its Leaf array until first meshed. The
+  /// output is the same as without it: only when trees are built changes.
+  float aheadMargin = 0;
+  uint32_t buildsAhead = 2;
   bool operator==(const ForestMemorySettings&) const = default;
 };
 
@@ -89,6 +96,7 @@ struct ForestBuildStats {
   size_t rebuilds = 0;      ///< reduced trees made resident again
   size_t leafArrays = 0;    ///< Leaf arrays regenerated
   size_t leafCaches = 0;    ///< leaf caches (heads or full) built
+  size_t ahead = 0;         ///< of the builds and rebuilds, those made ahead of need (ForestMemorySettings::aheadMargin)
   bool operator==(const ForestBuildStats&) const = default;
 };
 
@@ -240,6 +248,10 @@ class Forest {
   /// an update finds it idle beyond the memory bound.
   void makeResident(TreeId t);
 
+  /// Makes whole again the Leaf arrays that memory.boundByView dropped (skeleton(t).leaves holding its first leaf
+  /// only) of the listed resident trees, bit-identical, for a caller that builds meshes from them: GpuForest does
+  /// before it rebuilds rest meshes. No effect on other trees or without the bound.
+  void restoreLeafArrays(std::span<const uint32_t> trees);
   /// What the last update and appendMesh built (memory.boundByView).
   [[nodiscard]] ForestBuildStats buildStats() const;
   /// Trees animated by the last update.

@@ -51,6 +51,8 @@ struct ForestImpl {
     bool leafArrayDropped = false;          // skeleton.leaves holds its first leaf only (dropLeafArray)
     uint32_t ranksDrawn = 0;                // most leaf ranks of one branch the last meshing draws
     uint8_t cacheWanted = 0;                // boundLeafCaches: 0 no cache, 1 its head, 2 the full cache
+    size_t reducedBytes = 0;                // derivedBytes when last reduced (building ahead within idleBytes)
+    bool builtAhead = false;                // built ahead of need and not meshed since: keeps its Leaf array
   };
   /// What culling reads of a tree, kept apart from TreeRuntime so that testing thousands of trees a frame
   /// reads a small array rather than one cold TreeRuntime each.
@@ -64,6 +66,8 @@ struct ForestImpl {
     uint8_t updated = 1;      // animated by the last update (0: culled, state untouched)
     uint8_t meshed = 0;       // meshed by the last appendMesh
     uint32_t animateCost = 0; // joints evaluated by its last update: the next one's cost, roughly
+    uint8_t built = 1;        // TreeRuntime::built and ::resident, mirrored here: the forest-wide loops of the
+    uint8_t resident = 1;     // memory bound read this array, not one cold TreeRuntime per tree
   };
 
   void setDesc(const ForestDesc& desc);
@@ -76,6 +80,8 @@ struct ForestImpl {
   void makeResident(size_t i);
   void reduce(size_t i);
   void buildNeeded(const LodView& view);
+  [[nodiscard]] bool nearView(size_t i, const LodView& view) const;
+  void buildAhead(const LodView& view, size_t allowance);
   void boundIdle();
   void boundLeafCaches();
   [[nodiscard]] bool leavesCovered(const TreeRuntime& tree) const;
@@ -134,6 +140,8 @@ struct ForestImpl {
   size_t reservedBranches = 0;     // the branches every thread's animation scratch has room for
   std::vector<uint32_t> building;  // trees the current update builds (memory.boundByView)
   std::vector<uint32_t> lru;       // scratch of the memory bound: idle trees or cached leaves, oldest first
+  size_t idleAfterBound = 0;       // derived bytes of the idle trees after the last boundIdle
+  std::vector<std::pair<float, uint32_t>> ahead;  // trees that may be built ahead (memory.aheadMargin): distance, index
   ForestBuildStats stats;          // of the last update and appendMesh
   float lodFactor = 0;  // G of the last LOD meshing (0: none, or the last meshing was at a fixed detail)
 };

@@ -63,7 +63,7 @@ size_t GpuForest::restMeshBytes() const {
 size_t GpuForest::scratchBytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(typename std::decay_t<decltype(v)>::value_type); };
   size_t n = bytes(trees_) + bytes(scratch_) + bytes(drawn_) + bytes(rebuiltList_) +
-             bytes(deferredList_) + bytes(counted_) + bytes(moved_) + bytes(order_) + bytes(palette_);
+             bytes(deferredList_) + bytes(toBuild_) + bytes(counted_) + bytes(moved_) + bytes(order_) + bytes(palette_);
   for (const Pass* p : {&pass_, &best_}) {
     n += bytes(p->drawn) + bytes(p->stale) + bytes(p->selections) + bytes(p->action);
     for (const Selection& sel : p->selections) n += bytes(sel.lod) + bytes(sel.drawn);
@@ -234,7 +234,7 @@ void GpuForest::solveBudget(const Forest& forest, const LodView& view, LodBudget
   budgetStarted_ = true;
 }
 
-size_t GpuForest::run(const Forest& forest, const LodView& view, float factor, LodBudget* budget) {
+size_t GpuForest::run(const Forest& forest, Forest* leaves, const LodView& view, float factor, LodBudget* budget) {
   const size_t n = forest.treeCount();
   if (trees_.size() != n) {
     trees_.clear();  // a new forest: nothing of the old one is kept
@@ -252,6 +252,13 @@ size_t GpuForest::run(const Forest& forest, const LodView& view, float factor, L
   // The stale rest meshes (never built, a new skeleton, more bones needed than built, other pinned depths, or
   // the projected scale moved past the hysteresis) from the selections the drawn pass counted.
   const std::span<const uint32_t> stale = pass_.stale;
+  if (leaves != nullptr) {
+    toBuild_.clear();
+    for (size_t k = 0; k < stale.size(); ++k) {
+      if (pass_.action[k] == kBuild) toBuild_.push_back(stale[k]);
+    }
+    leaves->restoreLeafArrays(toBuild_);
+  }
   parallelFor(jobs_, stale.size(), [&](size_t k, unsigned) {
     const uint32_t i = stale[k];
     const TreeId t{i};
@@ -301,12 +308,20 @@ size_t GpuForest::run(const Forest& forest, const LodView& view, float factor, L
   return triangles;
 }
 
+size_t GpuForest::prepare(Forest& forest, const LodView& view, LodBudget& budget) {
+  return run(forest, &forest, view, budget.factor, &budget);
+}
+
+size_t GpuForest::prepare(Forest& forest, const LodView& view, float globalFactor) {
+  return run(forest, &forest, view, globalFactor, nullptr);
+}
+
 size_t GpuForest::prepare(const Forest& forest, const LodView& view, LodBudget& budget) {
-  return run(forest, view, budget.factor, &budget);
+  return run(forest, nullptr, view, budget.factor, &budget);
 }
 
 size_t GpuForest::prepare(const Forest& forest, const LodView& view, float globalFactor) {
-  return run(forest, view, globalFactor, nullptr);
+  return run(forest, nullptr, view, globalFactor, nullptr);
 }
 
 }  // namespace seedwood::core

@@ -52,8 +52,14 @@ class GpuForest {
   /// hysteresis (at the budget's G, solved every frame on this frame's predicted count before any mesh is
   /// built: kept rest meshes count as they are, stale trees as their selection at G) and writes every drawn
   /// tree's palette. Returns the triangles drawn. No allocation once warm, apart from rest meshes that grow.
-  size_t prepare(const Forest& forest, const LodView& view, LodBudget& budget);
+  /// A forest bounded by the view (ForestSettings::memory) drops Leaf arrays at CPU meshing: this form restores
+  /// those of the trees it rebuilds (Forest::restoreLeafArrays), so that no leaf is missing after CPU frames.
+  size_t prepare(Forest& forest, const LodView& view, LodBudget& budget);
   /// The same at a fixed G.
+  size_t prepare(Forest& forest, const LodView& view, float globalFactor);
+  /// The forms on a const forest: it must hold the Leaf arrays of the trees to rebuild (true without the memory
+  /// bound, or when no CPU meshing dropped them).
+  size_t prepare(const Forest& forest, const LodView& view, LodBudget& budget);
   size_t prepare(const Forest& forest, const LodView& view, float globalFactor);
 
   /// The trees drawn this frame, in tree order.
@@ -110,7 +116,7 @@ class GpuForest {
       drawn.swap(o.drawn), stale.swap(o.stale), selections.swap(o.selections), action.swap(o.action);
     }
   };
-  size_t run(const Forest& forest, const LodView& view, float factor, LodBudget* budget);
+  size_t run(const Forest& forest, Forest* leaves, const LodView& view, float factor, LodBudget* budget);
   void listDrawn(const Forest& forest, const LodView& view, float factor, std::vector<uint32_t>& out) const;
   [[nodiscard]] bool fresh(const Forest& forest, uint32_t i, const LodView& view, float factor) const;
   size_t predictAt(const Forest& forest, const LodView& view, float factor);
@@ -129,6 +135,7 @@ class GpuForest {
   Pass best_;   // the budget solve's best pass so far
   std::vector<uint32_t> rebuiltList_;
   std::vector<uint32_t> deferredList_;
+  std::vector<uint32_t> toBuild_;  // stale trees of the drawn pass whose rest mesh is built (their leaves restored)
   std::vector<size_t> counted_;  // per stale tree of pass_: its triangles at the pass's G
   std::vector<float> moved_;     // per stale tree of pass_: |log(scale / built scale)|, < 0 when it must be built
   std::vector<uint32_t> order_;  // optional rebuilds of pass_, most moved first

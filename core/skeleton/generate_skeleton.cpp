@@ -5,6 +5,7 @@
 // Determinism: every branch draws from its own stream, derived from the tree seed and the
 // branch's stable id, so changing one branch's children never reshuffles its siblings.
 #include "skeleton/generate_skeleton.h"
+#include "skeleton/generate_leaves.h"
 
 #include <algorithm>
 #include <cmath>
@@ -184,6 +185,21 @@ void generateSkeleton(const SpeciesParams& sp, uint32_t seed, Skeleton& out) {
     Branch& b = out.branches[i];
     b.firstLeaf = static_cast<uint32_t>(out.leaves.size());
     if (b.childCount == 0 && b.depth >= 1) addLeaves(tc, b, static_cast<BranchIndex>(i), out.leaves);
+  }
+}
+
+void generateLeaves(const SpeciesParams& sp, uint32_t seed, const Skeleton& s, std::vector<Leaf>& out) {
+  // The last loop of generateSkeleton on copies of the branches (addLeaves reads a branch's id, length and noise
+  // phase, and writes its first leaf and count, which the skeleton already holds).
+  out.clear();
+  const uint64_t treeSeed = deriveSeed(kTreeSalt, seed);
+  const TreeContext tc{sp, treeSeed, static_cast<float>(treeSeed >> 40) * (1.0f / 65536.0f)};
+  size_t count = 0;
+  for (const Branch& b : s.branches) count += b.leafCount;
+  out.reserve(count);
+  for (size_t i = 0; i < s.branches.size(); ++i) {
+    Branch b = s.branches[i];
+    if (b.childCount == 0 && b.depth >= 1) addLeaves(tc, b, static_cast<BranchIndex>(i), out);
   }
 }
 

@@ -543,14 +543,15 @@ Json walkSummary(const WalkResult& r) {
       const core::ForestBuildStats& b = r.builds[f];
       worst.push_back({{"frame", f}, {"ms", r.frameMs[f]}, {"overMedian", med > 0 ? r.frameMs[f] / med : 0.0},
                        {"firstBuilds", b.firstBuilds}, {"rebuilds", b.rebuilds}, {"leafArrays", b.leafArrays},
-                       {"leafCaches", b.leafCaches}});
+                       {"leafCaches", b.leafCaches}, {"ahead", b.ahead}});
     }
     j["stall"]["slowest"] = worst;
-    size_t first = 0, rebuilt = 0, arrays = 0, caches = 0;
+    size_t first = 0, rebuilt = 0, arrays = 0, caches = 0, ahead = 0;
     for (const core::ForestBuildStats& b : r.builds) {
-      first += b.firstBuilds, rebuilt += b.rebuilds, arrays += b.leafArrays, caches += b.leafCaches;
+      first += b.firstBuilds, rebuilt += b.rebuilds, arrays += b.leafArrays, caches += b.leafCaches, ahead += b.ahead;
     }
-    j["builds"] = {{"firstBuilds", first}, {"rebuilds", rebuilt}, {"leafArrays", arrays}, {"leafCaches", caches}};
+    j["builds"] = {{"firstBuilds", first}, {"rebuilds", rebuilt}, {"leafArrays", arrays}, {"leafCaches", caches},
+                   {"ahead", ahead}};
   }
   return j;
 }
@@ -638,6 +639,8 @@ int runBenchCommand(int argc, char** argv) {
   bool json = false;
   bool memoryOnly = false, unbounded = false, gpuOnly = false;
   size_t idleMb = 4, leafCacheMb = 8;
+  float aheadM = 12.0f;
+  unsigned buildsAhead = 2;
   size_t maxTrees = 16384, onlyTrees = 0;
   app.add_option("FOREST", file, "forest file (default: presets/forests/forest256.json)");
   app.add_option("--generate", generate, "instead: regenerate this species from seeds 1..256 at full detail");
@@ -654,6 +657,10 @@ int runBenchCommand(int argc, char** argv) {
       ->check(CLI::Range(size_t{1}, size_t{1} << 30))->capture_default_str();
   app.add_option("--only-trees", onlyTrees, "with --memory: only the walk of this many trees (256, 1024, 4096, 16384)")
       ->check(CLI::Range(size_t{0}, size_t{1} << 30));
+  app.add_option("--ahead-m", aheadM, "memory bound: build trees up to this many metres ahead of the view (0: off)")
+      ->check(CLI::Range(0.0f, 1000.0f))->capture_default_str();
+  app.add_option("--builds-ahead", buildsAhead, "memory bound: trees built ahead per frame at most")
+      ->check(CLI::Range(0u, 1000u))->capture_default_str();
   app.add_option("--idle-mb", idleMb, "memory bound: MB of derived data kept for trees out of view")
       ->check(CLI::Range(size_t{0}, size_t{1} << 20))->capture_default_str();
   app.add_option("--leaf-cache-mb", leafCacheMb, "memory bound: MB of leaf caches")
@@ -683,7 +690,10 @@ int runBenchCommand(int argc, char** argv) {
   lod.memory.boundByView = !unbounded;
   lod.memory.idleBytes = idleMb << 20;
   lod.memory.leafCacheBytes = leafCacheMb << 20;
-  const Json memorySettings = {{"boundByView", !unbounded}, {"idleBytes", idleMb << 20}, {"leafCacheBytes", leafCacheMb << 20}};
+  lod.memory.aheadMargin = aheadM;
+  lod.memory.buildsAhead = buildsAhead;
+  const Json memorySettings = {{"boundByView", !unbounded}, {"idleBytes", idleMb << 20}, {"leafCacheBytes", leafCacheMb << 20},
+                               {"aheadMargin", aheadM}, {"buildsAhead", buildsAhead}};
   if (memoryOnly) {
     // Tree count against memory and frame cost: each count's walk after a 256-tree reference walk run just
     // before it (the ratio's denominator). 16,384 trees are not run unbounded (every skeleton kept: ~25 GB).
@@ -775,10 +785,15 @@ int runBenchCommand(int argc, char** argv) {
     g["cpuFrameRatio"] = median(gpuWalk.frameMs) / median(cpuWalk.frameMs);
     g["uploadRatio"] = median(gpuWalk.uploadBytes) / median(cpuWalk.uploadBytes);
     g["rebuildTriangles"] = budget / kRebuildShare;
+    g["cpuPerFrame"] = Json::array();
+    for (size_t k = 0; k < cpuWalk.builds.size(); ++k) {
+      const core::ForestBuildStats& b = cpuWalk.builds[k];
+      g["cpuPerFrame"].push_back({cpuWalk.frameMs[k], b.firstBuilds, b.rebuilds, b.leafArrays, b.leafCaches, b.ahead});
+    }
     g["perFrame"] = {{"frameMs", gpuWalk.frameMs}, {"updateMs", gpuWalk.updateMs}, {"prepareMs", gpuWalk.meshMs},
                      {"rebuiltTrees", gpuWalk.rebuiltTrees}, {"cpuMeshingFrameMs", cpuWalk.frameMs}};
     for (const core::ForestBuildStats& b : gpuWalk.builds) {
-      g["perFrame"]["builds"].push_back({b.firstBuilds, b.rebuilds, b.leafArrays, b.leafCaches});
+      g["perFrame"]["builds"].push_back({b.firstBuilds, b.rebuilds, b.leafArrays, b.leafCaches, b.ahead});
     }
     j["gpuPath"] = g;
     if (json) {

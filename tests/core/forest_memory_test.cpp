@@ -256,6 +256,48 @@ TEST(ForestMemory, Bounded_ReducedAndRebuiltTreesGiveTheSameFrameBytes) {
   EXPECT_LT(b.memoryUse().total(), a.memoryUse().total() / 3);
 }
 
+/// Building ahead (memory.aheadMargin) changes only when trees are built: the frames are those of a forest keeping
+/// everything, bit for bit, on the walk that turns back; trees are built and rebuilt ahead of need, the needed
+/// builds of the later frames are fewer than without it, and the memory stays bounded.
+TEST(ForestMemory, Bounded_BuildingAheadGivesTheSameFrameBytesWithFewerBuildsInTheFrame) {
+  const ForestDesc desc = forest256();
+  ThreadPool two(2);
+  ForestSettings aheadSettings = bounded(size_t{4} << 20, size_t{2} << 20);
+  aheadSettings.memory.aheadMargin = 12.0f;
+  aheadSettings.memory.buildsAhead = 3;
+  Forest a(desc), b(desc, aheadSettings), c(desc, bounded(size_t{4} << 20, size_t{2} << 20));
+  for (Forest* f : {&a, &b, &c}) f->setJobSystem(&two);
+  LodBudget ba, bb, bc;
+  ba.targetTriangles = bb.targetTriangles = bc.targetTriangles = 100000;
+  ba.lastFactor = bb.lastFactor = bc.lastFactor = 1.0f;
+  Mesh ma, mb, mc;
+  size_t ahead = 0, neededWith = 0, neededWithout = 0;
+  for (int k = 0; k < 90; ++k) {
+    const Camera cam = turningCamera(k);
+    const size_t ta = frame(a, cam, k * kStep, ba, ma);
+    ASSERT_EQ(ta, frame(b, cam, k * kStep, bb, mb)) << "frame " << k;
+    frame(c, cam, k * kStep, bc, mc);
+    ASSERT_EQ(ba.factor, bb.factor) << "frame " << k;
+    ASSERT_TRUE(test::sameMeshBytes(ma, mb)) << "frame " << k;
+    for (uint32_t t = 0; t < a.treeCount(); ++t) {
+      const TreeId id{t};
+      ASSERT_EQ(a.treeAnimated(id), b.treeAnimated(id)) << "frame " << k << " tree " << t;
+      if (b.treeResident(id)) {
+        ASSERT_EQ(a.pose(id), b.pose(id)) << "frame " << k << " tree " << t;
+      }
+    }
+    const ForestBuildStats sb = b.buildStats(), sc = c.buildStats();
+    ahead += sb.ahead;
+    if (k > 0) {
+      neededWith += sb.firstBuilds + sb.rebuilds - sb.ahead;
+      neededWithout += sc.firstBuilds + sc.rebuilds;
+    }
+  }
+  EXPECT_GT(ahead, 20u) << "trees built ahead of need";
+  EXPECT_LT(neededWith, neededWithout) << "builds a frame needed at once, after the first";
+  EXPECT_LT(b.memoryUse().total(), a.memoryUse().total() / 3);
+}
+
 TEST(ForestMemory, ReachBound_HoldsEveryBranchOfEveryPresetSpeciesOverManySeeds) {
   const ForestDesc desc = forest256();
   ASSERT_FALSE(desc.species.empty());

@@ -151,6 +151,51 @@ TEST(GpuForest, HoldsTheBudgetEveryFrameOfAWalkAndFollowsANewOne) {
   EXPECT_LT(rebuilt, frames * f.treeCount() / 20) << "the hysteresis still keeps most rest meshes";
 }
 
+/// A forest bounded by the view drops Leaf arrays at CPU meshing (a tree whose leaf cache holds what it draws). The
+/// GPU path drawn after CPU frames restores those of the trees it rebuilds: its rest meshes are those of a forest
+/// keeping everything, leaf for leaf (it used to miss the leaves whose ranks no cache held).
+TEST(GpuForest, AfterCpuFramesABoundedForestGivesTheRestMeshesOfOneKeepingEverything) {
+  const ForestDesc desc = forest256();
+  ForestSettings boundedSettings;
+  boundedSettings.memory.boundByView = true;
+  boundedSettings.memory.leafCacheBytes = size_t{1} << 20;  // heads for most trees: their Leaf arrays dropped
+  Forest a(desc), b(desc, boundedSettings);
+  LodBudget ca, cb;
+  ca.targetTriangles = cb.targetTriangles = 80000;
+  ca.lastFactor = cb.lastFactor = 1.0f;  // both forests' first frames alike
+  Mesh ma, mb;
+  for (int k = 0; k < 20; ++k) {
+    const LodView view = makeLodView(walkCamera(k), kWidth, kHeight);
+    a.update(k * kStep, kStep, view);
+    b.update(k * kStep, kStep, view);
+    ma.clear(), mb.clear();
+    ASSERT_EQ(a.appendMesh(view, &ca, ma), b.appendMesh(view, &cb, mb)) << k;
+  }
+  size_t dropped = 0;
+  for (uint32_t t = 0; t < b.treeCount(); ++t) {
+    const TreeId id{t};
+    if (b.treeResident(id) && b.skeleton(id).leaves.size() == 1 && a.skeleton(id).leaves.size() > 1) ++dropped;
+  }
+  ASSERT_GE(dropped, 3u) << "CPU frames dropped Leaf arrays";
+  GpuForest ga, gb;
+  LodBudget ba, bb;
+  ba.targetTriangles = bb.targetTriangles = 120000;  // more detail than the CPU frames drew: more ranks
+  size_t leaves = 0;
+  for (int k = 20; k < 40; ++k) {
+    ASSERT_EQ(gpuFrame(a, ga, k, ba), gpuFrame(b, gb, k, bb)) << k;
+    ASSERT_TRUE(std::equal(ga.drawn().begin(), ga.drawn().end(), gb.drawn().begin(), gb.drawn().end())) << k;
+    for (const uint32_t i : gb.rebuilt()) {
+      const RestMesh& ra = ga.restMesh(TreeId{i});
+      const RestMesh& rb = gb.restMesh(TreeId{i});
+      ASSERT_EQ(ra.leaves.size(), rb.leaves.size()) << "frame " << k << " tree " << i;
+      ASSERT_TRUE(sameBytes(ra.leaves.data(), rb.leaves.data(), ra.leaves.size() * sizeof(RestLeaf)))
+          << "frame " << k << " tree " << i;
+      leaves += rb.leaves.size();
+    }
+  }
+  EXPECT_GT(leaves, 10000u);
+}
+
 /// A rebuild allowance spreads the optional rebuilds of a walk over frames: some are deferred, a deferred tree is
 /// drawn with the rest mesh it had, the budget still holds, the output is the same on 1 and 2 threads, and once
 /// the camera stops every deferred rebuild catches up.

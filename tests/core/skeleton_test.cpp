@@ -7,6 +7,7 @@
 
 #include "skeleton/centerline.h"
 #include "skeleton/forward_kinematics.h"
+#include "skeleton/generate_leaves.h"
 #include "skeleton/generate_skeleton.h"
 #include "test_species.h"
 
@@ -25,6 +26,22 @@ TEST(Skeleton, SameSeedGivesBitIdenticalSkeleton) {
   Skeleton reused = generateSkeleton(sp, 99);
   generateSkeleton(sp, 7, reused);  // reusing a buffer must not leak state
   EXPECT_EQ(hashSkeleton(reused), hashSkeleton(generateSkeleton(sp, 7)));
+}
+
+TEST(Skeleton, LeavesRegeneratedFromTheBranchesAreTheGeneratorsBitForBit) {
+  // A memory-bounded forest drops a tree's Leaf array and regenerates it from the branches alone.
+  size_t compared = 0;
+  for (const SpeciesParams& sp : {test::regularSpecies(), test::naturalSpecies(), test::modelTree()}) {
+    for (uint32_t seed : {1u, 7u, 123456u}) {
+      const Skeleton s = generateSkeleton(sp, seed);
+      std::vector<Leaf> leaves{Leaf{}};  // cleared first
+      generateLeaves(sp, seed, s, leaves);
+      ASSERT_EQ(leaves.size(), s.leaves.size());
+      ASSERT_EQ(0, std::memcmp(leaves.data(), s.leaves.data(), leaves.size() * sizeof(Leaf))) << seed;
+      compared += leaves.size();
+    }
+  }
+  EXPECT_GT(compared, 1000u);
 }
 
 TEST(Skeleton, DifferentSeedsGiveDifferentIndividuals) {

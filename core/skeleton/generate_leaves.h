@@ -1,0 +1,17 @@
+#pragma once
+/// The leaves of a generated skeleton, regenerated from its branches alone (internal).
+#include <cstdint>
+#include <vector>
+
+#include <seedwood/skeleton/skeleton.h>
+#include <seedwood/species/species_params.h>
+
+namespace seedwood::core {
+
+/// Writes into `out` (cleared first, capacity reused) the Leaf array that generateSkeleton(species, seed) gives a
+/// skeleton whose branches are `s.branches`, bit for bit, without generating the branches again: each leaf
+/// depends only on the seed, the species and its branch. A memory-bounded Forest regenerates a dropped Leaf
+/// array this way. Defined in generate_skeleton.cpp, next to the leaf rule it shares.
+void generateLeaves(const SpeciesParams& species, uint32_t seed, const Skeleton& s, std::vector<Leaf>& out);
+
+}  // namespace seedwood::core
