@@ -627,6 +627,14 @@ int runGenerate(const std::string& path, bool json) {
   return kExitOk;
 }
 
+/// Bytes per vertex, index, leaf quad and palette entry of both paths (the GPU path's packed rest meshes,
+/// render/renderer.h).
+Json bytesPerVertexJson() {
+  return {{"cpuMesh", sizeof(core::MeshVertex)}, {"cpuIndex", sizeof(uint32_t)}, {"gpuBarkVertex", kRestBarkVertexBytes},
+          {"gpuIndex", kRestIndexBytes}, {"gpuLeafQuad", kRestLeafBytes},
+          {"cpuLeafQuad", 4 * sizeof(core::MeshVertex) + 6 * sizeof(uint32_t)}, {"paletteEntry", sizeof(core::PaletteEntry)}};
+}
+
 }  // namespace
 
 int runBenchCommand(int argc, char** argv) {
@@ -790,6 +798,7 @@ int runBenchCommand(int argc, char** argv) {
       const core::ForestBuildStats& b = cpuWalk.builds[k];
       g["cpuPerFrame"].push_back({cpuWalk.frameMs[k], b.firstBuilds, b.rebuilds, b.leafArrays, b.leafCaches, b.ahead});
     }
+    g["bytesPerVertex"] = bytesPerVertexJson();
     g["perFrame"] = {{"frameMs", gpuWalk.frameMs}, {"updateMs", gpuWalk.updateMs}, {"prepareMs", gpuWalk.meshMs},
                      {"rebuiltTrees", gpuWalk.rebuiltTrees}, {"cpuMeshingFrameMs", cpuWalk.frameMs}};
     for (const core::ForestBuildStats& b : gpuWalk.builds) {
@@ -905,10 +914,7 @@ int runBenchCommand(int argc, char** argv) {
     g["meanUploadRatio"] = g["meanUploadBytesPerFrame"].get<double>() / walkSummary(cpuWalk)["meanUploadBytesPerFrame"].get<double>();
     g["identicalOutputOneAndNThreads"] = gpuIdentical;
     g["rebuildTriangles"] = budget / kRebuildShare;
-    g["bytesPerVertex"] = {{"cpuMesh", sizeof(core::MeshVertex)}, {"cpuIndex", sizeof(uint32_t)},
-                           {"gpuBarkVertex", kRestBarkVertexBytes}, {"gpuIndex", kRestIndexBytes},
-                           {"gpuLeafQuad", kRestLeafBytes}, {"cpuLeafQuad", 4 * sizeof(core::MeshVertex) + 6 * sizeof(uint32_t)},
-                           {"paletteEntry", sizeof(core::PaletteEntry)}};
+    g["bytesPerVertex"] = bytesPerVertexJson();
     j["gpuPath"] = g;
   }
   j["lodSpeedup"] = median(withoutLod.frameMs) / median(withLod.frameMs);
