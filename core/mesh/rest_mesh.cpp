@@ -20,7 +20,7 @@ size_t RestMesh::capacityBytes() const {
 
 uint32_t boneCountFor(const Skeleton& s, uint32_t restFrom) {
   const auto n = static_cast<uint32_t>(s.branches.size());
-  return n == 0 ? 0 : std::clamp(restFrom, 1u, n);
+  return n == 0 ? 0 : std::clamp(restFrom, 1u, std::min(n, kMaxBones));
 }
 
 void rebaseLod(const Skeleton& s, std::span<const BranchFrame> frames, std::span<const BranchLod> lod,

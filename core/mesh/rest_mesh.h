@@ -52,8 +52,13 @@ struct RestMesh {
   [[nodiscard]] size_t capacityBytes() const;
 };
 
+/// Palette entries per tree at most: the packed vertices carry a 16-bit bone (packed_rest_mesh.h).
+inline constexpr uint32_t kMaxBones = 65536;
+
 /// The number of palette entries a tree needs: the first `restFrom` branches move (TreeAnimation::restFrom:
-/// every joint from there on is at its rest angles), the trunk always has one (the tree's placement).
+/// every joint from there on is at its rest angles), the trunk always has one (the tree's placement); at most
+/// kMaxBones (a tree animating more branches, files allow 100,000, moves those past it rigidly with their
+/// nearest ancestor below).
 [[nodiscard]] uint32_t boneCountFor(const Skeleton& s, uint32_t restFrom);
 
 /// Builds the rest mesh of `s` at scale `scale` into `out` (capacities reused). `lod` is a selection for

@@ -293,6 +293,12 @@ TEST(GpuPath, PackedVerticesAre20And28BytesWith16BitIndices) {
   EXPECT_EQ(0, std::memcmp(again.leaves.data(), packed.leaves.data(), packed.leaves.size() * sizeof(PackedLeaf)));
   EXPECT_EQ(again.indices16, packed.indices16);
 
+  // At most 65,536 palette entries (16-bit bones), however many branches move.
+  Skeleton huge;
+  huge.branches.resize(70000);
+  EXPECT_EQ(boneCountFor(huge, 70000), kMaxBones);
+  EXPECT_EQ(boneCountFor(huge, 1000), 1000u);
+
   // A tree with more than 65,536 bark vertices keeps 32-bit indices.
   RestMesh big;
   big.mesh.bark.vertices.assign(70000, MeshVertex{glm::vec3(1, 2, 3), glm::vec3(0, 0, 1), glm::vec2(0.5f, 2.0f), 0xff336699u});
