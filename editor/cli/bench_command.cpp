@@ -175,9 +175,6 @@ core::ForestDesc tileForest(const core::ForestDesc& base, int side) {
   return out;
 }
 
-/// The GPU walk's rest-mesh rebuild allowance: optional rebuilds of at most this share of the budget per frame.
-constexpr size_t kRebuildShare = 8;
-
 struct WalkOptions {
   bool lod = true;               // geometric LOD + budget + animation LOD; false: full detail, all depths mobile
   bool cull = true;              // frustum culling; false: every tree animated and meshed (the paper's no LOD)
@@ -186,6 +183,7 @@ struct WalkOptions {
   bool hash = false;             // hash poses and meshes of every frame (identity check)
   bool gpu = false;              // the GPU path (docs/gpu-path.md): rest meshes + palettes instead of meshing
   core::ForestMemorySettings memory;  // ForestSettings::memory
+  size_t rebuildTriangles = 0;   // GpuForestSettings::rebuildTriangles (0: no allowance)
 };
 
 struct WalkResult {
@@ -225,7 +223,7 @@ WalkResult runWalk(const core::ForestDesc& desc, const Walk& walk, const WalkOpt
   core::Mesh mesh;
   core::GpuForest gpu;
   gpu.setJobSystem(pool);
-  gpu.settings().rebuildTriangles = opt.budget / kRebuildShare;
+  gpu.settings().rebuildTriangles = opt.rebuildTriangles;
   WordHash hash;
   // Branch count per depth of each tree, for the mode census (taken outside the timers, when a tree is first
   // seen animated: a forest bounded by the view builds its trees when they are needed).
@@ -648,6 +646,7 @@ int runBenchCommand(int argc, char** argv) {
   bool memoryOnly = false, unbounded = false, gpuOnly = false;
   size_t idleMb = 4, leafCacheMb = 8;
   float aheadM = 12.0f;
+  size_t rebuildTriangles = 25000;  // an eighth of the default budget
   unsigned buildsAhead = 2;
   size_t maxTrees = 16384, onlyTrees = 0;
   app.add_option("FOREST", file, "forest file (default: presets/forests/forest256.json)");
@@ -665,6 +664,9 @@ int runBenchCommand(int argc, char** argv) {
       ->check(CLI::Range(size_t{1}, size_t{1} << 30))->capture_default_str();
   app.add_option("--only-trees", onlyTrees, "with --memory: only the walk of this many trees (256, 1024, 4096, 16384)")
       ->check(CLI::Range(size_t{0}, size_t{1} << 30));
+  app.add_option("--rebuild-triangles", rebuildTriangles,
+                 "GPU path: optional rest-mesh rebuilds per frame at most this many triangles (0: no allowance)")
+      ->check(CLI::Range(size_t{0}, size_t{100000000}))->capture_default_str();
   app.add_option("--ahead-m", aheadM, "memory bound: build trees up to this many metres ahead of the view (0: off)")
       ->check(CLI::Range(0.0f, 1000.0f))->capture_default_str();
   app.add_option("--builds-ahead", buildsAhead, "memory bound: trees built ahead per frame at most")
@@ -700,6 +702,7 @@ int runBenchCommand(int argc, char** argv) {
   lod.memory.leafCacheBytes = leafCacheMb << 20;
   lod.memory.aheadMargin = aheadM;
   lod.memory.buildsAhead = buildsAhead;
+  lod.rebuildTriangles = rebuildTriangles;
   const Json memorySettings = {{"boundByView", !unbounded}, {"idleBytes", idleMb << 20}, {"leafCacheBytes", leafCacheMb << 20},
                                {"aheadMargin", aheadM}, {"buildsAhead", buildsAhead}};
   if (memoryOnly) {
@@ -792,7 +795,7 @@ int runBenchCommand(int argc, char** argv) {
     g["cpuMeshingFrameMs"] = median(cpuWalk.frameMs);
     g["cpuFrameRatio"] = median(gpuWalk.frameMs) / median(cpuWalk.frameMs);
     g["uploadRatio"] = median(gpuWalk.uploadBytes) / median(cpuWalk.uploadBytes);
-    g["rebuildTriangles"] = budget / kRebuildShare;
+    g["rebuildTriangles"] = rebuildTriangles;
     g["cpuPerFrame"] = Json::array();
     for (size_t k = 0; k < cpuWalk.builds.size(); ++k) {
       const core::ForestBuildStats& b = cpuWalk.builds[k];
@@ -913,7 +916,7 @@ int runBenchCommand(int argc, char** argv) {
     g["uploadRatio"] = median(gpuWalk.uploadBytes) / median(cpuWalk.uploadBytes);
     g["meanUploadRatio"] = g["meanUploadBytesPerFrame"].get<double>() / walkSummary(cpuWalk)["meanUploadBytesPerFrame"].get<double>();
     g["identicalOutputOneAndNThreads"] = gpuIdentical;
-    g["rebuildTriangles"] = budget / kRebuildShare;
+    g["rebuildTriangles"] = rebuildTriangles;
     g["bytesPerVertex"] = bytesPerVertexJson();
     j["gpuPath"] = g;
   }
