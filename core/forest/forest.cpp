@@ -898,7 +898,8 @@ ForestMemory ForestImpl::memoryUse() const {
   ForestMemory m;
   m.trees = trees.size();
   m.other = sizeof(ForestImpl) + bytes(trees) + bytes(active) + bytes(meshed) + bytes(order) + bytes(all) +
-            bytes(draws) + bytes(store.entries()) + bytes(scratch) + bytes(centers) + bytes(building) + bytes(lru);
+            bytes(draws) + bytes(store.entries()) + bytes(scratch) + bytes(centers) + bytes(building) + bytes(lru) +
+            bytes(ahead);
   m.animation = bytes(cull);
   for (const AnimationScratch& a : scratch) {
     m.other += bytes(a.active) + bytes(a.stepCenters) + bytes(a.motion) + bytes(a.stepMotion) + bytes(a.state) +
