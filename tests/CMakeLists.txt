@@ -61,6 +61,8 @@ if(TARGET seedwood_editor_lib)
     editor/gltf_export_test.cpp
     editor/gltf_shader_test.cpp
     editor/export_pack_test.cpp
+    editor/file_browser_test.cpp
+    editor/export_job_test.cpp
   )
   target_link_libraries(seedwood_editor_tests PRIVATE seedwood_editor_lib GTest::gtest_main seedwood_warnings)
   target_compile_definitions(seedwood_editor_tests PRIVATE

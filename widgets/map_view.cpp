@@ -52,6 +52,8 @@ glm::vec2 windCenter(const core::WindPrimitive& w, double time) { return core::t
 void fit(MapView& view, const core::ForestDesc& f, ImVec2 size) {
   glm::vec2 lo{-10.0f}, hi{10.0f};
   for (const core::TreeInstance& t : f.trees) {
+    // A position outside the file range (a forest opened for repair, 1e9 m) would zoom everything away.
+    if (!(glm::all(glm::lessThanEqual(glm::abs(glm::vec2(t.transform.position)), glm::vec2(1e5f))))) continue;
     lo = glm::min(lo, glm::vec2(t.transform.position));
     hi = glm::max(hi, glm::vec2(t.transform.position));
   }

@@ -8,7 +8,21 @@
 
 namespace seedwood::widgets {
 
-EditResult drawTreeEditor(core::TreeInstance& tree, std::span<const core::SpeciesEntry> species) {
+namespace {
+
+/// Draws the next field red when `marked`; pair with unmark().
+void mark(bool marked) {
+  if (!marked) return;
+  ImGui::PushStyleColor(ImGuiCol_FrameBg, IM_COL32(150, 40, 40, 255));
+  ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(255, 200, 190, 255));
+}
+void unmark(bool marked) {
+  if (marked) ImGui::PopStyleColor(2);
+}
+
+}  // namespace
+
+EditResult drawTreeEditor(core::TreeInstance& tree, std::span<const core::SpeciesEntry> species, const TreeFieldMarks& marks) {
   EditResult result;
   ImGui::PushItemWidth(-ImGui::GetFontSize() * 6.5f);
 
@@ -37,11 +51,17 @@ EditResult drawTreeEditor(core::TreeInstance& tree, std::span<const core::Specie
   ImGui::SameLine(0.0f, ImGui::GetStyle().ItemInnerSpacing.x);
   ImGui::TextUnformatted("Seed");
 
+  mark(marks.position);
   c = ImGui::DragFloat2("Position (m)", &tree.transform.position.x, 0.05f, -1e5f, 1e5f, "%.2f");
+  unmark(marks.position);
   result |= lastItemResult(c);
+  mark(marks.yaw);
   c = ImGui::SliderFloat("Yaw (deg)", &tree.transform.yaw, 0.0f, 360.0f, "%.1f");
+  unmark(marks.yaw);
   result |= lastItemResult(c);
-  c = ImGui::DragFloat("Scale", &tree.transform.scale, 0.005f, 0.05f, 100.0f, "%.3f", ImGuiSliderFlags_AlwaysClamp);
+  mark(marks.scale);
+  c = ImGui::DragFloat("Scale", &tree.transform.scale, 0.005f, 0.05f, 100.0f, marks.scale ? "%g" : "%.3f", ImGuiSliderFlags_AlwaysClamp);
+  unmark(marks.scale);
   if (c) tree.transform.scale = std::clamp(tree.transform.scale, 0.05f, 100.0f);
   result |= lastItemResult(c);
 

@@ -5,6 +5,7 @@
 #include <cassert>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <system_error>
 #include <type_traits>
 
@@ -43,8 +44,15 @@ struct ForestReader {
     const auto hi = static_cast<float>(range.hi);
     const bool ok = (range.lowOpen ? v > lo : v >= lo) && v <= hi;
     if (!ok) {
-      r.error(p, "must be in " + std::string(range.lowOpen ? "(" : "[") + formatDouble(range.lo) + ", " +
-                     formatDouble(range.hi) + "], got " + formatFloat(v));
+      std::string message = "must be in " + std::string(range.lowOpen ? "(" : "[") + formatDouble(range.lo) + ", " +
+                            formatDouble(range.hi) + "], got " + formatFloat(v);
+      if (std::vector<LoadError>* repairs = r.speciesProblems()) {
+        // Repair mode: the value is kept to be fixed (forestValueProblems lists it again while it is out of
+        // range; withForestValuesInRange runs the default meanwhile).
+        repairs->push_back(LoadError{r.file(), p, std::move(message)});
+        return true;
+      }
+      r.error(p, std::move(message));
     }
     return ok;
   }
@@ -273,7 +281,8 @@ Expected<ForestDesc> readForestJson(const Json& top, const std::string& fileName
     if (const Json* g = fr.object(top, "", "globalWind")) readGlobalWind(fr, *g, "/globalWind", f.globalWind);
     if (r.errors().empty()) {
       // Repair mode: species out of range run as the defaults (what the editor shows until fixed).
-      ForestDesc runs = f;
+      // Repair mode: forest numbers out of range run as their defaults too (withForestValuesInRange).
+      ForestDesc runs = speciesProblems != nullptr ? withForestValuesInRange(f) : f;
       for (SpeciesEntry& e : runs.species) {
         if (speciesProblems != nullptr && !validateSpecies(e.params).empty()) e.params = SpeciesParams{};
       }
@@ -446,6 +455,99 @@ std::string writeForest(const ForestDesc& f) {
   visitGlobalWindFields(g, [&](const auto& field, const FieldInfo& info) { global[std::string(info.key)] = tableJson(field); });
   top["globalWind"] = std::move(global);
   return dumpCanonicalJson(top);
+}
+
+namespace {
+
+/// Calls v(pointer, value, range, default) for every number of `f` the reader range-checks (readCamera,
+/// readTree, readWind, readTrajectory, readGlobalWind: the same ranges), in file order.
+template <class Desc, class V>
+void visitRangedNumbers(Desc& f, V&& v) {
+  const auto each = [&](const std::string& p, auto& value, Range range, const auto& def) {
+    if constexpr (std::is_floating_point_v<std::remove_cvref_t<decltype(value)>>) {
+      v(p, value, range, static_cast<float>(def));
+    } else {
+      for (int i = 0; i < static_cast<int>(std::remove_cvref_t<decltype(value)>::length()); ++i) {
+        v(jsonPointerIndex(p, static_cast<std::size_t>(i)), value[i], range, static_cast<float>(def[i]));
+      }
+    }
+  };
+  const Camera camera{};
+  each("/camera/target", f.camera.target, kCoordinate, camera.target);
+  each("/camera/yaw", f.camera.yaw, kCoordinate, camera.yaw);
+  each("/camera/pitch", f.camera.pitch, Range{-89, 89}, camera.pitch);
+  each("/camera/distance", f.camera.distance, Range{kMinCameraDistance, kMaxCoordinate}, camera.distance);
+  each("/camera/fovY", f.camera.fovY, Range{5, 120}, camera.fovY);
+  const TreeInstance tree{};
+  for (std::size_t i = 0; i < f.trees.size(); ++i) {
+    const std::string p = jsonPointerIndex("/trees", i);
+    auto& t = f.trees[i].transform;
+    each(jsonPointerChild(p, "position"), t.position, kCoordinate, tree.transform.position);
+    each(jsonPointerChild(p, "yaw"), t.yaw, Range{-kMaxTreeYaw, kMaxTreeYaw}, tree.transform.yaw);
+    each(jsonPointerChild(p, "scale"), t.scale, Range{kMinTreeScale, kMaxTreeScale}, tree.transform.scale);
+  }
+  const WindPrimitive wind{};
+  for (std::size_t i = 0; i < f.winds.size(); ++i) {
+    const std::string p = jsonPointerIndex("/winds", i);
+    auto& w = f.winds[i];
+    std::vector<const void*> defaults;  // the table's fields of a default wind, in the order of w's
+    visitWindFields(wind, [&](const auto& field, const FieldInfo&) { defaults.push_back(&field); });
+    std::size_t k = 0;
+    visitWindFields(w, [&](auto& field, const FieldInfo& info) {
+      const auto& def = *static_cast<const std::remove_cvref_t<decltype(field)>*>(defaults[k++]);
+      each(jsonPointerChild(p, info.key), field, Range{info.min, info.max}, def);
+    });
+    const std::string tp = jsonPointerChild(p, "trajectory");
+    each(jsonPointerChild(tp, kTrajectorySpeedInfo.key), w.trajectory.speed,
+         Range{kTrajectorySpeedInfo.min, kTrajectorySpeedInfo.max}, Trajectory{}.speed);
+    for (std::size_t j = 0; j < w.trajectory.keys.size(); ++j) {
+      const std::string kp = jsonPointerIndex(jsonPointerChild(tp, "keys"), j);
+      auto& key = w.trajectory.keys[j];
+      each(jsonPointerChild(kp, "t"), key.time, kCoordinate, 0.0f);
+      each(jsonPointerChild(kp, "center"), key.center, kCoordinate, glm::vec2(0.0f));
+    }
+  }
+  const GlobalWind global{};
+  std::vector<const void*> defaults;
+  visitGlobalWindFields(global, [&](const auto& field, const FieldInfo&) { defaults.push_back(&field); });
+  std::size_t k = 0;
+  visitGlobalWindFields(f.globalWind, [&](auto& field, const FieldInfo& info) {
+    const auto& def = *static_cast<const std::remove_cvref_t<decltype(field)>*>(defaults[k++]);
+    each(jsonPointerChild("/globalWind", info.key), field, Range{info.min, info.max}, def);
+  });
+}
+
+bool inRange(float v, Range range) {
+  const auto lo = static_cast<float>(range.lo);
+  const auto hi = static_cast<float>(range.hi);
+  return (range.lowOpen ? v > lo : v >= lo) && v <= hi;
+}
+
+}  // namespace
+
+std::vector<LoadError> forestValueProblems(const ForestDesc& forest, const std::string& fileName) {
+  std::vector<LoadError> out;
+  visitRangedNumbers(forest, [&](const std::string& p, const float& v, Range range, float) {
+    if (inRange(v, range)) return;
+    out.push_back(LoadError{fileName, p, "must be in " + std::string(range.lowOpen ? "(" : "[") + formatDouble(range.lo) + ", " +
+                                             formatDouble(range.hi) + "], got " + formatFloat(v)});
+  });
+  return out;
+}
+
+ForestDesc withForestValuesInRange(ForestDesc forest) {
+  visitRangedNumbers(forest, [&](const std::string&, float& v, Range range, float def) {
+    if (!inRange(v, range)) v = inRange(def, range) ? def : std::clamp(def, static_cast<float>(range.lo), static_cast<float>(range.hi));
+  });
+  // A key time replaced out of order would break the trajectory: keys keep increasing times.
+  for (WindPrimitive& w : forest.winds) {
+    for (std::size_t j = 1; j < w.trajectory.keys.size(); ++j) {
+      float& t = w.trajectory.keys[j].time;
+      const float before = w.trajectory.keys[j - 1].time;
+      if (!(t > before)) t = std::nextafter(before, std::numeric_limits<float>::infinity()) + 1.0f;
+    }
+  }
+  return forest;
 }
 
 }  // namespace seedwood::core

@@ -101,4 +101,13 @@ struct SpeciesPathRules {
 /// Precondition: every tree's species indexes f.species. Pure.
 [[nodiscard]] std::string writeForest(const ForestDesc& f);
 
+/// The numbers of `forest` outside the ranges its file format allows (tree position, yaw and scale, the
+/// camera, every wind field and trajectory key, the global wind), as the forest reader words them
+/// ("/trees/3/scale: must be in [0.01, 100], got 0"), labelled `fileName`. Empty when all are in range.
+/// What the editor lists and marks for a forest opened for repair, and what refuses its save. Pure.
+[[nodiscard]] std::vector<LoadError> forestValueProblems(const ForestDesc& forest, const std::string& fileName = {});
+/// `forest` with every number forestValueProblems lists replaced by its default (clamped into range when the
+/// default is not in it; trajectory key times kept increasing): what runs while a file is repaired. Pure.
+[[nodiscard]] ForestDesc withForestValuesInRange(ForestDesc forest);
+
 }  // namespace seedwood::core

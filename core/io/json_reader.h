@@ -121,7 +121,8 @@ bool readSpeciesJson(JsonReader& reader, const Json& j, const std::string& point
 [[nodiscard]] std::vector<std::string_view> speciesTopLevelKeys();
 /// Reads a parsed forest document (parseForest after parsing; load_scene, which parses once).
 /// A species field at its top is an error. Never throws but for allocation failures.
-/// `speciesProblems` non-null: repair mode (JsonReader::keepSpeciesProblems), for the forest's species too.
+/// `speciesProblems` non-null: repair mode (JsonReader::keepSpeciesProblems), for the forest's species
+/// too; forest numbers out of their ranges (forestValueProblems) are then kept and listed there as well.
 [[nodiscard]] Expected<ForestDesc> readForestJson(const Json& top, const std::string& fileName, const SpeciesResolver& resolve,
                                                   std::vector<LoadError>* speciesProblems = nullptr);
 

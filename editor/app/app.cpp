@@ -11,6 +11,7 @@
 #include <glm/mat4x4.hpp>
 
 #include "app/apply_authoring_edits.h"
+#include "app/file_browser.h"
 #include "app/panels.h"
 #include "app/plots_window.h"
 #include "app/preset_browser.h"
@@ -35,17 +36,27 @@ void clampSelection(App& app) {
 }
 
 /// Starts over on `doc`: history, selection, view, clock and scene (rebuilt, or `built` from the same desc).
+/// What the scene runs: the document, or while numbers of it are out of range (a file opened for repair),
+/// a copy with those numbers at their defaults (core::withForestValuesInRange).
+const core::ForestDesc& runnableForest(App& app) {
+  app.forestProblems = core::forestValueProblems(app.document.forest, app.document.path);
+  if (app.forestProblems.empty()) return app.document.forest;
+  app.runnable = core::withForestValuesInRange(app.document.forest);
+  return app.runnable;
+}
+
 void adoptDocument(App& app, Document doc, std::unique_ptr<SceneCache> built = nullptr) {
   if (app.view.grab.active) endGrab(app);
   dropRecovery(app.autosave);  // the old document was saved or its changes discarded by the user
   app.document = std::move(doc);
   resetHistory(app.history, app.document.forest);
   app.selection = {};
-  app.view.camera = app.document.forest.camera;
+  const core::ForestDesc& runs = runnableForest(app);
+  app.view.camera = runs.camera;
   app.view.map.fitted = false;
   app.clock.time = 0;
   float end = 0;
-  for (const core::WindPrimitive& w : app.document.forest.winds) {
+  for (const core::WindPrimitive& w : runs.winds) {
     if (w.trajectory.keys.size() >= 2 && w.trajectory.speed > 0.0f) {
       end = std::max(end, (w.trajectory.keys.back().time - w.trajectory.keys.front().time) / w.trajectory.speed);
     }
@@ -56,7 +67,7 @@ void adoptDocument(App& app, Document doc, std::unique_ptr<SceneCache> built = n
     app.scene = std::move(*built);
     app.scene.gpuEpoch = epoch + 1;  // other trees than the renderer holds
   } else {
-    rebuildScene(app.scene, app.document.forest);
+    rebuildScene(app.scene, runs);
   }
 }
 
@@ -260,9 +271,10 @@ void announceRepairs(App& app, const std::string& path) {
   app.messages.modalTitle = "Opened " + path + " for repair";
   const bool one = repairs.size() == 1;
   app.messages.modalText = std::to_string(repairs.size()) + (one ? " value is" : " values are") +
-                           " out of range: kept and marked red in the Species panel. The trees of that species "
-                           "show the default species until " + (one ? "it is" : "they are") +
-                           " fixed; the file cannot be saved until then.\n\n" + core::formatErrors(repairs);
+                           " out of range: kept and marked red (species values in the Species panel, tree, wind and "
+                           "camera values in the Inspector). Until " + (one ? "it is" : "they are") +
+                           " fixed, the scene runs the default instead (a species as the default species) and the "
+                           "file cannot be saved.\n\n" + core::formatErrors(repairs);
   app.messages.status = "Opened " + path + " for repair: " + std::to_string(repairs.size()) +
                         (repairs.size() == 1 ? " value" : " values") + " out of range";
 }
@@ -309,6 +321,8 @@ void useInteractiveDefaults(App& app) {
 void shutdownApp(App& app) {
   dropRecovery(app.autosave);  // a clean exit leaves no recovery file
   shutdownPresetBrowser(app);
+  shutdownFileBrowser(app);
+  app.exporting.reset();  // cancels and joins a background export: no file is left half made
   shutdownVariationGallery(app);
   app.opening.reset();  // cancels and joins a background open
   app.viewport.shutdown();
@@ -392,11 +406,8 @@ bool finishOpen(App& app) {
 namespace {
 
 void openSaveDialog(App& app, const std::string& path, bool asForest) {
-  FileDialog& d = app.view.fileDialog;
-  d.requested = true;
-  d.saving = true;
-  d.asForest = asForest;
-  d.path = path;
+  app.view.fileDialog.asForest = asForest;
+  openFileBrowser(app, FileBrowserPurpose::Save, path);  // app/file_browser.h
 }
 
 /// "presets/species/oak.json" -> "presets/species/oak.forest.json": where a species document turned forest goes.
@@ -550,6 +561,7 @@ void runAppFrame(App& app, double realDt) {
   app.stats.lastStart = start;
   expireStatus(app.messages, realDt);
   finishOpen(app);
+  finishExport(app);  // app/export_job.h
   const core::Camera cameraBefore = app.view.camera;
 
   // 1. Panels draw and edit values in place (registering their items for scripts); structural edits are queued.
@@ -570,6 +582,7 @@ void runAppFrame(App& app, double realDt) {
   if (app.view.panels.renderSettings) drawRenderSettings(app);
   drawStatusBar(app, layout);
   drawSplitters(app, layout);
+  drawFileBrowser(app);  // app/file_browser.h: after the panels, so none appears behind its modal
   drawMessageModal(app);
 
   // 2. Structural edits, after every panel has drawn.
@@ -597,10 +610,10 @@ void runAppFrame(App& app, double realDt) {
   if (app.clock.time < app.scene.lastTime && physicsLive) {
     // Time went back (loop, scrub): physics state only runs forwards, so start the forest afresh.
     endGrab(app);
-    rebuildScene(app.scene, app.document.forest);
+    rebuildScene(app.scene, runnableForest(app));
     dt = 0.0;
   }
-  syncScene(app.scene, app.document.forest);
+  syncScene(app.scene, runnableForest(app));
   if (!(app.scene.forest.settings() == app.view.physics)) app.scene.forest.settings() = app.view.physics;
   if (app.view.grab.active && app.scene.forest.grabbedTree() != std::optional<core::TreeId>(app.view.grab.tree)) {
     app.view.grab.active = false;  // the tree was regenerated by an edit: its grab is gone

@@ -13,6 +13,7 @@
 #include "app/clock.h"
 #include "app/document.h"
 #include "app/edit_action.h"
+#include "app/export_job.h"
 #include "app/history.h"
 #include "app/open_job.h"
 #include "app/recent_files.h"
@@ -107,6 +108,11 @@ struct App {
   Autosave autosave;               ///< recovery files of unsaved work (app/autosave.h)
   RecentFiles recent;              ///< File > Open Recent (app/recent_files.h); the window persists it
   std::unique_ptr<OpenJob> opening;  ///< a document being opened in the background
+  std::unique_ptr<ExportJob> exporting;  ///< an export running in the background (app/export_job.h)
+  /// Numbers of the document out of their file ranges (core::forestValueProblems, a file opened for repair),
+  /// this frame: marked red in the Inspector, refusing the save; `runnable` is what the scene runs meanwhile.
+  std::vector<core::LoadError> forestProblems;
+  core::ForestDesc runnable;
   /// What the viewport texture shows (GPU path): when this frame's would be the same, it is not redrawn.
   struct ViewportImageKey {
     core::Camera camera;

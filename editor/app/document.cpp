@@ -191,6 +191,12 @@ bool saveDocument(Document& doc, const std::string& path, const SaveOptions& opt
     if (error) *error = "values out of range (marked red in the Species panel); fix them to save:\n" + problems;
     return false;
   }
+  if (const std::vector<core::LoadError> problems = core::forestValueProblems(doc.forest); !problems.empty()) {
+    std::string list;
+    for (const core::LoadError& p : problems) list += p.pointer + ": " + p.message + "\n";
+    if (error) *error = "values out of range (marked red in the Inspector); fix them to save:\n" + list;
+    return false;
+  }
   const core::DocumentKind kind = options.kind.value_or(doc.kind);
   if (kind == core::DocumentKind::Pack && path.ends_with(".swpack")) {  // a seed pack saves as a seed pack, whole
     const std::vector<std::byte> pack = core::writePack(doc.forest);

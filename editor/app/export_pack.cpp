@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "app/app.h"
+#include "app/file_browser.h"
 #include "io/seed_pack.h"
 #include "platform/atomic_file.h"
 
@@ -15,32 +16,47 @@ std::string seedPackPathFor(const std::string& documentPath) {
   return p.string();
 }
 
-ExportResult exportSeedPack(const Document& doc) {
+ExportResult exportSeedPack(const core::ForestDesc& forest, const std::string& path, const ExportJob::Progress& progress) {
   ExportResult r;
+  r.path = path;
   try {
-    r.path = seedPackPathFor(doc.path);
-    const std::vector<std::byte> pack = core::writePack(doc.forest);
+    if (progress && !progress(0.0f)) {
+      r.cancelled = true;
+      r.message = "Export cancelled";
+      return r;
+    }
+    const std::vector<std::byte> pack = core::writePack(forest);
+    if (progress && !progress(0.9f)) {  // the bytes are made; nothing is written yet
+      r.cancelled = true;
+      r.message = "Export cancelled";
+      return r;
+    }
     std::string error;
     if (!saveTextFileAtomic(r.path, std::string_view(reinterpret_cast<const char*>(pack.data()), pack.size()), &error)) {
       r.message = "Export failed: " + r.path + ": " + error;
       return r;
     }
+    if (progress) (void)progress(1.0f);
     r.ok = true;
-    r.message = "Exported " + r.path + ": " + std::to_string(pack.size()) + " bytes (" + std::to_string(doc.forest.trees.size()) +
-                " trees, " + std::to_string(doc.forest.species.size()) + " species)";
+    r.message = "Exported " + r.path + ": " + std::to_string(pack.size()) + " bytes (" + std::to_string(forest.trees.size()) +
+                " trees, " + std::to_string(forest.species.size()) + " species)";
   } catch (const std::exception& e) {
     r.message = std::string("Export failed: ") + e.what();
   }
   return r;
 }
 
+ExportResult exportSeedPack(const Document& doc) { return exportSeedPack(doc.forest, seedPackPathFor(doc.path)); }
+
 void exportSeedPackFromMenu(App& app) {
-  const ExportResult r = exportSeedPack(app.document);
-  app.messages.status = r.message;
-  if (!r.ok) {
-    app.messages.modalTitle = "Export failed";
-    app.messages.modalText = r.message;
-  }
+  openFileBrowser(app, FileBrowserPurpose::ExportPack, seedPackPathFor(app.document.path));
+}
+
+void startSeedPackExport(App& app, const std::string& path) {
+  // The worker exports a copy of the forest, so editing goes on while it runs.
+  (void)startExport(app, std::make_unique<ExportJob>("seed pack", path, [forest = app.document.forest, path](const ExportJob::Progress& p) {
+    return exportSeedPack(forest, path, p);
+  }));
 }
 
 }  // namespace seedwood::editor

@@ -4,6 +4,7 @@
 #include "app/apply_authoring_edits.h"
 #include "app/panels.h"
 #include "app/shortcuts.h"
+#include "app/script/item_registry.h"
 #include "app/script/tracked_items.h"
 #include "widgets/ui_probe.h"
 #include "widgets/tree_editor.h"
@@ -12,11 +13,51 @@
 namespace seedwood::editor {
 namespace {
 
+/// Whether a number at `pointer` (or below it) is out of range this frame (app.forestProblems).
+bool hasProblem(const App& app, const std::string& pointer) {
+  for (const core::LoadError& p : app.forestProblems) {
+    if (p.pointer == pointer || p.pointer.rfind(pointer + "/", 0) == 0) return true;
+  }
+  return false;
+}
+
+/// The out-of-range numbers under `prefix` (a file opened for repair), in red, with their ranges.
+void listProblems(const App& app, const std::string& prefix) {
+  bool any = false;
+  for (const core::LoadError& p : app.forestProblems) {
+    if (p.pointer.rfind(prefix, 0) != 0) continue;
+    if (!any) {
+      ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(240, 110, 100, 255));
+      ImGui::PushTextWrapPos(0.0f);
+      any = true;
+    }
+    ImGui::Text("%s %s", p.pointer.c_str(), p.message.c_str());
+  }
+  if (!any) return;
+  ImGui::PopTextWrapPos();
+  ImGui::PopStyleColor();
+  registerItem("##forest-problems");
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextWrapped("Out of range: the scene runs the default until fixed; the file cannot be saved.");
+  ImGui::PopStyleColor();
+}
+
+/// Draws the editor that follows red when `marked` (a wind or the global wind with numbers out of range).
+void markFields(bool marked) {
+  if (marked) ImGui::PushStyleColor(ImGuiCol_FrameBg, IM_COL32(150, 40, 40, 255));
+}
+void unmarkFields(bool marked) {
+  if (marked) ImGui::PopStyleColor();
+}
+
 widgets::EditResult treeInspector(App& app, uint32_t index) {
   core::ForestDesc& f = app.document.forest;
   core::TreeInstance& tree = f.trees[index];
   ImGui::Text("Tree %u", index);
-  widgets::EditResult r = widgets::drawTreeEditor(tree, f.species);
+  const std::string p = "/trees/" + std::to_string(index);
+  listProblems(app, p + "/");
+  const widgets::TreeFieldMarks marks{hasProblem(app, p + "/position"), hasProblem(app, p + "/yaw"), hasProblem(app, p + "/scale")};
+  widgets::EditResult r = widgets::drawTreeEditor(tree, f.species, marks);
   app.selection.species = tree.species;
 
   const core::Forest& forest = app.scene.forest;
@@ -59,7 +100,12 @@ void multiTreeInspector(App& app) {
 
 widgets::EditResult windInspector(App& app, uint32_t index) {
   core::WindPrimitive& wind = app.document.forest.winds[index];
+  const std::string p = "/winds/" + std::to_string(index);
+  listProblems(app, p + "/");
+  const bool marked = hasProblem(app, p);
+  markFields(marked);
   const widgets::WindEditResult r = widgets::drawWindEditor(wind, app.clock.time);
+  unmarkFields(marked);
   if (r.addKey) app.actions.push_back({EditAction::Kind::AddKey, index, 0, {}});
   if (r.removeKey >= 0) app.actions.push_back({EditAction::Kind::RemoveKey, index, static_cast<uint32_t>(r.removeKey), {}});
   ImGui::Spacing();
@@ -87,10 +133,15 @@ widgets::EditResult drawInspector(App& app, const PanelLayout& layout) {
         }
         break;
       case Selection::Kind::Wind: result = windInspector(app, sel.index); break;
-      case Selection::Kind::GlobalWind:
+      case Selection::Kind::GlobalWind: {
         ImGui::TextUnformatted("Global wind");
+        listProblems(app, "/globalWind/");
+        const bool marked = hasProblem(app, "/globalWind");
+        markFields(marked);
         result = widgets::drawGlobalWindEditor(f.globalWind);
+        unmarkFields(marked);
         break;
+      }
       case Selection::Kind::Species: {
         core::SpeciesEntry& s = f.species[sel.index];
         ImGui::Text("Species '%s'", s.id.c_str());
@@ -113,6 +164,12 @@ widgets::EditResult drawInspector(App& app, const PanelLayout& layout) {
         const bool c = ImGui::InputText("Name", &f.name);
         result |= widgets::lastItemResult(c);
         ImGui::TextDisabled("%zu species, %zu trees, %zu winds", f.species.size(), f.trees.size(), f.winds.size());
+        if (!app.forestProblems.empty()) {  // a file opened for repair: every number out of range, to select and fix
+          listProblems(app, "/");
+          if (hasProblem(app, "/camera") && tracked::Button("Store the current camera")) {
+            app.actions.push_back({EditAction::Kind::StoreCamera, 0, 0, {}});
+          }
+        }
         ImGui::Spacing();
         if (ImGui::CollapsingHeader("Global wind")) result |= widgets::drawGlobalWindEditor(f.globalWind);
         ImGui::Spacing();

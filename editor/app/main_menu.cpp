@@ -6,6 +6,7 @@
 #include <imgui_stdlib.h>
 
 #include "app/export_pack.h"
+#include "app/file_browser.h"
 #include "app/help_menu.h"
 #include "app/panels.h"
 #include "app/recent_files.h"
@@ -19,12 +20,11 @@ namespace {
 
 void queue(App& app, EditAction::Kind kind, uint32_t index = 0) { app.actions.push_back(EditAction{kind, index, 0, {}}); }
 
-void requestFileDialog(App& app, bool saving) {
-  FileDialog& d = app.view.fileDialog;
-  d.requested = true;
-  d.saving = saving;
-  d.asForest = false;
-  d.path = app.document.path.empty() ? std::string("untitled.forest.json") : app.document.path;
+void requestFileDialog(App& app, bool saving) {  // app/file_browser.h
+  app.view.fileDialog.asForest = false;
+  const std::string fallback = saving ? "untitled.forest.json" : std::string();
+  openFileBrowser(app, saving ? FileBrowserPurpose::Save : FileBrowserPurpose::Open,
+                  app.document.path.empty() ? fallback : app.document.path);
 }
 
 void runShortcut(App& app, ShortcutCommand command) {
@@ -69,68 +69,6 @@ void handleShortcuts(App& app) {
   }
 }
 
-/// JSON files next to the document and in the presets, for the file dialog.
-std::vector<std::string> nearbyFiles(const std::string& current) {
-  namespace fs = std::filesystem;
-  std::vector<std::string> out;
-  std::vector<fs::path> dirs = {fs::path(current).parent_path(), "presets/forests", "presets/species"};
-#ifdef SEEDWOOD_PRESETS_DIR
-  dirs.push_back(fs::path(SEEDWOOD_PRESETS_DIR) / "forests");
-  dirs.push_back(fs::path(SEEDWOOD_PRESETS_DIR) / "species");
-#endif
-  for (const fs::path& dir : dirs) {
-    std::error_code ec;
-    if (dir.empty() || !fs::is_directory(dir, ec)) continue;
-    for (const auto& entry : fs::directory_iterator(dir, ec)) {
-      if (entry.path().extension() == ".json") out.push_back(entry.path().lexically_normal().string());
-    }
-  }
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
-  return out;
-}
-
-void drawFileDialog(App& app) {
-  FileDialog& d = app.view.fileDialog;
-  const bool speciesFile = d.saving && !d.asForest && app.document.kind == core::DocumentKind::Species;
-  const char* title = !d.saving ? "Open###file" : speciesFile ? "Save species as###file" : "Save forest as###file";
-  if (d.requested) {
-    ImGui::OpenPopup(title);
-    d.requested = false;
-  }
-  const ImVec2 display = ImGui::GetIO().DisplaySize;
-  ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.4f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
-  ImGui::SetNextWindowSize(ImVec2(ImGui::GetFontSize() * 36.0f, 0.0f), ImGuiCond_Appearing);
-  if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_NoSavedSettings)) return;
-  ImGui::TextDisabled("%s", !d.saving     ? "A species file opens as a one-tree forest."
-                             : speciesFile ? "A species file holds the species only."
-                                           : "Species edits are written to their own species files.");
-  ImGui::SetNextItemWidth(-1.0f);
-  if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-  const bool enter = ImGui::InputText("##path", &d.path, ImGuiInputTextFlags_EnterReturnsTrue);
-  registerItem("##path");
-  if (ImGui::BeginListBox("##files", ImVec2(-1.0f, ImGui::GetTextLineHeightWithSpacing() * 8.0f))) {
-    for (const std::string& f : nearbyFiles(d.path)) {
-      if (tracked::Selectable(f.c_str(), f == d.path)) d.path = f;
-    }
-    ImGui::EndListBox();
-  }
-  const bool ok = tracked::Button(d.saving ? "Save" : "Open", ImVec2(ImGui::GetFontSize() * 6.0f, 0.0f)) || enter;
-  ImGui::SameLine();
-  if (tracked::Button("Cancel", ImVec2(ImGui::GetFontSize() * 6.0f, 0.0f)) ||
-      ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
-    app.messages.afterSave.reset();  // "Save first" then cancel: the Quit or Open does not happen either
-    ImGui::CloseCurrentPopup();
-  } else if (ok && !d.path.empty()) {
-    const EditAction::Kind kind = !d.saving ? EditAction::Kind::Open
-                                  : d.asForest ? EditAction::Kind::SaveAsForest : EditAction::Kind::SaveAs;
-    EditAction action{kind, 0, 0, d.path};
-    if (d.saving) app.actions.push_back(action); else requestLeave(app, action);
-    ImGui::CloseCurrentPopup();
-  }
-  ImGui::EndPopup();
-}
-
 }  // namespace
 
 void drawMainMenu(App& app) {
@@ -156,7 +94,7 @@ void drawMainMenu(App& app) {
       }
       if (tracked::MenuItem("Save As...", "Ctrl+Shift+S")) requestFileDialog(app, true);
       if (tracked::MenuItem("Export glTF...")) openExportGltfWindow(app);  // export/export_gltf_window.h
-      if (tracked::MenuItem("Export Seed Pack")) exportSeedPackFromMenu(app);
+      if (tracked::MenuItem("Export Seed Pack...")) exportSeedPackFromMenu(app);
       ImGui::Separator();
       drawNewSpeciesMenu(app);
       ImGui::Separator();
@@ -225,7 +163,7 @@ void drawMainMenu(App& app) {
     ImGui::EndMainMenuBar();
   }
   drawHelpWindows(app);
-  drawFileDialog(app);
+
   drawExportGltfWindow(app);
 }
 

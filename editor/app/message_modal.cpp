@@ -5,7 +5,9 @@
 
 #include <imgui.h>
 
+#include "app/export_job.h"
 #include "app/panels.h"
+#include "app/script/item_registry.h"
 #include "app/script/tracked_items.h"
 
 namespace seedwood::editor {
@@ -115,6 +117,30 @@ void drawOpening(App& app) {
   ImGui::EndPopup();
 }
 
+/// An export running in the background (app/export_job.h): a small window, not modal (editing goes on: the
+/// export works on a copy), with its progress and a Cancel button.
+void drawExporting(App& app) {
+  if (!app.exporting) return;
+  const ExportJob& job = *app.exporting;
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  const float font = ImGui::GetFontSize();
+  ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y - font * 4.0f), ImGuiCond_Always, ImVec2(0.5f, 1.0f));
+  ImGui::SetNextWindowBgAlpha(0.92f);
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
+                                 ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoFocusOnAppearing;
+  if (ImGui::Begin("Exporting###exporting", nullptr, flags)) {
+    ImGui::Text("Exporting %s: %s", job.what().c_str(), job.path().c_str());
+    char label[32];
+    std::snprintf(label, sizeof label, "%.0f %%", static_cast<double>(job.progress()) * 100.0);
+    ImGui::ProgressBar(job.progress(), ImVec2(font * 22.0f, 0), label);
+    registerItem("##export-progress");
+    ImGui::SameLine();
+    if (tracked::Button(job.cancelled() ? "Cancelling...##export" : "Cancel##export")) app.exporting->cancel();
+    ImGui::TextDisabled("Editing goes on: the export works on a copy. Cancel writes nothing.");
+  }
+  ImGui::End();
+}
+
 /// Recovery files left by an editor that did not exit cleanly: restore or discard each, or decide later.
 void drawRecoveryOffer(App& app) {
   const char* title = "Recover unsaved work###recovery";
@@ -153,6 +179,7 @@ void drawRecoveryOffer(App& app) {
 
 void drawMessageModal(App& app) {
   drawOpening(app);
+  drawExporting(app);
   drawRecoveryOffer(app);
   drawConfirmDiscard(app);
   drawSavePrompt(app);

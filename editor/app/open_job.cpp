@@ -2,6 +2,8 @@
 
 #include <utility>
 
+#include "io/forest_io.h"
+
 namespace seedwood::editor {
 
 OpenJob::OpenJob(std::string path) : path_(std::move(path)), worker_([this] { run(); }) {}
@@ -17,7 +19,11 @@ void OpenJob::run() {
     error_ = core::formatErrors(doc.errors());
   } else if (!cancelled()) {
     total_.store(doc.value().forest.trees.size(), std::memory_order_relaxed);
-    const bool finished = buildScene(*scene_, doc.value().forest, [this](size_t built) {
+    // Numbers out of range (a file opened for repair) run at their defaults, as runAppFrame runs them.
+    const core::ForestDesc runs = core::forestValueProblems(doc.value().forest).empty()
+                                      ? doc.value().forest
+                                      : core::withForestValuesInRange(doc.value().forest);
+    const bool finished = buildScene(*scene_, runs, [this](size_t built) {
       built_.store(built, std::memory_order_relaxed);
       return !cancelled();
     });

@@ -9,6 +9,7 @@
 
 #include "animation/animate_tree.h"
 #include "app/authoring_state.h"
+#include "app/file_browser_state.h"
 #include "view/camera.h"
 #include "forest/forest.h"
 #include "mesh/build_mesh.h"
@@ -64,14 +65,6 @@ struct HelpWindows {
   bool shortcuts = false;       ///< the keyboard shortcut sheet
   bool about = false;
   bool gettingStarted = false;
-};
-
-/// The Open / Save As dialog (a path field and the forest files nearby).
-struct FileDialog {
-  bool requested = false;  ///< open the popup next frame
-  bool saving = false;     ///< Save As, else Open
-  bool asForest = false;   ///< saving: as a forest file (a species document that gained trees or winds)
-  std::string path;        ///< edited path
 };
 
 /// The viewport drawn as a game would draw it: culled, with geometric and animation LOD held to a

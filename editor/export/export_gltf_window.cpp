@@ -1,8 +1,6 @@
 #include "export/export_gltf_window.h"
 
-#include <atomic>
 #include <filesystem>
-#include <future>
 #include <memory>
 #include <string>
 
@@ -10,6 +8,9 @@
 #include <imgui_stdlib.h>
 
 #include "app/app.h"
+#include "app/export_job.h"
+#include "app/file_browser.h"
+#include "app/script/tracked_items.h"
 #include "export/gltf_export.h"
 
 namespace seedwood::editor {
@@ -21,10 +22,10 @@ struct ExportWindow {
   std::string path = "tree.glb";
   bool selectedOnly = false, skin = false, lods = false;
   float clipSeconds = 0;
-  std::shared_ptr<std::atomic<float>> progress;
-  std::future<std::string> job;  ///< the export's result: "" or the error
-  std::string status;
 };
+
+/// Thrown from the export's progress report when it was cancelled: the export stops before writing.
+struct Cancelled {};
 
 ExportWindow& state() {
   static ExportWindow w;
@@ -37,6 +38,32 @@ std::string defaultPath(const App& app) {
 }
 
 }  // namespace
+
+ExportJob::Work gltfExportWork(core::ForestDesc forest, GltfExportOptions options, std::string path) {
+  return [forest = std::move(forest), options = std::move(options), path = std::move(path)](const ExportJob::Progress& progress) {
+    ExportResult r;
+    std::string error;
+    GltfExportStats stats;
+    try {
+      if (!exportGltf(forest, options, path, &stats, &error, [&](float f) {
+            if (!progress(f)) throw Cancelled{};  // before the file is written: a cancel leaves none
+          })) {
+        r.message = "Export failed: " + error;
+        return r;
+      }
+    } catch (const Cancelled&) {
+      r.cancelled = true;
+      r.message = "Export cancelled";
+      return r;
+    }
+    r.ok = true;
+    r.message = "Exported " + path + ": " + std::to_string(stats.bytes) + " bytes (" + std::to_string(stats.trees) + " trees, " +
+                std::to_string(stats.triangles) + " triangles)";
+    return r;
+  };
+}
+
+void setExportGltfPath(const std::string& path) { state().path = path; }
 
 void openExportGltfWindow(App& app) {
   ExportWindow& w = state();
@@ -57,22 +84,26 @@ void drawExportGltfWindow(App& app) {
     ImGui::End();
     return;
   }
-  const bool running = w.job.valid();
+  const bool running = app.exporting != nullptr;  // app/export_job.h: its progress bar and Cancel
   ImGui::BeginDisabled(running);
-  ImGui::SetNextItemWidth(-1.0f);
+  const float browse = ImGui::CalcTextSize("Browse...").x + ImGui::GetStyle().FramePadding.x * 2.0f;
+  ImGui::SetNextItemWidth(-(browse + ImGui::GetStyle().ItemSpacing.x));
   ImGui::InputText("##path", &w.path);
+  registerItem("##path");  // scripts: "Export glTF/##path"
+  ImGui::SameLine();
+  if (tracked::Button("Browse...##gltf")) openFileBrowser(app, FileBrowserPurpose::ExportGltf, w.path);  // app/file_browser.h
   ImGui::TextDisabled(".glb: one binary file; .gltf: JSON with the data embedded (docs/export.md)");
   const bool treeSelected = app.selection.kind == Selection::Kind::Tree;
   if (!treeSelected) w.selectedOnly = false;
   ImGui::BeginDisabled(!treeSelected);
-  ImGui::Checkbox("Selected tree only (at the origin)", &w.selectedOnly);
+  tracked::Checkbox("Selected tree only (at the origin)", &w.selectedOnly);
   ImGui::EndDisabled();
-  ImGui::Checkbox("Levels of detail (full, 1/2, 1/4)", &w.lods);
-  ImGui::Checkbox("Skin (branches as joints)", &w.skin);
+  tracked::Checkbox("Levels of detail (full, 1/2, 1/4)", &w.lods);
+  tracked::Checkbox("Skin (branches as joints)", &w.skin);
   ImGui::BeginDisabled(!w.skin);
   ImGui::SliderFloat("Wind clip, s", &w.clipSeconds, 0.0f, 10.0f, w.clipSeconds > 0.0f ? "%.1f" : "none");
   ImGui::EndDisabled();
-  const bool go = ImGui::Button("Export", ImVec2(ImGui::GetFontSize() * 6.0f, 0.0f));
+  const bool go = tracked::Button("Export##gltf", ImVec2(ImGui::GetFontSize() * 6.0f, 0.0f));
   ImGui::EndDisabled();
 
   if (go && !running) {
@@ -87,25 +118,11 @@ void drawExportGltfWindow(App& app) {
       return s;
     }();
     o.binary = !(lower.size() >= 5 && lower.substr(lower.size() - 5) == ".gltf");
-    w.progress = std::make_shared<std::atomic<float>>(0.0f);
-    w.status.clear();
-    // The worker exports a copy of the forest, so editing on goes on while it runs.
-    w.job = std::async(std::launch::async, [forest = app.document.forest, o, path = w.path, progress = w.progress] {
-      std::string error;
-      GltfExportStats stats;
-      if (!exportGltf(forest, o, path, &stats, &error, [&](float f) { progress->store(f); })) return error;
-      progress->store(1.0f);
-      return std::string();
-    });
+    // The worker exports a copy of the forest, so editing goes on while it runs; the file is written
+    // atomically at the end, so a cancel leaves none.
+    (void)startExport(app, std::make_unique<ExportJob>("glTF", w.path, gltfExportWork(app.document.forest, o, w.path)));
   }
-  if (w.job.valid()) {
-    ImGui::ProgressBar(w.progress ? w.progress->load() : 0.0f, ImVec2(-1.0f, 0.0f));
-    if (w.job.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
-      const std::string error = w.job.get();
-      w.status = error.empty() ? "Wrote " + w.path : error;
-    }
-  }
-  if (!w.status.empty()) ImGui::TextWrapped("%s", w.status.c_str());
+  if (running) ImGui::TextDisabled("Exporting %s...", app.exporting->path().c_str());
   ImGui::End();
 }
 

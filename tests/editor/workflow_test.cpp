@@ -908,6 +908,128 @@ TEST_F(Workflow, FilesThatAreNotTheFormatStillGiveTheError) {
   }
 }
 
+/// forests/grove.json with forest-level numbers out of range: tree 3's scale 0, tree 1 at x = 1e9, the
+/// first wind's radius 0, the global wind's turbulence 50 and the camera's field of view 1 degree.
+fs::path brokenGrove(const fs::path& dir) {
+  const fs::path grove = dir / "forests" / "grove.json";
+  core::Json j = core::Json::parse(readAll(grove));
+  j["trees"][3]["scale"] = 0;
+  j["trees"][1]["position"][0] = 1e9;
+  j["winds"][0]["radius"] = 0;
+  j["globalWind"]["turbulence"] = 50;
+  j["camera"]["fovY"] = 1;
+  std::ofstream(grove, std::ios::binary) << j.dump(2);
+  return grove;
+}
+
+TEST(ForestValueProblems, ListTheReadersRangesAndRunTheDefaultsInstead) {
+  const fs::path dir = presetCopy("forest_values");
+  const fs::path grove = brokenGrove(dir);
+  const auto strict = core::loadSceneFile(grove.string());
+  ASSERT_FALSE(strict) << "the strict loader refuses it";
+  std::vector<core::LoadError> repairs;
+  const auto lenient = core::loadSceneFile(grove.string(), 1, {}, &repairs);
+  ASSERT_TRUE(lenient) << core::formatErrors(lenient.errors());
+  const core::ForestDesc& f = lenient.value().forest;
+  // The reader's messages in repair mode and the validator's on the kept values are the same list.
+  const std::vector<core::LoadError> again = core::forestValueProblems(f, grove.string());
+  EXPECT_EQ(again, repairs) << core::formatErrors(repairs) << "\n--\n" << core::formatErrors(again);
+  std::vector<std::string> pointers;
+  for (const core::LoadError& e : repairs) pointers.push_back(e.pointer);
+  EXPECT_EQ(pointers, (std::vector<std::string>{"/camera/fovY", "/trees/1/position/0", "/trees/3/scale", "/winds/0/radius",
+                                                 "/globalWind/turbulence"}));
+  EXPECT_NE(repairs[2].message.find("must be in [0.01, 100], got 0"), std::string::npos) << repairs[2].message;
+  EXPECT_EQ(f.trees[3].transform.scale, 0.0f) << "kept to be fixed";
+  // What runs meanwhile: each such number at its default, the rest untouched.
+  const core::ForestDesc runs = core::withForestValuesInRange(f);
+  EXPECT_TRUE(core::forestValueProblems(runs).empty());
+  EXPECT_EQ(runs.trees[3].transform.scale, core::TreeInstance{}.transform.scale);
+  EXPECT_EQ(runs.trees[1].transform.position.x, 0.0f);
+  EXPECT_EQ(runs.trees[1].transform.position.y, f.trees[1].transform.position.y);
+  EXPECT_EQ(runs.winds[0].radius, core::WindPrimitive{}.radius);
+  EXPECT_EQ(runs.globalWind.turbulence, core::GlobalWind{}.turbulence);
+  EXPECT_EQ(runs.camera.fovY, core::Camera{}.fovY);
+  EXPECT_EQ(runs.trees[0], f.trees[0]);
+  // A NaN or infinity written in code is out of every range too.
+  core::ForestDesc nan = runs;
+  nan.trees[0].transform.yaw = std::nanf("");
+  nan.winds[0].force.y = INFINITY;
+  EXPECT_EQ(core::forestValueProblems(nan).size(), 2u);
+  EXPECT_TRUE(core::forestValueProblems(core::withForestValuesInRange(nan)).empty());
+}
+
+TEST_F(Workflow, AForestWithTreeAndWindValuesOutOfRangeOpensForRepairAndCannotBeSavedUntilFixed) {
+  const fs::path dir = presetCopy("repair_forest_values");
+  const fs::path grove = brokenGrove(dir);
+  const std::string before = readAll(grove);
+  ASSERT_TRUE(openInApp(app(), grove.string())) << app().messages.modalText;
+  ASSERT_EQ(app().document.repairs.size(), 5u) << core::formatErrors(app().document.repairs);
+  EXPECT_NE(app().messages.modalTitle.find("for repair"), std::string::npos);
+  EXPECT_NE(app().messages.modalText.find("/trees/3/scale"), std::string::npos) << app().messages.modalText;
+  EXPECT_EQ(app().document.forest.trees[3].transform.scale, 0.0f);
+  frames(2);
+  EXPECT_EQ(app().forestProblems.size(), 5u);
+  EXPECT_EQ(app().scene.forest.treeCount(), 12u) << "every tree is generated";
+  EXPECT_EQ(app().scene.applied.trees[3].transform.scale, 1.0f) << "tree 3 runs at the default scale";
+  EXPECT_EQ(app().scene.applied.winds[0].radius, core::WindPrimitive{}.radius);
+  EXPECT_GT(app().view.camera.fovY, 5.0f) << "the view uses a camera in range";
+
+  // The fields are marked: the Inspector lists the tree's problems.
+  app().selection = Selection{Selection::Kind::Tree, 3, app().document.forest.trees[3].species};
+  app().view.map.trees = {3};
+  frames(2);
+  EXPECT_NE(findItem("Inspector/##forest-problems"), nullptr);
+  app().selection = Selection{Selection::Kind::Tree, 0, 0};
+  app().view.map.trees = {0};
+  frames(2);
+  EXPECT_EQ(findItem("Inspector/##forest-problems"), nullptr) << "tree 0 has none";
+
+  // Not saved while out of range.
+  app().messages = {};
+  EXPECT_FALSE(saveFromApp(app(), ""));
+  EXPECT_NE(app().messages.modalText.find("/winds/0/radius"), std::string::npos) << app().messages.modalText;
+  EXPECT_EQ(readAll(grove), before);
+
+  // Fixed: it saves and loads strictly.
+  core::ForestDesc& f = app().document.forest;
+  f.trees[3].transform.scale = 0.8f;
+  f.trees[1].transform.position.x = 3.0f;
+  f.winds[0].radius = 6.0f;
+  f.globalWind.turbulence = 0.3f;
+  f.camera.fovY = 45.0f;
+  frames(1);
+  EXPECT_TRUE(app().forestProblems.empty());
+  EXPECT_EQ(app().scene.applied.trees[3].transform.scale, 0.8f) << "the fixed value runs";
+  app().messages = {};
+  ASSERT_TRUE(saveFromApp(app(), "")) << app().messages.modalText;
+  const auto back = core::loadSceneFile(grove.string());
+  ASSERT_TRUE(back) << core::formatErrors(back.errors());
+  EXPECT_EQ(back.value().forest.trees[3].transform.scale, 0.8f);
+}
+
+TEST_F(Workflow, AForestWithValuesOutOfRangeOpensInTheBackgroundWithTheDefaultsRunning) {
+  const fs::path dir = presetCopy("repair_forest_values_bg");
+  const fs::path grove = brokenGrove(dir);
+  app().backgroundOpen = true;
+  startOpen(app(), grove.string());
+  for (int i = 0; i < 2000 && app().opening; ++i) host.frame();
+  ASSERT_EQ(app().document.path, grove.string()) << app().messages.modalText;
+  EXPECT_EQ(app().document.repairs.size(), 5u);
+  EXPECT_EQ(app().scene.forest.treeCount(), 12u);
+  EXPECT_EQ(app().scene.applied.trees[3].transform.scale, 1.0f);
+}
+
+TEST_F(Workflow, AForestValueOfTheWrongTypeIsStillAnError) {
+  const fs::path dir = presetCopy("repair_forest_type");
+  const fs::path grove = dir / "forests" / "grove.json";
+  core::Json j = core::Json::parse(readAll(grove));
+  j["trees"][3]["scale"] = "large";
+  std::ofstream(grove, std::ios::binary) << j.dump(2);
+  EXPECT_FALSE(openInApp(app(), grove.string()));
+  EXPECT_NE(app().messages.modalTitle.find("Could not open"), std::string::npos);
+  EXPECT_NE(app().messages.modalText.find("/trees/3/scale"), std::string::npos) << app().messages.modalText;
+}
+
 TEST(RepairCommand, TheCommandLineOpensABrokenFileForRepairAndRefusesANonSeedwoodFile) {
   const fs::path dir = presetCopy("repair_cli");
   const fs::path oak = brokenOak(dir);
@@ -920,6 +1042,11 @@ TEST(RepairCommand, TheCommandLineOpensABrokenFileForRepairAndRefusesANonSeedwoo
   const Outcome bad = seedwood_test::runSeedwood("edit " + quoted(junk) + " --headless --frames 1");
   EXPECT_NE(bad.code, 0) << bad.out;
   EXPECT_NE(bad.out.find("junk.json"), std::string::npos) << bad.out;
+  const fs::path grove = brokenGrove(dir);
+  const Outcome forest = seedwood_test::runSeedwood("edit " + quoted(grove) + " --headless --frames 1");
+  EXPECT_EQ(forest.code, 0) << forest.out;
+  EXPECT_NE(forest.out.find("for repair"), std::string::npos) << forest.out;
+  EXPECT_NE(forest.out.find("/trees/3/scale"), std::string::npos) << forest.out;
 }
 
 TEST(Recovery, AnotherLiveEditorsFileIsNotOfferedAndBecomesStaleWhenItsOwnerDiesOrItsPidIsReused) {

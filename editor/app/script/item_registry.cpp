@@ -33,8 +33,10 @@ bool labelMatches(std::string_view label, std::string_view q) {
 
 void registerItem(std::string_view label) {
   if (ImGui::GetCurrentContext() == nullptr || !ImGui::IsItemVisible()) return;
-  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
   const ImGuiWindow* w = ImGui::GetCurrentWindow();
+  // A window's first frame may be laid out hidden (popups are measured first): not where it will be drawn.
+  if (w && (w->Hidden || (w->RootWindow && w->RootWindow->Hidden))) return;
+  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
   registry().filling.push_back(
       {std::string(label), w ? std::string(w->Name) : std::string(), ImGui::GetItemID(), {a.x, a.y}, {b.x, b.y}});
 }

@@ -145,6 +145,13 @@ core::Json editorStateJson(const App& app) {
   j["playing"] = app.clock.playing;
   j["tool"] = app.view.tool == ViewportTool::Grab ? "grab" : "select";
   j["lod"] = app.view.lod.enabled;
+  j["repairs"] = app.document.repairs.size();
+  const FileDialog& d = app.view.fileDialog;  // app/file_browser.h
+  j["browser"] = d.open ? d.folder : std::string();
+  j["browserPath"] = d.open ? d.path : std::string();
+  j["browserEntries"] = d.open ? d.entries.size() : 0;
+  j["exporting"] = app.exporting != nullptr;  // app/export_job.h
+  j["exportProgress"] = app.exporting ? static_cast<double>(app.exporting->progress()) : 0.0;
   return j;
 }
 
@@ -343,7 +350,9 @@ void ScriptRunner::afterFrame(App& app) {
         if (s.frames == 0) continue;
         return;
       case ScriptStep::Kind::Key:
-        if (++phase_ >= 2) next();
+        // Pressed, held, released: a frame with the key up ends the step, so the same key pressed by the
+        // next step is a new press (two {"key": "down"} steps move twice).
+        if (++phase_ >= 3) next();
         return;
       case ScriptStep::Kind::Type:
       case ScriptStep::Kind::MouseDown:

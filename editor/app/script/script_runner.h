@@ -22,7 +22,7 @@ inline constexpr int kScriptWidgetWaitFrames = 30;
 
 /// The editor's own state as JSON, addressed by "/editor/..." pointers in `expect` steps: path, kind,
 /// dirty, selection, grab, physicalRecords, trees, triangles, undoSteps, status, modal, prompt, problems,
-/// time, playing, tool, lod.
+/// time, playing, tool, lod, repairs, browser, browserPath, browserEntries, exporting, exportProgress.
 [[nodiscard]] core::Json editorStateJson(const App& app);
 
 /// A screen point (window px, whole pixels) over a branch of depth 2 (else 1) of tree `tree` (any tree when
