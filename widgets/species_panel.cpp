@@ -198,7 +198,10 @@ EditResult drawSpeciesPanel(core::SpeciesParams& species, std::span<const core::
     ImGui::PopTextWrapPos();
   }
   if (!problems.empty()) ImGui::Separator();
-  ImGui::PushItemWidth(-ImGui::GetFontSize() * 9.0f);
+  // Fields get what 9 em of labels leave, but never less than half the panel (a narrow panel at UI scale 2
+  // clips the labels instead of squeezing the fields to nothing).
+  const float avail = ImGui::GetContentRegionAvail().x;
+  ImGui::PushItemWidth(std::max(avail - ImGui::GetFontSize() * 9.0f, avail * 0.5f));
   const std::pair<const char*, std::string_view> groups[] = {
       {nullptr, ""}, {"Trunk", "trunk"}, {"Noise", "noise"}, {"Leaves", "leaves"}, {"Bark", "bark"}};
   for (const auto& [title, group] : groups) {

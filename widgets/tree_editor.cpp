@@ -24,7 +24,8 @@ void unmark(bool marked) {
 
 EditResult drawTreeEditor(core::TreeInstance& tree, std::span<const core::SpeciesEntry> species, const TreeFieldMarks& marks) {
   EditResult result;
-  ImGui::PushItemWidth(-ImGui::GetFontSize() * 6.5f);
+  const float avail = ImGui::GetContentRegionAvail().x;  // fields keep half the panel when labels would squeeze them
+  ImGui::PushItemWidth(std::max(avail - ImGui::GetFontSize() * 6.5f, avail * 0.55f));
 
   const char* current = tree.species < species.size() ? species[tree.species].id.c_str() : "?";
   if (ImGui::BeginCombo("Species", current)) {

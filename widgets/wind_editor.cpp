@@ -69,7 +69,8 @@ EditResult combo(const char* label, E& value, const char* const* names, int coun
 WindEditResult drawWindEditor(core::WindPrimitive& wind, double time) {
   WindEditResult out;
   EditResult& r = out.edit;
-  ImGui::PushItemWidth(-ImGui::GetFontSize() * 7.0f);
+  ImGui::PushItemWidth(std::max(ImGui::GetContentRegionAvail().x - ImGui::GetFontSize() * 7.0f,
+                                ImGui::GetContentRegionAvail().x * 0.55f));  // never squeezed to nothing
 
   bool c = ImGui::InputText("Name", &wind.name);
   if (c && wind.name.size() > 64) wind.name.resize(64);
@@ -133,7 +134,8 @@ WindEditResult drawWindEditor(core::WindPrimitive& wind, double time) {
 
 EditResult drawGlobalWindEditor(core::GlobalWind& wind) {
   EditResult r;
-  ImGui::PushItemWidth(-ImGui::GetFontSize() * 7.0f);
+  ImGui::PushItemWidth(std::max(ImGui::GetContentRegionAvail().x - ImGui::GetFontSize() * 7.0f,
+                                ImGui::GetContentRegionAvail().x * 0.55f));  // never squeezed to nothing
   const bool on = ImGui::Checkbox("Enabled", &wind.enabled);
   r |= EditResult{on, on};
   for (const char* key : {"force", "gustAmplitude", "gustPulsation", "turbulence"}) r |= globalField(wind, key);

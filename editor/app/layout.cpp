@@ -26,7 +26,8 @@ Column layoutColumn(float x, float w, float top, float bottom, bool hasA, bool h
   if (map) {
     const bool alone = !hasA && !hasB;
     float mh = collapsed ? bar : alone ? h : std::round(h * mapShare);
-    if (!collapsed && !alone) mh = std::clamp(mh, std::min(font * 8.0f, h * 0.5f), std::max(h - font * 6.0f, h * 0.5f));
+    // At least its toolbar (up to four rows when it wraps) and a drawing about 6 em high.
+    if (!collapsed && !alone) mh = std::clamp(mh, std::min(font * 14.0f, h * 0.6f), std::max(h - font * 6.0f, h * 0.6f));
     mh = std::min(mh, h);
     c.map = rect(x, bottom - mh, w, mh);
     rest = alone ? 0.0f : h - mh - gap;
@@ -69,7 +70,8 @@ PanelLayout computeLayout(ImVec2 display, const PanelVisibility& visible, const 
   const bool rightOn = visible.inspector || mapRight;
 
   // Column widths: the user's (splitters) or ~21 % of the display, leaving the viewport at least 16 em.
-  const float side = std::clamp(display.x * 0.21f, std::min(font * 17.0f, display.x * 0.25f), font * 26.0f);
+  // At a large UI scale on a small display the columns take up to 30 % each, so their fields keep room.
+  const float side = std::clamp(display.x * 0.21f, std::min(font * 17.0f, display.x * 0.3f), font * 26.0f);
   const float minSide = std::min(font * 10.0f, display.x * 0.2f);
   float left = leftOn ? (sizes.leftWidth > 0.0f ? sizes.leftWidth : side) : 0.0f;
   float right = rightOn ? (sizes.rightWidth > 0.0f ? sizes.rightWidth : side) : 0.0f;

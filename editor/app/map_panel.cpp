@@ -64,8 +64,12 @@ void drawToolbar(App& app) {
              "Drag from a centre outwards: the circle fills with trees");
   char time[32];
   std::snprintf(time, sizeof time, "t = %.1f s", app.clock.time);
-  sameLineOrWrap(ImGui::CalcTextSize(time).x);
-  ImGui::TextDisabled("%s", time);
+  // The time on the tools' last row if it fits; else left out (the timeline shows it) so the map keeps its room.
+  const float timeEnd = ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x + ImGui::CalcTextSize(time).x;
+  if (timeEnd <= ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x) {
+    ImGui::SameLine();
+    ImGui::TextDisabled("%s", time);
+  }
   if (view.tool == widgets::MapTool::ScatterRect || view.tool == widgets::MapTool::ScatterCircle) {
     ScatterRequest& s = app.view.authoring.scatter;
     const float w = ImGui::GetFontSize() * 4.5f;
@@ -96,6 +100,8 @@ widgets::EditResult drawMap(App& app, const PanelLayout& layout) {
     widgets::MapItem selected = toMapItem(app.selection);
     const widgets::MapItem before = selected;
     drawToolbar(app);
+    const ImVec2 canvas = ImGui::GetCursorScreenPos(), canvasSize = ImGui::GetContentRegionAvail();
+    registerRect("##map.canvas", {canvas.x, canvas.y}, {canvas.x + canvasSize.x, canvas.y + canvasSize.y});  // the map itself
     const widgets::MapResult r = widgets::drawMapView(app.document.forest, app.view.map, app.clock.time, selected,
                                                       ImGui::GetContentRegionAvail(), app.scene.crowns,
                                                       &app.view.camera);

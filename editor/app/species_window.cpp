@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cstdio>
 
 #include <imgui.h>
@@ -73,8 +74,24 @@ widgets::EditResult drawSpeciesWindow(App& app, const PanelLayout& layout) {
         ImGui::SameLine();
         if (ImGui::SmallButton("Unlock all")) state.locks.pointers.clear();
       }
-      ImGui::SetNextItemWidth(-ImGui::GetFontSize() * 9.0f);
-      const bool c = ImGui::InputText("Id in forest", &entry.id);
+      // The field keeps room to type in: beside its label when the panel is wide enough, else under it
+      // (a narrow panel at UI scale 2 once squeezed it to nothing).
+      const float font = ImGui::GetFontSize();
+      const float avail = ImGui::GetContentRegionAvail().x;
+      const float label = ImGui::CalcTextSize("Id in forest").x + ImGui::GetStyle().ItemInnerSpacing.x;
+      const float beside = avail - font * 9.0f >= font * 6.0f ? avail - font * 9.0f : avail - label;  // 9 em: the sliders' labels
+      bool c = false;
+      const float field = beside >= font * 6.0f ? beside : avail;
+      if (beside >= font * 6.0f) {
+        ImGui::SetNextItemWidth(field);
+        c = ImGui::InputText("Id in forest", &entry.id);
+      } else {
+        ImGui::TextDisabled("Id in forest");
+        ImGui::SetNextItemWidth(field);
+        c = ImGui::InputText("##Id in forest", &entry.id);
+      }
+      const ImVec2 fieldMin = ImGui::GetItemRectMin(), fieldMax = ImGui::GetItemRectMax();
+      registerRect("##species.id", {fieldMin.x, fieldMin.y}, {fieldMin.x + field, fieldMax.y});  // the field, not its label
       result |= widgets::lastItemResult(c);
       const std::vector<core::Problem> none;
       const auto& problems = index < app.scene.problems.size() ? app.scene.problems[index] : none;

@@ -173,6 +173,7 @@ void drawHint(App& app, ImVec2 origin, ImVec2 size) {
                      : "Drag: orbit   Right-drag: pan   Wheel: zoom   Ctrl+drag: grab a branch";
   if (ImGui::CalcTextSize(text).x + 32.0f > size.x && !app.view.grab.active && app.view.tool == ViewportTool::Select) {
     text = "Drag: orbit   Right: pan   Ctrl+drag: grab";  // a narrow viewport (large UI scale)
+    if (ImGui::CalcTextSize(text).x + 32.0f > size.x) text = "Drag: orbit   Ctrl+drag: grab";
   }
   const ImVec2 ts = ImGui::CalcTextSize(text);
   registerRect("##viewport.hint", {origin.x + 4.0f, origin.y + size.y - ts.y - 13.0f},

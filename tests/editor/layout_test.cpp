@@ -206,6 +206,32 @@ TEST(Layout, TheDrawnPanelsAndToolbarsFitAtEachSizeAndScale) {
       if (const RegisteredItem* t = item("Timeline", "##time")) {
         EXPECT_GE(t->max.x - t->min.x, ImGui::GetFontSize() * 8.0f) << where;
       }
+      // No field collapses: every item the panels register has room, the Species panel's id field and its
+      // sliders room to type in, and the docked map room to draw.
+      const float font = ImGui::GetFontSize();
+      for (const RegisteredItem& i : registeredItems()) {
+        for (const char* panel : {"Outliner", "Species", "Inspector", "Viewport", "Map", "Timeline"}) {
+          if (i.window != panel) continue;
+          EXPECT_GE(i.max.x - i.min.x, font * 0.8f) << panel << "/" << i.label << " has no width at " << where;
+          EXPECT_GE(i.max.y - i.min.y, font * 0.8f) << panel << "/" << i.label << " has no height at " << where;
+        }
+      }
+      const RegisteredItem* id = item("Species", "##species.id");
+      ASSERT_NE(id, nullptr) << where;
+      EXPECT_GE(id->max.x - id->min.x, font * 6.0f) << "the species id field at " << where;
+      for (const char* field : {"field:/name", "field:/trunk/length"}) {
+        const auto r = widgets::findProbe(field);
+        ASSERT_TRUE(r.has_value()) << field << " at " << where;
+        EXPECT_GE(r->max.x - r->min.x, font * 5.0f) << field << " at " << where;
+        // Starts inside the panel (its label may be clipped on the right at UI scale 2: the field keeps half the
+        // panel, widgets/species_panel.cpp; its rows may be scrolled out of view below).
+        const PanelRect species = windowRect("Species");
+        EXPECT_TRUE(r->min.x >= species.pos.x && r->min.x + font * 5.0f <= species.max().x) << field << " at " << where;
+      }
+      const RegisteredItem* canvas = item("Map", "##map.canvas");
+      ASSERT_NE(canvas, nullptr) << where;
+      EXPECT_GE(canvas->max.y - canvas->min.y, font * 5.0f) << "the docked map's drawing at " << where;
+      EXPECT_GE(canvas->max.x - canvas->min.x, font * 7.0f) << "the docked map's drawing at " << where;
       // The map's tools (named by widgets/ui_probe.h) lie inside the map.
       const PanelRect map = windowRect("Map");
       for (const char* probe : {"map.tool.select", "map.tool.place", "map.tool.path", "map.tool.scatter-rect",
