@@ -15,7 +15,9 @@
 #include "app/script/tracked_items.h"
 #include "app/thumbnail_renderer.h"
 #include "export/export_gltf_window.h"
+#include "io/forest_io.h"
 #include "math/rng.h"
+#include "species/validate_species.h"
 
 namespace seedwood::editor {
 
@@ -172,7 +174,13 @@ void pumpPreview(App& app, ThumbnailRenderer& thumbs) {
       const core::SpeciesParams& p = doc.value().repairs.empty() ? f.species[0].params : core::SpeciesParams{};
       return speciesThumbnail(p, f.trees.empty() ? 1u : f.trees[0].seed);
     }
-    return forestThumbnail(f, kPreviewTriangles, size);
+    // A forest opened for repair shows what its scene runs: broken species as the default species, numbers
+    // out of range at their defaults (never 900 children or a tree at 1e9 m).
+    core::ForestDesc runs = core::withForestValuesInRange(f);
+    for (core::SpeciesEntry& e : runs.species) {
+      if (!core::validateSpecies(e.params).empty()) e.params = core::SpeciesParams{};
+    }
+    return forestThumbnail(runs, kPreviewTriangles, size);
   });
   d.preview = std::move(job);
 }
