@@ -705,6 +705,27 @@ int runBenchCommand(int argc, char** argv) {
   lod.rebuildTriangles = rebuildTriangles;
   const Json memorySettings = {{"boundByView", !unbounded}, {"idleBytes", idleMb << 20}, {"leafCacheBytes", leafCacheMb << 20},
                                {"aheadMargin", aheadM}, {"buildsAhead", buildsAhead}};
+  // What every report starts with: the forest, the walk's length, threads, budget and memory settings.
+  const auto reportHeader = [&] {
+    Json j;
+    j["forest"] = file;
+    j["frames"] = frames;
+    j["threads"] = n;
+    j["budget"] = budget;
+    j["memorySettings"] = memorySettings;
+    return j;
+  };
+  // The GPU path against CPU meshing on the same walk: the gpuPath block of the full bench and of --gpu-only.
+  const auto gpuComparison = [&](const WalkResult& gpuWalk, const WalkResult& cpuWalk) {
+    Json g = walkSummary(gpuWalk);
+    g["budget"] = budgetSummary(gpuWalk, budget);
+    g["cpuMeshingFrameMs"] = median(cpuWalk.frameMs);
+    g["cpuFrameRatio"] = median(gpuWalk.frameMs) / median(cpuWalk.frameMs);
+    g["uploadRatio"] = median(gpuWalk.uploadBytes) / median(cpuWalk.uploadBytes);
+    g["rebuildTriangles"] = rebuildTriangles;
+    g["bytesPerVertex"] = bytesPerVertexJson();
+    return g;
+  };
   if (memoryOnly) {
     // Tree count against memory and frame cost: each count's walk after a 256-tree reference walk run just
     // before it (the ratio's denominator). 16,384 trees are not run unbounded (every skeleton kept: ~25 GB).
@@ -755,12 +776,7 @@ int runBenchCommand(int argc, char** argv) {
                     st["p99OverMedian"].get<double>());
       }
     }
-    Json j;
-    j["forest"] = file;
-    j["frames"] = frames;
-    j["threads"] = n;
-    j["budget"] = budget;
-    j["memorySettings"] = memorySettings;
+    Json j = reportHeader();
     j["scaling"] = rows;
     j["plot"] = {{"trees", counts}, {"memoryPeakBytes", peaks}, {"memorySteadyBytes", steadies}, {"rssPeakBytes", rssPeaks}};
     if (json) std::printf("%s\n", j.dump(2).c_str());
@@ -783,25 +799,14 @@ int runBenchCommand(int argc, char** argv) {
     // The GPU-path comparison alone (the figures of the full bench's gpuPath block, without the other walks).
     const WalkResult gpuWalk = runWalk(base, walk, gpuPath, &pool);
     const WalkResult cpuWalk = runWalk(base, walk, lod, &pool);
-    Json j;
-    j["forest"] = file;
-    j["frames"] = frames;
-    j["threads"] = n;
-    j["budget"] = budget;
-    j["memorySettings"] = memorySettings;
-    Json g = walkSummary(gpuWalk);
-    g["budget"] = budgetSummary(gpuWalk, budget);
+    Json j = reportHeader();
+    Json g = gpuComparison(gpuWalk, cpuWalk);
     g["cpuMeshing"] = walkSummary(cpuWalk);
-    g["cpuMeshingFrameMs"] = median(cpuWalk.frameMs);
-    g["cpuFrameRatio"] = median(gpuWalk.frameMs) / median(cpuWalk.frameMs);
-    g["uploadRatio"] = median(gpuWalk.uploadBytes) / median(cpuWalk.uploadBytes);
-    g["rebuildTriangles"] = rebuildTriangles;
     g["cpuPerFrame"] = Json::array();
     for (size_t k = 0; k < cpuWalk.builds.size(); ++k) {
       const core::ForestBuildStats& b = cpuWalk.builds[k];
       g["cpuPerFrame"].push_back({cpuWalk.frameMs[k], b.firstBuilds, b.rebuilds, b.leafArrays, b.leafCaches, b.ahead});
     }
-    g["bytesPerVertex"] = bytesPerVertexJson();
     g["perFrame"] = {{"frameMs", gpuWalk.frameMs}, {"updateMs", gpuWalk.updateMs}, {"prepareMs", gpuWalk.meshMs},
                      {"rebuiltTrees", gpuWalk.rebuiltTrees}, {"cpuMeshingFrameMs", cpuWalk.frameMs}};
     for (const core::ForestBuildStats& b : gpuWalk.builds) {
@@ -895,12 +900,8 @@ int runBenchCommand(int argc, char** argv) {
     scaling.push_back(row);
   }
 
-  Json j;
-  j["forest"] = file;
-  j["frames"] = frames;
+  Json j = reportHeader();
   j["framesWithoutLod"] = coarseWalk.frames;
-  j["threads"] = n;
-  j["budget"] = budget;
   j["walk"] = {{"from", {walk.from.x, walk.from.y}}, {"to", {walk.to.x, walk.to.y}}, {"frameStep", kFrameStep},
                {"viewport", {kViewWidth, kViewHeight}}, {"grabFrames", {frames / 4, frames / 2}}};
   j["withLod"] = walkSummary(withLod);
@@ -908,16 +909,10 @@ int runBenchCommand(int argc, char** argv) {
   j["withoutLod"] = walkSummary(withoutLod);
   j["cullingOnly"] = walkSummary(cullingOnly);
   {
-    Json g = walkSummary(gpuWalk);
-    g["budget"] = budgetSummary(gpuWalk, budget);
-    g["cpuMeshingFrameMs"] = median(cpuWalk.frameMs);
+    Json g = gpuComparison(gpuWalk, cpuWalk);
     g["cpuMeshingUploadBytesPerFrame"] = median(cpuWalk.uploadBytes);
-    g["cpuFrameRatio"] = median(gpuWalk.frameMs) / median(cpuWalk.frameMs);
-    g["uploadRatio"] = median(gpuWalk.uploadBytes) / median(cpuWalk.uploadBytes);
     g["meanUploadRatio"] = g["meanUploadBytesPerFrame"].get<double>() / walkSummary(cpuWalk)["meanUploadBytesPerFrame"].get<double>();
     g["identicalOutputOneAndNThreads"] = gpuIdentical;
-    g["rebuildTriangles"] = rebuildTriangles;
-    g["bytesPerVertex"] = bytesPerVertexJson();
     j["gpuPath"] = g;
   }
   j["lodSpeedup"] = median(withoutLod.frameMs) / median(withLod.frameMs);
@@ -940,7 +935,6 @@ int runBenchCommand(int argc, char** argv) {
                         {"speedup", median(pairSpeedups)},
                         {"pairSpeedups", pairSpeedups},
                         {"identicalOutput", identicalOutput}};
-  j["memorySettings"] = memorySettings;
   j["plot"] = {{"trees", counts}, {"withLodMs", lodMs}, {"cullingOnlyMs", cullMs}, {"withoutLodMs", noLodMs},
                {"gpuPathMs", gpuMs}, {"memoryPeakBytes", memoryPeak}};
 

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "../core/temp_dir.h"
+#include "run_script.h"
 #include "app/app.h"
 #include "app/export_job.h"
 #include "app/export_pack.h"
@@ -42,15 +43,7 @@ class ExportJobUi : public ::testing::Test {
     ASSERT_TRUE(openInApp(app(), (kPresets / "forests" / "grove.json").string())) << app().messages.modalText;
   }
   App& app() { return host.app(); }
-  std::string run(const std::string& steps) {
-    auto parsed = parseScript(steps, "export.json");
-    if (!parsed) return core::formatErrors(parsed.errors());
-    ScriptRunner runner(std::move(parsed).value(), "export.json");
-    host.setScript(&runner);
-    for (int i = 0; i < 3000 && !runner.done(); ++i) host.frame();
-    host.setScript(nullptr);
-    return runner.failed() ? runner.error() : runner.done() ? std::string() : std::string("did not finish");
-  }
+  std::string run(const std::string& steps) { return seedwood_test::runScript(host, steps); }
   test::TempDir dir;
   HeadlessHost host;
 };

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "../core/temp_dir.h"
+#include "run_script.h"
 #include "app/app.h"
 #include "app/file_browser.h"
 #include "app/headless_host.h"
@@ -159,15 +160,7 @@ class FileBrowserUi : public ::testing::Test {
     ASSERT_TRUE(openInApp(app(), dir.file("forests/grove.json"))) << app().messages.modalText;
   }
   App& app() { return host.app(); }
-  std::string run(const std::string& steps) {
-    auto parsed = parseScript(steps, "browser.json");
-    if (!parsed) return core::formatErrors(parsed.errors());
-    ScriptRunner runner(std::move(parsed).value(), "browser.json");
-    host.setScript(&runner);
-    for (int i = 0; i < 3000 && !runner.done(); ++i) host.frame();
-    host.setScript(nullptr);
-    return runner.failed() ? runner.error() : runner.done() ? std::string() : std::string("did not finish");
-  }
+  std::string run(const std::string& steps) { return seedwood_test::runScript(host, steps); }
   test::TempDir dir;
   HeadlessHost host;
 };

@@ -14,6 +14,7 @@
 #include "app/script/item_registry.h"
 #include "app/script/script_runner.h"
 #include "app/theme.h"
+#include "run_script.h"
 #include "widgets/ui_probe.h"
 
 namespace seedwood::editor {
@@ -245,15 +246,9 @@ TEST(Layout, TheDrawnPanelsAndToolbarsFitAtEachSizeAndScale) {
   }
 }
 
-/// Runs `steps` in `host` until done; the runner's error, "" when it passed.
+/// At most 400 frames: the layout scripts are short.
 std::string runScript(HeadlessHost& host, const std::string& steps) {
-  auto parsed = parseScript(steps, "layout.json");
-  if (!parsed) return core::formatErrors(parsed.errors());
-  ScriptRunner runner(std::move(parsed).value(), "layout.json");
-  host.setScript(&runner);
-  for (int i = 0; i < 400 && !runner.done(); ++i) host.frame();
-  host.setScript(nullptr);
-  return runner.failed() ? runner.error() : runner.done() ? std::string() : std::string("did not finish");
+  return seedwood_test::runScript(host, steps, 400);
 }
 
 TEST(Layout, TheMapFloatsOverTheViewportCollapsesAndDocksAgainFromItsMenu) {

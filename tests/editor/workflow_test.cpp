@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include "run_command.h"
+#include "run_script.h"
 #include <stb/stb_image.h>
 
 #include "app/app.h"
@@ -298,16 +299,7 @@ Outcome run(const std::string& command) { return seedwood_test::runCommand(comma
 
 std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
 
-/// Runs `steps` (a JSON list) in `host` until it is done; returns the runner's error ("" when it passed).
-std::string runScript(HeadlessHost& host, const std::string& steps, int maxFrames = 2000) {
-  auto parsed = parseScript(steps, "test.json");
-  if (!parsed) return core::formatErrors(parsed.errors());
-  ScriptRunner runner(std::move(parsed).value(), "test.json");
-  host.setScript(&runner);
-  for (int i = 0; i < maxFrames && !runner.done(); ++i) host.frame();
-  host.setScript(nullptr);
-  return runner.failed() ? runner.error() : runner.done() ? std::string() : std::string("did not finish");
-}
+using seedwood_test::runScript;
 
 TEST_F(Workflow, ScriptedSetsAreUndoStepsAndExpectationsReadTheDocument) {
   ASSERT_TRUE(openInApp(app(), (kPresets / "species" / "oak.json").string()));

@@ -1,0 +1,25 @@
+#pragma once
+// Running an editor script (docs/scripting.md) in a headless host, for the UI tests.
+#include <string>
+
+#include "app/headless_host.h"
+#include "app/script/script.h"
+#include "app/script/script_runner.h"
+#include "io/load_result.h"
+
+namespace seedwood_test {
+
+/// Runs `steps` (a JSON list of script steps) in `host`, one frame after another, until the script is done
+/// or `maxFrames` frames have passed. Returns the runner's error, "did not finish", or "" when it passed.
+inline std::string runScript(seedwood::editor::HeadlessHost& host, const std::string& steps, int maxFrames = 3000) {
+  using namespace seedwood::editor;
+  auto parsed = parseScript(steps, "test.json");
+  if (!parsed) return seedwood::core::formatErrors(parsed.errors());
+  ScriptRunner runner(std::move(parsed).value(), "test.json");
+  host.setScript(&runner);
+  for (int i = 0; i < maxFrames && !runner.done(); ++i) host.frame();
+  host.setScript(nullptr);
+  return runner.failed() ? runner.error() : runner.done() ? std::string() : std::string("did not finish");
+}
+
+}  // namespace seedwood_test
