@@ -37,7 +37,8 @@ TEST(Skeleton, LeavesRegeneratedFromTheBranchesAreTheGeneratorsBitForBit) {
       std::vector<Leaf> leaves{Leaf{}};  // cleared first
       generateLeaves(sp, seed, s, leaves);
       ASSERT_EQ(leaves.size(), s.leaves.size());
-      ASSERT_EQ(0, std::memcmp(leaves.data(), s.leaves.data(), leaves.size() * sizeof(Leaf))) << seed;
+      // (memcmp of a species without leaves would pass null pointers: undefined behaviour)
+      if (!leaves.empty()) ASSERT_EQ(0, std::memcmp(leaves.data(), s.leaves.data(), leaves.size() * sizeof(Leaf))) << seed;
       compared += leaves.size();
     }
   }
