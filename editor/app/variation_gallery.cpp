@@ -289,7 +289,11 @@ widgets::EditResult drawVariationGallery(App& app) {
       result |= widgets::EditResult{true, true};
     }
   }
-  if (stale > 0) ImGui::TextDisabled("Rendering %d more...", stale);
+  if (stale > 0) {  // one picture a frame on the UI thread; closing the window stops the rest
+    const std::string left = "Rendering " + std::to_string(stale) + " more... (close to stop)";
+    const float total = static_cast<float>(g.cells.size());
+    ImGui::ProgressBar(total > 0 ? 1.0f - static_cast<float>(stale) / total : 1.0f, ImVec2(-1, 0), left.c_str());
+  }
   ImGui::End();
   return result;
 }
