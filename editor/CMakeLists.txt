@@ -66,6 +66,7 @@ add_library(seedwood_editor_lib STATIC
   app/camera_controls.cpp
   app/document.cpp
   app/export_pack.cpp
+  app/background_task.cpp
   app/export_job.cpp
   app/file_browser.cpp
   app/history.cpp

@@ -168,7 +168,15 @@ void applyAction(App& app, const EditAction& a) {
       break;
     case EditAction::Kind::Undo: undoEdit(app); structural = false; break;
     case EditAction::Kind::Redo: redoEdit(app); structural = false; break;
-    case EditAction::Kind::Quit: app.quit = true; structural = false; break;
+    case EditAction::Kind::Quit:
+      if (app.exporting) {  // quitting would cancel it: quit once it is written instead (export_job.h)
+        app.quitAfterExport = true;
+        app.messages.status = "Quitting once " + app.exporting->path() + " is written";
+      } else {
+        app.quit = true;
+      }
+      structural = false;
+      break;
   }
   if (structural) app.pendingCommit = true;
 }

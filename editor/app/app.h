@@ -109,6 +109,8 @@ struct App {
   RecentFiles recent;              ///< File > Open Recent (app/recent_files.h); the window persists it
   std::unique_ptr<OpenJob> opening;  ///< a document being opened in the background
   std::unique_ptr<ExportJob> exporting;  ///< an export running in the background (app/export_job.h)
+  /// Quit was chosen while an export ran: the editor quits once it is written (or cancelled), not before.
+  bool quitAfterExport = false;
   /// Numbers of the document out of their file ranges (core::forestValueProblems, a file opened for repair),
   /// this frame: marked red in the Inspector, refusing the save; `runnable` is what the scene runs meanwhile.
   std::vector<core::LoadError> forestProblems;

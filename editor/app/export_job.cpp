@@ -8,11 +8,8 @@
 namespace seedwood::editor {
 
 ExportJob::ExportJob(std::string what, std::string path, Work work)
-    : what_(std::move(what)), path_(std::move(path)), work_(std::move(work)), worker_([this] { run(); }) {}
-
-ExportJob::~ExportJob() {
-  cancel();
-  if (worker_.joinable()) worker_.join();
+    : what_(std::move(what)), path_(std::move(path)), work_(std::move(work)) {
+  task_.start([this] { run(); });
 }
 
 void ExportJob::run() {
@@ -28,7 +25,6 @@ void ExportJob::run() {
   }
   result_.path = path_;
   if (!result_.ok && cancelled()) result_.cancelled = true;
-  done_.store(true, std::memory_order_release);
 }
 
 bool startExport(App& app, std::unique_ptr<ExportJob> job) {
@@ -45,8 +41,14 @@ bool finishExport(App& app) {
   if (!app.exporting || !app.exporting->done()) return false;
   const std::unique_ptr<ExportJob> job = std::move(app.exporting);
   const ExportResult& r = job->result();
+  const bool quitting = app.quitAfterExport;
+  app.quitAfterExport = false;
   if (r.cancelled) {
     app.messages.status = "Export cancelled: nothing written to " + r.path;
+    app.quit = app.quit || quitting;
+  } else if (quitting && r.ok) {
+    app.messages.status = r.message;
+    app.quit = true;  // the Quit chosen while it ran
   } else {
     app.messages.status = r.message;
     if (!r.ok) {

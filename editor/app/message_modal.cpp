@@ -136,7 +136,13 @@ void drawExporting(App& app) {
     registerItem("##export-progress");
     ImGui::SameLine();
     if (tracked::Button(job.cancelled() ? "Cancelling...##export" : "Cancel##export")) app.exporting->cancel();
-    ImGui::TextDisabled("Editing goes on: the export works on a copy. Cancel writes nothing.");
+    if (app.quitAfterExport) {
+      ImGui::TextUnformatted("The editor quits once this file is written.");
+      ImGui::SameLine();
+      if (tracked::Button("Don't quit##export")) app.quitAfterExport = false;
+    } else {
+      ImGui::TextDisabled("Editing goes on: the export works on a copy. Cancel writes nothing.");
+    }
   }
   ImGui::End();
 }

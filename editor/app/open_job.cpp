@@ -6,12 +6,7 @@
 
 namespace seedwood::editor {
 
-OpenJob::OpenJob(std::string path) : path_(std::move(path)), worker_([this] { run(); }) {}
-
-OpenJob::~OpenJob() {
-  cancel();
-  if (worker_.joinable()) worker_.join();
-}
+OpenJob::OpenJob(std::string path) : path_(std::move(path)) { task_.start([this] { run(); }); }
 
 void OpenJob::run() {
   core::Expected<Document> doc = openDocument(path_);
@@ -29,7 +24,6 @@ void OpenJob::run() {
     });
     if (finished) document_ = std::move(doc).value();
   }
-  done_.store(true, std::memory_order_release);
 }
 
 }  // namespace seedwood::editor

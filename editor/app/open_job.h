@@ -7,31 +7,28 @@
 #include <memory>
 #include <optional>
 #include <string>
-#include <thread>
 
+#include "app/background_task.h"
 #include "app/document.h"
 #include "app/scene_cache.h"
 
 namespace seedwood::editor {
 
-/// One document being opened. Not copyable; the destructor cancels and joins the worker.
+/// One document being opened. Not copyable; destroying it cancels and joins the worker.
 class OpenJob {
  public:
   /// Starts reading `path` on a worker thread.
   explicit OpenJob(std::string path);
-  OpenJob(const OpenJob&) = delete;
-  OpenJob& operator=(const OpenJob&) = delete;
-  ~OpenJob();
 
   [[nodiscard]] const std::string& path() const { return path_; }
   /// The worker finished: opened, failed or cancelled. The results below may be read from then on.
-  [[nodiscard]] bool done() const { return done_.load(std::memory_order_acquire); }
+  [[nodiscard]] bool done() const { return task_.done(); }
   /// Trees built so far and in all (0 in all while the file is still being read).
   [[nodiscard]] size_t treesBuilt() const { return built_.load(std::memory_order_relaxed); }
   [[nodiscard]] size_t treeCount() const { return total_.load(std::memory_order_relaxed); }
   /// Asks the worker to stop at the next tree; done() follows soon, and the job then holds no document.
-  void cancel() { cancel_.store(true, std::memory_order_relaxed); }
-  [[nodiscard]] bool cancelled() const { return cancel_.load(std::memory_order_relaxed); }
+  void cancel() { task_.cancel(); }
+  [[nodiscard]] bool cancelled() const { return task_.cancelled(); }
 
   /// After done(): the opened document (empty when failed or cancelled) and its scene, built from it.
   [[nodiscard]] std::optional<Document>& document() { return document_; }
@@ -47,8 +44,7 @@ class OpenJob {
   std::unique_ptr<SceneCache> scene_ = std::make_unique<SceneCache>();
   std::string error_;
   std::atomic<size_t> built_{0}, total_{0};
-  std::atomic<bool> cancel_{false}, done_{false};
-  std::thread worker_;  // last: starts once everything above exists
+  BackgroundTask task_;  // last: joined before anything above is destroyed
 };
 
 }  // namespace seedwood::editor

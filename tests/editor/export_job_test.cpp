@@ -93,6 +93,51 @@ TEST_F(ExportJobUi, ASecondExportWaitsForTheFirst) {
   app().exporting->cancel();
 }
 
+TEST_F(ExportJobUi, QuitWhileAnExportRunsQuitsOnceTheFileIsWrittenNotBefore) {
+  // Quitting used to cancel the export (shutdownApp joins it): the file the designer asked for was lost.
+  std::atomic<bool> release{false};
+  const std::string target = dir.file("late.bin");
+  ASSERT_TRUE(startExport(app(), std::make_unique<ExportJob>("test", target, [&](const ExportJob::Progress& p) {
+    while (!release && p(0.5f)) std::this_thread::yield();
+    dir.write("late.bin", "written");
+    return ExportResult{true, false, {}, "Exported " + target};
+  })));
+  requestLeave(app(), {EditAction::Kind::Quit, 0, 0, {}});
+  for (int i = 0; i < 3; ++i) host.frame();
+  EXPECT_FALSE(app().quit) << "the export is still running";
+  ASSERT_TRUE(app().exporting);
+  EXPECT_TRUE(app().quitAfterExport);
+  EXPECT_NE(app().messages.status.find("Quitting once " + target), std::string::npos) << app().messages.status;
+  EXPECT_NE(findItem("Don't quit##export"), nullptr) << "the export window says it will quit, and offers not to";
+  release = true;
+  for (int i = 0; i < 2000 && app().exporting; ++i) host.frame();
+  EXPECT_TRUE(app().quit);
+  EXPECT_TRUE(fs::exists(target));
+}
+
+TEST_F(ExportJobUi, DontQuitKeepsTheEditorOpenAndAFailedExportIsShownInsteadOfQuitting) {
+  // Don't quit, then the export succeeds: the editor stays. Quit kept, then the export fails: the editor stays
+  // and shows why (the designer has no file).
+  for (const bool dontQuit : {true, false}) {
+    std::atomic<bool> release{false};
+    ASSERT_TRUE(startExport(app(), std::make_unique<ExportJob>("test", dir.file("x.bin"), [&](const ExportJob::Progress& p) {
+      while (!release && p(0.5f)) std::this_thread::yield();
+      return dontQuit ? ExportResult{true, false, {}, "Exported x.bin"} : ExportResult{false, false, {}, "Export failed: disk full"};
+    })));
+    requestLeave(app(), {EditAction::Kind::Quit, 0, 0, {}});
+    ASSERT_EQ(run(R"([{"wait_frames": 2}])"), "");
+    if (dontQuit) {
+      ASSERT_EQ(run(R"([{"click": "Don't quit##export"}, {"wait_frames": 1}])"), "");
+    }
+    app().quit = false;  // a script that ends quits (docs/scripting.md): not the export's doing
+    EXPECT_EQ(app().quitAfterExport, !dontQuit);
+    release = true;
+    for (int i = 0; i < 2000 && app().exporting; ++i) host.frame();
+    EXPECT_FALSE(app().quit) << dontQuit;
+    EXPECT_EQ(app().messages.modalTitle, dontQuit ? "" : "Export failed");
+  }
+}
+
 TEST_F(ExportJobUi, ASeedPackChosenInTheBrowserIsWrittenInTheBackground) {
   exportSeedPackFromMenu(app());
   EXPECT_EQ(app().view.fileDialog.purpose, FileBrowserPurpose::ExportPack);
