@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "run_script.h"
 #include "app/app.h"
 #include "app/headless_host.h"
 #include "app/scatter_trees.h"
@@ -29,11 +30,8 @@ const std::string kOak = std::string(SEEDWOOD_PRESETS_DIR) + "/species/oak.json"
 class Authoring : public ::testing::Test {
  protected:
   void SetUp() override {
-    std::string error;
-    ASSERT_TRUE(host.create(1100, 820, &error)) << error;
+    ASSERT_TRUE(seedwood_test::startHost(host, 1100, 820, 0.05f));
     ASSERT_TRUE(openInApp(app(), kOak)) << app().messages.modalText;
-    app().view.render.shadows = false;
-    app().view.detail.leafDensity = 0.05f;
     app().clock.playing = false;
     frames(2);
   }

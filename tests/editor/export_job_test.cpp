@@ -36,10 +36,7 @@ size_t filesIn(const std::string& dir) {
 class ExportJobUi : public ::testing::Test {
  protected:
   void SetUp() override {
-    std::string error;
-    ASSERT_TRUE(host.create(800, 450, &error)) << error;
-    app().view.render.shadows = false;
-    app().view.detail.leafDensity = 0.2f;
+    ASSERT_TRUE(seedwood_test::startHost(host, 800, 450));
     ASSERT_TRUE(openInApp(app(), (kPresets / "forests" / "grove.json").string())) << app().messages.modalText;
   }
   App& app() { return host.app(); }

@@ -152,10 +152,7 @@ TEST(FileBrowser, AnUnreadableFileSaysWhyAndAnUnreadableFolderSaysSo) {
 class FileBrowserUi : public ::testing::Test {
  protected:
   void SetUp() override {
-    std::string error;
-    ASSERT_TRUE(host.create(1280, 720, &error)) << error;
-    app().view.render.shadows = false;
-    app().view.detail.leafDensity = 0.2f;
+    ASSERT_TRUE(seedwood_test::startHost(host, 1280, 720));
     fillFolder(dir);
     ASSERT_TRUE(openInApp(app(), dir.file("forests/grove.json"))) << app().messages.modalText;
   }

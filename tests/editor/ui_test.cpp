@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "run_script.h"
 #include "app/app.h"
 #include "app/headless_host.h"
 #include "forest/picking.h"
@@ -24,11 +25,8 @@ const std::string kGrove = std::string(SEEDWOOD_PRESETS_DIR) + "/forests/grove.j
 class EditorUi : public ::testing::Test {
  protected:
   void SetUp() override {
-    std::string error;
-    ASSERT_TRUE(host.create(960, 540, &error)) << error;
+    ASSERT_TRUE(seedwood_test::startHost(host, 960, 540));
     ASSERT_TRUE(openInApp(app(), kGrove)) << app().messages.modalText;
-    app().view.render.shadows = false;
-    app().view.detail.leafDensity = 0.2f;
     frames(2);
   }
   App& app() { return host.app(); }

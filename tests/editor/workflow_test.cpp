@@ -67,10 +67,7 @@ fs::path presetCopy(const std::string& name) {
 class Workflow : public ::testing::Test {
  protected:
   void SetUp() override {
-    std::string error;
-    ASSERT_TRUE(host.create(800, 450, &error)) << error;
-    app().view.render.shadows = false;
-    app().view.detail.leafDensity = 0.2f;
+    ASSERT_TRUE(seedwood_test::startHost(host, 800, 450));
   }
   App& app() { return host.app(); }
   void frames(int n) {
