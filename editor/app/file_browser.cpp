@@ -73,14 +73,48 @@ FileEntry describeFile(const fs::path& path, const std::string& name, bool pack)
   return f;
 }
 
-FileFilter purposeFilter(FileBrowserPurpose purpose, bool speciesFile) {
-  switch (purpose) {
-    case FileBrowserPurpose::Open: return FileFilter::All;
-    case FileBrowserPurpose::Save: return speciesFile ? FileFilter::Species : FileFilter::Forests;
-    case FileBrowserPurpose::ExportPack: return FileFilter::SeedPacks;
-    case FileBrowserPurpose::ExportGltf: return FileFilter::Gltf;
+/// What the browser shows and lists for one purpose, one row per FileBrowserPurpose. Saving a species
+/// document as a species file (FileDialog::asForest off) takes the `species*` columns (only Save has them).
+struct PurposeRow {
+  FileBrowserPurpose purpose;
+  const char* title;
+  const char* speciesTitle;
+  const char* confirm;
+  const char* hint;
+  const char* speciesHint;
+  FileFilter filter;
+  FileFilter speciesFilter;
+};
+constexpr PurposeRow kPurposes[] = {
+    {FileBrowserPurpose::Open, "Open###file", nullptr, "Open",
+     "A species file opens as a one-tree forest; a seed pack as the forest it holds.", nullptr, FileFilter::All,
+     FileFilter::All},
+    {FileBrowserPurpose::Save, "Save forest as###file", "Save species as###file", "Save",
+     "Species edits are written to their own species files.", "A species file holds the species only.",
+     FileFilter::Forests, FileFilter::Species},
+    {FileBrowserPurpose::ExportPack, "Export seed pack to###file", nullptr, "Choose",
+     "The forest's seeds in one binary file, for a game to load (docs/runtime.md).", nullptr, FileFilter::SeedPacks,
+     FileFilter::SeedPacks},
+    {FileBrowserPurpose::ExportGltf, "Export glTF to###file", nullptr, "Choose",
+     ".glb: one binary file; .gltf: JSON with the data embedded (docs/export.md).", nullptr, FileFilter::Gltf,
+     FileFilter::Gltf},
+};
+
+const PurposeRow& purposeRow(FileBrowserPurpose purpose) {
+  for (const PurposeRow& row : kPurposes) {
+    if (row.purpose == purpose) return row;
   }
-  return FileFilter::All;
+  return kPurposes[0];
+}
+
+/// Whether the browser saves the species document as a species file (the `species*` columns).
+bool savingSpeciesFile(const App& app, FileBrowserPurpose purpose) {
+  return purpose == FileBrowserPurpose::Save && !app.view.fileDialog.asForest &&
+         app.document.kind == core::DocumentKind::Species;
+}
+
+const char* pick(bool species, const char* forest, const char* speciesText) {
+  return species && speciesText != nullptr ? speciesText : forest;
 }
 
 /// The filters the browser offers for its purpose: every kind to open, the kind written to save.
@@ -261,39 +295,14 @@ bool handleKeys(App& app, bool* cancel) {
   return true;
 }
 
-const char* confirmLabel(const FileDialog& d) {
-  switch (d.purpose) {
-    case FileBrowserPurpose::Open: return "Open";
-    case FileBrowserPurpose::Save: return "Save";
-    case FileBrowserPurpose::ExportPack:
-    case FileBrowserPurpose::ExportGltf: return "Choose";
-  }
-  return "Open";
-}
-
 const char* title(const App& app) {
-  const FileDialog& d = app.view.fileDialog;
-  switch (d.purpose) {
-    case FileBrowserPurpose::Open: return "Open###file";
-    case FileBrowserPurpose::Save:
-      return !d.asForest && app.document.kind == core::DocumentKind::Species ? "Save species as###file" : "Save forest as###file";
-    case FileBrowserPurpose::ExportPack: return "Export seed pack to###file";
-    case FileBrowserPurpose::ExportGltf: return "Export glTF to###file";
-  }
-  return "Open###file";
+  const PurposeRow& row = purposeRow(app.view.fileDialog.purpose);
+  return pick(savingSpeciesFile(app, row.purpose), row.title, row.speciesTitle);
 }
 
 const char* hint(const App& app) {
-  const FileDialog& d = app.view.fileDialog;
-  switch (d.purpose) {
-    case FileBrowserPurpose::Open: return "A species file opens as a one-tree forest; a seed pack as the forest it holds.";
-    case FileBrowserPurpose::Save:
-      return !d.asForest && app.document.kind == core::DocumentKind::Species ? "A species file holds the species only."
-                                                                             : "Species edits are written to their own species files.";
-    case FileBrowserPurpose::ExportPack: return "The forest's seeds in one binary file, for a game to load (docs/runtime.md).";
-    case FileBrowserPurpose::ExportGltf: return ".glb: one binary file; .gltf: JSON with the data embedded (docs/export.md).";
-  }
-  return "";
+  const PurposeRow& row = purposeRow(app.view.fileDialog.purpose);
+  return pick(savingSpeciesFile(app, row.purpose), row.hint, row.speciesHint);
 }
 
 void closeBrowser(App& app) {
@@ -388,8 +397,8 @@ void openFileBrowser(App& app, FileBrowserPurpose purpose, const std::string& pa
   d.saving = purpose != FileBrowserPurpose::Open;
   if (purpose != FileBrowserPurpose::Save) d.asForest = false;
   d.path = path;
-  const bool speciesFile = purpose == FileBrowserPurpose::Save && !d.asForest && app.document.kind == core::DocumentKind::Species;
-  d.filter = purposeFilter(purpose, speciesFile);
+  const PurposeRow& row = purposeRow(purpose);
+  d.filter = savingSpeciesFile(app, purpose) ? row.speciesFilter : row.filter;
   const fs::path parent = fs::path(path).parent_path();
   browseFolder(app, parent.empty() ? std::string(".") : parent.string());
 }
@@ -559,7 +568,7 @@ void drawFileBrowser(App& app) {
   if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
   if (ImGui::InputText("##path", &d.path, ImGuiInputTextFlags_EnterReturnsTrue)) confirm = true;
   registerItem("##path");
-  confirm = tracked::Button(confirmLabel(d), ImVec2(font * 6.0f, 0.0f)) || confirm;
+  confirm = tracked::Button(purposeRow(d.purpose).confirm, ImVec2(font * 6.0f, 0.0f)) || confirm;
   ImGui::SameLine();
   if (tracked::Button("Cancel", ImVec2(font * 6.0f, 0.0f))) cancel = true;
   if (d.selected >= 0 && d.purpose != FileBrowserPurpose::Open && d.entries[static_cast<size_t>(d.selected)].kind != FileKind::Folder &&
