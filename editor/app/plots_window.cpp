@@ -55,9 +55,16 @@ void samplePlots(App& app, double realDt) {
     if (!forest.treeResident(id)) continue;
     const core::Skeleton& s = forest.skeleton(id);
     const core::TreeAnimation& a = forest.animation(id);
-    std::array<uint32_t, core::kDepthCount> perDepth{};
-    for (const core::Branch& b : s.branches) ++perDepth[std::min<size_t>(b.depth, core::kDepthCount - 1)];
-    for (int d = 0; d < core::kDepthCount; ++d) counts[legendIndex(core::depthMode(a, d))] += static_cast<float>(perDepth[d]);
+    // Branches are stored breadth first (skeleton/skeleton.h), so depths never decrease: a depth's count is
+    // the distance between two partition points, not a walk over every branch of every tree each frame.
+    auto start = s.branches.begin();
+    for (int d = 0; d < core::kDepthCount && start != s.branches.end(); ++d) {
+      const auto end = d + 1 == core::kDepthCount
+                           ? s.branches.end()
+                           : std::partition_point(start, s.branches.end(), [d](const core::Branch& b) { return b.depth <= d; });
+      counts[legendIndex(core::depthMode(a, d))] += static_cast<float>(end - start);
+      start = end;
+    }
   }
   widgets::pushSample(p.modes, p.time, counts);
 

@@ -2,6 +2,7 @@
 // soft-range sliders, reset, randomize with locks, the size meter, and the document they leave behind.
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <string>
 #include <type_traits>
 
@@ -877,6 +878,16 @@ TEST_F(Authoring, ThePlotsFillAndMarkTheGrabbedBranchsModeSwitches) {
   EXPECT_EQ(p.modes.values[0].back(), 0.0f) << "nothing physical before a grab";
   EXPECT_GT(p.modes.values[2].back() + p.modes.values[3].back(), 0.0f);
   EXPECT_EQ(p.switches, 0u);
+  {
+    float counted = 0, branches = 0;
+    for (const std::deque<float>& v : p.modes.values) counted += v.back();
+    const core::Forest& forest = app().scene.forest;
+    for (uint32_t t = 0; t < forest.treeCount(); ++t) {
+      if (forest.treeResident(core::TreeId{t})) branches += static_cast<float>(forest.skeleton(core::TreeId{t}).branches.size());
+    }
+    EXPECT_GT(branches, 0.0f);
+    EXPECT_EQ(counted, branches) << "every branch of every resident tree counted once, in one mode";
+  }
   EXPECT_TRUE(widgets::findProbe("plots.frame") && widgets::findProbe("plots.modes") && widgets::findProbe("plots.joint"));
 
   // Held through the App's grab (the viewport's Ctrl+drag calls the same), the Plots window open over the view.
