@@ -1,16 +1,14 @@
 // Tests of core/io: species and forest files (round trips, defaults, warnings, every error with its
 // exact text), the binary seed, atomic saves, and every preset.
-#include <gtest/gtest.h>
-
-#include <unistd.h>
-
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
+#include "temp_dir.h"
 #include "io/forest_io.h"
 #include "io/species_binary.h"
 #include "io/species_io.h"
@@ -21,38 +19,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// A fresh directory under the system temp dir, removed with its contents at the end of the test.
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() /
-            ("seedwood-io-" + std::to_string(::getpid()) + "-" + info->test_suite_name() + "-" + info->name());
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  [[nodiscard]] std::string file(const std::string& relative) const { return (path_ / relative).string(); }
-  [[nodiscard]] std::string str() const { return path_.string(); }
-
- private:
-  fs::path path_;
-};
+using test::TempDir;
 
 void writeFile(const std::string& path, const std::string& text) {
   fs::create_directories(fs::path(path).parent_path());
   std::ofstream(path, std::ios::binary) << text;
 }
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test::readAll;
 
 /// A species touching every field with non-default, non-integral values.
 SpeciesParams handmadeSpecies() {
@@ -482,8 +456,8 @@ TEST(Presets, EveryPresetLoadsAndSavesToTheSameBytes) {
     ASSERT_TRUE(r) << errorsOf(r);
     EXPECT_TRUE(r.warnings.empty()) << formatErrors(r.warnings);
     const std::string text = writeSpecies(r.value());
-    if (text != readFile(path)) saveCanonical(path, text);
-    EXPECT_EQ(text, readFile(path)) << path << hint;
+    if (text != readAll(path)) saveCanonical(path, text);
+    EXPECT_EQ(text, readAll(path)) << path << hint;
 
     const std::vector<uint8_t> bytes = encodeSpeciesBinary(r.value());
     EXPECT_LE(bytes.size(), kMaxSpeciesBinaryBytes) << path;
@@ -496,8 +470,8 @@ TEST(Presets, EveryPresetLoadsAndSavesToTheSameBytes) {
     ASSERT_TRUE(r) << errorsOf(r);
     EXPECT_TRUE(r.warnings.empty()) << formatErrors(r.warnings);
     const std::string text = writeForest(r.value());
-    if (text != readFile(path)) saveCanonical(path, text);
-    EXPECT_EQ(text, readFile(path)) << path << hint;
+    if (text != readAll(path)) saveCanonical(path, text);
+    EXPECT_EQ(text, readAll(path)) << path << hint;
   }
 }
 

@@ -38,7 +38,9 @@ TEST(Skeleton, LeavesRegeneratedFromTheBranchesAreTheGeneratorsBitForBit) {
       generateLeaves(sp, seed, s, leaves);
       ASSERT_EQ(leaves.size(), s.leaves.size());
       // (memcmp of a species without leaves would pass null pointers: undefined behaviour)
-      if (!leaves.empty()) ASSERT_EQ(0, std::memcmp(leaves.data(), s.leaves.data(), leaves.size() * sizeof(Leaf))) << seed;
+      if (!leaves.empty()) {
+        ASSERT_EQ(0, std::memcmp(leaves.data(), s.leaves.data(), leaves.size() * sizeof(Leaf))) << seed;
+      }
       compared += leaves.size();
     }
   }
