@@ -29,6 +29,7 @@ find_package(glm REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 
 add_subdirectory(core)
+add_subdirectory(bench)
 if(SEEDWOOD_BUILD_EDITOR)
   add_subdirectory(widgets)
   add_subdirectory(editor)

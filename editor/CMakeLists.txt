@@ -139,5 +139,5 @@ add_executable(seedwood
   cli/export_gltf_command.cpp
 )
 find_package(CLI11 REQUIRED)
-target_link_libraries(seedwood PRIVATE seedwood_editor_lib CLI11::CLI11 seedwood_warnings)
+target_link_libraries(seedwood PRIVATE seedwood_editor_lib seedwood_bench CLI11::CLI11 seedwood_warnings)
 target_compile_definitions(seedwood PRIVATE SEEDWOOD_PRESETS_DIR="${PROJECT_SOURCE_DIR}/presets")

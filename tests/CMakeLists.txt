@@ -1,7 +1,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Core suites: link the runtime alone, exactly as a game would.
+# Core suites: link the runtime, exactly as a game would, and the bench library beside it (bench/: the walk
+# the forest tests share, tests/core/forest_walk.h; its own tests in bench/).
 add_executable(seedwood_core_tests
   core/rng_test.cpp
   core/noise_test.cpp
@@ -30,8 +31,11 @@ add_executable(seedwood_core_tests
   core/wind_field_table_test.cpp
   core/pack_test.cpp
   core/runtime_api_test.cpp
+  bench/walk_test.cpp
+  bench/walk_report_test.cpp
+  bench/run_walk_test.cpp
 )
-target_link_libraries(seedwood_core_tests PRIVATE seedwood_core GTest::gtest_main seedwood_warnings)
+target_link_libraries(seedwood_core_tests PRIVATE seedwood_core seedwood_bench GTest::gtest_main seedwood_warnings)
 target_include_directories(seedwood_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(seedwood_core_tests PRIVATE
   SEEDWOOD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -45,7 +49,7 @@ add_executable(seedwood_microbench
   bench/pipeline_bench.cpp
   bench/memcpy_bench.cpp
 )
-target_link_libraries(seedwood_microbench PRIVATE seedwood_core benchmark::benchmark_main seedwood_warnings)
+target_link_libraries(seedwood_microbench PRIVATE seedwood_core seedwood_bench benchmark::benchmark_main seedwood_warnings)
 
 # Render and command-line tests need the editor library (OSMesa); skipped in core-only builds.
 if(TARGET seedwood_editor_lib)

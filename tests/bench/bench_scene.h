@@ -3,6 +3,7 @@
 // given distance, with every buffer owned here so the timed loops only write into warm memory.
 #include <vector>
 
+#include "bench/mesh_bytes.h"  // meshBytes: what the mesher wrote
 #include "lod/lod_view.h"
 #include "lod/select_lod.h"
 #include "mesh/build_mesh.h"
@@ -38,10 +39,5 @@ struct BenchTree {
     view = core::makeLodView(c, 1920.0f, 1080.0f);
   }
 };
-
-/// Bytes a mesh holds: what the mesher wrote (vertices and indices).
-inline size_t meshBytes(const core::Mesh& m) {
-  return m.vertexCount() * sizeof(core::MeshVertex) + (m.bark.indices.size() + m.leaves.indices.size()) * sizeof(uint32_t);
-}
 
 }  // namespace seedwood::bench

@@ -1,14 +1,13 @@
 #pragma once
-// The 256-tree preset forest and the camera walk the forest tests share (the bench's walk, slower):
-// forest_perf_test, gpu_forest_test and forest_memory_test.
-#include <cmath>
+// The 256-tree preset forest and the camera walk the forest tests share (forest_perf_test, gpu_forest_test and
+// forest_memory_test): the bench's walk and camera (bench/walk.h) on a longer line, at 0.75 m per frame.
 #include <string>
 #include <utility>
 
-#include <glm/geometric.hpp>
-#include <glm/trigonometric.hpp>
 #include <gtest/gtest.h>
 
+#include "bench/nearest_tree.h"
+#include "bench/walk.h"
 #include "forest/forest.h"
 #include "io/load_scene.h"
 #include "view/camera.h"
@@ -16,7 +15,7 @@
 namespace seedwood::core::test {
 
 inline constexpr float kWalkWidth = 1280, kWalkHeight = 720;  ///< the view the walk is seen in, px
-inline constexpr double kWalkStep = 1.0 / 30.0;              ///< s between two frames of the walk
+inline constexpr double kWalkStep = bench::kWalkFrameStep;   ///< s between two frames of the walk
 
 /// presets/forests/forest256.json (an empty forest, with a test failure, if it does not load).
 inline ForestDesc forest256() {
@@ -25,34 +24,21 @@ inline ForestDesc forest256() {
   return scene.ok() ? scene.value().forest : ForestDesc{};
 }
 
-/// Frame k of a walk across the forest from (−80, −70) towards (+80, +70), 0.75 m per frame, looking
-/// along the path from 10 m behind, fog at 250 m.
-inline Camera walkCamera(int k) {
-  const glm::vec3 from(-80.0f, -70.0f, 3.0f), dir = glm::normalize(glm::vec3(160.0f, 140.0f, 0.0f));
-  Camera c;
-  c.target = from + 0.75f * static_cast<float>(k) * dir;
-  c.yaw = glm::degrees(std::atan2(-dir.x, dir.y));
-  c.pitch = 8.0f;
-  c.distance = 10.0f;
-  c.fovY = 60.0f;
-  c.farPlane = 250.0f;
-  return c;
-}
+/// The tests' walk across forest256: from (−80, −70), outside the forest, towards (+80, +70) (the bench's
+/// walkAcross runs from 10 % inside its trees' box, (−56, −56) to (56, 55)).
+inline bench::Walk testWalk() { return bench::Walk{glm::vec3(-80.0f, -70.0f, 3.0f), glm::vec3(80.0f, 70.0f, 3.0f), 240}; }
+
+/// Frame k of the tests' walk: the walker 0.75 m per frame along testWalk, the bench's camera behind it.
+inline Camera walkCamera(int k) { return testWalk().cameraAt(0.75f * static_cast<float>(k)); }
 
 /// The tree nearest the walker at frame k and one of its depth-2 branches.
 inline std::pair<TreeId, BranchIndex> nearTreeBranch(const Forest& f, int k) {
-  const glm::vec3 p = walkCamera(k).target;
-  uint32_t best = 0;
-  float bestD = 1e30f;
-  for (uint32_t t = 0; t < f.treeCount(); ++t) {
-    const float d = glm::length(glm::vec2(f.desc().trees[t].transform.position - p));
-    if (d < bestD) bestD = d, best = t;
-  }
-  const Skeleton& s = f.skeleton(TreeId{best});
+  const TreeId tree = bench::nearestTree(f, walkCamera(k).target);
+  const Skeleton& s = f.skeleton(tree);
   for (BranchIndex b = 0; b < s.branches.size(); ++b) {
-    if (s.branches[b].depth == 2) return {TreeId{best}, b};
+    if (s.branches[b].depth == 2) return {tree, b};
   }
-  return {TreeId{best}, 0};
+  return {tree, 0};
 }
 
 }  // namespace seedwood::core::test
