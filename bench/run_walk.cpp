@@ -32,6 +32,16 @@ double msSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
+/// What a renderer uploads when this rest mesh is (re)built: the packed format's vertices, indices (16-bit up to
+/// 65,536 bark vertices) and leaf instances. The same count as the editor's restMeshUploadBytes
+/// (editor/render/renderer.h), which the bench cannot include.
+size_t restUploadBytes(const core::RestMesh& rest) {
+  const size_t vertices = rest.mesh.bark.vertices.size();
+  return vertices * sizeof(core::PackedBarkVertex) +
+         rest.mesh.bark.indices.size() * (vertices <= 65536 ? sizeof(uint16_t) : sizeof(uint32_t)) +
+         rest.leaves.size() * sizeof(core::PackedLeaf);
+}
+
 void hashMesh(const core::Mesh& m, core::Hasher& h) {
   h.bytes(m.bark.vertices.data(), m.bark.vertices.size() * sizeof(core::MeshVertex));
   h.bytes(m.bark.indices.data(), m.bark.indices.size() * sizeof(uint32_t));
@@ -133,7 +143,7 @@ WalkResult runWalk(const core::ForestDesc& desc, const Walk& walk, const WalkOpt
     r.builds.push_back(forest.buildStats());
     if (opt.gpu) {
       size_t restBytes = 0, vertices = 0;
-      for (const uint32_t t : gpu.rebuilt()) restBytes += core::packedUploadBytes(gpu.restMesh(core::TreeId{t}));
+      for (const uint32_t t : gpu.rebuilt()) restBytes += restUploadBytes(gpu.restMesh(core::TreeId{t}));
       for (const uint32_t t : gpu.drawn()) vertices += gpu.restMesh(core::TreeId{t}).mesh.vertexCount();
       r.triangles.push_back(static_cast<double>(gpuTriangles));
       r.trianglesPerFrame.push_back(gpuTriangles);

@@ -68,15 +68,6 @@ struct PackedRestMesh {
 /// Packs `rest` into `out` (capacities reused). Pure apart from writing `out`.
 void packRestMesh(const RestMesh& rest, PackedRestMesh& out);
 
-/// PackedRestMesh::uploadBytes of packRestMesh(rest), without packing it: what a renderer uploads when this
-/// rest mesh is (re)built (the editor's renderer, and the bench's upload figures).
-[[nodiscard]] inline size_t packedUploadBytes(const RestMesh& rest) {
-  const size_t vertices = rest.mesh.bark.vertices.size();
-  return vertices * sizeof(PackedBarkVertex) +
-         rest.mesh.bark.indices.size() * (vertices <= 65536 ? sizeof(uint16_t) : sizeof(uint32_t)) +
-         rest.leaves.size() * sizeof(PackedLeaf);
-}
-
 /// The unit vector of an octahedral snorm16 pair: the shader's decoding (the inverse of
 /// meshopt_encodeFilterOct at 16 bits).
 [[nodiscard]] glm::vec3 decodeOctahedral(const int16_t e[2]);
