@@ -179,10 +179,18 @@ void ForestImpl::makeResident(size_t i) {
   TreeRuntime& tree = trees[i];
   if (tree.resident) return;
   if (tree.instance.species < desc.species.size()) {
-    generateSkeleton(tree.species, tree.instance.seed, tree.skeleton);
-    // The generator grows its arrays as it goes: up to twice the bytes held. A resident tree keeps the exact size.
-    tree.skeleton.branches.shrink_to_fit();
-    tree.skeleton.leaves.shrink_to_fit();
+    // The generator grows its arrays as it goes: up to twice the bytes held, and fresh pages at every growth. A
+    // tree built before is generated into arrays of its known sizes: the Leaf array into the pooled buffer the
+    // update lent it, if any (lendLeaves: memory already paged in, where a fresh buffer costs a page fault every
+    // 4 KB). A resident tree keeps at most a quarter of slack (the lending's), else the exact size.
+    Skeleton& s = tree.skeleton;
+    s.leaves = std::move(tree.spareLeaves);
+    s.leaves.reserve(tree.leafCount);
+    s.branches.reserve(tree.branchCount);
+    generateSkeleton(tree.species, tree.instance.seed, s);
+    if (s.branches.capacity() > s.branches.size()) s.branches.shrink_to_fit();
+    if (s.leaves.capacity() > s.leaves.size() + s.leaves.size() / 4) s.leaves.shrink_to_fit();
+    tree.leafCount = static_cast<uint32_t>(tree.skeleton.leaves.size());
   } else {
     tree.skeleton.clear();
   }
@@ -202,12 +210,14 @@ void ForestImpl::makeResident(size_t i) {
   }
 }
 
-void ForestImpl::reduce(size_t i) {
+void ForestImpl::reduce(size_t i, bool pool) {
   // Back to the compact state: the animation state, the cull record and (unless it is the rest pose) the pose.
-  // Assigning fresh values releases the buffers (clear() would keep their capacity).
+  // Assigning fresh values releases the buffers (clear() would keep their capacity); the Leaf array goes to the
+  // pool when called outside a parallel loop (`pool`: the pool's order, hence the bytes held, stays deterministic).
   TreeRuntime& tree = trees[i];
   if (!tree.resident) return;
-  tree.reducedBytes = derivedBytes(tree);
+  if (pool) poolLeaves(std::move(tree.skeleton.leaves));
+  tree.spareLeaves = std::vector<Leaf>();
   tree.skeleton = Skeleton{};
   tree.rest = ProceduralRest{};
   tree.insertions = InsertionCache{};
@@ -236,50 +246,6 @@ size_t ForestImpl::derivedBytes(const TreeRuntime& t) const {
          t.lod.capacity() * sizeof(BranchLod) + t.drawn.capacity() * sizeof(BranchIndex) + t.mustKeep.capacity() + pose;
 }
 
-void ForestImpl::buildNeeded(const LodView& view) {
-  // Trees never built have only their species' bounding sphere: build those whose sphere this view sees, in
-  // parallel, and reduce at once (in the same job) those it does not need after all, so the forest never holds
-  // them all; the others stay unbuilt (their real bounds lie within that sphere, so this view cannot see them).
-  // Building ahead (memory.aheadMargin), a few of those near the view are built too, and kept while near it.
-  building.clear();
-  ahead.clear();
-  const float margin = settings.memory.aheadMargin;
-  for (size_t i = 0; i < trees.size(); ++i) {
-    const TreeCull& c = cull[i];
-    if (c.built != 0) continue;
-    if (!view.cull || sphereVisible(view, c.bounds.center, c.bounds.radius)) {
-      building.push_back(static_cast<uint32_t>(i));
-    } else if (margin > 0.0f && sphereVisible(view, c.bounds.center, c.bounds.radius + margin)) {
-      ahead.emplace_back(glm::length(c.bounds.center - view.eye), static_cast<uint32_t>(i));
-    }
-  }
-  const size_t needed = building.size();
-  const size_t aheadCount = std::min<size_t>(ahead.size(), settings.memory.buildsAhead);
-  std::partial_sort(ahead.begin(), ahead.begin() + static_cast<std::ptrdiff_t>(aheadCount), ahead.end());
-  for (size_t k = 0; k < aheadCount; ++k) building.push_back(ahead[k].second);
-  if (building.empty()) return;
-  stats.firstBuilds += building.size();
-  stats.ahead += aheadCount;
-  restMassCoeff = settings.params.massCoeff;
-  restLeafDrag = settings.params.leafDrag;
-  parallelFor(jobs, building.size(), [&](size_t k, unsigned) {
-    const uint32_t i = building[k];
-    makeResident(i);
-    trees[i].branchCount = static_cast<uint32_t>(trees[i].skeleton.branches.size());
-    const TreeCull& c = cull[i];
-    const bool need = !view.cull || c.physical != 0 ||
-                      (sphereVisible(view, c.bounds.center, c.bounds.radius) &&
-                       !(lodFactor > 0.0f && trunkTooSmall(i, view, 2.0f * lodFactor)));
-    if (need) return;
-    if (k >= needed || nearView(i, view)) {
-      trees[i].builtAhead = true;  // near the view: kept for when it is needed
-      trees[i].lastUsed = frame;
-    } else {
-      reduce(i);
-    }
-  });
-}
-
 bool ForestImpl::nearView(size_t i, const LodView& view) const {
   // Within memory.aheadMargin of the view and, after a LOD meshing, not so small that its trunk would drop at
   // three times the last G: a tree the walk is about to need.
@@ -290,41 +256,188 @@ bool ForestImpl::nearView(size_t i, const LodView& view) const {
   return !(lodFactor > 0.0f && trunkTooSmall(i, view, 3.0f * lodFactor));
 }
 
-void ForestImpl::buildAhead(const LodView& view, size_t allowance) {
-  // Reduced trees near the view (nearView), nearest first, rebuilt ahead of need while the idle trees' derived
-  // data has room for them (idleBytes, each at the bytes it held when reduced); resident ones near it are kept
-  // (their clock is this update's), so the idle bound releases the trees behind the camera first.
+void ForestImpl::poolLeaves(std::vector<Leaf>&& leaves) {
+  // A few of the largest Leaf arrays released are kept for the next builds; the smallest goes first. Outside the
+  // parallel loops only, so which buffer goes where does not depend on the threads.
+  constexpr size_t kSmallest = 1024;
+  if (leaves.capacity() < kSmallest) return;
+  leafPool.push_back(std::move(leaves));
+  auto smallest = [&] {
+    return std::min_element(leafPool.begin(), leafPool.end(), [](const auto& a, const auto& b) { return a.capacity() < b.capacity(); });
+  };
+  while (leafPoolBytes() > settings.memory.idleBytes / 4) leafPool.erase(smallest());
+}
+
+size_t ForestImpl::leafPoolBytes() const {
+  size_t n = 0;
+  for (const std::vector<Leaf>& v : leafPool) n += v.capacity() * sizeof(Leaf);
+  return n;
+}
+
+void ForestImpl::lendLeaves(TreeRuntime& t, size_t count) {
+  // The pooled buffer that fits `count` leaves best, within a quarter of slack (its capacity is what the tree then
+  // holds): the tree's next build or regeneration writes into it (makeResident, restoreLeafArray).
+  if (count == 0 || t.spareLeaves.capacity() >= count) return;
+  auto best = leafPool.end();
+  for (auto it = leafPool.begin(); it != leafPool.end(); ++it) {
+    if (it->capacity() < count || it->capacity() > count + count / 4) continue;
+    if (best == leafPool.end() || it->capacity() < best->capacity()) best = it;
+  }
+  if (best == leafPool.end()) return;
+  t.spareLeaves = std::move(*best);
+  leafPool.erase(best);
+}
+
+size_t ForestImpl::buildEstimate(size_t i) const {
+  // The work of building tree i, in branches: its own count once built, else the most of its species so far
+  // (0: none of its species built yet).
+  const TreeRuntime& t = trees[i];
+  if (t.built) return t.branchCount;
+  return t.instance.species < speciesBranches.size() ? speciesBranches[t.instance.species] : 0;
+}
+
+void ForestImpl::updateBounded(const LodView& view, double time, float dt, const WindField& field) {
+  // One parallel loop does the whole update of a bounded forest, heaviest job first: the trees to build (never
+  // built ones whose species' sphere this view sees, reduced ones seen again, and a few near the view built ahead
+  // of need), then the animations. A build thus overlaps the animation of other trees on the other threads
+  // instead of the frame waiting for it (longest processing time first). Each job writes its own tree only.
+  // A tree never built is animated by its build's job if its real bounds are seen; otherwise it is kept, if
+  // near the view, or reduced at once, so the forest never holds all the trees some sphere reached.
+  jobsList.clear();
   ahead.clear();
-  size_t idle = idleAfterBound;  // the last update's idle trees (boundIdle holds the bound itself)
+  const float margin = settings.memory.aheadMargin;
   for (size_t i = 0; i < trees.size(); ++i) {
-    const TreeCull& c = cull[i];
-    if (c.updated != 0 || c.built == 0 || !nearView(i, view)) continue;
-    if (c.resident != 0) {
+    TreeCull& c = cull[i];
+    const uint32_t t = static_cast<uint32_t>(i);
+    if (c.built == 0) {
+      c.updated = 0;
+      if (!view.cull || sphereVisible(view, c.bounds.center, c.bounds.radius)) {
+        jobsList.push_back(UpdateJob{(uint64_t{1} << 40) + buildEstimate(i), t, TreeJob::First});
+      } else if (margin > 0.0f && sphereVisible(view, c.bounds.center, c.bounds.radius + margin)) {
+        ahead.emplace_back(glm::length(c.bounds.center - view.eye), t);
+      }
+      continue;
+    }
+    // Which trees to animate, from the compact cull records: as update() says.
+    bool on = !view.cull || c.physical != 0 || sphereVisible(view, c.bounds.center, c.bounds.radius);
+    if (on && view.cull && c.physical == 0 && lodFactor > 0.0f) on = !trunkTooSmall(i, view, 2.0f * lodFactor);
+    c.updated = on ? 1 : 0;
+    if (on) {
       trees[i].lastUsed = frame;
-    } else {
-      ahead.emplace_back(glm::length(c.bounds.center - view.eye), static_cast<uint32_t>(i));
+      if (c.resident != 0) {
+        jobsList.push_back(UpdateJob{c.animateCost, t, TreeJob::Animate});
+      } else {
+        jobsList.push_back(UpdateJob{(uint64_t{1} << 40) + trees[i].branchCount, t, TreeJob::RebuildAnimate});
+      }
+    } else if (margin > 0.0f && nearView(i, view)) {
+      // Near the view: kept (its clock is this update's, so the idle bound releases the trees behind first), or
+      // rebuilt ahead while the idle trees' data has room for it.
+      if (c.resident != 0) {
+        trees[i].lastUsed = frame;
+      } else {
+        ahead.emplace_back(glm::length(c.bounds.center - view.eye), t);
+      }
     }
   }
+  // Building ahead, nearest first, up to buildsAhead trees and aheadBranches branches (one tree at least), while
+  // the idle trees' data has room for what it builds (a tree built ahead keeps its Leaf array: the bytes it held
+  // when last built, or for one never built the most of its species), so that the idle bound does not reduce
+  // at once what was built ahead.
   std::sort(ahead.begin(), ahead.end());
-  building.clear();
+  size_t idle = idleAfterBound, work = 0, aheadCount = 0;
   for (const auto& [distance, i] : ahead) {
-    if (building.size() >= allowance || idle + trees[i].reducedBytes > settings.memory.idleBytes) break;
-    idle += trees[i].reducedBytes;
-    building.push_back(i);
+    if (aheadCount >= settings.memory.buildsAhead) break;
+    size_t estimate = buildEstimate(i);
+    if (estimate == 0) estimate = settings.memory.aheadBranches;  // none of its species built yet: a whole allowance
+    if (aheadCount > 0 && work + estimate > settings.memory.aheadBranches) break;
+    const uint32_t sp = trees[i].instance.species;
+    const size_t bytes = trees[i].built ? trees[i].builtBytes : sp < speciesBytes.size() ? speciesBytes[sp] : 0;
+    if (idle + bytes > settings.memory.idleBytes) continue;
+    idle += bytes;
+    if (trees[i].built) {
+      ++stats.rebuilds;
+    } else {
+      ++stats.firstBuilds;
+    }
+    work += estimate;
+    ++aheadCount;
+    jobsList.push_back(UpdateJob{(uint64_t{1} << 40) + estimate, i, TreeJob::Ahead});
   }
-  if (building.empty()) return;
-  stats.rebuilds += building.size();
-  stats.ahead += building.size();
-  forEach(building, [&](size_t i, unsigned) {
-    makeResident(i);
-    trees[i].builtAhead = true;
-    trees[i].lastUsed = frame;
+  stats.ahead += aheadCount;
+  for (const UpdateJob& j : jobsList) {
+    stats.firstBuilds += j.kind == TreeJob::First ? 1 : 0;
+    stats.rebuilds += j.kind == TreeJob::RebuildAnimate ? 1 : 0;
+  }
+  std::sort(jobsList.begin(), jobsList.end(), [](const UpdateJob& a, const UpdateJob& b) {
+    return a.cost != b.cost ? a.cost > b.cost : a.tree < b.tree;
   });
+  for (const UpdateJob& j : jobsList) {
+    if (j.kind != TreeJob::Animate && trees[j.tree].built) lendLeaves(trees[j.tree], trees[j.tree].leafCount);
+  }
+  restMassCoeff = settings.params.massCoeff;
+  restLeafDrag = settings.params.leafDrag;
+  const glm::vec3 eye = view.eye;
+  parallelFor(jobs, jobsList.size(), [&](size_t k, unsigned thread) {
+    const UpdateJob& j = jobsList[k];
+    const uint32_t i = j.tree;
+    TreeRuntime& tree = trees[i];
+    if (j.kind != TreeJob::Animate) {
+      makeResident(i);
+      tree.branchCount = static_cast<uint32_t>(tree.skeleton.branches.size());
+      tree.builtBytes = derivedBytes(tree);
+    }
+    if (j.kind == TreeJob::Ahead) {
+      tree.builtAhead = true;
+      tree.lastUsed = frame;
+      return;
+    }
+    if (j.kind == TreeJob::First) {
+      TreeCull& c = cull[i];
+      const bool need = !view.cull || c.physical != 0 ||
+                        (sphereVisible(view, c.bounds.center, c.bounds.radius) &&
+                         !(lodFactor > 0.0f && trunkTooSmall(i, view, 2.0f * lodFactor)));
+      if (!need) {
+        if (nearView(i, view)) {
+          tree.builtAhead = true;  // near the view: kept for when it is needed
+          tree.lastUsed = frame;
+        }  // else reduced after the loop (its Leaf array pooled)
+        return;
+      }
+      c.updated = 1;
+      tree.lastUsed = frame;
+    }
+    // The thread's scratch may meet a tree larger than any before (a first build): room made here, for this
+    // thread only; reserveScratches below sizes every thread's for the next frames.
+    if (tree.skeleton.branches.size() > reservedBranches) {
+      reserveScratch(scratch[thread], tree.skeleton.branches.size(), desc.winds.size());
+    }
+    animateOne(i, thread, time, dt, eye, field);
+  });
+  active.clear();
+  size_t branches = 0;
+  for (const UpdateJob& j : jobsList) {
+    if (j.kind != TreeJob::Animate) {
+      const TreeRuntime& tree = trees[j.tree];
+      branches = std::max<size_t>(branches, tree.branchCount);
+      const uint32_t s = tree.instance.species;
+      if (s < desc.species.size()) {
+        if (speciesBranches.size() < desc.species.size()) speciesBranches.resize(desc.species.size(), 0);
+        if (speciesBytes.size() < desc.species.size()) speciesBytes.resize(desc.species.size(), 0);
+        speciesBranches[s] = std::max(speciesBranches[s], tree.branchCount);
+        speciesBytes[s] = std::max(speciesBytes[s], tree.builtBytes);
+      }
+    }
+    if (cull[j.tree].updated != 0) active.push_back(j.tree);
+    // A tree its species' sphere reached but this view does not need after all, nor will soon: reduced at once.
+    if (j.kind == TreeJob::First && cull[j.tree].updated == 0 && !trees[j.tree].builtAhead) reduce(j.tree, true);
+  }
+  std::sort(active.begin(), active.end());  // tree order, as the unbounded update lists them
+  if (branches > reservedBranches) reserveScratches();
 }
 
 void ForestImpl::boundIdle() {
   // The trees this update did not animate keep their derived data while it fits in the bound, the least
-  // recently animated reduced first. A physical tree is always animated, so never reduced.
+  // recently used reduced first. A physical tree is always animated, so never reduced.
   lru.clear();
   size_t bytes = 0;
   for (size_t i = 0; i < trees.size(); ++i) {
@@ -341,7 +454,7 @@ void ForestImpl::boundIdle() {
   for (const uint32_t i : lru) {
     if (bytes <= settings.memory.idleBytes) break;
     bytes -= derivedBytes(trees[i]);
-    reduce(i);
+    reduce(i, true);  // its Leaf array may go to the pool (poolLeaves)
   }
   idleAfterBound = bytes;
 }
@@ -382,7 +495,7 @@ void ForestImpl::boundLeafCaches() {
     wanted += more;
     t.cacheWanted = 2;
   }
-  building.clear();
+  // The caches are built by the trees' own writing jobs (meshTrees: kPrepareCache), the Leaf array first.
   for (const uint32_t i : lru) {
     TreeRuntime& t = trees[i];
     if (t.cacheWanted == 0) continue;
@@ -390,22 +503,14 @@ void ForestImpl::boundLeafCaches() {
     t.leavesUsed = frame;
     if (!t.leafCached || t.leafHeadOnly != head) {
       t.leafHeadOnly = head;
-      building.push_back(i);
+      t.leafCached = true;
+      t.prepare |= kPrepareCache;
+      t.prepareCost = 6 * skeletonLeafCount(t.skeleton);  // about a write per leaf
+      if (t.leafArrayDropped) lendLeaves(t, skeletonLeafCount(t.skeleton));
+      ++stats.leafCaches;
       stats.leafArrays += t.leafArrayDropped ? 1 : 0;
     }
   }
-  stats.leafCaches += building.size();
-  forEach(building, [&](size_t i, unsigned) {
-    TreeRuntime& t = trees[i];
-    t.leaves = LeafCache{};  // a head replacing a full cache gives its bytes back
-    if (t.leafArrayDropped) restoreLeafArray(t);
-    if (t.leafHeadOnly) {
-      cacheLeafHeads(t.skeleton, t.leaves);
-    } else {
-      cacheLeaves(t.skeleton, t.leaves);
-    }
-    t.leafCached = true;
-  });
   // Over the bound: release the caches not wanted now, least recently wanted first.
   lru.clear();
   size_t held = 0;
@@ -435,7 +540,9 @@ bool ForestImpl::leavesCovered(const TreeRuntime& t) const {
 void ForestImpl::dropLeafArray(TreeRuntime& t) {
   // The first leaf stays: selectLod reads the tree's leaf size from it.
   if (t.leafArrayDropped || t.skeleton.leaves.size() <= 1) return;
-  t.skeleton.leaves = std::vector<Leaf>(t.skeleton.leaves.begin(), t.skeleton.leaves.begin() + 1);
+  std::vector<Leaf> first(t.skeleton.leaves.begin(), t.skeleton.leaves.begin() + 1);
+  poolLeaves(std::move(t.skeleton.leaves));
+  t.skeleton.leaves = std::move(first);
   t.leafArrayDropped = true;
 }
 
@@ -443,7 +550,7 @@ void ForestImpl::restoreLeafArray(TreeRuntime& t) {
   // A pure function of species, seed and the branches: the regenerated leaves are those dropped, bit for bit
   // (generateLeaves: the generator's leaf pass alone, without generating the branches again).
   if (!t.leafArrayDropped) return;
-  std::vector<Leaf> leaves;
+  std::vector<Leaf> leaves = std::move(t.spareLeaves);  // a pooled buffer, if lendLeaves gave one
   generateLeaves(t.species, t.instance.seed, t.skeleton, leaves);
   t.skeleton.leaves = std::move(leaves);
   t.leafArrayDropped = false;
@@ -453,12 +560,32 @@ void ForestImpl::boundLeafArrays() {
   // The Leaf array is most of a skeleton's bytes, and after the tree's build (rest constants, reach, caches)
   // only the mesher reads it, for the ranks the tree's leaf cache lacks. A resident tree keeps it only while it
   // is meshed drawing such ranks: a tree animated but not drawn, or whose cache holds what it draws, drops it.
-  building.clear();
+  // Regenerated by the tree's writing job (meshTrees: kPrepareArray); a tree building its cache has it already.
   for (const uint32_t i : meshed) {
-    if (trees[i].leafArrayDropped && !leavesCovered(trees[i])) building.push_back(i);
+    TreeRuntime& t = trees[i];
+    if (!t.leafArrayDropped || (t.prepare & kPrepareCache) != 0 || leavesCovered(t)) continue;
+    t.prepare |= kPrepareArray;
+    t.prepareCost = 2 * skeletonLeafCount(t.skeleton);
+    lendLeaves(t, skeletonLeafCount(t.skeleton));
+    ++stats.leafArrays;
   }
-  stats.leafArrays += building.size();
-  forEach(building, [&](size_t i, unsigned) { restoreLeafArray(trees[i]); });
+}
+
+void ForestImpl::prepareLeaves(TreeRuntime& t) {
+  // What boundLeafCaches and boundLeafArrays asked of this tree, in its own writing job, so that building a cache
+  // overlaps the writing of other trees (meshTrees).
+  if ((t.prepare & kPrepareCache) != 0) {
+    t.leaves = LeafCache{};  // a head replacing a full cache gives its bytes back
+    restoreLeafArray(t);
+    if (t.leafHeadOnly) {
+      cacheLeafHeads(t.skeleton, t.leaves);
+    } else {
+      cacheLeaves(t.skeleton, t.leaves);
+    }
+  } else if ((t.prepare & kPrepareArray) != 0) {
+    restoreLeafArray(t);
+  }
+  t.prepare = 0;
 }
 
 void ForestImpl::listUpdated() {
@@ -538,41 +665,27 @@ void ForestImpl::update(double time, double dt, const LodView& view) {
   }
   ++frame;
   stats = ForestBuildStats{};
-  if (bounded()) buildNeeded(view);
   const WindField field{desc.winds, &desc.globalWind, desc.animationMode};
   centers.resize(desc.winds.size());
   windCenters(field, time, centers);
-  // Which trees to animate, from the compact cull records: those in view (and, after a LOD meshing, not
-  // so small that LOD would drop them even at twice its last factor), and every physical tree (physics
-  // never pauses, even out of view). An unculled view animates them all.
-  active.clear();
-  for (size_t i = 0; i < cull.size(); ++i) {
-    TreeCull& c = cull[i];
-    bool on = !view.cull || c.physical != 0 || sphereVisible(view, c.bounds.center, c.bounds.radius);
-    if (on && view.cull && c.physical == 0 && lodFactor > 0.0f) on = !trunkTooSmall(i, view, 2.0f * lodFactor);
-    c.updated = on ? 1 : 0;
-    if (on) active.push_back(static_cast<uint32_t>(i));
-  }
   if (bounded()) {
-    // The trees seen again after being reduced are rebuilt (in parallel) before they animate.
-    building.clear();
-    size_t branches = 0;
-    for (const uint32_t i : active) {
-      trees[i].lastUsed = frame;
-      if (!trees[i].resident) building.push_back(i);
-      branches = std::max<size_t>(branches, trees[i].branchCount);
+    updateBounded(view, time, static_cast<float>(dt), field);
+  } else {
+    // Which trees to animate, from the compact cull records: those in view (and, after a LOD meshing, not
+    // so small that LOD would drop them even at twice its last factor), and every physical tree (physics
+    // never pauses, even out of view). An unculled view animates them all.
+    active.clear();
+    for (size_t i = 0; i < cull.size(); ++i) {
+      TreeCull& c = cull[i];
+      bool on = !view.cull || c.physical != 0 || sphereVisible(view, c.bounds.center, c.bounds.radius);
+      if (on && view.cull && c.physical == 0 && lodFactor > 0.0f) on = !trunkTooSmall(i, view, 2.0f * lodFactor);
+      c.updated = on ? 1 : 0;
+      if (on) active.push_back(static_cast<uint32_t>(i));
     }
-    stats.rebuilds += building.size();
-    forEach(building, [&](size_t i, unsigned) { makeResident(i); });
-    if (settings.memory.aheadMargin > 0.0f && stats.ahead < settings.memory.buildsAhead) {
-      buildAhead(view, settings.memory.buildsAhead - stats.ahead);
-      for (const uint32_t i : building) branches = std::max<size_t>(branches, trees[i].branchCount);
-    }
-    if (branches > reservedBranches) reserveScratches();
+    const glm::vec3 eye = view.eye;
+    forEach(heaviestFirst(active, [&](uint32_t i) { return cull[i].animateCost; }),
+            [&](size_t i, unsigned thread) { animateOne(i, thread, time, static_cast<float>(dt), eye, field); });
   }
-  const glm::vec3 eye = view.eye;
-  forEach(heaviestFirst(active, [&](uint32_t i) { return cull[i].animateCost; }),
-          [&](size_t i, unsigned thread) { animateOne(i, thread, time, static_cast<float>(dt), eye, field); });
   evaluatedJoints = 0;
   physicsSteps = 0;
   animatedTrees = active.size();
@@ -872,9 +985,14 @@ void ForestImpl::meshTrees(const LodView& view, const MeshDetail* detail, Mesh& 
   }
   out.bark.resizeForWrite(at.barkVertices, at.barkIndices);
   out.leaves.resizeForWrite(at.leafVertices, at.leafIndices);
-  auto indices = [&](uint32_t i) { return trees[i].meshSize.barkIndices + trees[i].meshSize.leafIndices; };
-  forEach(heaviestFirst(meshed, indices), [&](size_t i, unsigned) {
+  // Heaviest first; a tree that builds its leaf cache or Leaf array first weighs that too (prepareCost).
+  auto cost = [&](uint32_t i) {
     const TreeRuntime& t = trees[i];
+    return t.meshSize.barkIndices + t.meshSize.leafIndices + (t.prepare != 0 ? t.prepareCost : 0);
+  };
+  forEach(heaviestFirst(meshed, cost), [&](size_t i, unsigned) {
+    TreeRuntime& t = trees[i];
+    if (t.prepare != 0) prepareLeaves(t);
     if (detail != nullptr) {
       writeMesh(t.skeleton, t.frames, t.scale, *detail, t.leaves, t.meshAt, out);
     } else {
@@ -899,7 +1017,9 @@ ForestMemory ForestImpl::memoryUse() const {
   m.trees = trees.size();
   m.other = sizeof(ForestImpl) + bytes(trees) + bytes(active) + bytes(meshed) + bytes(order) + bytes(all) +
             bytes(draws) + bytes(store.entries()) + bytes(scratch) + bytes(centers) + bytes(building) + bytes(lru) +
-            bytes(ahead);
+            bytes(ahead) + bytes(jobsList) + bytes(speciesBranches) + bytes(speciesBytes);
+  m.other += bytes(leafPool);
+  for (const std::vector<Leaf>& v : leafPool) m.skeletons += bytes(v);
   m.animation = bytes(cull);
   for (const AnimationScratch& a : scratch) {
     m.other += bytes(a.active) + bytes(a.stepCenters) + bytes(a.motion) + bytes(a.stepMotion) + bytes(a.state) +
@@ -913,7 +1033,7 @@ ForestMemory ForestImpl::memoryUse() const {
     m.residentTrees += t.resident ? 1 : 0;
     m.builtTrees += t.built ? 1 : 0;
     m.leafCachedTrees += t.leafCached ? 1 : 0;
-    m.skeletons += bytes(t.skeleton.branches) + bytes(t.skeleton.leaves) + bytes(t.rest.gainFirst) +
+    m.skeletons += bytes(t.skeleton.branches) + bytes(t.skeleton.leaves) + bytes(t.spareLeaves) + bytes(t.rest.gainFirst) +
                    bytes(t.rest.gainSecond) + bytes(t.rest.ground) + bytes(t.rest.area) + bytes(t.insertions.point) +
                    bytes(t.insertions.rotation) + bytes(t.insertions.restAngles) + bytes(t.insertions.restLocal) +
                    bytes(t.reach);
@@ -1021,7 +1141,10 @@ void Forest::restoreLeafArrays(std::span<const uint32_t> trees) {
   ForestImpl& f = *impl_;
   f.building.clear();
   for (const uint32_t i : trees) {
-    if (i < f.trees.size() && f.trees[i].resident && f.trees[i].leafArrayDropped) f.building.push_back(i);
+    if (i < f.trees.size() && f.trees[i].resident && f.trees[i].leafArrayDropped) {
+      f.building.push_back(i);
+      f.lendLeaves(f.trees[i], skeletonLeafCount(f.trees[i].skeleton));
+    }
   }
   f.stats.leafArrays += f.building.size();
   f.forEach(f.building, [&](size_t i, unsigned) { f.restoreLeafArray(f.trees[i]); });

@@ -71,6 +71,11 @@ struct ForestMemorySettings {
   /// output is the same as without it: only when trees are built changes.
   float aheadMargin = 0;
   uint32_t buildsAhead = 2;
+  /// Building ahead is capped by work too: the trees built ahead in one update hold at most this many branches
+  /// in all (a tree never built is estimated at the most branches of a tree of its species built so far), one tree
+  /// at least. The builds run in the update's one parallel loop with the animations, heaviest first, so that a
+  /// frame holding a build is spread over the threads rather than waiting for it.
+  uint32_t aheadBranches = 6000;
   bool operator==(const ForestMemorySettings&) const = default;
 };
 

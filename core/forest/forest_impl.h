@@ -38,7 +38,7 @@ struct ForestImpl {
     std::vector<uint8_t> mustKeep;          // physical or blending branches (docs/model.md §2.6)
     MeshCounts meshSize;                    // what this tree appends to the mesh this frame
     MeshCounts meshAt;                      // where in the mesh it writes
-    uint32_t lastUsed = 0;                  // update (ForestImpl::frame) that last animated it
+    uint32_t lastUsed = 0;                  // update (ForestImpl::frame) that last animated it or kept it near the view
     uint32_t leavesUsed = 0;                // meshing (ForestImpl::frame) that last wanted its leaf cache
     uint32_t branchCount = 0;               // of its skeleton when built (kept while reduced: scratch sizes)
     uint32_t leavesDrawn = 0;               // leaves the last LOD meshing draws (leaf-cache priority)
@@ -51,8 +51,21 @@ struct ForestImpl {
     bool leafArrayDropped = false;          // skeleton.leaves holds its first leaf only (dropLeafArray)
     uint32_t ranksDrawn = 0;                // most leaf ranks of one branch the last meshing draws
     uint8_t cacheWanted = 0;                // boundLeafCaches: 0 no cache, 1 its head, 2 the full cache
-    size_t reducedBytes = 0;                // derivedBytes when last reduced (building ahead within idleBytes)
+    size_t builtBytes = 0;                  // derivedBytes when last built by an update (building ahead within idleBytes)
+    uint32_t leafCount = 0;                 // of its Leaf array when built (kept while reduced: takeLeaves)
+    std::vector<Leaf> spareLeaves;          // a pooled buffer its next build or Leaf-array regeneration writes into
     bool builtAhead = false;                // built ahead of need and not meshed since: keeps its Leaf array
+    uint8_t prepare = 0;                    // meshTrees: kPrepareCache / kPrepareArray, done in the tree's writing job
+    size_t prepareCost = 0;                 // of `prepare`, in the units of the writing jobs' cost (indices)
+  };
+  static constexpr uint8_t kPrepareCache = 1;  // build the leaf cache boundLeafCaches chose (Leaf array first)
+  static constexpr uint8_t kPrepareArray = 2;  // regenerate the dropped Leaf array (boundLeafArrays)
+  /// One job of a bounded update (ForestImpl::updateBounded): a tree to build and/or animate.
+  enum class TreeJob : uint8_t { Animate, RebuildAnimate, First, Ahead };
+  struct UpdateJob {
+    uint64_t cost = 0;  // heaviest first: builds before animations, larger first
+    uint32_t tree = 0;
+    TreeJob kind = TreeJob::Animate;
   };
   /// What culling reads of a tree, kept apart from TreeRuntime so that testing thousands of trees a frame
   /// reads a small array rather than one cold TreeRuntime each.
@@ -78,16 +91,20 @@ struct ForestImpl {
   void buildCaches(TreeRuntime& tree);
   bool bounded() const { return settings.memory.boundByView; }
   void makeResident(size_t i);
-  void reduce(size_t i);
-  void buildNeeded(const LodView& view);
+  void reduce(size_t i, bool pool = false);
+  void updateBounded(const LodView& view, double time, float dt, const WindField& field);
   [[nodiscard]] bool nearView(size_t i, const LodView& view) const;
-  void buildAhead(const LodView& view, size_t allowance);
+  [[nodiscard]] size_t buildEstimate(size_t i) const;
   void boundIdle();
   void boundLeafCaches();
   [[nodiscard]] bool leavesCovered(const TreeRuntime& tree) const;
   void dropLeafArray(TreeRuntime& tree);
   void restoreLeafArray(TreeRuntime& tree);
   void boundLeafArrays();
+  void prepareLeaves(TreeRuntime& tree);
+  void poolLeaves(std::vector<Leaf>&& leaves);
+  void lendLeaves(TreeRuntime& tree, size_t count);
+  [[nodiscard]] size_t leafPoolBytes() const;
   [[nodiscard]] size_t derivedBytes(const TreeRuntime& tree) const;
   [[nodiscard]] ForestMemory memoryUse() const;
   void updateFrames(size_t i);
@@ -142,6 +159,10 @@ struct ForestImpl {
   std::vector<uint32_t> lru;       // scratch of the memory bound: idle trees or cached leaves, oldest first
   size_t idleAfterBound = 0;       // derived bytes of the idle trees after the last boundIdle
   std::vector<std::pair<float, uint32_t>> ahead;  // trees that may be built ahead (memory.aheadMargin): distance, index
+  std::vector<UpdateJob> jobsList;  // the bounded update's jobs (updateBounded)
+  std::vector<uint32_t> speciesBranches;  // per species: most branches of a tree of it built so far (buildEstimate)
+  std::vector<size_t> speciesBytes;       // per species: most derivedBytes of a tree of it just built (building ahead)
+  std::vector<std::vector<Leaf>> leafPool;  // Leaf arrays released (poolLeaves), for the next builds (lendLeaves)
   ForestBuildStats stats;          // of the last update and appendMesh
   float lodFactor = 0;  // G of the last LOD meshing (0: none, or the last meshing was at a fixed detail)
 };

@@ -298,6 +298,56 @@ TEST(ForestMemory, Bounded_BuildingAheadGivesTheSameFrameBytesWithFewerBuildsInT
   EXPECT_LT(b.memoryUse().total(), a.memoryUse().total() / 3);
 }
 
+/// Building ahead is capped by work (memory.aheadBranches) as well as by count: with a cap below any tree's
+/// branches, one tree a frame at most is built ahead, whatever buildsAhead allows; with 1 and 2 threads the frames,
+/// the trees built and the memory are the same, and equal to those of a forest keeping everything.
+TEST(ForestMemory, Bounded_BuildingAheadIsCappedByBranchesAndSameOnOneAndTwoThreads) {
+  const ForestDesc desc = forest256();
+  ThreadPool two(2);
+  ForestSettings settings = bounded(size_t{4} << 20, size_t{2} << 20);
+  settings.memory.aheadMargin = 20.0f;
+  settings.memory.buildsAhead = 8;
+  settings.memory.aheadBranches = 1;
+  ForestSettings wide = settings;
+  wide.memory.aheadBranches = 1u << 30;
+  Forest a(desc), b(desc, settings), c(desc, settings), d(desc, wide);
+  c.setJobSystem(&two);
+  d.setJobSystem(&two);
+  LodBudget ba, bb, bc, bd;
+  ba.targetTriangles = bb.targetTriangles = bc.targetTriangles = bd.targetTriangles = 100000;
+  ba.lastFactor = bb.lastFactor = bc.lastFactor = bd.lastFactor = 1.0f;
+  Mesh ma, mb, mc, md;
+  size_t ahead = 0, aheadWide = 0, framesWithMoreThanOne = 0;
+  for (int k = 0; k < 90; ++k) {
+    const Camera cam = turningCamera(k);
+    const size_t ta = frame(a, cam, k * kStep, ba, ma);
+    ASSERT_EQ(ta, frame(b, cam, k * kStep, bb, mb)) << "frame " << k;
+    ASSERT_EQ(ta, frame(c, cam, k * kStep, bc, mc)) << "frame " << k;
+    ASSERT_EQ(ta, frame(d, cam, k * kStep, bd, md)) << "frame " << k;
+    ASSERT_TRUE(test::sameMeshBytes(ma, mb)) << "frame " << k;
+    ASSERT_TRUE(test::sameMeshBytes(mb, mc)) << "frame " << k;
+    ASSERT_TRUE(test::sameMeshBytes(mb, md)) << "frame " << k;
+    ASSERT_EQ(b.buildStats(), c.buildStats()) << "frame " << k;
+    for (uint32_t t = 0; t < a.treeCount(); ++t) {
+      const TreeId id{t};
+      ASSERT_EQ(b.treeResident(id), c.treeResident(id)) << "frame " << k << " tree " << t;
+      if (b.treeResident(id)) {
+        ASSERT_EQ(a.pose(id), b.pose(id)) << "frame " << k << " tree " << t;
+        ASSERT_EQ(b.pose(id), c.pose(id)) << "frame " << k << " tree " << t;
+      }
+    }
+    ASSERT_EQ(b.memoryUse().skeletons, c.memoryUse().skeletons) << "frame " << k;
+    ASSERT_EQ(b.memoryUse().leafCaches, c.memoryUse().leafCaches) << "frame " << k;
+    ASSERT_LE(b.buildStats().ahead, 1u) << "frame " << k << ": one tree a frame above the branch cap";
+    ahead += b.buildStats().ahead;
+    aheadWide += d.buildStats().ahead;
+    framesWithMoreThanOne += d.buildStats().ahead > 1 ? 1 : 0;
+  }
+  EXPECT_GT(ahead, 10u) << "trees built ahead of need, one a frame";
+  EXPECT_GT(framesWithMoreThanOne, 0u) << "without the cap, buildsAhead allows several a frame";
+  EXPECT_GT(aheadWide, ahead);
+}
+
 TEST(ForestMemory, ReachBound_HoldsEveryBranchOfEveryPresetSpeciesOverManySeeds) {
   const ForestDesc desc = forest256();
   ASSERT_FALSE(desc.species.empty());
