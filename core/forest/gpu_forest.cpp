@@ -56,14 +56,16 @@ void GpuForest::forEach(std::span<const uint32_t> trees, Job&& job) {
 
 size_t GpuForest::restMeshBytes() const {
   size_t bytes = 0;
-  for (const Tree& t : trees_) bytes += t.rest.capacityBytes();
+  for (const uint32_t i : held_) bytes += trees_[i].rest.capacityBytes();
   return bytes;
 }
 
 size_t GpuForest::scratchBytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(typename std::decay_t<decltype(v)>::value_type); };
-  size_t n = bytes(trees_) + bytes(scratch_) + bytes(drawn_) + bytes(rebuiltList_) +
-             bytes(deferredList_) + bytes(toBuild_) + bytes(counted_) + bytes(moved_) + bytes(order_) + bytes(palette_);
+  size_t n = bytes(trees_) + bytes(scratch_) + bytes(drawn_) + bytes(rebuiltList_) + bytes(deferredList_) +
+             bytes(toBuild_) + bytes(counted_) + bytes(moved_) + bytes(order_) + bytes(palette_) + bytes(builds_) +
+             bytes(ranges_) + bytes(rangeJobs_) + bytes(held_) + bytes(idle_);
+  for (const auto& r : ranges_) n += bytes(r);
   for (const Pass* p : {&pass_, &best_}) {
     n += bytes(p->drawn) + bytes(p->stale) + bytes(p->selections) + bytes(p->action);
     for (const Selection& sel : p->selections) n += bytes(sel.lod) + bytes(sel.drawn);
@@ -239,6 +241,7 @@ size_t GpuForest::run(const Forest& forest, Forest* leaves, const LodView& view,
   if (trees_.size() != n) {
     trees_.clear();  // a new forest: nothing of the old one is kept
     trees_.resize(n);
+    held_.clear();
   }
   scratch_.resize(jobs_ != nullptr ? jobs_->threadCount() : 1);
   if (budget != nullptr) {
@@ -259,30 +262,55 @@ size_t GpuForest::run(const Forest& forest, Forest* leaves, const LodView& view,
     }
     leaves->restoreLeafArrays(toBuild_);
   }
-  parallelFor(jobs_, stale.size(), [&](size_t k, unsigned) {
-    const uint32_t i = stale[k];
-    const TreeId t{i};
-    Tree& tree = trees_[i];
-    tree.stale = 0;
-    if (pass_.action[k] == kDefer) return;  // drawn as it is this frame, rebuilt on a later one
-    if (pass_.action[k] == kKeep) {
-      tree.builtKey = projectedScale(forest, t, view, factor);  // the same drawing: keep the rest mesh
-      return;
-    }
-    const Selection& sel = pass_.selections[k];
-    const Skeleton& s = forest.skeleton(t);
-    tree.stale = 1;
-    buildRestMesh(s, forest.scale(t), sel.lod, sel.drawn, forest.leafCache(t),
-                  boneCountFor(s, forest.animation(t).restFrom), tree.rest);
-    tree.builtKey = projectedScale(forest, t, view, factor);
-    tree.builtPins = pinnedDepths(forest.animation(t));
-    ++tree.version;
-  });
+  // Keeps and deferrals; then the builds in two steps: per tree its frames, LOD, bones and buffers and its cut
+  // into ranges of about kRangeVertices vertices (prefix sums of counts: the same ranges, hence the same bytes,
+  // for any thread count), then every range of every tree as one job, so that a near tree at full detail is
+  // written by every thread instead of one.
+  builds_.clear();
   rebuiltList_.clear();
   deferredList_.clear();
   for (size_t k = 0; k < stale.size(); ++k) {
-    if (trees_[stale[k]].stale != 0) rebuiltList_.push_back(stale[k]);
-    if (pass_.action[k] == kDefer) deferredList_.push_back(stale[k]);
+    const uint32_t i = stale[k];
+    Tree& tree = trees_[i];
+    if (pass_.action[k] == kDefer) {
+      deferredList_.push_back(i);  // drawn as it is this frame, rebuilt on a later one
+    } else if (pass_.action[k] == kKeep) {
+      tree.builtKey = projectedScale(forest, TreeId{i}, view, factor);  // the same drawing: keep the rest mesh
+    } else {
+      builds_.push_back(static_cast<uint32_t>(k));
+      rebuiltList_.push_back(i);
+    }
+  }
+  if (ranges_.size() < builds_.size()) ranges_.resize(builds_.size());
+  parallelFor(jobs_, builds_.size(), [&](size_t j, unsigned) {
+    const size_t k = builds_[j];
+    const TreeId t{stale[k]};
+    const Selection& sel = pass_.selections[k];
+    const Skeleton& s = forest.skeleton(t);
+    Tree& tree = trees_[t.value];
+    beginRestMesh(s, forest.scale(t), sel.lod, sel.drawn, boneCountFor(s, forest.animation(t).restFrom), tree.rest);
+    splitRestMesh(s, tree.rest, sel.drawn, kRangeVertices, ranges_[j]);
+  });
+  rangeJobs_.clear();
+  for (size_t j = 0; j < builds_.size(); ++j) {
+    for (size_t r = 0; r < ranges_[j].size(); ++r) rangeJobs_.emplace_back(static_cast<uint32_t>(j), static_cast<uint32_t>(r));
+  }
+  parallelFor(jobs_, rangeJobs_.size(), [&](size_t q, unsigned) {
+    const auto [j, r] = rangeJobs_[q];
+    const size_t k = builds_[j];
+    const TreeId t{stale[k]};
+    writeRestMesh(forest.skeleton(t), pass_.selections[k].drawn, ranges_[j][r], forest.leafCache(t),
+                  trees_[t.value].rest);
+  });
+  for (const uint32_t k : builds_) {
+    const uint32_t i = stale[k];
+    const TreeId t{i};
+    Tree& tree = trees_[i];
+    tree.builtKey = projectedScale(forest, t, view, factor);
+    tree.builtPins = pinnedDepths(forest.animation(t));
+    ++tree.version;
+    tree.bytes = tree.rest.capacityBytes();
+    if (tree.held == 0) held_.push_back(i), tree.held = 1;
   }
   rebuiltVertices_ = rebuiltIndices_ = 0;
   for (const uint32_t i : rebuiltList_) {
@@ -305,7 +333,41 @@ size_t GpuForest::run(const Forest& forest, Forest* leaves, const LodView& view,
     writeBranchPalette(forest.skeleton(t), tree.rest, forest.frames(t),
                        std::span<PaletteEntry>(palette_).subspan(tree.paletteAt, tree.rest.boneCount));
   });
+  ++frame_;
+  for (const uint32_t i : drawn_) trees_[i].lastDrawn = frame_;
+  dropIdle();
   return triangles;
+}
+
+void GpuForest::dropIdle() {
+  // The rest meshes of trees not drawn this frame, least recently drawn first (then by tree), dropped until
+  // they hold at most idleRestBytes; a tree drawn again is rebuilt from its selection (the same bytes).
+  idle_.clear();
+  size_t bytes = 0;
+  for (const uint32_t i : held_) {
+    if (trees_[i].lastDrawn != frame_) idle_.push_back(i), bytes += trees_[i].bytes;
+  }
+  if (bytes <= settings_.idleRestBytes) return;
+  std::sort(idle_.begin(), idle_.end(), [&](uint32_t a, uint32_t b) {
+    return trees_[a].lastDrawn != trees_[b].lastDrawn ? trees_[a].lastDrawn < trees_[b].lastDrawn : a < b;
+  });
+  for (const uint32_t i : idle_) {
+    if (bytes <= settings_.idleRestBytes) break;
+    Tree& tree = trees_[i];
+    bytes -= tree.bytes;
+    tree.rest = RestMesh{};
+    tree.builtKey = 0;
+    tree.bytes = 0;
+    tree.held = 0;
+  }
+  held_.erase(std::remove_if(held_.begin(), held_.end(), [&](uint32_t i) { return trees_[i].held == 0; }), held_.end());
+}
+
+void GpuForest::releaseRestVertices(TreeId t) {
+  if (t.value >= trees_.size()) return;
+  Tree& tree = trees_[t.value];
+  core::releaseRestVertices(tree.rest);
+  tree.bytes = tree.rest.capacityBytes();
 }
 
 size_t GpuForest::prepare(Forest& forest, const LodView& view, LodBudget& budget) {

@@ -5,6 +5,7 @@
 /// writes a few entries per animated branch instead of every vertex. Same output for any thread count.
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "forest/forest.h"
@@ -32,6 +33,10 @@ struct GpuForestSettings {
   /// by the budget) for another frame, the most moved rebuilt first and at least one a frame. Rest meshes never
   /// built, of another skeleton or pins, short of bones or moved past hysteresis² are always built.
   size_t rebuildTriangles = 0;
+  /// At most this many bytes of CPU-side rest meshes (RestMesh::capacityBytes) of trees not drawn this frame:
+  /// past it the least recently drawn are dropped (a tree drawn again is rebuilt from its selection, the same
+  /// bytes). The drawn trees' rest meshes are not bounded by it. SIZE_MAX: keep every rest mesh ever built.
+  size_t idleRestBytes = size_t{8} << 20;
   bool operator==(const GpuForestSettings&) const = default;
 };
 
@@ -64,7 +69,11 @@ class GpuForest {
 
   /// The trees drawn this frame, in tree order.
   [[nodiscard]] std::span<const uint32_t> drawn() const { return drawn_; }
-  /// The rest mesh of a tree (empty if never drawn).
+  /// Frees the CPU copy of tree t's rest-mesh vertices (RestMesh::mesh, barkBranch, leaves), keeping what its
+  /// palette and the hysteresis need: for a renderer that has uploaded them (after prepare, for the trees of
+  /// rebuilt()). The tree keeps drawing; when its LOD moves it is rebuilt whole (a new restVersion).
+  void releaseRestVertices(TreeId t);
+  /// The rest mesh of a tree (empty if never drawn, dropped while not drawn, or released).
   [[nodiscard]] const RestMesh& restMesh(TreeId t) const { return trees_[t.value].rest; }
   /// Incremented at every rebuild of the tree's rest mesh: a renderer re-uploads it when this changed.
   [[nodiscard]] uint32_t restVersion(TreeId t) const { return trees_[t.value].version; }
@@ -82,7 +91,7 @@ class GpuForest {
   [[nodiscard]] size_t rebuiltTrees() const { return rebuiltList_.size(); }
   [[nodiscard]] size_t rebuiltVertices() const { return rebuiltVertices_; }
   [[nodiscard]] size_t rebuiltIndices() const { return rebuiltIndices_; }
-  /// Bytes held by every rest mesh (capacities).
+  /// Bytes held by every rest mesh (capacities): the drawn trees' and at most idleRestBytes of the others.
   [[nodiscard]] size_t restMeshBytes() const;
   /// Bytes of the per-frame lists and the stale trees' selections kept from the budget solve (capacities).
   [[nodiscard]] size_t scratchBytes() const;
@@ -94,7 +103,9 @@ class GpuForest {
     uint32_t builtPins = 0;   // depths pinned (physical or blending) when it was built
     uint32_t version = 0;
     uint32_t paletteAt = 0;
-    uint8_t stale = 0;        // rebuild this frame
+    uint32_t lastDrawn = 0;   // the frame (prepare) it was last drawn in
+    size_t bytes = 0;         // rest.capacityBytes() since its last build or release
+    uint8_t held = 0;         // in held_
   };
   struct Scratch {
     std::vector<uint8_t> mustKeep;
@@ -123,6 +134,7 @@ class GpuForest {
   void solveBudget(const Forest& forest, const LodView& view, LodBudget& budget);
   void select(const Forest& forest, size_t i, const LodView& view, float factor, Scratch& scratch,
               Selection& out) const;
+  void dropIdle();
   template <class Job>
   void forEach(std::span<const uint32_t> trees, Job&& job);
 
@@ -140,6 +152,14 @@ class GpuForest {
   std::vector<float> moved_;     // per stale tree of pass_: |log(scale / built scale)|, < 0 when it must be built
   std::vector<uint32_t> order_;  // optional rebuilds of pass_, most moved first
   std::vector<PaletteEntry> palette_;
+  /// About this many vertices per job of a rest-mesh build (a near tree at full detail has 100,000 and more).
+  static constexpr size_t kRangeVertices = 8192;
+  std::vector<uint32_t> builds_;                 // stale trees of pass_ built this frame (indices into stale)
+  std::vector<std::vector<RestMeshRange>> ranges_;  // per build: its ranges (capacities reused)
+  std::vector<std::pair<uint32_t, uint32_t>> rangeJobs_;  // (build, range)
+  std::vector<uint32_t> held_;  // trees holding a rest mesh (any order)
+  std::vector<uint32_t> idle_;  // dropIdle's scratch
+  uint32_t frame_ = 0;
   size_t rebuiltVertices_ = 0, rebuiltIndices_ = 0;
   bool budgetStarted_ = false;
 };

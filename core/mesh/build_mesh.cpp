@@ -403,7 +403,8 @@ MeshCounts meshCounts(const Skeleton& s, const MeshDetail& detail) {
 namespace {
 
 void writeLodMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, std::span<const BranchLod> lod,
-                  const std::span<const BranchIndex>* drawn, const LeafCache* cache, const MeshCounts& at, Mesh& out) {
+                  const std::span<const BranchIndex>* drawn, const LeafCache* cache, const MeshCounts& at, Mesh& out,
+                  bool withLeaves = true) {
   if (cache != nullptr && !cacheFits(*cache, s)) cache = nullptr;  // not this skeleton's
   const glm::vec2 droop(std::cos(s.leafDroop), std::sin(s.leafDroop));
   Cursor bark = cursorAt(out.bark, at.barkVertices, at.barkIndices);
@@ -427,7 +428,7 @@ void writeLodMesh(const Skeleton& s, std::span<const BranchFrame> frames, float 
     }
     // Foliage outlives its twig: the leaves stay where the branch is (not where its fading bark shrinks
     // to), thinned by the branch's density, so a far crown keeps its area after its twigs are dropped.
-    const uint32_t kept = lodLeavesDrawn(s, lod, i);
+    const uint32_t kept = withLeaves ? lodLeavesDrawn(s, lod, i) : 0;
     if (kept == 0) return;
     const float offset = LeafOrder::offsetOf(b.leafCount, i);  // keys only: BranchLeaves maps ranks to leaves
     const float t = leafThreshold(l.leafDensity);
@@ -543,6 +544,16 @@ void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float sca
 void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, std::span<const BranchLod> lod,
                std::span<const BranchIndex> drawn, const LeafCache& leaves, const MeshCounts& at, Mesh& out) {
   writeLodMesh(s, frames, scale, lod, &drawn, &leaves, at, out);
+}
+
+void writeBark(const Skeleton& s, std::span<const BranchFrame> frames, float scale, std::span<const BranchLod> lod,
+               std::span<const BranchIndex> drawn, const MeshCounts& at, Mesh& out) {
+  writeLodMesh(s, frames, scale, lod, &drawn, nullptr, at, out, false);
+}
+
+void writeLeafQuad(const LeafLocal& local, const BranchFrame& f, float scale, float droopSin, float grow,
+                   uint32_t base, MeshVertex* v, uint32_t* idx) {
+  writeLeaf(local, f, scale, droopSin, grow, base, v, idx);
 }
 
 void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const MeshDetail& detail,

@@ -118,4 +118,14 @@ void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float sca
 void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, std::span<const BranchLod> lod,
                std::span<const BranchIndex> drawn, const LeafCache& leaves, const MeshCounts& at, Mesh& out);
 
+/// The bark of the LOD form above only (no leaf is written; `at`'s leaf counts are unused): the same bytes as
+/// that form's bark. With writeLeafQuad, what the GPU path's rest mesh builds (mesh/rest_mesh.h), which
+/// computes each leaf's LeafLocal once for the quad and for its RestLeaf.
+void writeBark(const Skeleton& s, std::span<const BranchFrame> frames, float scale, std::span<const BranchLod> lod,
+               std::span<const BranchIndex> drawn, const MeshCounts& at, Mesh& out);
+/// One leaf quad as the meshers write it: 4 vertices at `v`, 6 indices at `idx`, first vertex numbered `base`;
+/// `f` the branch's frame, `droopSin` sin of the tree's leaf droop, `grow` the LOD's growth of the quad.
+void writeLeafQuad(const LeafLocal& local, const BranchFrame& f, float scale, float droopSin, float grow,
+                   uint32_t base, MeshVertex* v, uint32_t* idx);
+
 }  // namespace seedwood::core

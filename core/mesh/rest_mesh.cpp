@@ -39,8 +39,23 @@ void rebaseLod(const Skeleton& s, std::span<const BranchFrame> frames, std::span
   }
 }
 
-void buildRestMesh(const Skeleton& s, float scale, std::span<const BranchLod> lod, std::span<const BranchIndex> drawn,
-                   const LeafCache& leaves, uint32_t boneCount, RestMesh& out) {
+namespace {
+
+/// Sizes `v` to n, reallocating to exactly n when it must grow or holds more than 1.5 n (plus a little).
+template <class V>
+void fit(V& v, size_t n) {
+  if (n > v.capacity() || v.capacity() > n + n / 2 + 16) {
+    V fresh;
+    fresh.reserve(n);
+    v.swap(fresh);
+  }
+  v.resize(n);
+}
+
+}  // namespace
+
+MeshCounts beginRestMesh(const Skeleton& s, float scale, std::span<const BranchLod> lod,
+                         std::span<const BranchIndex> drawn, uint32_t boneCount, RestMesh& out) {
   const size_t n = s.branches.size();
   boneCount = std::min<uint32_t>(boneCount, static_cast<uint32_t>(n));
   if (out.restFrames.size() != n || out.scale != scale) {  // pose-independent: once per skeleton and scale
@@ -60,24 +75,52 @@ void buildRestMesh(const Skeleton& s, float scale, std::span<const BranchLod> lo
   out.restShift.resize(boneCount);
   for (uint32_t b = 0; b < boneCount; ++b) out.restShift[b] = out.lod[b].base - out.restFrames[b].origin;
 
-  out.mesh.clear();
   const MeshCounts counts = meshCounts(s, out.lod, drawn);
-  out.mesh.bark.resizeForWrite(counts.barkVertices, counts.barkIndices);
-  out.mesh.leaves.resizeForWrite(counts.leafVertices, counts.leafIndices);
-  writeMesh(s, out.restFrames, scale, out.lod, drawn, leaves, MeshCounts{}, out.mesh);
+  fit(out.mesh.bark.vertices, counts.barkVertices);
+  fit(out.mesh.bark.indices, counts.barkIndices);
+  fit(out.mesh.leaves.vertices, counts.leafVertices);
+  fit(out.mesh.leaves.indices, counts.leafIndices);
+  fit(out.barkBranch, counts.barkVertices);
+  fit(out.leaves, counts.leafVertices / 4);
+  out.triangles = (counts.barkIndices + counts.leafIndices) / 3;
+  return counts;
+}
 
-  // Per bark vertex its branch, per leaf quad writeLeaf's inputs: the mesher's order (drawn branches, bark
-  // then leaves by thinning rank) and its expressions for the quad's growth.
-  out.barkBranch.resize(counts.barkVertices);
-  out.leaves.resize(counts.leafVertices / 4);
+void splitRestMesh(const Skeleton& s, const RestMesh& rest, std::span<const BranchIndex> drawn, size_t vertices,
+                   std::vector<RestMeshRange>& out) {
+  out.clear();
+  RestMeshRange range;
+  MeshCounts at;
+  for (size_t k = 0; k < drawn.size(); ++k) {
+    const MeshCounts c = meshCounts(s, rest.lod, drawn.subspan(k, 1));
+    at.barkVertices += c.barkVertices, at.barkIndices += c.barkIndices;
+    at.leafVertices += c.leafVertices, at.leafIndices += c.leafIndices;
+    ++range.count;
+    const size_t written = (at.barkVertices - range.at.barkVertices) + (at.leafVertices - range.at.leafVertices);
+    if (written >= vertices || k + 1 == drawn.size()) {
+      out.push_back(range);
+      range = RestMeshRange{static_cast<uint32_t>(k + 1), 0, at};
+    }
+  }
+}
+
+void writeRestMesh(const Skeleton& s, std::span<const BranchIndex> drawn, const RestMeshRange& range,
+                   const LeafCache& leaves, RestMesh& out) {
+  const std::span<const BranchIndex> part = drawn.subspan(range.first, range.count);
+  const float scale = out.scale;
+  writeBark(s, out.restFrames, scale, out.lod, part, range.at, out.mesh);
+
+  // Per bark vertex its branch, per leaf quad its vertices and writeLeaf's inputs: the mesher's order (drawn
+  // branches, bark then leaves by thinning rank) and its expressions for the quad's growth, from one LeafLocal.
   const float droopSin = std::sin(s.leafDroop);
   const float crownFade = out.lod.empty() ? 0.0f : out.lod[0].scale;
-  size_t vertex = 0, quad = 0;
+  size_t vertex = range.at.barkVertices, quad = range.at.leafVertices / 4;
+  MeshVertex* const leafVertices = out.mesh.leaves.vertices.data();
+  uint32_t* const leafIndices = out.mesh.leaves.indices.data();
   // The kept ranks of one branch, from the cache where it holds them (head or full); per thread, capacity kept.
   thread_local std::vector<LeafLocal> local;
-  for (const BranchIndex i : drawn) {
-    const std::span<const BranchIndex> one(&i, 1);
-    const MeshCounts c = meshCounts(s, out.lod, one);
+  for (const BranchIndex i : part) {
+    const MeshCounts c = meshCounts(s, out.lod, std::span<const BranchIndex>(&i, 1));
     std::fill_n(out.barkBranch.begin() + static_cast<std::ptrdiff_t>(vertex), c.barkVertices, i);
     vertex += c.barkVertices;
     const uint32_t kept = lodLeavesDrawn(s, out.lod, i);
@@ -93,6 +136,8 @@ void buildRestMesh(const Skeleton& s, float scale, std::span<const BranchLod> lo
       const float w = std::max(leafWeight(t, LeafOrder::keyOf(offset, b.leafCount, m)), 0.0f);
       const float g = grow * w;
       const LeafLocal& l = local[m];
+      writeLeafQuad(l, f, scale, droopSin, g, static_cast<uint32_t>(4 * quad), leafVertices + 4 * quad,
+                    leafIndices + 6 * quad);
       out.leaves[quad++] = RestLeaf{f.origin + scale * (f.rotation * l.point),
                                     droopSin,
                                     f.rotation * l.tangent,
@@ -103,6 +148,18 @@ void buildRestMesh(const Skeleton& s, float scale, std::span<const BranchLod> lo
                                     i};
     }
   }
+}
+
+void buildRestMesh(const Skeleton& s, float scale, std::span<const BranchLod> lod, std::span<const BranchIndex> drawn,
+                   const LeafCache& leaves, uint32_t boneCount, RestMesh& out) {
+  beginRestMesh(s, scale, lod, drawn, boneCount, out);
+  writeRestMesh(s, drawn, RestMeshRange{0, static_cast<uint32_t>(drawn.size()), MeshCounts{}}, leaves, out);
+}
+
+void releaseRestVertices(RestMesh& rest) {
+  rest.mesh = Mesh{};
+  std::vector<BranchIndex>().swap(rest.barkBranch);
+  std::vector<RestLeaf>().swap(rest.leaves);
 }
 
 }  // namespace seedwood::core

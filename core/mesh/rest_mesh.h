@@ -32,7 +32,7 @@ struct RestLeaf {
 };
 static_assert(sizeof(RestLeaf) == 64);
 
-/// A tree's rest mesh at one level of detail, and what its palette needs. Buffers keep their capacity.
+/// A tree's rest mesh at one level of detail, and what its palette needs.
 struct RestMesh {
   /// The CPU mesher's output for the rest pose (instance at the origin, no yaw, the tree's scale) at the
   /// frozen LOD: positions and normals in tree-local space; uv and colour as in MeshVertex.
@@ -47,7 +47,8 @@ struct RestMesh {
   std::vector<glm::vec3> restShift;     ///< per bone: its LOD base minus its origin in the rest pose
   std::vector<BranchLod> lod;           ///< the frozen LOD, its bases those of the rest pose
   float scale = 1;                      ///< the tree's scale, baked into positions
-  [[nodiscard]] size_t triangleCount() const { return mesh.triangleCount(); }
+  size_t triangles = 0;                 ///< of the mesh built (also after releaseRestVertices)
+  [[nodiscard]] size_t triangleCount() const { return triangles; }
   /// Bytes held by the buffers (their capacities).
   [[nodiscard]] size_t capacityBytes() const;
 };
@@ -61,13 +62,39 @@ inline constexpr uint32_t kMaxBones = 65536;
 /// nearest ancestor below).
 [[nodiscard]] uint32_t boneCountFor(const Skeleton& s, uint32_t restFrom);
 
-/// Builds the rest mesh of `s` at scale `scale` into `out` (capacities reused). `lod` is a selection for
-/// this skeleton (selectLod, any pose: only its scales, segment counts and densities are used, the bases
-/// are recomputed in the rest pose); `drawn` its list of branches that draw something. `leaves` is
-/// the tree's leaf cache (full, head only or empty: the ranks it lacks are computed, the same bits). Bones
-/// are the first `boneCount` branches (boneCountFor). Pure apart from writing `out`.
+/// Builds the rest mesh of `s` at scale `scale` into `out`: beginRestMesh, then writeRestMesh over all of
+/// `drawn`. `lod` is a selection for this skeleton (selectLod, any pose: only its scales, segment counts and
+/// densities are used, the bases are recomputed in the rest pose); `drawn` its list of branches that draw
+/// something. `leaves` is the tree's leaf cache (full, head only or empty: the ranks it lacks are computed,
+/// the same bits). Bones are the first `boneCount` branches (boneCountFor). Pure apart from writing `out`.
 void buildRestMesh(const Skeleton& s, float scale, std::span<const BranchLod> lod, std::span<const BranchIndex> drawn,
                    const LeafCache& leaves, uint32_t boneCount, RestMesh& out);
+
+/// A piece of a rest mesh's vertices: the drawn branches [first, first + count) of its `drawn` list, written
+/// from `at` on (the counts of the branches before them).
+struct RestMeshRange {
+  uint32_t first = 0, count = 0;
+  MeshCounts at;
+};
+
+/// buildRestMesh's first step: the rest frames (kept while skeleton and scale are the same), the LOD, bones,
+/// and every buffer sized for this selection, exactly (a buffer holding more than 1.5 times what this build
+/// needs is released: a tree rebuilt far smaller gives its memory back). Returns the mesh's counts.
+MeshCounts beginRestMesh(const Skeleton& s, float scale, std::span<const BranchLod> lod,
+                         std::span<const BranchIndex> drawn, uint32_t boneCount, RestMesh& out);
+/// Cuts `drawn` into consecutive ranges of about `vertices` vertices (bark and leaf; at least one branch
+/// each), with where each starts: prefix sums of the branches' counts at `rest`'s LOD (after beginRestMesh).
+/// `out` is overwritten. Independent of threads: the same ranges, hence the same bytes, for any job system.
+void splitRestMesh(const Skeleton& s, const RestMesh& rest, std::span<const BranchIndex> drawn, size_t vertices,
+                   std::vector<RestMeshRange>& out);
+/// buildRestMesh's second step for one range of `drawn` (after beginRestMesh with that `drawn`): its bark and
+/// leaf vertices, their branches and RestLeafs. Ranges write disjoint elements, so they may run on any threads
+/// at once. Each leaf's LeafLocal is computed (or read from `leaves`) once, for its quad and its RestLeaf.
+void writeRestMesh(const Skeleton& s, std::span<const BranchIndex> drawn, const RestMeshRange& range,
+                   const LeafCache& leaves, RestMesh& out);
+/// Frees a rest mesh's vertices (mesh, barkBranch, leaves) and keeps what its palette needs (bones, rest
+/// frames and shifts, LOD): once a renderer has uploaded the vertices, the CPU copy is not needed to draw.
+void releaseRestVertices(RestMesh& rest);
 
 /// The LOD of `rest` with its bases moved to `frames` (the pass of selectLod that places each branch base
 /// on its mother's shrunken centreline, the scales unchanged): what the CPU mesher draws for those frames

@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <cstdint>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -232,6 +234,108 @@ TEST(GpuForest, RebuildAllowance_DefersOptionalRebuildsThatCatchUpOnceTheCameraS
     }
   }
   EXPECT_GT(deferred, 10u) << "the walk defers rebuilds";
+}
+
+bool sameGeometry(const RestMesh& a, const RestMesh& b) {
+  const auto same = [](const auto& x, const auto& y) {
+    using T = typename std::decay_t<decltype(x)>::value_type;
+    return x.size() == y.size() && sameBytes(x.data(), y.data(), x.size() * sizeof(T));
+  };
+  return same(a.mesh.bark.vertices, b.mesh.bark.vertices) && same(a.mesh.bark.indices, b.mesh.bark.indices) &&
+         same(a.mesh.leaves.vertices, b.mesh.leaves.vertices) && same(a.mesh.leaves.indices, b.mesh.leaves.indices) &&
+         same(a.barkBranch, b.barkBranch) && same(a.leaves, b.leaves) && a.lod == b.lod;
+}
+
+/// The rest meshes of trees not drawn are bounded (GpuForestSettings::idleRestBytes, least recently drawn dropped
+/// first), and a tree dropped and drawn again is rebuilt bit for bit: a forest dropping every idle rest mesh draws
+/// the same rest meshes as one keeping all, every frame of a walk (at a fixed G, hysteresis 1 and no scale
+/// tolerance, so that a kept rest mesh is what a rebuild would give). The accounting matches the capacities.
+TEST(GpuForest, IdleRestMeshesAreDroppedWithinTheirBudgetAndComeBackBitIdentical) {
+  const ForestDesc desc = forest256();
+  ThreadPool two(2);
+  Forest f(desc);
+  f.setJobSystem(&two);
+  GpuForest keep, drop, bounded;
+  for (GpuForest* g : {&keep, &drop, &bounded}) {
+    g->settings().hysteresis = 1.0f;
+    g->settings().scaleTolerance = 0.0f;
+  }
+  drop.setJobSystem(&two);
+  keep.settings().idleRestBytes = SIZE_MAX;
+  drop.settings().idleRestBytes = 0;
+  const size_t budget = size_t{3} << 20;
+  bounded.settings().idleRestBytes = budget;
+  std::vector<uint8_t> dropped(desc.trees.size(), 0);
+  size_t comeBack = 0, largestKept = 0, largestDrop = 0;
+  for (int frame = 0; frame < 48; ++frame) {  // 2.25 m a frame forwards, then back: trees leave the view and return
+    const int k = 3 * (frame < 24 ? frame : 47 - frame);
+    const LodView view = makeLodView(walkCamera(k), kWidth, kHeight);
+    f.update(frame * kStep, kStep, view);
+    constexpr float kG = 0.4f;  // about what the walk's budget gives
+    const size_t a = keep.prepare(f, view, kG);
+    ASSERT_EQ(a, drop.prepare(f, view, kG)) << k;
+    ASSERT_EQ(a, bounded.prepare(f, view, kG)) << k;
+    ASSERT_TRUE(std::equal(keep.drawn().begin(), keep.drawn().end(), drop.drawn().begin(), drop.drawn().end()));
+    std::vector<uint8_t> drawnNow(desc.trees.size(), 0);
+    size_t drawnBytes = 0;
+    for (const uint32_t i : drop.drawn()) {
+      const TreeId t{i};
+      drawnNow[i] = 1;
+      ASSERT_TRUE(sameGeometry(keep.restMesh(t), drop.restMesh(t))) << "frame " << k << " tree " << i;
+      ASSERT_TRUE(sameGeometry(keep.restMesh(t), bounded.restMesh(t))) << "frame " << k << " tree " << i;
+      drawnBytes += drop.restMesh(t).capacityBytes();
+      if (dropped[i] != 0) ++comeBack, dropped[i] = 0;
+    }
+    // What each holds: the drawn trees' rest meshes, and idle ones within the budget, by their capacities.
+    size_t all = 0, idle = 0;
+    for (uint32_t i = 0; i < f.treeCount(); ++i) {
+      const size_t bytes = bounded.restMesh(TreeId{i}).capacityBytes();
+      all += bytes;
+      if (drawnNow[i] == 0) idle += bytes;
+      if (drawnNow[i] != 0) continue;
+      ASSERT_EQ(drop.restMesh(TreeId{i}).capacityBytes(), 0u) << "frame " << k << ": idle tree " << i << " kept";
+      if (drop.restVersion(TreeId{i}) > 0) dropped[i] = 1;  // built once, not drawn now: dropped
+    }
+    size_t kept = 0;
+    for (uint32_t i = 0; i < f.treeCount(); ++i) kept += keep.restMesh(TreeId{i}).capacityBytes();
+    EXPECT_EQ(keep.restMeshBytes(), kept) << k;
+    EXPECT_EQ(drop.restMeshBytes(), drawnBytes) << k;
+    EXPECT_EQ(bounded.restMeshBytes(), all) << k;
+    EXPECT_LE(idle, budget) << k;
+    largestKept = std::max(largestKept, keep.restMeshBytes());
+    largestDrop = std::max(largestDrop, drop.restMeshBytes());
+  }
+  EXPECT_GT(comeBack, 3u) << "trees dropped and drawn again";
+  EXPECT_LT(largestDrop, largestKept) << "dropping idle rest meshes bounds the memory";
+}
+
+/// A game uploads a rest mesh once and may drop the CPU copy (GpuForest::releaseRestVertices): the trees keep
+/// drawing with the same palettes, counts and rebuild decisions as with the vertices kept.
+TEST(GpuForest, ReleasedRestVerticesKeepTheSamePalettesAndDecisions) {
+  const ForestDesc desc = forest256();
+  Forest a(desc), b(desc);
+  GpuForest ga, gb;
+  // Every rest mesh kept: an idle budget would drop other trees from the lighter one.
+  ga.settings().idleRestBytes = gb.settings().idleRestBytes = SIZE_MAX;
+  LodBudget ba, bb;
+  ba.targetTriangles = bb.targetTriangles = 80000;
+  size_t released = 0;
+  for (int k = 0; k < 40; ++k) {
+    ASSERT_EQ(gpuFrame(a, ga, k, ba), gpuFrame(b, gb, k, bb)) << k;
+    ASSERT_EQ(ba.factor, bb.factor) << k;
+    ASSERT_TRUE(std::equal(ga.rebuilt().begin(), ga.rebuilt().end(), gb.rebuilt().begin(), gb.rebuilt().end())) << k;
+    ASSERT_EQ(ga.palette().size(), gb.palette().size());
+    ASSERT_TRUE(sameBytes(ga.palette().data(), gb.palette().data(), ga.palette().size_bytes())) << k;
+    for (const uint32_t i : gb.rebuilt()) {
+      ASSERT_TRUE(sameGeometry(ga.restMesh(TreeId{i}), gb.restMesh(TreeId{i})));
+      gb.releaseRestVertices(TreeId{i});  // "uploaded"
+      ASSERT_EQ(gb.restMesh(TreeId{i}).mesh.vertexCount(), 0u);
+      ++released;
+    }
+    ASSERT_LE(gb.restMeshBytes(), ga.restMeshBytes());
+  }
+  EXPECT_GT(released, 20u);
+  EXPECT_LT(gb.restMeshBytes() * 2, ga.restMeshBytes());
 }
 
 }  // namespace

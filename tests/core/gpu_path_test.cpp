@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -232,6 +233,92 @@ TEST(GpuPath, RestMeshCarriesBranchesAndBonesConsistently) {
   EXPECT_EQ(0, std::memcmp(again.leaves.data(), rest.leaves.data(), rest.leaves.size() * sizeof(RestLeaf)));
 }
 
+
+bool sameRestMesh(const RestMesh& a, const RestMesh& b) {
+  const auto same = [](const auto& x, const auto& y) {
+    using T = typename std::decay_t<decltype(x)>::value_type;
+    return x.size() == y.size() && (x.empty() || std::memcmp(x.data(), y.data(), x.size() * sizeof(T)) == 0);
+  };
+  return same(a.mesh.bark.vertices, b.mesh.bark.vertices) && same(a.mesh.bark.indices, b.mesh.bark.indices) &&
+         same(a.mesh.leaves.vertices, b.mesh.leaves.vertices) && same(a.mesh.leaves.indices, b.mesh.leaves.indices) &&
+         same(a.barkBranch, b.barkBranch) && same(a.leaves, b.leaves) && same(a.boneOf, b.boneOf) &&
+         a.lod == b.lod && same(a.restShift, b.restShift) && a.boneCount == b.boneCount &&
+         a.triangleCount() == b.triangleCount();
+}
+
+// A large tree's rest mesh is written in ranges of its drawn branches (GpuForest runs them on every thread): any
+// cut, written in any order, gives the bytes of one build; and the rest mesh's quads are the CPU mesher's
+// (writeMesh of the rest frames), though its leaf locals are computed once for quad and RestLeaf.
+TEST(GpuPath, RestMeshWrittenInRangesInAnyOrderIsTheSameBytes) {
+  for (const float distance : {15.0f, 60.0f}) {
+    const Case c = makeCase(test::naturalSpecies(), 9, distance, 0);
+    RestMesh whole;
+    buildRestMesh(c.skeleton, c.scale, c.lod, c.drawn, LeafCache{}, 4, whole);
+    ASSERT_GT(whole.leaves.size(), 0u);
+    Mesh cpu;
+    const MeshCounts n = meshCounts(c.skeleton, whole.lod, c.drawn);
+    cpu.bark.resizeForWrite(n.barkVertices, n.barkIndices);
+    cpu.leaves.resizeForWrite(n.leafVertices, n.leafIndices);
+    writeMesh(c.skeleton, whole.restFrames, c.scale, whole.lod, c.drawn, LeafCache{}, MeshCounts{}, cpu);
+    ASSERT_EQ(cpu.leaves.vertices.size(), whole.mesh.leaves.vertices.size());
+    EXPECT_EQ(0, std::memcmp(cpu.leaves.vertices.data(), whole.mesh.leaves.vertices.data(),
+                             cpu.leaves.vertices.size() * sizeof(MeshVertex)));
+    EXPECT_EQ(0, std::memcmp(cpu.bark.vertices.data(), whole.mesh.bark.vertices.data(),
+                             cpu.bark.vertices.size() * sizeof(MeshVertex)));
+    for (const size_t vertices : {size_t{1}, size_t{300}, size_t{5000}}) {
+      RestMesh cut;
+      const MeshCounts counts = beginRestMesh(c.skeleton, c.scale, c.lod, c.drawn, 4, cut);
+      EXPECT_EQ(counts, n);
+      std::vector<RestMeshRange> ranges;
+      splitRestMesh(c.skeleton, cut, c.drawn, vertices, ranges);
+      ASSERT_FALSE(ranges.empty());
+      if (vertices == 1) {
+        EXPECT_EQ(ranges.size(), c.drawn.size());
+      }
+      uint32_t next = 0;
+      for (const RestMeshRange& r : ranges) {
+        EXPECT_EQ(r.first, next);
+        next += r.count;
+      }
+      EXPECT_EQ(next, c.drawn.size());
+      for (size_t r = ranges.size(); r-- > 0;) writeRestMesh(c.skeleton, c.drawn, ranges[r], LeafCache{}, cut);
+      EXPECT_TRUE(sameRestMesh(whole, cut)) << distance << " m, ranges of " << vertices;
+    }
+  }
+}
+
+// A rest mesh rebuilt much smaller gives its memory back (GpuForest keeps one per drawn tree): no buffer holds more
+// than 1.5 times what it needs; and releaseRestVertices keeps what the palette needs.
+TEST(GpuPath, RestMeshRebuiltSmallerReleasesCapacityAndReleasedVerticesKeepThePalette) {
+  const Case nearCase = makeCase(test::naturalSpecies(), 9, 12.0f, 0);
+  const Case farCase = makeCase(test::naturalSpecies(), 9, 150.0f, 0);
+  RestMesh rest;
+  buildRestMesh(nearCase.skeleton, nearCase.scale, nearCase.lod, nearCase.drawn, LeafCache{}, 4, rest);
+  const size_t nearBytes = rest.capacityBytes();
+  buildRestMesh(farCase.skeleton, farCase.scale, farCase.lod, farCase.drawn, LeafCache{}, 4, rest);
+  ASSERT_LT(rest.mesh.bark.vertices.size() * 2, nearBytes / sizeof(MeshVertex));
+  EXPECT_LT(rest.capacityBytes() * 2, nearBytes);
+  const auto tight = [](const auto& v) { return v.capacity() <= v.size() + v.size() / 2 + 16; };
+  EXPECT_TRUE(tight(rest.mesh.bark.vertices) && tight(rest.mesh.bark.indices) && tight(rest.mesh.leaves.vertices) &&
+              tight(rest.mesh.leaves.indices) && tight(rest.barkBranch) && tight(rest.leaves));
+  RestMesh fresh;
+  buildRestMesh(farCase.skeleton, farCase.scale, farCase.lod, farCase.drawn, LeafCache{}, 4, fresh);
+  EXPECT_TRUE(sameRestMesh(rest, fresh));
+
+  const size_t triangles = rest.triangleCount();
+  ASSERT_GT(triangles, 0u);
+  releaseRestVertices(rest);
+  EXPECT_EQ(rest.mesh.bark.vertices.capacity() + rest.mesh.leaves.vertices.capacity() + rest.leaves.capacity() +
+                rest.barkBranch.capacity(),
+            0u);
+  EXPECT_EQ(rest.triangleCount(), triangles);
+  std::vector<BranchFrame> frames;
+  forwardKinematics(farCase.skeleton, swayedPose(farCase.skeleton, 4, 0.05f), farCase.root, farCase.scale, frames);
+  std::vector<PaletteEntry> a(fresh.boneCount), b(rest.boneCount);
+  writeBranchPalette(farCase.skeleton, fresh, frames, a);
+  writeBranchPalette(farCase.skeleton, rest, frames, b);
+  EXPECT_EQ(0, std::memcmp(a.data(), b.data(), a.size() * sizeof(PaletteEntry)));
+}
 
 TEST(GpuPath, PackedRestMeshEqualsTheCpuMeshWithinItsQuantization) {
   const auto oak = loadSpeciesFile(std::string(SEEDWOOD_PRESETS_DIR) + "/species/oak.json");
