@@ -56,7 +56,7 @@ void GpuForest::forEach(std::span<const uint32_t> trees, Job&& job) {
 
 size_t GpuForest::restMeshBytes() const {
   size_t bytes = 0;
-  for (const uint32_t i : held_) bytes += trees_[i].rest.capacityBytes();
+  for (const uint32_t i : held_) bytes += trees_[i].rest.capacityBytes() + trees_[i].packed.capacityBytes();
   return bytes;
 }
 
@@ -302,6 +302,12 @@ size_t GpuForest::run(const Forest& forest, Forest* leaves, const LodView& view,
     writeRestMesh(forest.skeleton(t), pass_.selections[k].drawn, ranges_[j][r], forest.leafCache(t),
                   trees_[t.value].rest);
   });
+  // The compact form a renderer uploads, then (unless kept) the float vertices freed.
+  parallelFor(jobs_, builds_.size(), [&](size_t j, unsigned) {
+    Tree& tree = trees_[stale[builds_[j]]];
+    packRestMesh(tree.rest, tree.packed);
+    if (!settings_.keepFloatVertices) core::releaseRestVertices(tree.rest);
+  });
   for (const uint32_t k : builds_) {
     const uint32_t i = stale[k];
     const TreeId t{i};
@@ -309,13 +315,14 @@ size_t GpuForest::run(const Forest& forest, Forest* leaves, const LodView& view,
     tree.builtKey = projectedScale(forest, t, view, factor);
     tree.builtPins = pinnedDepths(forest.animation(t));
     ++tree.version;
-    tree.bytes = tree.rest.capacityBytes();
+    tree.bytes = tree.rest.capacityBytes() + tree.packed.capacityBytes();
     if (tree.held == 0) held_.push_back(i), tree.held = 1;
   }
   rebuiltVertices_ = rebuiltIndices_ = 0;
   for (const uint32_t i : rebuiltList_) {
-    rebuiltVertices_ += trees_[i].rest.mesh.vertexCount();
-    rebuiltIndices_ += trees_[i].rest.mesh.bark.indices.size() + trees_[i].rest.mesh.leaves.indices.size();
+    const MeshCounts& c = trees_[i].rest.counts;
+    rebuiltVertices_ += c.barkVertices + c.leafVertices;
+    rebuiltIndices_ += c.barkIndices + c.leafIndices;
   }
 
   // Palettes, one after the other in tree order.
@@ -356,6 +363,7 @@ void GpuForest::dropIdle() {
     Tree& tree = trees_[i];
     bytes -= tree.bytes;
     tree.rest = RestMesh{};
+    tree.packed = PackedRestMesh{};
     tree.builtKey = 0;
     tree.bytes = 0;
     tree.held = 0;
@@ -367,6 +375,7 @@ void GpuForest::releaseRestVertices(TreeId t) {
   if (t.value >= trees_.size()) return;
   Tree& tree = trees_[t.value];
   core::releaseRestVertices(tree.rest);
+  tree.packed = PackedRestMesh{};
   tree.bytes = tree.rest.capacityBytes();
 }
 

@@ -12,6 +12,7 @@
 #include "lod/lod_budget.h"
 #include "lod/lod_view.h"
 #include "mesh/branch_palette.h"
+#include "mesh/packed_rest_mesh.h"
 #include "mesh/rest_mesh.h"
 
 namespace seedwood::core {
@@ -37,6 +38,11 @@ struct GpuForestSettings {
   /// past it the least recently drawn are dropped (a tree drawn again is rebuilt from its selection, the same
   /// bytes). The drawn trees' rest meshes are not bounded by it. SIZE_MAX: keep every rest mesh ever built.
   size_t idleRestBytes = size_t{8} << 20;
+  /// Whether a rest mesh keeps its float vertices (RestMesh::mesh, barkBranch, leaves: the CPU mesher's format,
+  /// for tests, exporters and poseRestMesh) next to its packed form (packedRestMesh: what a renderer uploads).
+  /// Off: a drawn tree holds 20 bytes per bark vertex, 2 per index and 28 per leaf quad on the CPU instead of
+  /// 40, 4 and 232 more.
+  bool keepFloatVertices = false;
   bool operator==(const GpuForestSettings&) const = default;
 };
 
@@ -69,12 +75,15 @@ class GpuForest {
 
   /// The trees drawn this frame, in tree order.
   [[nodiscard]] std::span<const uint32_t> drawn() const { return drawn_; }
-  /// Frees the CPU copy of tree t's rest-mesh vertices (RestMesh::mesh, barkBranch, leaves), keeping what its
-  /// palette and the hysteresis need: for a renderer that has uploaded them (after prepare, for the trees of
-  /// rebuilt()). The tree keeps drawing; when its LOD moves it is rebuilt whole (a new restVersion).
+  /// Frees the CPU copy of tree t's rest-mesh vertices (packed and float), keeping what its palette and the
+  /// hysteresis need: for a renderer that has uploaded them (after prepare, for the trees of rebuilt()). The
+  /// tree keeps drawing; when its LOD moves it is rebuilt whole (a new restVersion).
   void releaseRestVertices(TreeId t);
-  /// The rest mesh of a tree (empty if never drawn, dropped while not drawn, or released).
+  /// The rest mesh of a tree: its bones, frames, LOD and counts; its float vertices only with
+  /// GpuForestSettings::keepFloatVertices (empty if never drawn, dropped while not drawn, or released).
   [[nodiscard]] const RestMesh& restMesh(TreeId t) const { return trees_[t.value].rest; }
+  /// Its vertices in the compact format (packRestMesh of the float ones): what a renderer uploads.
+  [[nodiscard]] const PackedRestMesh& packedRestMesh(TreeId t) const { return trees_[t.value].packed; }
   /// Incremented at every rebuild of the tree's rest mesh: a renderer re-uploads it when this changed.
   [[nodiscard]] uint32_t restVersion(TreeId t) const { return trees_[t.value].version; }
   /// Every drawn tree's palette, one after the other in drawn() order.
@@ -91,7 +100,8 @@ class GpuForest {
   [[nodiscard]] size_t rebuiltTrees() const { return rebuiltList_.size(); }
   [[nodiscard]] size_t rebuiltVertices() const { return rebuiltVertices_; }
   [[nodiscard]] size_t rebuiltIndices() const { return rebuiltIndices_; }
-  /// Bytes held by every rest mesh (capacities): the drawn trees' and at most idleRestBytes of the others.
+  /// Bytes held by every rest mesh, float and packed (capacities): the drawn trees' and at most idleRestBytes of
+  /// the others.
   [[nodiscard]] size_t restMeshBytes() const;
   /// Bytes of the per-frame lists and the stale trees' selections kept from the budget solve (capacities).
   [[nodiscard]] size_t scratchBytes() const;
@@ -99,12 +109,13 @@ class GpuForest {
  private:
   struct Tree {
     RestMesh rest;
+    PackedRestMesh packed;
     float builtKey = 0;       // projected scale the rest mesh was built at (0: never built)
     uint32_t builtPins = 0;   // depths pinned (physical or blending) when it was built
     uint32_t version = 0;
     uint32_t paletteAt = 0;
     uint32_t lastDrawn = 0;   // the frame (prepare) it was last drawn in
-    size_t bytes = 0;         // rest.capacityBytes() since its last build or release
+    size_t bytes = 0;         // rest and packed capacities since its last build or release
     uint8_t held = 0;         // in held_
   };
   struct Scratch {

@@ -29,6 +29,17 @@ void encodeOctahedral(size_t n, Vector vector, Write write) {
   for (size_t k = 0; k < n; ++k) write(k, out[4 * k], out[4 * k + 1]);
 }
 
+/// Sizes `v` to exactly n elements, releasing a larger capacity (a packed rest mesh is kept per drawn tree).
+template <class V>
+void fitExactly(V& v, size_t n) {
+  if (v.capacity() != n) {
+    V fresh;
+    fresh.reserve(n);
+    v.swap(fresh);
+  }
+  v.resize(n);
+}
+
 }  // namespace
 
 glm::vec3 PackedRestMesh::position(const uint16_t q[3]) const {
@@ -70,7 +81,7 @@ void packRestMesh(const RestMesh& rest, PackedRestMesh& out) {
     for (int a = 0; a < 3; ++a) q[a] = static_cast<uint16_t>(meshopt_quantizeUnorm(u[a], 16));
   };
 
-  out.bark.resize(bark.vertices.size());
+  fitExactly(out.bark, bark.vertices.size());
   for (size_t v = 0; v < bark.vertices.size(); ++v) {
     const MeshVertex& m = bark.vertices[v];
     PackedBarkVertex& p = out.bark[v];
@@ -84,20 +95,22 @@ void packRestMesh(const RestMesh& rest, PackedRestMesh& out) {
       bark.vertices.size(), [&](size_t v) { return bark.vertices[v].normal; },
       [&](size_t v, int16_t x, int16_t y) { out.bark[v].normal[0] = x, out.bark[v].normal[1] = y; });
 
-  out.indices16.clear();
-  out.indices32.clear();
-  if (bark.vertices.size() <= 65536) {
-    out.indices16.resize(bark.indices.size());
+  const bool narrow = bark.vertices.size() <= 65536;
+  fitExactly(out.indices16, narrow ? bark.indices.size() : 0);
+  fitExactly(out.indices32, narrow ? 0 : bark.indices.size());
+  if (narrow) {
     std::transform(bark.indices.begin(), bark.indices.end(), out.indices16.begin(),
                    [](uint32_t i) { return static_cast<uint16_t>(i); });
   } else {
-    out.indices32.assign(bark.indices.begin(), bark.indices.end());
+    std::copy(bark.indices.begin(), bark.indices.end(), out.indices32.begin());
   }
 
   const size_t n = rest.leaves.size();
-  out.leaves.resize(n);
+  fitExactly(out.leaves, n);
+  out.leafReach = 0.0f;
   for (size_t q = 0; q < n; ++q) {
     const RestLeaf& l = rest.leaves[q];
+    out.leafReach = std::max(out.leafReach, l.length + l.halfWidth);
     PackedLeaf& p = out.leaves[q];
     quantize(l.point, p.point);
     p.bone = static_cast<uint16_t>(rest.boneOf[l.branch]);

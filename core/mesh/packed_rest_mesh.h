@@ -51,6 +51,7 @@ struct PackedRestMesh {
   glm::vec3 boxExtent{0.0f};  ///< m, its size per axis
   float droopSin = 0;         ///< the tree's leaf droop (RestLeaf::droopSin)
   float droopCos = 1;         ///< |RestLeaf::lean|: cos of the droop
+  float leafReach = 0;        ///< m, the largest length + half width of a leaf: how far a quad reaches past the box
   std::vector<PackedBarkVertex> bark;
   std::vector<uint16_t> indices16;
   std::vector<uint32_t> indices32;
@@ -61,11 +62,16 @@ struct PackedRestMesh {
     return bark.size() * sizeof(PackedBarkVertex) + indices16.size() * sizeof(uint16_t) +
            indices32.size() * sizeof(uint32_t) + leaves.size() * sizeof(PackedLeaf);
   }
+  /// Bytes its buffers hold (capacities).
+  [[nodiscard]] size_t capacityBytes() const {
+    return bark.capacity() * sizeof(PackedBarkVertex) + indices16.capacity() * sizeof(uint16_t) +
+           indices32.capacity() * sizeof(uint32_t) + leaves.capacity() * sizeof(PackedLeaf);
+  }
   /// The tree-local position of a packed point: the shader's expression.
   [[nodiscard]] glm::vec3 position(const uint16_t q[3]) const;
 };
 
-/// Packs `rest` into `out` (capacities reused). Pure apart from writing `out`.
+/// Packs `rest` into `out` (buffers sized exactly: a larger capacity is released). Pure apart from writing `out`.
 void packRestMesh(const RestMesh& rest, PackedRestMesh& out);
 
 /// The unit vector of an octahedral snorm16 pair: the shader's decoding (the inverse of

@@ -82,7 +82,7 @@ MeshCounts beginRestMesh(const Skeleton& s, float scale, std::span<const BranchL
   fit(out.mesh.leaves.indices, counts.leafIndices);
   fit(out.barkBranch, counts.barkVertices);
   fit(out.leaves, counts.leafVertices / 4);
-  out.triangles = (counts.barkIndices + counts.leafIndices) / 3;
+  out.counts = counts;
   return counts;
 }
 

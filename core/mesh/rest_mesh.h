@@ -47,8 +47,11 @@ struct RestMesh {
   std::vector<glm::vec3> restShift;     ///< per bone: its LOD base minus its origin in the rest pose
   std::vector<BranchLod> lod;           ///< the frozen LOD, its bases those of the rest pose
   float scale = 1;                      ///< the tree's scale, baked into positions
-  size_t triangles = 0;                 ///< of the mesh built (also after releaseRestVertices)
-  [[nodiscard]] size_t triangleCount() const { return triangles; }
+  /// The sizes of the mesh built: mesh.bark's vertices and indices, mesh.leaves' (4 and 6 per quad). They stay
+  /// after releaseRestVertices, as do the counts below.
+  MeshCounts counts;
+  [[nodiscard]] size_t triangleCount() const { return (counts.barkIndices + counts.leafIndices) / 3; }
+  [[nodiscard]] size_t vertexCount() const { return counts.barkVertices + counts.leafVertices; }
   /// Bytes held by the buffers (their capacities).
   [[nodiscard]] size_t capacityBytes() const;
 };

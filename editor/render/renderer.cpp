@@ -216,7 +216,7 @@ void Renderer::uploadPart(GpuMesh& gpu, const core::MeshPart& part) {
   stats_.meshBytes += part.vertices.size() * sizeof(core::MeshVertex) + part.indices.size() * sizeof(uint32_t);
 }
 
-void Renderer::uploadRestTree(GpuRestTree& tree, const core::RestMesh& rest, uint32_t version) {
+void Renderer::uploadRestTree(GpuRestTree& tree, const core::PackedRestMesh& packed, uint32_t version) {
   const auto offset = [](size_t bytes) { return reinterpret_cast<const void*>(bytes); };
   if (!tree.uploaded) {
     glGenVertexArrays(1, &tree.barkVao);
@@ -250,8 +250,6 @@ void Renderer::uploadRestTree(GpuRestTree& tree, const core::RestMesh& rest, uin
     }
     tree.uploaded = true;
   }
-  core::PackedRestMesh& packed = packed_;
-  core::packRestMesh(rest, packed);
   glBindVertexArray(tree.barkVao);
   const auto fill = [](GLenum target, size_t bytes, const void* data) {
     glBufferData(target, static_cast<GLsizeiptr>(bytes), bytes > 0 ? data : nullptr, GL_STATIC_DRAW);
@@ -274,13 +272,10 @@ void Renderer::uploadRestTree(GpuRestTree& tree, const core::RestMesh& rest, uin
   tree.droopCos = packed.droopCos;
   tree.boxMin = packed.boxMin;
   tree.boxExtent = packed.boxExtent;
-  CasterBounds b;
-  for (const core::MeshPart* part : {&rest.mesh.bark, &rest.mesh.leaves}) {
-    for (const core::MeshVertex& v : part->vertices) b.min = glm::min(b.min, v.position), b.max = glm::max(b.max, v.position);
-  }
-  const bool any = b.min.x <= b.max.x;
-  tree.center = any ? 0.5f * (b.min + b.max) : glm::vec3(0.0f);
-  tree.radius = any ? 0.5f * glm::length(b.max - b.min) : 0.0f;
+  // The box of bark vertices and leaf points, and the leaves reaching past it.
+  const bool any = !packed.bark.empty() || !packed.leaves.empty();
+  tree.center = any ? packed.boxMin + 0.5f * packed.boxExtent : glm::vec3(0.0f);
+  tree.radius = any ? 0.5f * glm::length(packed.boxExtent) + packed.leafReach : 0.0f;
   stats_.meshBytes += bytes;
 }
 
@@ -452,9 +447,11 @@ void Renderer::draw(const core::GpuForest& gpu, const core::Camera& cam, int wid
     const core::TreeId t{i};
     GpuRestTree& tree = restTrees_[i];
     const core::RestMesh& rest = gpu.restMesh(t);
-    if (!tree.uploaded || tree.version != gpu.restVersion(t)) uploadRestTree(tree, rest, gpu.restVersion(t));
+    if (!tree.uploaded || tree.version != gpu.restVersion(t)) {
+      uploadRestTree(tree, gpu.packedRestMesh(t), gpu.restVersion(t));
+    }
     stats_.triangles += rest.triangleCount();
-    stats_.vertices += rest.mesh.bark.vertices.size() + rest.mesh.leaves.vertices.size();
+    stats_.vertices += rest.vertexCount();
     // The tree's bounds moved by its trunk's entry, grown a little for the sway of its branches.
     const core::PaletteEntry& e = gpu.palette()[gpu.paletteOffset(t)];
     const glm::vec3 c = core::rotateByQuaternion(e.rotation, tree.center) + glm::vec3(e.translation);

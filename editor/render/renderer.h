@@ -25,11 +25,11 @@ inline constexpr size_t kRestBarkVertexBytes = sizeof(core::PackedBarkVertex);
 inline constexpr size_t kRestIndexBytes = sizeof(uint16_t);
 inline constexpr size_t kRestLeafBytes = sizeof(core::PackedLeaf);
 /// What Renderer::draw(gpu, …) uploads when this rest mesh is (re)built: bark vertices and indices, leaf
-/// instances (PackedRestMesh::uploadBytes of its packRestMesh, without packing it).
+/// instances (PackedRestMesh::uploadBytes of its packRestMesh, from its counts).
 [[nodiscard]] inline size_t restMeshUploadBytes(const core::RestMesh& rest) {
-  const size_t vertices = rest.mesh.bark.vertices.size();
-  return vertices * kRestBarkVertexBytes + rest.mesh.bark.indices.size() * (vertices <= 65536 ? kRestIndexBytes : 4) +
-         rest.leaves.size() * kRestLeafBytes;
+  const size_t vertices = rest.counts.barkVertices;
+  return vertices * kRestBarkVertexBytes + rest.counts.barkIndices * (vertices <= 65536 ? kRestIndexBytes : 4) +
+         rest.counts.leafVertices / 4 * kRestLeafBytes;
 }
 
 /// What the last draw() did, for overlays and tests.
@@ -103,7 +103,7 @@ class Renderer {
   };
 
   void uploadPart(GpuMesh& gpu, const core::MeshPart& part);
-  void uploadRestTree(GpuRestTree& tree, const core::RestMesh& rest, uint32_t version);
+  void uploadRestTree(GpuRestTree& tree, const core::PackedRestMesh& packed, uint32_t version);
   void drawFrame(const CasterBounds& bounds, const core::Camera& cam, int width, int height, const RenderSettings& s);
   /// Issues the tree draw calls of the current source (CPU mesh or rest meshes) for one pass.
   void drawTrees(bool bark, bool shadow, GLuint program);
@@ -121,7 +121,6 @@ class Renderer {
   GLuint shadowBarkProgram_ = 0, shadowLeafProgram_ = 0, lineProgram_ = 0;
   GLuint restBarkProgram_ = 0, restLeafProgram_ = 0, restShadowBarkProgram_ = 0, restShadowLeafProgram_ = 0;
   std::vector<GpuRestTree> restTrees_;         ///< per tree of the forest drawn by the GPU path
-  core::PackedRestMesh packed_;                ///< scratch of uploadRestTree (capacity kept)
   std::vector<std::pair<float, uint32_t>> nearness_;  ///< draw(gpu, …): (distance, tree), scratch
   std::vector<uint32_t> nearFirst_;            ///< draw(gpu, …): the drawn trees, nearest first (colour pass)
   const core::GpuForest* restSource_ = nullptr;  ///< during draw(gpu, …): the trees to draw

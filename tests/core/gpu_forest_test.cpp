@@ -17,6 +17,7 @@
 #include "io/load_scene.h"
 #include "lod/lod_budget.h"
 #include "lod/lod_view.h"
+#include "mesh/packed_rest_mesh.h"
 #include "mesh/pose_rest_mesh.h"
 #include "parallel/thread_pool.h"
 
@@ -63,14 +64,19 @@ TEST(GpuForest, OneAndTwoThreads_GiveIdenticalRestMeshesAndPalettes) {
     ASSERT_EQ(ga.palette().size(), gb.palette().size());
     ASSERT_TRUE(sameBytes(ga.palette().data(), gb.palette().data(), ga.palette().size_bytes())) << k;
     for (const uint32_t i : ga.drawn()) {
-      const RestMesh& ra = ga.restMesh(TreeId{i});
-      const RestMesh& rb = gb.restMesh(TreeId{i});
+      // The packed vertices GpuForest keeps by default (the float ones released).
+      const PackedRestMesh& ra = ga.packedRestMesh(TreeId{i});
+      const PackedRestMesh& rb = gb.packedRestMesh(TreeId{i});
       ASSERT_EQ(ga.restVersion(TreeId{i}), gb.restVersion(TreeId{i}));
-      ASSERT_EQ(ra.mesh.bark.vertices.size(), rb.mesh.bark.vertices.size());
-      ASSERT_EQ(ra.mesh.leaves.vertices.size(), rb.mesh.leaves.vertices.size());
-      ASSERT_TRUE(sameBytes(ra.mesh.bark.vertices.data(), rb.mesh.bark.vertices.data(),
-                            ra.mesh.bark.vertices.size() * sizeof(MeshVertex)));
-      ASSERT_TRUE(sameBytes(ra.leaves.data(), rb.leaves.data(), ra.leaves.size() * sizeof(RestLeaf)));
+      ASSERT_EQ(ra.bark.size(), rb.bark.size());
+      ASSERT_EQ(ra.leaves.size(), rb.leaves.size());
+      ASSERT_EQ(ra.indices16, rb.indices16);
+      ASSERT_EQ(ra.indices32, rb.indices32);
+      ASSERT_GT(ra.bark.size() + ra.leaves.size(), 0u);
+      ASSERT_EQ(ra.bark.size(), ga.restMesh(TreeId{i}).counts.barkVertices);
+      ASSERT_TRUE(sameBytes(ra.bark.data(), rb.bark.data(), ra.bark.size() * sizeof(PackedBarkVertex)));
+      ASSERT_TRUE(sameBytes(ra.leaves.data(), rb.leaves.data(), ra.leaves.size() * sizeof(PackedLeaf)));
+      ASSERT_EQ(ga.restMesh(TreeId{i}).mesh.vertexCount(), 0u) << "float vertices released by default";
     }
     if (k >= 10) rebuilt += ga.rebuiltTrees(), drawn += ga.drawn().size();
   }
@@ -82,6 +88,7 @@ TEST(GpuForest, OneAndTwoThreads_GiveIdenticalRestMeshesAndPalettes) {
 TEST(GpuForest, PosedRestMeshesEqualTheCpuMeshOfTheSamePoseDuringAWalkWithAGrab) {
   Forest f(forest256());
   GpuForest g;
+  g.settings().keepFloatVertices = true;
   LodBudget budget;
   budget.targetTriangles = 60000;
   const auto [tree, branch] = nearTreeBranch(f, 5);
@@ -96,6 +103,15 @@ TEST(GpuForest, PosedRestMeshesEqualTheCpuMeshOfTheSamePoseDuringAWalkWithAGrab)
     for (const uint32_t i : g.drawn()) {
       const TreeId t{i};
       const RestMesh& rest = g.restMesh(t);
+      // The packed form kept is packRestMesh of the float one.
+      PackedRestMesh packed;
+      packRestMesh(rest, packed);
+      const PackedRestMesh& kept = g.packedRestMesh(t);
+      ASSERT_TRUE(packed.bark.size() == kept.bark.size() && packed.leaves.size() == kept.leaves.size() &&
+                  packed.indices16 == kept.indices16 && packed.indices32 == kept.indices32 &&
+                  sameBytes(packed.bark.data(), kept.bark.data(), packed.bark.size() * sizeof(PackedBarkVertex)) &&
+                  sameBytes(packed.leaves.data(), kept.leaves.data(), packed.leaves.size() * sizeof(PackedLeaf)))
+          << "tree " << i;
       Mesh gpu, cpu;
       poseRestMesh(rest, g.palette().subspan(g.paletteOffset(t), rest.boneCount), gpu);
       std::vector<BranchLod> lod;
@@ -180,6 +196,7 @@ TEST(GpuForest, AfterCpuFramesABoundedForestGivesTheRestMeshesOfOneKeepingEveryt
   }
   ASSERT_GE(dropped, 3u) << "CPU frames dropped Leaf arrays";
   GpuForest ga, gb;
+  ga.settings().keepFloatVertices = gb.settings().keepFloatVertices = true;
   LodBudget ba, bb;
   ba.targetTriangles = bb.targetTriangles = 120000;  // more detail than the CPU frames drew: more ranks
   size_t leaves = 0;
@@ -257,6 +274,7 @@ TEST(GpuForest, IdleRestMeshesAreDroppedWithinTheirBudgetAndComeBackBitIdentical
   f.setJobSystem(&two);
   GpuForest keep, drop, bounded;
   for (GpuForest* g : {&keep, &drop, &bounded}) {
+    g->settings().keepFloatVertices = true;
     g->settings().hysteresis = 1.0f;
     g->settings().scaleTolerance = 0.0f;
   }
@@ -283,13 +301,13 @@ TEST(GpuForest, IdleRestMeshesAreDroppedWithinTheirBudgetAndComeBackBitIdentical
       drawnNow[i] = 1;
       ASSERT_TRUE(sameGeometry(keep.restMesh(t), drop.restMesh(t))) << "frame " << k << " tree " << i;
       ASSERT_TRUE(sameGeometry(keep.restMesh(t), bounded.restMesh(t))) << "frame " << k << " tree " << i;
-      drawnBytes += drop.restMesh(t).capacityBytes();
+      drawnBytes += drop.restMesh(t).capacityBytes() + drop.packedRestMesh(t).capacityBytes();
       if (dropped[i] != 0) ++comeBack, dropped[i] = 0;
     }
     // What each holds: the drawn trees' rest meshes, and idle ones within the budget, by their capacities.
     size_t all = 0, idle = 0;
     for (uint32_t i = 0; i < f.treeCount(); ++i) {
-      const size_t bytes = bounded.restMesh(TreeId{i}).capacityBytes();
+      const size_t bytes = bounded.restMesh(TreeId{i}).capacityBytes() + bounded.packedRestMesh(TreeId{i}).capacityBytes();
       all += bytes;
       if (drawnNow[i] == 0) idle += bytes;
       if (drawnNow[i] != 0) continue;
@@ -297,7 +315,9 @@ TEST(GpuForest, IdleRestMeshesAreDroppedWithinTheirBudgetAndComeBackBitIdentical
       if (drop.restVersion(TreeId{i}) > 0) dropped[i] = 1;  // built once, not drawn now: dropped
     }
     size_t kept = 0;
-    for (uint32_t i = 0; i < f.treeCount(); ++i) kept += keep.restMesh(TreeId{i}).capacityBytes();
+    for (uint32_t i = 0; i < f.treeCount(); ++i) {
+      kept += keep.restMesh(TreeId{i}).capacityBytes() + keep.packedRestMesh(TreeId{i}).capacityBytes();
+    }
     EXPECT_EQ(keep.restMeshBytes(), kept) << k;
     EXPECT_EQ(drop.restMeshBytes(), drawnBytes) << k;
     EXPECT_EQ(bounded.restMeshBytes(), all) << k;
@@ -317,6 +337,7 @@ TEST(GpuForest, ReleasedRestVerticesKeepTheSamePalettesAndDecisions) {
   GpuForest ga, gb;
   // Every rest mesh kept: an idle budget would drop other trees from the lighter one.
   ga.settings().idleRestBytes = gb.settings().idleRestBytes = SIZE_MAX;
+  ga.settings().keepFloatVertices = gb.settings().keepFloatVertices = true;
   LodBudget ba, bb;
   ba.targetTriangles = bb.targetTriangles = 80000;
   size_t released = 0;
@@ -330,6 +351,8 @@ TEST(GpuForest, ReleasedRestVerticesKeepTheSamePalettesAndDecisions) {
       ASSERT_TRUE(sameGeometry(ga.restMesh(TreeId{i}), gb.restMesh(TreeId{i})));
       gb.releaseRestVertices(TreeId{i});  // "uploaded"
       ASSERT_EQ(gb.restMesh(TreeId{i}).mesh.vertexCount(), 0u);
+      ASSERT_EQ(gb.packedRestMesh(TreeId{i}).capacityBytes(), 0u);
+      ASSERT_EQ(gb.restMesh(TreeId{i}).vertexCount(), ga.restMesh(TreeId{i}).mesh.vertexCount());
       ++released;
     }
     ASSERT_LE(gb.restMeshBytes(), ga.restMeshBytes());

@@ -226,6 +226,7 @@ TEST(Render, GpuPathMatchesCpuMeshingOfTheSamePose) {
   const core::ForestDesc& desc = scene.value().forest;
   core::Forest forest(desc);
   core::GpuForest gpu;
+  gpu.settings().keepFloatVertices = true;  // the float rest meshes, posed on the CPU below
   core::LodBudget budget;
   budget.targetTriangles = 150000;
   const core::LodView view = core::makeLodView(desc.camera, kW, kH);
