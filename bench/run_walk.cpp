@@ -36,10 +36,10 @@ double msSince(Clock::time_point start) {
 /// 65,536 bark vertices) and leaf instances. The same count as the editor's restMeshUploadBytes
 /// (editor/render/renderer.h), which the bench cannot include.
 size_t restUploadBytes(const core::RestMesh& rest) {
-  const size_t vertices = rest.mesh.bark.vertices.size();
+  const size_t vertices = rest.counts.barkVertices;  // counts: GpuForest keeps only the packed vertices
   return vertices * sizeof(core::PackedBarkVertex) +
-         rest.mesh.bark.indices.size() * (vertices <= 65536 ? sizeof(uint16_t) : sizeof(uint32_t)) +
-         rest.leaves.size() * sizeof(core::PackedLeaf);
+         rest.counts.barkIndices * (vertices <= 65536 ? sizeof(uint16_t) : sizeof(uint32_t)) +
+         rest.counts.leafVertices / 4 * sizeof(core::PackedLeaf);
 }
 
 void hashMesh(const core::Mesh& m, core::Hasher& h) {
@@ -144,7 +144,7 @@ WalkResult runWalk(const core::ForestDesc& desc, const Walk& walk, const WalkOpt
     if (opt.gpu) {
       size_t restBytes = 0, vertices = 0;
       for (const uint32_t t : gpu.rebuilt()) restBytes += restUploadBytes(gpu.restMesh(core::TreeId{t}));
-      for (const uint32_t t : gpu.drawn()) vertices += gpu.restMesh(core::TreeId{t}).mesh.vertexCount();
+      for (const uint32_t t : gpu.drawn()) vertices += gpu.restMesh(core::TreeId{t}).vertexCount();
       r.triangles.push_back(static_cast<double>(gpuTriangles));
       r.trianglesPerFrame.push_back(gpuTriangles);
       r.vertices.push_back(static_cast<double>(vertices));
@@ -210,9 +210,9 @@ WalkResult runWalk(const core::ForestDesc& desc, const Walk& walk, const WalkOpt
       if (opt.gpu) {
         hash.bytes(gpu.palette().data(), gpu.palette().size_bytes());
         for (const uint32_t t : gpu.rebuilt()) {
-          const core::RestMesh& rest = gpu.restMesh(core::TreeId{t});
-          hashMesh(rest.mesh, hash);
-          hash.bytes(rest.leaves.data(), rest.leaves.size() * sizeof(core::RestLeaf));
+          const core::PackedRestMesh& rest = gpu.packedRestMesh(core::TreeId{t});  // what GpuForest keeps
+          hash.bytes(rest.bark.data(), rest.bark.size() * sizeof(core::PackedBarkVertex));
+          hash.bytes(rest.leaves.data(), rest.leaves.size() * sizeof(core::PackedLeaf));
         }
       }
     }
