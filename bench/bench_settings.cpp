@@ -10,7 +10,8 @@ Json reportHeader(const BenchSettings& s) {
   j["threads"] = s.threads;
   j["budget"] = s.walk.budget;
   j["memorySettings"] = {{"boundByView", m.boundByView}, {"idleBytes", m.idleBytes}, {"leafCacheBytes", m.leafCacheBytes},
-                         {"aheadMargin", m.aheadMargin}, {"buildsAhead", m.buildsAhead}};
+                         {"aheadMargin", m.aheadMargin}, {"buildsAhead", m.buildsAhead},
+                         {"aheadBranches", m.aheadBranches}};
   return j;
 }
 

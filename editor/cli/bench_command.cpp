@@ -84,6 +84,9 @@ int runBenchCommand(int argc, char** argv) {
       ->check(CLI::Range(0.0f, 1000.0f))->capture_default_str();
   app.add_option("--builds-ahead", s.walk.memory.buildsAhead, "memory bound: trees built ahead per frame at most")
       ->check(CLI::Range(0u, 1000u))->capture_default_str();
+  app.add_option("--ahead-branches", s.walk.memory.aheadBranches,
+                 "memory bound: branches of the trees built ahead per frame at most (one tree at least)")
+      ->check(CLI::Range(0u, 100000000u))->capture_default_str();
   app.add_option("--idle-mb", idleMb, "memory bound: MB of derived data kept for trees out of view")
       ->check(CLI::Range(size_t{0}, size_t{1} << 20))->capture_default_str();
   app.add_option("--leaf-cache-mb", leafCacheMb, "memory bound: MB of leaf caches")
