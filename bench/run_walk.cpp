@@ -12,8 +12,8 @@
 #include <seedwood/lod/lod_budget.h>
 #include <seedwood/lod/lod_view.h>
 
-// Internal: the mode of each depth (animation census), the physical records per tree, the packed format
-// whose bytes a renderer uploads, the hasher of the golden hashes.
+// Internal: the mode of each depth (animation census), the physical records per tree, the packed rest meshes
+// a renderer uploads, the hasher of the golden hashes.
 #include "animation/animate_tree.h"
 #include "animation/physical_store.h"
 #include "math/hash.h"
@@ -30,16 +30,6 @@ using Clock = std::chrono::steady_clock;
 
 double msSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
-/// What a renderer uploads when this rest mesh is (re)built: the packed format's vertices, indices (16-bit up to
-/// 65,536 bark vertices) and leaf instances. The same count as the editor's restMeshUploadBytes
-/// (editor/render/renderer.h), which the bench cannot include.
-size_t restUploadBytes(const core::RestMesh& rest) {
-  const size_t vertices = rest.counts.barkVertices;  // counts: GpuForest keeps only the packed vertices
-  return vertices * sizeof(core::PackedBarkVertex) +
-         rest.counts.barkIndices * (vertices <= 65536 ? sizeof(uint16_t) : sizeof(uint32_t)) +
-         rest.counts.leafVertices / 4 * sizeof(core::PackedLeaf);
 }
 
 void hashMesh(const core::Mesh& m, core::Hasher& h) {
@@ -143,7 +133,7 @@ WalkResult runWalk(const core::ForestDesc& desc, const Walk& walk, const WalkOpt
     r.builds.push_back(forest.buildStats());
     if (opt.gpu) {
       size_t restBytes = 0, vertices = 0;
-      for (const uint32_t t : gpu.rebuilt()) restBytes += restUploadBytes(gpu.restMesh(core::TreeId{t}));
+      for (const uint32_t t : gpu.rebuilt()) restBytes += gpu.packedRestMesh(core::TreeId{t}).uploadBytes();  // what a renderer uploads
       for (const uint32_t t : gpu.drawn()) vertices += gpu.restMesh(core::TreeId{t}).vertexCount();
       r.triangles.push_back(static_cast<double>(gpuTriangles));
       r.trianglesPerFrame.push_back(gpuTriangles);
@@ -212,6 +202,8 @@ WalkResult runWalk(const core::ForestDesc& desc, const Walk& walk, const WalkOpt
         for (const uint32_t t : gpu.rebuilt()) {
           const core::PackedRestMesh& rest = gpu.packedRestMesh(core::TreeId{t});  // what GpuForest keeps
           hash.bytes(rest.bark.data(), rest.bark.size() * sizeof(core::PackedBarkVertex));
+          hash.bytes(rest.indices16.data(), rest.indices16.size() * sizeof(uint16_t));
+          hash.bytes(rest.indices32.data(), rest.indices32.size() * sizeof(uint32_t));
           hash.bytes(rest.leaves.data(), rest.leaves.size() * sizeof(core::PackedLeaf));
         }
       }

@@ -58,7 +58,7 @@ int runBenchCommand(int argc, char** argv) {
   unsigned threads = 0;
   bool json = false;
   bool memoryOnly = false, unbounded = false, gpuOnly = false;
-  size_t idleMb = 4, leafCacheMb = 8;
+  size_t idleMb = 4, leafCacheMb = 8, idleRestMb = 8;
   bench::BenchSettings s;
   s.walk.memory.aheadMargin = 12.0f;
   s.walk.gpuSettings.rebuildTriangles = 25000;  // an eighth of the default budget
@@ -80,6 +80,8 @@ int runBenchCommand(int argc, char** argv) {
   app.add_option("--rebuild-triangles", s.walk.gpuSettings.rebuildTriangles,
                  "GPU path: optional rest-mesh rebuilds per frame at most this many triangles (0: no allowance)")
       ->check(CLI::Range(size_t{0}, size_t{100000000}))->capture_default_str();
+  app.add_option("--idle-rest-mb", idleRestMb, "GPU path: MB of rest meshes kept for trees not drawn")
+      ->check(CLI::Range(size_t{0}, size_t{1} << 20))->capture_default_str();
   app.add_option("--ahead-m", s.walk.memory.aheadMargin, "memory bound: build trees up to this many metres ahead of the view (0: off)")
       ->check(CLI::Range(0.0f, 1000.0f))->capture_default_str();
   app.add_option("--builds-ahead", s.walk.memory.buildsAhead, "memory bound: trees built ahead per frame at most")
@@ -106,6 +108,7 @@ int runBenchCommand(int argc, char** argv) {
   s.walk.memory.boundByView = !unbounded;
   s.walk.memory.idleBytes = idleMb << 20;
   s.walk.memory.leafCacheBytes = leafCacheMb << 20;
+  s.walk.gpuSettings.idleRestBytes = idleRestMb << 20;
   if (!json) s.progress = [](const std::string& what) { std::fprintf(stderr, "  running %s...\n", what.c_str()); };
 
   const bench::Json report = memoryOnly ? bench::benchMemory(base, s)
