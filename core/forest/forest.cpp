@@ -400,7 +400,9 @@ void ForestImpl::updateBounded(const LodView& view, double time, float dt, const
         if (nearView(i, view)) {
           tree.builtAhead = true;  // near the view: kept for when it is needed
           tree.lastUsed = frame;
-        }  // else reduced after the loop (its Leaf array pooled)
+        } else {
+          reduce(i);  // here, in parallel: the first frame of a large forest reduces thousands
+        }
         return;
       }
       c.updated = 1;
@@ -428,8 +430,6 @@ void ForestImpl::updateBounded(const LodView& view, double time, float dt, const
       }
     }
     if (cull[j.tree].updated != 0) active.push_back(j.tree);
-    // A tree its species' sphere reached but this view does not need after all, nor will soon: reduced at once.
-    if (j.kind == TreeJob::First && cull[j.tree].updated == 0 && !trees[j.tree].builtAhead) reduce(j.tree, true);
   }
   std::sort(active.begin(), active.end());  // tree order, as the unbounded update lists them
   if (branches > reservedBranches) reserveScratches();
