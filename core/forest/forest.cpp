@@ -134,7 +134,7 @@ void ForestImpl::rebuildTree(size_t i, bool regenerate) {
   c.meshed = 0;
   c.animateCost = 0;
   if (bounded() && (regenerate || !tree.resident)) {
-    // Bounded by the view: built by the first update that needs it (buildNeeded), in parallel with the others.
+    // Bounded by the view: built by the first update that needs it (updateBounded), in parallel with the others.
     tree.resident = true;  // so that reduce frees what it holds
     reduce(i);
     c.built = 0;

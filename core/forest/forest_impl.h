@@ -155,7 +155,7 @@ struct ForestImpl {
   size_t animatedTrees = 0;
   uint32_t frame = 0;              // updates run (the LRU clocks)
   size_t reservedBranches = 0;     // the branches every thread's animation scratch has room for
-  std::vector<uint32_t> building;  // trees the current update builds (memory.boundByView)
+  std::vector<uint32_t> building;  // trees whose Leaf arrays Forest::restoreLeafArrays regenerates
   std::vector<uint32_t> lru;       // scratch of the memory bound: idle trees or cached leaves, oldest first
   size_t idleAfterBound = 0;       // derived bytes of the idle trees after the last boundIdle
   std::vector<std::pair<float, uint32_t>> ahead;  // trees that may be built ahead (memory.aheadMargin): distance, index
