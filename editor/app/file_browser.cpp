@@ -356,22 +356,21 @@ bool listFolder(const std::string& folder, FileFilter filter, std::vector<FileEn
     const std::string name = it->path().filename().string();
     if (name.empty() || name[0] == '.') continue;
     std::error_code typeError;
-    if (it->is_directory(typeError)) {
+    // Folders and glTF files are told by their type and extension alone (nothing read).
+    const auto named = [&](FileKind kind) {
       FileEntry f;
       f.name = name;
       f.path = (dir / name).string();
-      f.kind = FileKind::Folder;
-      folders.push_back(std::move(f));
+      f.kind = kind;
+      return f;
+    };
+    if (it->is_directory(typeError)) {
+      folders.push_back(named(FileKind::Folder));
       continue;
     }
     const std::string ext = lower(it->path().extension().string());
     if (ext == ".glb" || ext == ".gltf") {
-      if (filter != FileFilter::Gltf) continue;
-      FileEntry f;
-      f.name = name;
-      f.path = (dir / name).string();
-      f.kind = FileKind::Gltf;
-      files.push_back(std::move(f));
+      if (filter == FileFilter::Gltf) files.push_back(named(FileKind::Gltf));
       continue;
     }
     if ((ext != ".json" && ext != ".swpack") || filter == FileFilter::Gltf) continue;

@@ -19,19 +19,6 @@
 
 namespace seedwood::editor {
 
-/// Bytes the GPU path's renderer stores per bark vertex, per bark index (of a tree with at most 65,536 bark
-/// vertices; 4 above) and per leaf quad: the packed format of core/mesh/packed_rest_mesh.h.
-inline constexpr size_t kRestBarkVertexBytes = sizeof(core::PackedBarkVertex);
-inline constexpr size_t kRestIndexBytes = sizeof(uint16_t);
-inline constexpr size_t kRestLeafBytes = sizeof(core::PackedLeaf);
-/// What Renderer::draw(gpu, …) uploads when this rest mesh is (re)built: bark vertices and indices, leaf
-/// instances (PackedRestMesh::uploadBytes of its packRestMesh, from its counts).
-[[nodiscard]] inline size_t restMeshUploadBytes(const core::RestMesh& rest) {
-  const size_t vertices = rest.counts.barkVertices;
-  return vertices * kRestBarkVertexBytes + rest.counts.barkIndices * (vertices <= 65536 ? kRestIndexBytes : 4) +
-         rest.counts.leafVertices / 4 * kRestLeafBytes;
-}
-
 /// What the last draw() did, for overlays and tests.
 struct RenderStats {
   size_t triangles = 0;          ///< bark + leaf triangles drawn
