@@ -62,15 +62,35 @@ glm::vec3 decodeOctahedral(const int16_t e[2]) {
 float decodeHalf(uint16_t h) { return glm::unpackHalf1x16(h); }
 
 void packRestMesh(const RestMesh& rest, PackedRestMesh& out) {
+  beginPackRestMesh(rest, out);
+  const Mesh& m = rest.mesh;
+  const MeshCounts all{m.bark.vertices.size(), m.bark.indices.size(), 4 * rest.leaves.size(), 6 * rest.leaves.size()};
+  packRestMeshRange(rest, MeshCounts{}, all, out);
+}
+
+void beginPackRestMesh(const RestMesh& rest, PackedRestMesh& out) {
   const MeshPart& bark = rest.mesh.bark;
   glm::vec3 lo(1e30f), hi(-1e30f);
   for (const MeshVertex& v : bark.vertices) lo = glm::min(lo, v.position), hi = glm::max(hi, v.position);
-  for (const RestLeaf& l : rest.leaves) lo = glm::min(lo, l.point), hi = glm::max(hi, l.point);
+  out.leafReach = 0.0f;
+  for (const RestLeaf& l : rest.leaves) {
+    lo = glm::min(lo, l.point), hi = glm::max(hi, l.point);
+    out.leafReach = std::max(out.leafReach, l.length + l.halfWidth);
+  }
   if (lo.x > hi.x) lo = hi = glm::vec3(0.0f);
   out.boxMin = lo;
   out.boxExtent = hi - lo;
   out.droopSin = rest.leaves.empty() ? 0.0f : rest.leaves.front().droopSin;
   out.droopCos = rest.leaves.empty() ? 1.0f : glm::length(rest.leaves.front().lean);
+  const bool narrow = bark.vertices.size() <= 65536;
+  fitExactly(out.bark, bark.vertices.size());
+  fitExactly(out.indices16, narrow ? bark.indices.size() : 0);
+  fitExactly(out.indices32, narrow ? 0 : bark.indices.size());
+  fitExactly(out.leaves, rest.leaves.size());
+}
+
+void packRestMeshRange(const RestMesh& rest, const MeshCounts& from, const MeshCounts& to, PackedRestMesh& out) {
+  const MeshPart& bark = rest.mesh.bark;
   // A leaf drooping straight down has no lean: any unit vector times 0.
   const float leanScale = out.droopCos > 1e-6f ? 1.0f / out.droopCos : 0.0f;
   const glm::vec3 inverse(out.boxExtent.x > 0.0f ? 1.0f / out.boxExtent.x : 0.0f,
@@ -81,8 +101,8 @@ void packRestMesh(const RestMesh& rest, PackedRestMesh& out) {
     for (int a = 0; a < 3; ++a) q[a] = static_cast<uint16_t>(meshopt_quantizeUnorm(u[a], 16));
   };
 
-  fitExactly(out.bark, bark.vertices.size());
-  for (size_t v = 0; v < bark.vertices.size(); ++v) {
+  const size_t v0 = from.barkVertices, nv = to.barkVertices - from.barkVertices;
+  for (size_t v = v0; v < v0 + nv; ++v) {
     const MeshVertex& m = bark.vertices[v];
     PackedBarkVertex& p = out.bark[v];
     quantize(m.position, p.position);
@@ -92,41 +112,36 @@ void packRestMesh(const RestMesh& rest, PackedRestMesh& out) {
     p.color = m.color;
   }
   encodeOctahedral(
-      bark.vertices.size(), [&](size_t v) { return bark.vertices[v].normal; },
-      [&](size_t v, int16_t x, int16_t y) { out.bark[v].normal[0] = x, out.bark[v].normal[1] = y; });
+      nv, [&](size_t v) { return bark.vertices[v0 + v].normal; },
+      [&](size_t v, int16_t x, int16_t y) { out.bark[v0 + v].normal[0] = x, out.bark[v0 + v].normal[1] = y; });
 
-  const bool narrow = bark.vertices.size() <= 65536;
-  fitExactly(out.indices16, narrow ? bark.indices.size() : 0);
-  fitExactly(out.indices32, narrow ? 0 : bark.indices.size());
-  if (narrow) {
-    std::transform(bark.indices.begin(), bark.indices.end(), out.indices16.begin(),
+  const auto i0 = static_cast<std::ptrdiff_t>(from.barkIndices), i1 = static_cast<std::ptrdiff_t>(to.barkIndices);
+  if (!out.indices16.empty()) {
+    std::transform(bark.indices.begin() + i0, bark.indices.begin() + i1, out.indices16.begin() + i0,
                    [](uint32_t i) { return static_cast<uint16_t>(i); });
-  } else {
-    std::copy(bark.indices.begin(), bark.indices.end(), out.indices32.begin());
+  } else if (!out.indices32.empty()) {
+    std::copy(bark.indices.begin() + i0, bark.indices.begin() + i1, out.indices32.begin() + i0);
   }
 
-  const size_t n = rest.leaves.size();
-  fitExactly(out.leaves, n);
-  out.leafReach = 0.0f;
-  for (size_t q = 0; q < n; ++q) {
+  const size_t q0 = from.leafVertices / 4, n = to.leafVertices / 4 - q0;
+  for (size_t q = q0; q < q0 + n; ++q) {
     const RestLeaf& l = rest.leaves[q];
-    out.leafReach = std::max(out.leafReach, l.length + l.halfWidth);
     PackedLeaf& p = out.leaves[q];
     quantize(l.point, p.point);
     p.bone = static_cast<uint16_t>(rest.boneOf[l.branch]);
     p.length = meshopt_quantizeHalf(l.length);
     p.halfWidth = meshopt_quantizeHalf(l.halfWidth);
-    p.color = rest.mesh.leaves.vertices[4 * q].color;
+    p.color = rest.leafColor[q];
   }
   encodeOctahedral(
-      n, [&](size_t q) { return rest.leaves[q].tangent; },
-      [&](size_t q, int16_t x, int16_t y) { out.leaves[q].tangent[0] = x, out.leaves[q].tangent[1] = y; });
+      n, [&](size_t q) { return rest.leaves[q0 + q].tangent; },
+      [&](size_t q, int16_t x, int16_t y) { out.leaves[q0 + q].tangent[0] = x, out.leaves[q0 + q].tangent[1] = y; });
   encodeOctahedral(
-      n, [&](size_t q) { return leanScale > 0.0f ? rest.leaves[q].lean * leanScale : glm::vec3(0, 0, 1); },
-      [&](size_t q, int16_t x, int16_t y) { out.leaves[q].lean[0] = x, out.leaves[q].lean[1] = y; });
+      n, [&](size_t q) { return leanScale > 0.0f ? rest.leaves[q0 + q].lean * leanScale : glm::vec3(0, 0, 1); },
+      [&](size_t q, int16_t x, int16_t y) { out.leaves[q0 + q].lean[0] = x, out.leaves[q0 + q].lean[1] = y; });
   encodeOctahedral(
-      n, [&](size_t q) { return rest.leaves[q].across; },
-      [&](size_t q, int16_t x, int16_t y) { out.leaves[q].across[0] = x, out.leaves[q].across[1] = y; });
+      n, [&](size_t q) { return rest.leaves[q0 + q].across; },
+      [&](size_t q, int16_t x, int16_t y) { out.leaves[q0 + q].across[0] = x, out.leaves[q0 + q].across[1] = y; });
 }
 
 }  // namespace seedwood::core

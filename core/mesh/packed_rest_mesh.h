@@ -71,8 +71,15 @@ struct PackedRestMesh {
   [[nodiscard]] glm::vec3 position(const uint16_t q[3]) const;
 };
 
-/// Packs `rest` into `out` (buffers sized exactly: a larger capacity is released). Pure apart from writing `out`.
+/// Packs `rest` into `out` (buffers sized exactly: a larger capacity is released). Pure apart from writing `out`:
+/// beginPackRestMesh, then packRestMeshRange over the whole mesh.
 void packRestMesh(const RestMesh& rest, PackedRestMesh& out);
+/// packRestMesh's first step: the box, droop and leaf reach of the whole of `rest`, and `out`'s buffers sized.
+void beginPackRestMesh(const RestMesh& rest, PackedRestMesh& out);
+/// Its second step for the part of `rest` from `from` to `to` (bark vertices and indices, leaf quads: counts as
+/// RestMeshRange::at, a prefix of the mesh each). Parts write disjoint elements, so they may be packed in any
+/// order, on any threads or over several frames (GpuForest's sliced rebuilds): the same bytes as packRestMesh.
+void packRestMeshRange(const RestMesh& rest, const MeshCounts& from, const MeshCounts& to, PackedRestMesh& out);
 
 /// The unit vector of an octahedral snorm16 pair: the shader's decoding (the inverse of
 /// meshopt_encodeFilterOct at 16 bits).

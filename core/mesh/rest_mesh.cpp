@@ -14,6 +14,7 @@ size_t RestMesh::capacityBytes() const {
   return mesh.bark.vertices.capacity() * sizeof(MeshVertex) + mesh.bark.indices.capacity() * sizeof(uint32_t) +
          mesh.leaves.vertices.capacity() * sizeof(MeshVertex) + mesh.leaves.indices.capacity() * sizeof(uint32_t) +
          barkBranch.capacity() * sizeof(BranchIndex) + leaves.capacity() * sizeof(RestLeaf) +
+         leafColor.capacity() * sizeof(uint32_t) +
          boneOf.capacity() * sizeof(uint32_t) + restFrames.capacity() * sizeof(BranchFrame) +
          restShift.capacity() * sizeof(glm::vec3) + lod.capacity() * sizeof(BranchLod);
 }
@@ -41,10 +42,11 @@ void rebaseLod(const Skeleton& s, std::span<const BranchFrame> frames, std::span
 
 namespace {
 
-/// Sizes `v` to n, reallocating to exactly n when it must grow or holds more than 1.5 n (plus a little).
+/// Sizes `v` to n, reallocating to exactly n when it must grow or (unless `keep`) holds more than 1.5 n (plus a
+/// little).
 template <class V>
-void fit(V& v, size_t n) {
-  if (n > v.capacity() || v.capacity() > n + n / 2 + 16) {
+void fit(V& v, size_t n, bool keep) {
+  if (n > v.capacity() || (!keep && v.capacity() > n + n / 2 + 16)) {
     V fresh;
     fresh.reserve(n);
     v.swap(fresh);
@@ -55,7 +57,8 @@ void fit(V& v, size_t n) {
 }  // namespace
 
 MeshCounts beginRestMesh(const Skeleton& s, float scale, std::span<const BranchLod> lod,
-                         std::span<const BranchIndex> drawn, uint32_t boneCount, RestMesh& out) {
+                         std::span<const BranchIndex> drawn, uint32_t boneCount, RestMesh& out,
+                         RestMeshBuffers buffers) {
   const size_t n = s.branches.size();
   boneCount = std::min<uint32_t>(boneCount, static_cast<uint32_t>(n));
   if (out.restFrames.size() != n || out.scale != scale) {  // pose-independent: once per skeleton and scale
@@ -76,12 +79,15 @@ MeshCounts beginRestMesh(const Skeleton& s, float scale, std::span<const BranchL
   for (uint32_t b = 0; b < boneCount; ++b) out.restShift[b] = out.lod[b].base - out.restFrames[b].origin;
 
   const MeshCounts counts = meshCounts(s, out.lod, drawn);
-  fit(out.mesh.bark.vertices, counts.barkVertices);
-  fit(out.mesh.bark.indices, counts.barkIndices);
-  fit(out.mesh.leaves.vertices, counts.leafVertices);
-  fit(out.mesh.leaves.indices, counts.leafIndices);
-  fit(out.barkBranch, counts.barkVertices);
-  fit(out.leaves, counts.leafVertices / 4);
+  const bool keep = buffers.keepCapacity;
+  out.leafQuads = buffers.leafQuads;
+  fit(out.mesh.bark.vertices, counts.barkVertices, keep);
+  fit(out.mesh.bark.indices, counts.barkIndices, keep);
+  fit(out.mesh.leaves.vertices, out.leafQuads ? counts.leafVertices : 0, keep);
+  fit(out.mesh.leaves.indices, out.leafQuads ? counts.leafIndices : 0, keep);
+  fit(out.barkBranch, counts.barkVertices, keep);
+  fit(out.leaves, counts.leafVertices / 4, keep);
+  fit(out.leafColor, counts.leafVertices / 4, keep);
   out.counts = counts;
   return counts;
 }
@@ -136,8 +142,11 @@ void writeRestMesh(const Skeleton& s, std::span<const BranchIndex> drawn, const 
       const float w = std::max(leafWeight(t, LeafOrder::keyOf(offset, b.leafCount, m)), 0.0f);
       const float g = grow * w;
       const LeafLocal& l = local[m];
-      writeLeafQuad(l, f, scale, droopSin, g, static_cast<uint32_t>(4 * quad), leafVertices + 4 * quad,
-                    leafIndices + 6 * quad);
+      if (out.leafQuads) {
+        writeLeafQuad(l, f, scale, droopSin, g, static_cast<uint32_t>(4 * quad), leafVertices + 4 * quad,
+                      leafIndices + 6 * quad);
+      }
+      out.leafColor[quad] = l.color;
       out.leaves[quad++] = RestLeaf{f.origin + scale * (f.rotation * l.point),
                                     droopSin,
                                     f.rotation * l.tangent,
@@ -160,6 +169,7 @@ void releaseRestVertices(RestMesh& rest) {
   rest.mesh = Mesh{};
   std::vector<BranchIndex>().swap(rest.barkBranch);
   std::vector<RestLeaf>().swap(rest.leaves);
+  std::vector<uint32_t>().swap(rest.leafColor);
 }
 
 }  // namespace seedwood::core

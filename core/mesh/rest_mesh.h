@@ -36,9 +36,13 @@ static_assert(sizeof(RestLeaf) == 64);
 struct RestMesh {
   /// The CPU mesher's output for the rest pose (instance at the origin, no yaw, the tree's scale) at the
   /// frozen LOD: positions and normals in tree-local space; uv and colour as in MeshVertex.
+  /// mesh.leaves holds the leaf quads only with `leafQuads` (RestMeshBuffers): a rest mesh that is only packed
+  /// (packRestMesh) needs its RestLeafs and colours, not the quads' 184 bytes each.
   Mesh mesh;
+  bool leafQuads = true;
   std::vector<BranchIndex> barkBranch;  ///< per bark vertex: its branch
   std::vector<RestLeaf> leaves;         ///< per leaf quad (vertices 4q .. 4q+3 of mesh.leaves)
+  std::vector<uint32_t> leafColor;      ///< per leaf quad: its colour (MeshVertex::color of its vertices)
   /// Palette entries: branches [0, boneCount) (a prefix: branches are stored by depth, and the animated
   /// depths are the first ones). A branch at or past boneCount moves with its nearest ancestor below it.
   uint32_t boneCount = 0;
@@ -80,11 +84,19 @@ struct RestMeshRange {
   MeshCounts at;
 };
 
+/// How beginRestMesh sizes a rest mesh's buffers.
+struct RestMeshBuffers {
+  bool leafQuads = true;      ///< write the leaf quads into mesh.leaves (RestMesh::leafQuads)
+  bool keepCapacity = false;  ///< never release capacity: a buffer reused for one tree after another
+};
+
 /// buildRestMesh's first step: the rest frames (kept while skeleton and scale are the same), the LOD, bones,
 /// and every buffer sized for this selection, exactly (a buffer holding more than 1.5 times what this build
-/// needs is released: a tree rebuilt far smaller gives its memory back). Returns the mesh's counts.
+/// needs is released, unless buffers.keepCapacity: a tree rebuilt far smaller gives its memory back). Returns
+/// the mesh's counts (the leaf quads' included when they are not written).
 MeshCounts beginRestMesh(const Skeleton& s, float scale, std::span<const BranchLod> lod,
-                         std::span<const BranchIndex> drawn, uint32_t boneCount, RestMesh& out);
+                         std::span<const BranchIndex> drawn, uint32_t boneCount, RestMesh& out,
+                         RestMeshBuffers buffers = {});
 /// Cuts `drawn` into consecutive ranges of about `vertices` vertices (bark and leaf; at least one branch
 /// each), with where each starts: prefix sums of the branches' counts at `rest`'s LOD (after beginRestMesh).
 /// `out` is overwritten. Independent of threads: the same ranges, hence the same bytes, for any job system.
