@@ -60,6 +60,7 @@ size_t GpuForest::restMeshBytes() const {
   size_t bytes = 0;
   for (const uint32_t i : held_) bytes += trees_[i].rest.capacityBytes() + trees_[i].packed.capacityBytes();
   for (const Slice& sl : slices_) bytes += sl.rest.capacityBytes() + sl.packed.capacityBytes();
+  for (const RestMesh& r : staging_) bytes += r.capacityBytes();
   return bytes;
 }
 
@@ -67,12 +68,12 @@ size_t GpuForest::scratchBytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(typename std::decay_t<decltype(v)>::value_type); };
   size_t n = bytes(trees_) + bytes(scratch_) + bytes(drawn_) + bytes(rebuiltList_) + bytes(deferredList_) +
              bytes(toBuild_) + bytes(counted_) + bytes(moved_) + bytes(order_) + bytes(palette_) + bytes(builds_) +
-             bytes(ranges_) + bytes(rangeJobs_) + bytes(held_) + bytes(idle_) + bytes(vertices_) + bytes(slices_) +
+             bytes(ranges_) + bytes(rangeJobs_) + bytes(held_) + bytes(idle_) + bytes(slices_) + bytes(staging_) + bytes(staged_) +
              bytes(sliceJobs_);
   for (const Slice& sl : slices_) n += bytes(sl.ranges) + bytes(sl.sel.lod) + bytes(sl.sel.drawn);
   for (const auto& r : ranges_) n += bytes(r);
   for (const Pass* p : {&pass_, &best_}) {
-    n += bytes(p->drawn) + bytes(p->stale) + bytes(p->selections) + bytes(p->action);
+    n += bytes(p->drawn) + bytes(p->stale) + bytes(p->selections) + bytes(p->action) + bytes(p->vertices);
     for (const Selection& sel : p->selections) n += bytes(sel.lod) + bytes(sel.drawn);
   }
   for (const Scratch& sc : scratch_) n += bytes(sc.mustKeep);
@@ -145,7 +146,7 @@ size_t GpuForest::predictAt(const Forest& forest, const LodView& view, float fac
   p.action.resize(n);
   counted_.resize(n);
   moved_.resize(n);
-  vertices_.resize(n);
+  p.vertices.resize(n);
   const float h = std::max(settings_.hysteresis, 1.0f);
   const float mustMove = 2.0f * std::log(h);
   parallelFor(jobs_, n, [&](size_t k, unsigned thread) {
@@ -164,7 +165,7 @@ size_t GpuForest::predictAt(const Forest& forest, const LodView& view, float fac
       if (sl.pins == pins && bones <= sl.rest.boneCount) {  // its rebuild goes on; drawn as it is meanwhile
         p.action[k] = kSliced;
         counted_[k] = sl.rest.triangleCount();  // the budget counts what it will draw (see below)
-        vertices_[k] = 0;
+        p.vertices[k] = 0;
         return;
       }
     }
@@ -172,7 +173,7 @@ size_t GpuForest::predictAt(const Forest& forest, const LodView& view, float fac
     select(forest, i, view, factor, scratch_[thread], sel);
     const MeshCounts c = meshCounts(s, sel.lod, sel.drawn);
     counted_[k] = (c.barkIndices + c.leafIndices) / 3;
-    vertices_[k] = c.barkVertices + c.leafVertices;
+    p.vertices[k] = c.barkVertices + c.leafVertices;
     p.action[k] = valid && sameDrawing(s, tree.rest, sel.lod, settings_.scaleTolerance) ? kKeep : kBuild;
   });
   if (settings_.sliceVertices > 0) {
@@ -183,7 +184,7 @@ size_t GpuForest::predictAt(const Forest& forest, const LodView& view, float fac
     // they are, a near tree's rebuild held back for frames pushed G up and down the whole forest.
     order_.clear();
     for (size_t k = 0; k < n; ++k) {
-      if (p.action[k] == kBuild && moved_[k] >= 0.0f && vertices_[k] > settings_.sliceVertices) {
+      if (p.action[k] == kBuild && moved_[k] >= 0.0f && p.vertices[k] > settings_.sliceVertices) {
         order_.push_back(static_cast<uint32_t>(k));
       }
     }
@@ -194,7 +195,7 @@ size_t GpuForest::predictAt(const Forest& forest, const LodView& view, float fac
     for (const uint32_t k : order_) {
       const bool room = slots == 0 || (slots < kMaxSlices && queued < 4 * settings_.sliceVertices);
       p.action[k] = room ? kSlice : kDefer;
-      if (room) ++slots, queued += vertices_[k];
+      if (room) ++slots, queued += p.vertices[k];
     }
   }
   if (settings_.rebuildTriangles > 0) {
@@ -335,6 +336,17 @@ size_t GpuForest::run(const Forest& forest, Forest* leaves, const LodView& view,
       rebuiltList_.push_back(i);
     }
   }
+  // The float vertices of the largest builds are written into buffers kept from one frame to the next (they are
+  // released once packed, unless kept): a near tree's rebuild then writes into memory it has, instead of
+  // megabytes of new pages.
+  const bool stage = !settings_.keepFloatVertices;
+  staged_.assign(builds_.size(), kNotStaged);
+  for (size_t j = 0, slot = 0; stage && j < builds_.size() && slot < kStagingSlots; ++j) {
+    if (pass_.vertices[builds_[j]] < kStageVertices) continue;
+    if (staging_.size() <= slot) staging_.emplace_back();
+    staged_[j] = static_cast<uint8_t>(slot);
+    swapRestVertices(trees_[stale[builds_[j]]].rest, staging_[slot++]);
+  }
   if (ranges_.size() < builds_.size()) ranges_.resize(builds_.size());
   parallelFor(jobs_, builds_.size(), [&](size_t j, unsigned) {
     const size_t k = builds_[j];
@@ -343,7 +355,7 @@ size_t GpuForest::run(const Forest& forest, Forest* leaves, const LodView& view,
     const Skeleton& s = forest.skeleton(t);
     Tree& tree = trees_[t.value];
     beginRestMesh(s, forest.scale(t), sel.lod, sel.drawn, boneCountFor(s, forest.animation(t).restFrom), tree.rest,
-                  RestMeshBuffers{settings_.keepFloatVertices, false});
+                  RestMeshBuffers{settings_.keepFloatVertices, staged_[j] != kNotStaged});
     splitRestMesh(s, tree.rest, sel.drawn, kRangeVertices, ranges_[j]);
   });
   rangeJobs_.clear();
@@ -369,8 +381,12 @@ size_t GpuForest::run(const Forest& forest, Forest* leaves, const LodView& view,
     const std::vector<RestMeshRange>& cut = ranges_[j];
     packRestMeshRange(tree.rest, cut[r].at, r + 1 < cut.size() ? cut[r + 1].at : tree.rest.counts, tree.packed);
   });
-  if (!settings_.keepFloatVertices) {
-    for (const uint32_t k : builds_) core::releaseRestVertices(trees_[stale[k]].rest);
+  if (stage) {
+    for (size_t j = 0; j < builds_.size(); ++j) {
+      RestMesh& rest = trees_[stale[builds_[j]]].rest;
+      if (staged_[j] != kNotStaged) swapRestVertices(rest, staging_[staged_[j]]);  // back to the buffer
+      core::releaseRestVertices(rest);
+    }
   }
   for (const uint32_t k : builds_) {
     const uint32_t i = stale[k];
@@ -526,9 +542,7 @@ void GpuForest::advanceSlices(const Forest& forest) {
     std::swap(tree.rest, sl.rest);
     std::swap(tree.packed, sl.packed);
     if (!settings_.keepFloatVertices) {  // the float vertices stay with the buffer, for the next rebuild
-      std::swap(tree.rest.mesh, sl.rest.mesh);
-      tree.rest.barkBranch.swap(sl.rest.barkBranch);
-      tree.rest.leaves.swap(sl.rest.leaves);
+      swapRestVertices(tree.rest, sl.rest);
       core::releaseRestVertices(tree.rest);  // the old rest mesh's, if it kept them
     }
     sl.packed = PackedRestMesh{};  // the old compact form: a renderer uploads the new one

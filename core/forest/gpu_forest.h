@@ -143,9 +143,11 @@ class GpuForest {
     std::vector<uint32_t> stale;
     std::vector<Selection> selections;  // one per stale tree, in stale order (capacities reused)
     std::vector<uint8_t> action;        // per stale tree: kBuild, kKeep (draws the same), kDefer, kSlice, kSliced
+    std::vector<size_t> vertices;       // per stale tree: its selection's vertices (0 for kSliced)
     void swap(Pass& o) noexcept {
       std::swap(factor, o.factor);
       drawn.swap(o.drawn), stale.swap(o.stale), selections.swap(o.selections), action.swap(o.action);
+      vertices.swap(o.vertices);
     }
   };
   /// A rest mesh written over frames (GpuForestSettings::sliceVertices): its selection, the buffers it is
@@ -189,7 +191,6 @@ class GpuForest {
   std::vector<uint32_t> toBuild_;  // stale trees of the drawn pass whose rest mesh is built (their leaves restored)
   std::vector<size_t> counted_;  // per stale tree of pass_: its triangles at the pass's G
   std::vector<float> moved_;     // per stale tree of pass_: |log(scale / built scale)|, < 0 when its rest mesh is not valid
-  std::vector<size_t> vertices_;  // per stale tree of pass_: its vertices at the pass's G
   std::vector<uint32_t> order_;  // optional rebuilds of pass_, most moved first
   std::vector<PaletteEntry> palette_;
   /// About this many vertices per job of a rest-mesh build (a near tree at full detail has 100,000 and more).
@@ -205,6 +206,11 @@ class GpuForest {
   size_t sliceQueued_ = 0;     // vertices the rebuilds in progress have left, at the start of this prepare
   uint32_t slicesIdle_ = 0;    // prepares since one was in progress (the spare buffers go after a while)
   std::vector<std::pair<uint32_t, uint32_t>> sliceJobs_;  // (slot, range)
+  /// Float-vertex buffers of the builds of at least kStageVertices, kept between frames (keepFloatVertices off).
+  static constexpr size_t kStagingSlots = 2, kStageVertices = 16384;
+  static constexpr uint8_t kNotStaged = 0xFF;
+  std::vector<RestMesh> staging_;
+  std::vector<uint8_t> staged_;  // per build: its staging slot or kNotStaged
   std::vector<uint32_t> held_;  // trees holding a rest mesh (any order)
   std::vector<uint32_t> idle_;  // dropIdle's scratch
   uint32_t frame_ = 0;

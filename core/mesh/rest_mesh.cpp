@@ -172,4 +172,11 @@ void releaseRestVertices(RestMesh& rest) {
   std::vector<uint32_t>().swap(rest.leafColor);
 }
 
+void swapRestVertices(RestMesh& a, RestMesh& b) {
+  std::swap(a.mesh, b.mesh);
+  a.barkBranch.swap(b.barkBranch);
+  a.leaves.swap(b.leaves);
+  a.leafColor.swap(b.leafColor);
+}
+
 }  // namespace seedwood::core

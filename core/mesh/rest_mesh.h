@@ -110,6 +110,9 @@ void writeRestMesh(const Skeleton& s, std::span<const BranchIndex> drawn, const 
 /// Frees a rest mesh's vertices (mesh, barkBranch, leaves) and keeps what its palette needs (bones, rest
 /// frames and shifts, LOD): once a renderer has uploaded the vertices, the CPU copy is not needed to draw.
 void releaseRestVertices(RestMesh& rest);
+/// Exchanges the vertex buffers of two rest meshes (mesh, barkBranch, leaves, leafColor), the rest untouched: a
+/// rebuild written into buffers kept for it.
+void swapRestVertices(RestMesh& a, RestMesh& b);
 
 /// The LOD of `rest` with its bases moved to `frames` (the pass of selectLod that places each branch base
 /// on its mother's shrunken centreline, the scales unchanged): what the CPU mesher draws for those frames
