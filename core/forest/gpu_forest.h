@@ -46,10 +46,10 @@ struct GpuForestSettings {
   /// past it the least recently drawn are dropped (a tree drawn again is rebuilt from its selection, the same
   /// bytes). The drawn trees' rest meshes are not bounded by it. SIZE_MAX: keep every rest mesh ever built.
   size_t idleRestBytes = size_t{8} << 20;
-  /// Whether a rest mesh keeps its float vertices (RestMesh::mesh, barkBranch, leaves: the CPU mesher's format,
-  /// for tests, exporters and poseRestMesh) next to its packed form (packedRestMesh: what a renderer uploads).
-  /// Off: a drawn tree holds 20 bytes per bark vertex, 2 per index and 28 per leaf quad on the CPU instead of
-  /// 40, 4 and 232 more.
+  /// Whether a rest mesh keeps its float vertices (RestMesh::mesh with its leaf quads, barkBranch, leaves: the
+  /// CPU mesher's format, for tests, exporters and poseRestMesh) next to its packed form (packedRestMesh: what a
+  /// renderer uploads). Off: a drawn tree holds 20 bytes per bark vertex, 2 per index and 28 per leaf quad on
+  /// the CPU instead of 40, 4 and 252 more, and its rebuilds write no float leaf quads (RestMeshBuffers).
   bool keepFloatVertices = false;
   bool operator==(const GpuForestSettings&) const = default;
 };
