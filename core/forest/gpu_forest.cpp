@@ -341,12 +341,15 @@ size_t GpuForest::run(const Forest& forest, Forest* leaves, const LodView& view,
   // megabytes of new pages.
   const bool stage = !settings_.keepFloatVertices;
   staged_.assign(builds_.size(), kNotStaged);
-  for (size_t j = 0, slot = 0; stage && j < builds_.size() && slot < kStagingSlots; ++j) {
+  size_t slot = 0;
+  for (size_t j = 0; stage && j < builds_.size() && slot < kStagingSlots; ++j) {
     if (pass_.vertices[builds_[j]] < kStageVertices) continue;
     if (staging_.size() <= slot) staging_.emplace_back();
     staged_[j] = static_cast<uint8_t>(slot);
     swapRestVertices(trees_[stale[builds_[j]]].rest, staging_[slot++]);
   }
+  stagingIdle_ = slot > 0 ? 0 : stagingIdle_ + 1;
+  if (stagingIdle_ > kSpareFrames) staging_.clear();
   if (ranges_.size() < builds_.size()) ranges_.resize(builds_.size());
   parallelFor(jobs_, builds_.size(), [&](size_t j, unsigned) {
     const size_t k = builds_[j];

@@ -206,11 +206,13 @@ class GpuForest {
   size_t sliceQueued_ = 0;     // vertices the rebuilds in progress have left, at the start of this prepare
   uint32_t slicesIdle_ = 0;    // prepares since one was in progress (the spare buffers go after a while)
   std::vector<std::pair<uint32_t, uint32_t>> sliceJobs_;  // (slot, range)
-  /// Float-vertex buffers of the builds of at least kStageVertices, kept between frames (keepFloatVertices off).
-  static constexpr size_t kStagingSlots = 2, kStageVertices = 16384;
+  /// Float-vertex buffers of the builds of at least kStageVertices, kept between frames (keepFloatVertices off),
+  /// released after kSpareFrames prepares without such a build.
+  static constexpr size_t kStagingSlots = 1, kStageVertices = 16384;
   static constexpr uint8_t kNotStaged = 0xFF;
   std::vector<RestMesh> staging_;
   std::vector<uint8_t> staged_;  // per build: its staging slot or kNotStaged
+  uint32_t stagingIdle_ = 0;     // prepares since a build was staged
   std::vector<uint32_t> held_;  // trees holding a rest mesh (any order)
   std::vector<uint32_t> idle_;  // dropIdle's scratch
   uint32_t frame_ = 0;
