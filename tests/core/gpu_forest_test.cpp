@@ -398,6 +398,34 @@ TEST(GpuForest, SlicedRebuildsDrawTheOldRestMeshUntilDoneThenTheSameBytesAsAWhol
   EXPECT_GT(framesSliced, 2u);
 }
 
+/// A tree whose skeleton changes (GpuForest::invalidate) while its rebuild goes on over frames is rebuilt whole at
+/// the next prepare, the rebuild in progress dropped: the same bytes as a forest rebuilding it whole.
+TEST(GpuForest, SlicedRebuildOfAnInvalidatedTreeIsDroppedAndTheTreeRebuiltWhole) {
+  Forest f(forest256());
+  GpuForest whole, sliced;
+  sliced.settings().sliceVertices = 4096;
+  constexpr float kG = 0.6f;
+  TreeId tree{0};
+  for (int frame = 0; frame < 4; ++frame) {
+    const LodView view = makeLodView(walkCamera(frame == 0 ? 0 : 12), kWidth, kHeight);
+    f.update(frame * kStep, kStep, view);
+    if (frame == 2) {
+      whole.invalidate(tree);
+      sliced.invalidate(tree);
+    }
+    whole.prepare(f, view, kG);
+    sliced.prepare(f, view, kG);
+    if (frame == 1) {
+      ASSERT_FALSE(sliced.deferred().empty()) << "the jump started rebuilds over frames";
+      tree = TreeId{sliced.deferred().front()};
+    } else if (frame == 2) {
+      EXPECT_TRUE(std::binary_search(sliced.rebuilt().begin(), sliced.rebuilt().end(), tree.value));
+      EXPECT_FALSE(std::binary_search(sliced.deferred().begin(), sliced.deferred().end(), tree.value));
+      EXPECT_TRUE(samePacked(whole.packedRestMesh(tree), sliced.packedRestMesh(tree)));
+    }
+  }
+}
+
 /// A game uploads a rest mesh once and may drop the CPU copy (GpuForest::releaseRestVertices): the trees keep
 /// drawing with the same palettes, counts and rebuild decisions as with the vertices kept.
 TEST(GpuForest, ReleasedRestVerticesKeepTheSamePalettesAndDecisions) {
