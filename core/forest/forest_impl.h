@@ -54,7 +54,9 @@ struct ForestImpl {
     size_t builtBytes = 0;                  // derivedBytes when last built by an update (building ahead within idleBytes)
     uint32_t leafCount = 0;                 // of its Leaf array when built (kept while reduced: takeLeaves)
     std::vector<Leaf> spareLeaves;          // a pooled buffer its next build or Leaf-array regeneration writes into
-    bool builtAhead = false;                // built ahead of need and not meshed since: keeps its Leaf array
+    bool builtAhead = false;                // built ahead of need and not meshed (nor restored) since: keeps its Leaf array
+    uint32_t leafArrayUsed = 0;             // update (frame) that last built, regenerated or had its Leaf array read
+    uint32_t leafArrayHeld = 0;             // update after which Forest::restoreLeafArrays last listed it
     uint8_t prepare = 0;                    // meshTrees: kPrepareCache / kPrepareArray, done in the tree's writing job
     size_t prepareCost = 0;                 // of `prepare`, in the units of the writing jobs' cost (indices)
   };
@@ -101,6 +103,7 @@ struct ForestImpl {
   void dropLeafArray(TreeRuntime& tree);
   void restoreLeafArray(TreeRuntime& tree);
   void boundLeafArrays();
+  void dropUnusedLeafArrays();
   void prepareLeaves(TreeRuntime& tree);
   void poolLeaves(std::vector<Leaf>&& leaves);
   void lendLeaves(TreeRuntime& tree, size_t count);

@@ -587,3 +587,134 @@ TEST(ForestMemory, RestMeshes_AreTheSameFromAFullCacheTheHeadOnlyAndNoCache) {
 
 }  // namespace
 }  // namespace seedwood::core
+
+namespace seedwood::core {
+namespace {
+
+/// The Leaf-array bound is the forest's, whichever consumer reads the leaves. Driven as the GPU path drives it (update,
+/// then restoreLeafArrays of the trees whose leaves it reads; never appendMesh), a bounded forest keeps a tree's Leaf
+/// array while it is built or listed in that frame or the one before, and drops the others': a tree listed on
+/// consecutive frames is not regenerated in between, the restored arrays are those of a forest keeping everything, the
+/// skeleton bytes fall with the dropped arrays, and 1 and 2 threads hold the same.
+TEST(ForestMemory, Bounded_LeafArraysDropAtUpdateWhenNoConsumerUsedThemLately) {
+  const ForestDesc desc = forest256();
+  ThreadPool two(2);
+  const ForestSettings settings = bounded(size_t{4} << 20, size_t{2} << 20);
+  Forest a(desc), b(desc, settings), c(desc, settings);
+  c.setJobSystem(&two);
+  const size_t n = desc.trees.size();
+  constexpr int kNever = -100;
+  std::vector<int> listedAt(n, kNever), builtAt(n, kNever);
+  std::vector<uint8_t> resident(n, 0);
+  std::vector<uint32_t> list;
+  size_t dropped = 0, keptListed = 0, regenerated = 0, checkedRestores = 0;
+  for (int k = 0; k < 90; ++k) {
+    const LodView view = makeLodView(turningCamera(k), kWidth, kHeight);
+    a.update(k * kStep, kStep, view);
+    b.update(k * kStep, kStep, view);
+    c.update(k * kStep, kStep, view);
+    // After the update, before anything is read: a Leaf array is whole exactly when its tree was built or listed
+    // by this frame or the one before.
+    for (uint32_t t = 0; t < n; ++t) {
+      const TreeId id{t};
+      ASSERT_EQ(b.treeResident(id), c.treeResident(id)) << "frame " << k << " tree " << t;
+      if (!b.treeResident(id)) {
+        resident[t] = 0;
+        continue;
+      }
+      if (resident[t] == 0) builtAt[t] = k;
+      resident[t] = 1;
+      ASSERT_EQ(a.pose(id), b.pose(id)) << "frame " << k << " tree " << t;
+      const size_t whole = a.skeleton(id).leaves.size();
+      ASSERT_EQ(skeletonLeafCount(b.skeleton(id)), whole);
+      ASSERT_EQ(b.skeleton(id).leaves.size(), c.skeleton(id).leaves.size()) << "frame " << k << " tree " << t;
+      if (whole <= 1) continue;
+      const bool used = std::max(listedAt[t], builtAt[t]) >= k - 1;
+      if (used) {
+        ASSERT_EQ(b.skeleton(id).leaves.size(), whole) << "frame " << k << " tree " << t << " used lately: kept";
+        keptListed += listedAt[t] == k - 1 ? 1 : 0;
+      } else {
+        ASSERT_EQ(b.skeleton(id).leaves.size(), 1u) << "frame " << k << " tree " << t << " unused: dropped";
+        ++dropped;
+      }
+    }
+    // The consumer reads a third of the animated trees this frame (a different third every 20 frames).
+    list.clear();
+    for (const uint32_t t : b.animatedTreeList()) {
+      if ((t + static_cast<uint32_t>(k / 20)) % 3 == 0) list.push_back(t);
+    }
+    b.restoreLeafArrays(list);
+    c.restoreLeafArrays(list);
+    regenerated += b.buildStats().leafArrays;
+    ASSERT_EQ(b.buildStats(), c.buildStats()) << "frame " << k;
+    for (const uint32_t t : list) {
+      const TreeId id{t};
+      listedAt[t] = k;
+      ASSERT_EQ(hashSkeleton(a.skeleton(id)), hashSkeleton(b.skeleton(id))) << "frame " << k << " tree " << t;
+      ASSERT_EQ(hashSkeleton(a.skeleton(id)), hashSkeleton(c.skeleton(id))) << "frame " << k << " tree " << t;
+      ++checkedRestores;
+    }
+    const ForestMemory mb = b.memoryUse(), mc = c.memoryUse();
+    ASSERT_EQ(mb.skeletons, mc.skeletons) << "frame " << k;
+    ASSERT_EQ(mb.residentTrees, mc.residentTrees) << "frame " << k;
+  }
+  EXPECT_GT(dropped, 100u) << "resident trees nobody read dropped their Leaf arrays";
+  EXPECT_GT(keptListed, 100u) << "trees read on consecutive frames kept theirs";
+  EXPECT_GT(regenerated, 5u) << "trees read again after a while regenerated theirs";
+  EXPECT_GT(checkedRestores, 500u);
+  // The skeleton bytes held are below what the resident trees' whole Leaf arrays alone would take.
+  size_t wholeLeafBytes = 0, droppedNow = 0;
+  for (uint32_t t = 0; t < n; ++t) {
+    const TreeId id{t};
+    if (!b.treeResident(id)) continue;
+    wholeLeafBytes += a.skeleton(id).leaves.size() * sizeof(Leaf);
+    droppedNow += b.skeleton(id).leaves.size() < a.skeleton(id).leaves.size() ? 1 : 0;
+  }
+  EXPECT_GT(droppedNow, 5u);
+  size_t branchBytes = 0;
+  for (uint32_t t = 0; t < n; ++t) {
+    if (b.treeResident(TreeId{t})) branchBytes += a.skeleton(TreeId{t}).branches.size() * sizeof(Branch);
+  }
+  EXPECT_LT(b.memoryUse().skeletons, wholeLeafBytes + branchBytes) << "the dropped arrays are not held";
+}
+
+/// A tree a caller lists in restoreLeafArrays keeps its Leaf array through that frame's CPU meshing too, which drops
+/// those of the trees it meshed from their leaf caches alone, and the mesh bytes are those of a forest keeping everything.
+TEST(ForestMemory, Bounded_AppendMeshKeepsTheLeafArraysACallerRestoredThisFrame) {
+  const ForestDesc desc = forest256();
+  Forest a(desc), b(desc, bounded(size_t{4} << 20, size_t{8} << 20));
+  LodBudget ba, bb;
+  ba.targetTriangles = bb.targetTriangles = 100000;
+  ba.lastFactor = bb.lastFactor = 1.0f;
+  Mesh ma, mb;
+  std::vector<uint32_t> list;
+  size_t kept = 0, droppedByMeshing = 0;
+  for (int k = 0; k < 40; ++k) {
+    const LodView view = makeLodView(turningCamera(k), kWidth, kHeight);
+    a.update(k * kStep, kStep, view);
+    b.update(k * kStep, kStep, view);
+    list.clear();
+    for (const uint32_t t : b.animatedTreeList()) {
+      if (t % 2 == 0) list.push_back(t);
+    }
+    b.restoreLeafArrays(list);
+    ma.clear(), mb.clear();
+    ASSERT_EQ(a.appendMesh(view, &ba, ma), b.appendMesh(view, &bb, mb)) << k;
+    ASSERT_TRUE(test::sameMeshBytes(ma, mb)) << "frame " << k;
+    for (const uint32_t t : b.animatedTreeList()) {
+      const TreeId id{t};
+      if (!b.treeResident(id) || a.skeleton(id).leaves.size() <= 1) continue;
+      if (t % 2 == 0) {
+        ASSERT_EQ(b.skeleton(id).leaves.size(), a.skeleton(id).leaves.size()) << "frame " << k << " tree " << t;
+        ++kept;
+      } else {
+        droppedByMeshing += b.skeleton(id).leaves.size() == 1 ? 1 : 0;
+      }
+    }
+  }
+  EXPECT_GT(kept, 100u);
+  EXPECT_GT(droppedByMeshing, 20u) << "meshing still drops the arrays of the trees nobody listed";
+}
+
+}  // namespace
+}  // namespace seedwood::core
