@@ -28,6 +28,9 @@
 
 namespace seedwood::core {
 
+// Compact state kept for reduced trees (ForestImpl::boundCompact), per tree of the forest on average.
+constexpr size_t kCompactBytesPerTree = 16384;
+
 // --- The forest's trees: built, matched to a new desc, kept in step with their instance. ---
 
 void ForestImpl::setDesc(const ForestDesc& d) {
@@ -178,7 +181,13 @@ void ForestImpl::makeResident(size_t i) {
   // skeleton, caches, frames and bounds are bit-identical to those it had when it was reduced.
   TreeRuntime& tree = trees[i];
   if (tree.resident) return;
-  if (tree.instance.species < desc.species.size()) {
+  if (tree.compactKept) {
+    // Reduced keeping its branches, first leaf, rest constants and reach (boundCompact): only the insertions and the
+    // frames are computed again; the Leaf array stays dropped until a consumer needs it (restoreLeafArray).
+    tree.compactKept = false;
+    tree.leafArrayDropped = true;
+    cacheInsertions(tree.skeleton, tree.insertions);
+  } else if (tree.instance.species < desc.species.size()) {
     // The generator grows its arrays as it goes: up to twice the bytes held, and fresh pages at every growth. A
     // tree built before is generated into arrays of its known sizes: the Leaf array into the pooled buffer the
     // update lent it, if any (lendLeaves: memory already paged in, where a fresh buffer costs a page fault every
@@ -191,12 +200,14 @@ void ForestImpl::makeResident(size_t i) {
     if (s.branches.capacity() > s.branches.size()) s.branches.shrink_to_fit();
     if (s.leaves.capacity() > s.leaves.size() + s.leaves.size() / 4) s.leaves.shrink_to_fit();
     tree.leafCount = static_cast<uint32_t>(tree.skeleton.leaves.size());
+    tree.leafArrayDropped = false;
+    tree.leafArrayUsed = frame;  // just built: kept for this frame's consumers and the next (dropUnusedLeafArrays)
+    buildCaches(tree);
   } else {
     tree.skeleton.clear();
+    tree.leafArrayDropped = false;
+    buildCaches(tree);
   }
-  tree.leafArrayDropped = false;
-  tree.leafArrayUsed = frame;  // just built: kept for this frame's consumers and the next (dropUnusedLeafArrays)
-  buildCaches(tree);
   if (tree.poseAtRest) restPose(tree.skeleton, tree.pose);
   updateFrames(i);
   tree.resident = true;
@@ -211,20 +222,30 @@ void ForestImpl::makeResident(size_t i) {
   }
 }
 
-void ForestImpl::reduce(size_t i, bool pool) {
+void ForestImpl::reduce(size_t i, bool pool, bool keepCompact) {
   // Back to the compact state: the animation state, the cull record and (unless it is the rest pose) the pose.
   // Assigning fresh values releases the buffers (clear() would keep their capacity); the Leaf array goes to the
   // pool when called outside a parallel loop (`pool`: the pool's order, hence the bytes held, stays deterministic).
+  // With `keepCompact` (boundIdle) it keeps its branches, first leaf, rest constants and reach too, within
+  // boundCompact's bound: what its rebuild would cost most to compute again.
   TreeRuntime& tree = trees[i];
   if (!tree.resident) return;
-  if (pool) poolLeaves(std::move(tree.skeleton.leaves));
+  keepCompact = keepCompact && !settings.regenerateEveryFrame && !tree.skeleton.leaves.empty();
+  if (keepCompact) {
+    std::vector<Leaf> first(tree.skeleton.leaves.begin(), tree.skeleton.leaves.begin() + 1);
+    if (pool) poolLeaves(std::move(tree.skeleton.leaves));
+    tree.skeleton.leaves = std::move(first);
+  } else {
+    if (pool) poolLeaves(std::move(tree.skeleton.leaves));
+    tree.skeleton = Skeleton{};
+    tree.rest = ProceduralRest{};
+    tree.reach = std::vector<float>();
+  }
+  tree.compactKept = keepCompact;
   tree.spareLeaves = std::vector<Leaf>();
-  tree.skeleton = Skeleton{};
-  tree.rest = ProceduralRest{};
   tree.insertions = InsertionCache{};
   tree.leaves = LeafCache{};
   tree.leafCached = tree.leafHeadOnly = tree.leafArrayDropped = false;
-  tree.reach = std::vector<float>();
   tree.frames = std::vector<BranchFrame>();
   tree.lod = std::vector<BranchLod>();
   tree.drawn = std::vector<BranchIndex>();
@@ -455,9 +476,54 @@ void ForestImpl::boundIdle() {
   for (const uint32_t i : lru) {
     if (bytes <= settings.memory.idleBytes) break;
     bytes -= derivedBytes(trees[i]);
-    reduce(i, true);  // its Leaf array may go to the pool (poolLeaves)
+    reduce(i, true, true);  // its Leaf array may go to the pool (poolLeaves); its compact state is kept
   }
   idleAfterBound = bytes;
+}
+
+size_t ForestImpl::compactBytes(const TreeRuntime& t) const {
+  return t.skeleton.branches.capacity() * sizeof(Branch) + t.skeleton.leaves.capacity() * sizeof(Leaf) +
+         (t.rest.gainFirst.capacity() + t.rest.gainSecond.capacity()) * sizeof(glm::vec3) +
+         t.rest.ground.capacity() * sizeof(glm::vec2) + t.rest.area.capacity() * sizeof(float) +
+         t.reach.capacity() * sizeof(float);
+}
+
+void ForestImpl::releaseCompact(TreeRuntime& t) {
+  if (!t.compactKept) return;
+  t.skeleton = Skeleton{};
+  t.rest = ProceduralRest{};
+  t.reach = std::vector<float>();
+  t.compactKept = false;
+}
+
+void ForestImpl::boundCompact(const LodView& view) {
+  // A reduced tree keeps what its rebuild would cost most to compute again (its branches, rest constants and reach:
+  // the generator's passes and the leaf passes; its Leaf array is regenerated only when a consumer needs it) while
+  // those of all reduced trees fit in kCompactBytesPerTree per tree of the forest, and only while the tree lies in
+  // the view's frustum (reduced because too small to be animated: far trees that a rise of the LOD factor brings back
+  // at once, then rebuilt cheaply), the least recently used released first.
+  const size_t budget = kCompactBytesPerTree * trees.size();
+  lru.clear();
+  size_t bytes = 0;
+  for (size_t i = 0; i < trees.size(); ++i) {
+    TreeRuntime& t = trees[i];
+    if (!t.compactKept) continue;
+    if (view.cull && !sphereVisible(view, cull[i].bounds.center, cull[i].bounds.radius)) {
+      releaseCompact(t);
+      continue;
+    }
+    lru.push_back(static_cast<uint32_t>(i));
+    bytes += compactBytes(t);
+  }
+  if (bytes <= budget) return;
+  std::sort(lru.begin(), lru.end(), [&](uint32_t a, uint32_t b) {
+    return trees[a].lastUsed != trees[b].lastUsed ? trees[a].lastUsed < trees[b].lastUsed : a < b;
+  });
+  for (const uint32_t i : lru) {
+    if (bytes <= budget) break;
+    bytes -= compactBytes(trees[i]);
+    releaseCompact(trees[i]);
+  }
 }
 
 void ForestImpl::boundLeafCaches() {
@@ -675,6 +741,7 @@ void ForestImpl::update(double time, double dt, const LodView& view) {
   if (settings.params.massCoeff != restMassCoeff || settings.params.leafDrag != restLeafDrag) {
     // The procedural gains depend on m and the frontal area: rebuild them for the new constants.
     for (TreeRuntime& tree : trees) {
+      releaseCompact(tree);  // a reduced tree's kept rest constants are of the old ones
       if (!tree.resident) continue;
       restoreLeafArray(tree);  // the leaves' frontal area
       buildProceduralRest(tree.skeleton, tree.root, tree.scale, speciesAnimationParams(settings.params, tree.species.physics),
@@ -719,6 +786,7 @@ void ForestImpl::update(double time, double dt, const LodView& view) {
   if (bounded()) {
     dropUnusedLeafArrays();
     boundIdle();
+    boundCompact(view);
   }
 }
 
@@ -768,18 +836,18 @@ void ForestImpl::gatherStore() {
 
 BranchMode ForestImpl::branchMode(TreeId t, BranchIndex b) const {
   const TreeRuntime& tree = trees[t.value];
-  if (b >= tree.skeleton.branches.size()) return BranchMode::Fixed;  // a reduced tree (memory.boundByView)
+  if (!tree.resident || b >= tree.skeleton.branches.size()) return BranchMode::Fixed;  // a reduced tree (memory.boundByView)
   return depthMode(tree.animation, tree.skeleton.branches[b].depth);
 }
 
 float ForestImpl::branchBlend(TreeId t, BranchIndex b) const {
   const TreeRuntime& tree = trees[t.value];
-  if (b >= tree.skeleton.branches.size()) return 0.0f;
+  if (!tree.resident || b >= tree.skeleton.branches.size()) return 0.0f;
   return depthBlend(tree.animation, tree.skeleton.branches[b].depth);
 }
 
 bool ForestImpl::grab(TreeId t, BranchIndex b, glm::vec3 target) {
-  if (t.value >= trees.size() || b >= trees[t.value].skeleton.branches.size()) return false;
+  if (t.value >= trees.size() || !trees[t.value].resident || b >= trees[t.value].skeleton.branches.size()) return false;
   if (grabbed && *grabbed != t) release();
   TreeRuntime& tree = trees[t.value];
   const Branch& br = tree.skeleton.branches[b];
@@ -798,7 +866,7 @@ bool ForestImpl::grab(TreeId t, BranchIndex b, glm::vec3 target) {
 }
 
 bool ForestImpl::pull(TreeId t, BranchIndex b, glm::vec3 force) {
-  if (t.value >= trees.size() || b >= trees[t.value].skeleton.branches.size()) return false;
+  if (t.value >= trees.size() || !trees[t.value].resident || b >= trees[t.value].skeleton.branches.size()) return false;
   if (grabbed && *grabbed != t) release();
   TreeRuntime& tree = trees[t.value];
   Pull pull;
@@ -1130,7 +1198,12 @@ void Forest::setJobSystem(JobSystem* jobs) {
 }
 
 size_t Forest::treeCount() const { return impl_->trees.size(); }
-const Skeleton& Forest::skeleton(TreeId t) const { return impl_->trees[t.value].skeleton; }
+const Skeleton& Forest::skeleton(TreeId t) const {
+  // A reduced tree may keep its branches (ForestImpl::boundCompact): still none to its callers.
+  static const Skeleton kNone;
+  const ForestImpl::TreeRuntime& tree = impl_->trees[t.value];
+  return tree.resident ? tree.skeleton : kNone;
+}
 const Pose& Forest::pose(TreeId t) const { return impl_->trees[t.value].pose; }
 std::span<const BranchFrame> Forest::frames(TreeId t) const { return impl_->trees[t.value].frames; }
 float Forest::scale(TreeId t) const { return impl_->trees[t.value].scale; }

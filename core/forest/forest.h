@@ -50,8 +50,11 @@ struct ForestMemorySettings {
   /// in parallel on the job system; the others are not built at all. A tree the last update did not
   /// animate (culled or too small) keeps its derived data only while those of all such trees fit in
   /// `idleBytes`, least recently animated out first, and is then reduced to its compact state (animation
-  /// state, cull record, its pose unless at rest). A grabbed tree or one holding physical records is animated
-  /// every frame and never reduced. A reduced tree is rebuilt bit-identical when it is needed again, so the
+  /// state, cull record, its pose unless at rest; while it lies in the view's frustum, its branches, rest constants
+  /// and reach too, those of all such trees within 16 KB per tree of the forest, least recently used out first: far
+  /// trees that a rise of the LOD factor brings back at once are then rebuilt without generating them again, their
+  /// Leaf arrays regenerated only when a consumer needs them). A grabbed tree or one holding physical records is
+  /// animated every frame and never reduced. A reduced tree is rebuilt bit-identical when it is needed again, so the
   /// output is the same as without the bound. Leaf caches (mesh/build_mesh.h) are kept for the meshed trees
   /// within `leafCacheBytes`: first the head of every meshed tree's cache (what a far tree draws), then full
   /// caches for the trees drawing the most leaves, least recently used out first (the mesher computes the

@@ -54,6 +54,7 @@ struct ForestImpl {
     size_t builtBytes = 0;                  // derivedBytes when last built by an update (building ahead within idleBytes)
     uint32_t leafCount = 0;                 // of its Leaf array when built (kept while reduced: takeLeaves)
     std::vector<Leaf> spareLeaves;          // a pooled buffer its next build or Leaf-array regeneration writes into
+    bool compactKept = false;               // reduced, keeping its branches, first leaf, rest and reach (boundCompact)
     bool builtAhead = false;                // built ahead of need and not meshed (nor restored) since: keeps its Leaf array
     uint32_t leafArrayUsed = 0;             // update (frame) that last built, regenerated or had its Leaf array read
     uint32_t leafArrayHeld = 0;             // update after which Forest::restoreLeafArrays last listed it
@@ -93,7 +94,10 @@ struct ForestImpl {
   void buildCaches(TreeRuntime& tree);
   bool bounded() const { return settings.memory.boundByView; }
   void makeResident(size_t i);
-  void reduce(size_t i, bool pool = false);
+  void reduce(size_t i, bool pool = false, bool keepCompact = false);
+  void releaseCompact(TreeRuntime& tree);
+  [[nodiscard]] size_t compactBytes(const TreeRuntime& tree) const;
+  void boundCompact(const LodView& view);
   void updateBounded(const LodView& view, double time, float dt, const WindField& field);
   [[nodiscard]] bool nearView(size_t i, const LodView& view) const;
   [[nodiscard]] size_t buildEstimate(size_t i) const;

@@ -678,6 +678,66 @@ TEST(ForestMemory, Bounded_LeafArraysDropAtUpdateWhenNoConsumerUsedThemLately) {
   EXPECT_LT(b.memoryUse().skeletons, wholeLeafBytes + branchBytes) << "the dropped arrays are not held";
 }
 
+/// When the LOD factor rises, the far trees a lower one had reduced are needed again at once: a reduced tree in view
+/// keeps its branches, rest constants and reach (within a bound per tree of the forest), so it comes back without
+/// generating its branches or Leaf array (regenerated only when meshing needs it). Its frames, poses and the mesh bytes
+/// are those of a forest keeping everything, and a reduced tree's accessors stay empty.
+TEST(ForestMemory, Bounded_FarTreesReducedInViewComeBackFromTheirCompactState) {
+  const ForestDesc desc = forest256();
+  ThreadPool two(2);
+  Forest a(desc), b(desc, bounded(0, size_t{2} << 20));
+  a.setJobSystem(&two);
+  b.setJobSystem(&two);
+  LodBudget ba, bb;
+  ba.lastFactor = bb.lastFactor = 1.0f;
+  Mesh ma, mb;
+  const Camera cam = turningCamera(10);
+  const size_t n = desc.trees.size();
+  std::vector<uint8_t> wasResident(n, 0), reducedInView(n, 0);
+  size_t reduced = 0, fromCompact = 0;
+  for (int k = 0; k < 50; ++k) {
+    // A low budget first (a small G: the far trees' trunks drop, they are not animated and get reduced), then a high one.
+    ba.targetTriangles = bb.targetTriangles = k < 25 ? 20000 : 250000;
+    const LodView view = makeLodView(cam, kWidth, kHeight);
+    a.update(k * kStep, kStep, view);
+    b.update(k * kStep, kStep, view);
+    size_t residentBytes = 0;
+    for (uint32_t t = 0; t < n; ++t) {
+      const TreeId id{t};
+      ASSERT_EQ(a.treeAnimated(id), b.treeAnimated(id)) << "frame " << k << " tree " << t;
+      if (!b.treeResident(id)) {
+        ASSERT_TRUE(b.skeleton(id).branches.empty()) << "a reduced tree shows no skeleton";
+        ASSERT_TRUE(b.frames(id).empty());
+        if (wasResident[t] != 0 && sphereVisible(view, b.bounds(id).center, b.bounds(id).radius)) reducedInView[t] = 1, ++reduced;
+        wasResident[t] = 0;
+        continue;
+      }
+      const Skeleton& s = b.skeleton(id);
+      residentBytes += s.branches.capacity() * sizeof(Branch) + s.leaves.capacity() * sizeof(Leaf);
+      if (reducedInView[t] != 0) {
+        // Rebuilt by this update: from its compact state, its Leaf array not generated.
+        if (a.skeleton(id).leaves.size() > 1 && s.leaves.size() == 1) ++fromCompact;
+        reducedInView[t] = 0;
+      }
+      wasResident[t] = 1;
+      ASSERT_EQ(a.pose(id), b.pose(id)) << "frame " << k << " tree " << t;
+      ASSERT_TRUE(std::equal(a.frames(id).begin(), a.frames(id).end(), b.frames(id).begin(), b.frames(id).end(),
+                             [](const BranchFrame& x, const BranchFrame& y) {
+                               return x.origin == y.origin && x.rotation == y.rotation;
+                             }))
+          << "frame " << k << " tree " << t;
+      ASSERT_EQ(a.bounds(id).radius, b.bounds(id).radius) << "frame " << k << " tree " << t;
+    }
+    // What the reduced trees keep is counted with the skeletons, as the resident trees' arrays are.
+    ASSERT_GE(b.memoryUse().skeletons, residentBytes);
+    ma.clear(), mb.clear();
+    ASSERT_EQ(a.appendMesh(view, &ba, ma), b.appendMesh(view, &bb, mb)) << "frame " << k;
+    ASSERT_TRUE(test::sameMeshBytes(ma, mb)) << "frame " << k;
+  }
+  EXPECT_GT(reduced, 10u) << "a low G reduced trees in view";
+  EXPECT_GT(fromCompact, 5u) << "a high G brought them back from their compact state";
+}
+
 /// A tree a caller lists in restoreLeafArrays keeps its Leaf array through that frame's CPU meshing too, which drops
 /// those of the trees it meshed from their leaf caches alone, and the mesh bytes are those of a forest keeping everything.
 TEST(ForestMemory, Bounded_AppendMeshKeepsTheLeafArraysACallerRestoredThisFrame) {
