@@ -71,13 +71,14 @@ class GpuForest {
   /// hysteresis (at the budget's G, solved every frame on this frame's predicted count before any mesh is
   /// built: kept rest meshes count as they are, stale trees as their selection at G) and writes every drawn
   /// tree's palette. Returns the triangles drawn. No allocation once warm, apart from rest meshes that grow.
-  /// A forest bounded by the view (ForestSettings::memory) drops Leaf arrays at CPU meshing: this form restores
-  /// those of the trees it rebuilds (Forest::restoreLeafArrays), so that no leaf is missing after CPU frames.
+  /// A forest bounded by the view (ForestSettings::memory) drops the Leaf arrays no consumer used lately, at
+  /// its update: this form restores (and so marks used) those of the trees it rebuilds this frame, whole or
+  /// over frames (Forest::restoreLeafArrays).
   size_t prepare(Forest& forest, const LodView& view, LodBudget& budget);
   /// The same at a fixed G.
   size_t prepare(Forest& forest, const LodView& view, float globalFactor);
   /// The forms on a const forest: it must hold the Leaf arrays of the trees to rebuild (true without the memory
-  /// bound, or when no CPU meshing dropped them).
+  /// bound; a bounded forest drops them at its update, so use the forms above).
   size_t prepare(const Forest& forest, const LodView& view, LodBudget& budget);
   size_t prepare(const Forest& forest, const LodView& view, float globalFactor);
 
