@@ -21,7 +21,6 @@ Json gpuComparison(const WalkResult& gpuWalk, const WalkResult& cpuWalk, const W
   g["cpuFrameRatio"] = median(gpuWalk.frameMs) / median(cpuWalk.frameMs);
   g["uploadRatio"] = median(gpuWalk.uploadBytes) / median(cpuWalk.uploadBytes);
   g["rebuildTriangles"] = gpuOptions.gpuSettings.rebuildTriangles;
-  g["sliceVertices"] = gpuOptions.gpuSettings.sliceVertices;
   g["idleRestBytes"] = gpuOptions.gpuSettings.idleRestBytes;
   g["keepFloatVertices"] = gpuOptions.gpuSettings.keepFloatVertices;
   g["bytesPerVertex"] = bytesPerVertex();

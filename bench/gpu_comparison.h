@@ -6,7 +6,7 @@
 namespace seedwood::bench {
 
 /// walkReport of the GPU walk with its budget tracking, the CPU-meshing walk's frame cost, the ratios of
-/// frame cost and upload bytes (medians), the GPU settings it ran with (rebuildTriangles, sliceVertices, idleRestBytes, keepFloatVertices) and the bytes per vertex of both paths.
+/// frame cost and upload bytes (medians), the GPU settings it ran with (rebuildTriangles, idleRestBytes, keepFloatVertices) and the bytes per vertex of both paths.
 /// Both walks ran the same Walk on the same forest with the same budget.
 [[nodiscard]] Json gpuComparison(const WalkResult& gpuWalk, const WalkResult& cpuWalk, const WalkOptions& gpuOptions);
 

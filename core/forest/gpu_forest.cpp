@@ -15,9 +15,7 @@
 namespace seedwood::core {
 namespace {
 
-// What the build does with a stale tree of the drawn pass: build its rest mesh, keep it (the selection draws the
-// same), defer it, start writing it over frames (GpuForestSettings::sliceVertices) or go on with that.
-constexpr uint8_t kBuild = 0, kKeep = 1, kDefer = 2, kSlice = 3, kSliced = 4;
+constexpr uint8_t kBuild = 0, kKeep = 1, kDefer = 2;  // what the build does with a stale tree of the drawn pass
 
 /// Depths that are physical or blending (docs/model.md §2.6: never pruned), one bit per depth.
 uint32_t pinnedDepths(const TreeAnimation& a) {
@@ -59,7 +57,6 @@ void GpuForest::forEach(std::span<const uint32_t> trees, Job&& job) {
 size_t GpuForest::restMeshBytes() const {
   size_t bytes = 0;
   for (const uint32_t i : held_) bytes += trees_[i].rest.capacityBytes() + trees_[i].packed.capacityBytes();
-  for (const Slice& sl : slices_) bytes += sl.rest.capacityBytes() + sl.packed.capacityBytes();
   for (const RestMesh& r : staging_) bytes += r.capacityBytes();
   return bytes;
 }
@@ -68,9 +65,7 @@ size_t GpuForest::scratchBytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(typename std::decay_t<decltype(v)>::value_type); };
   size_t n = bytes(trees_) + bytes(scratch_) + bytes(drawn_) + bytes(rebuiltList_) + bytes(deferredList_) +
              bytes(toBuild_) + bytes(counted_) + bytes(moved_) + bytes(order_) + bytes(palette_) + bytes(builds_) +
-             bytes(ranges_) + bytes(rangeJobs_) + bytes(held_) + bytes(idle_) + bytes(slices_) + bytes(staging_) + bytes(staged_) +
-             bytes(sliceJobs_);
-  for (const Slice& sl : slices_) n += bytes(sl.ranges) + bytes(sl.sel.lod) + bytes(sl.sel.drawn);
+             bytes(ranges_) + bytes(rangeJobs_) + bytes(held_) + bytes(idle_) + bytes(staging_) + bytes(staged_);
   for (const auto& r : ranges_) n += bytes(r);
   for (const Pass* p : {&pass_, &best_}) {
     n += bytes(p->drawn) + bytes(p->stale) + bytes(p->selections) + bytes(p->action) + bytes(p->vertices);
@@ -144,67 +139,36 @@ size_t GpuForest::predictAt(const Forest& forest, const LodView& view, float fac
   const size_t n = p.stale.size();
   if (p.selections.size() < n) p.selections.resize(n);
   p.action.resize(n);
+  p.vertices.resize(n);
   counted_.resize(n);
   moved_.resize(n);
-  p.vertices.resize(n);
   const float h = std::max(settings_.hysteresis, 1.0f);
   const float mustMove = 2.0f * std::log(h);
   parallelFor(jobs_, n, [&](size_t k, unsigned thread) {
     const uint32_t i = p.stale[k];
     const TreeId t{i};
-    const Skeleton& s = forest.skeleton(t);
-    const Tree& tree = trees_[i];
-    const uint32_t bones = boneCountFor(s, forest.animation(t).restFrom);
-    const uint32_t pins = pinnedDepths(forest.animation(t));
-    const bool valid = tree.builtKey > 0.0f && tree.rest.restFrames.size() == s.branches.size() &&
-                       tree.rest.boneOf.size() == s.branches.size() && bones <= tree.rest.boneCount &&
-                       pins == tree.builtPins && tree.rest.scale == forest.scale(t);
-    moved_[k] = valid ? std::fabs(std::log(projectedScale(forest, t, view, factor) / tree.builtKey)) : -1.0f;
-    if (valid && tree.slicing != 0) {
-      const Slice& sl = slices_[tree.slot];
-      if (sl.pins == pins && bones <= sl.rest.boneCount) {  // its rebuild goes on; drawn as it is meanwhile
-        p.action[k] = kSliced;
-        counted_[k] = sl.rest.triangleCount();  // the budget counts what it will draw (see below)
-        p.vertices[k] = 0;
-        return;
-      }
-    }
     Selection& sel = p.selections[k];
     select(forest, i, view, factor, scratch_[thread], sel);
+    const Skeleton& s = forest.skeleton(t);
     const MeshCounts c = meshCounts(s, sel.lod, sel.drawn);
     counted_[k] = (c.barkIndices + c.leafIndices) / 3;
     p.vertices[k] = c.barkVertices + c.leafVertices;
+    const Tree& tree = trees_[i];
+    const bool valid = tree.builtKey > 0.0f && tree.rest.restFrames.size() == s.branches.size() &&
+                       tree.rest.boneOf.size() == s.branches.size() &&
+                       boneCountFor(s, forest.animation(t).restFrom) <= tree.rest.boneCount &&
+                       pinnedDepths(forest.animation(t)) == tree.builtPins && tree.rest.scale == forest.scale(t);
     p.action[k] = valid && sameDrawing(s, tree.rest, sel.lod, settings_.scaleTolerance) ? kKeep : kBuild;
+    const float moved = valid ? std::fabs(std::log(projectedScale(forest, t, view, factor) / tree.builtKey)) : -1.0f;
+    moved_[k] = moved >= mustMove ? -1.0f : moved;
   });
-  if (settings_.sliceVertices > 0) {
-    // Rebuilds of valid rest meshes larger than a frame's slice are written over frames, the most moved first,
-    // while those in progress hold less than four frames' worth (one at least when none is) and a buffer is
-    // free; the others wait. The smaller ones are built whole, within the allowance below. The budget counts
-    // these at their new selection (and those in progress at theirs): what they draw a few frames on. Counted as
-    // they are, a near tree's rebuild held back for frames pushed G up and down the whole forest.
-    order_.clear();
-    for (size_t k = 0; k < n; ++k) {
-      if (p.action[k] == kBuild && moved_[k] >= 0.0f && p.vertices[k] > settings_.sliceVertices) {
-        order_.push_back(static_cast<uint32_t>(k));
-      }
-    }
-    std::sort(order_.begin(), order_.end(), [&](uint32_t a, uint32_t b) {
-      return moved_[a] != moved_[b] ? moved_[a] > moved_[b] : a < b;
-    });
-    size_t queued = sliceQueued_, slots = sliceCount_;
-    for (const uint32_t k : order_) {
-      const bool room = slots == 0 || (slots < kMaxSlices && queued < 4 * settings_.sliceVertices);
-      p.action[k] = room ? kSlice : kDefer;
-      if (room) ++slots, queued += p.vertices[k];
-    }
-  }
   if (settings_.rebuildTriangles > 0) {
     // The allowance: builds that must happen first, then the optional ones, most moved first (at least one).
     size_t spent = 0;
     order_.clear();
     for (size_t k = 0; k < n; ++k) {
       if (p.action[k] != kBuild) continue;
-      if (moved_[k] < 0.0f || moved_[k] >= mustMove) {
+      if (moved_[k] < 0.0f) {
         spent += counted_[k];
       } else {
         order_.push_back(static_cast<uint32_t>(k));
@@ -281,11 +245,8 @@ size_t GpuForest::run(const Forest& forest, Forest* leaves, const LodView& view,
     trees_.clear();  // a new forest: nothing of the old one is kept
     trees_.resize(n);
     held_.clear();
-    sliceCount_ = 0;
   }
   scratch_.resize(jobs_ != nullptr ? jobs_->threadCount() : 1);
-  sliceQueued_ = 0;
-  for (size_t j = 0; j < sliceCount_; ++j) sliceQueued_ += slices_[j].remainingVertices();
   if (budget != nullptr) {
     solveBudget(forest, view, *budget);
     factor = budget->factor;
@@ -297,23 +258,10 @@ size_t GpuForest::run(const Forest& forest, Forest* leaves, const LodView& view,
   // The stale rest meshes (never built, a new skeleton, more bones needed than built, other pinned depths, or
   // the projected scale moved past the hysteresis) from the selections the drawn pass counted.
   const std::span<const uint32_t> stale = pass_.stale;
-  // Rebuilds in progress end when their tree is not drawn or its action is another one (its rest mesh no longer
-  // valid, or other pins or bones than the slice's); then those this pass starts.
-  for (size_t k = 0; k < stale.size(); ++k) {
-    const Tree& tree = trees_[stale[k]];
-    if (tree.slicing != 0 && pass_.action[k] != kSliced) endSlice(tree.slot);
-  }
-  for (size_t j = sliceCount_; j-- > 0;) {
-    if (!std::binary_search(drawn_.begin(), drawn_.end(), slices_[j].tree)) endSlice(j);
-  }
-  startSlices(forest, view, factor);
   if (leaves != nullptr) {
     toBuild_.clear();
     for (size_t k = 0; k < stale.size(); ++k) {
       if (pass_.action[k] == kBuild) toBuild_.push_back(stale[k]);
-    }
-    for (size_t j = 0; j < sliceCount_; ++j) {
-      if (slices_[j].written < slices_[j].ranges.size()) toBuild_.push_back(slices_[j].tree);
     }
     leaves->restoreLeafArrays(toBuild_);
   }
@@ -327,8 +275,8 @@ size_t GpuForest::run(const Forest& forest, Forest* leaves, const LodView& view,
   for (size_t k = 0; k < stale.size(); ++k) {
     const uint32_t i = stale[k];
     Tree& tree = trees_[i];
-    if (pass_.action[k] == kDefer || pass_.action[k] == kSlice || pass_.action[k] == kSliced) {
-      continue;  // drawn as it is this frame, rebuilt on a later one (or written over frames: advanceSlices)
+    if (pass_.action[k] == kDefer) {
+      deferredList_.push_back(i);  // drawn as it is this frame, rebuilt on a later one
     } else if (pass_.action[k] == kKeep) {
       tree.builtKey = projectedScale(forest, TreeId{i}, view, factor);  // the same drawing: keep the rest mesh
     } else {
@@ -336,9 +284,9 @@ size_t GpuForest::run(const Forest& forest, Forest* leaves, const LodView& view,
       rebuiltList_.push_back(i);
     }
   }
-  // The float vertices of the largest builds are written into buffers kept from one frame to the next (they are
+  // The float vertices of the largest build are written into buffers kept from one frame to the next (they are
   // released once packed, unless kept): a near tree's rebuild then writes into memory it has, instead of
-  // megabytes of new pages.
+  // megabytes of new pages (this VM's page faults are expensive: docs/gpu-path.md).
   const bool stage = !settings_.keepFloatVertices;
   staged_.assign(builds_.size(), kNotStaged);
   size_t slot = 0;
@@ -349,7 +297,7 @@ size_t GpuForest::run(const Forest& forest, Forest* leaves, const LodView& view,
     swapRestVertices(trees_[stale[builds_[j]]].rest, staging_[slot++]);
   }
   stagingIdle_ = slot > 0 ? 0 : stagingIdle_ + 1;
-  if (stagingIdle_ > kSpareFrames) staging_.clear();
+  if (stagingIdle_ > kStagingFrames) staging_.clear();
   if (ranges_.size() < builds_.size()) ranges_.resize(builds_.size());
   parallelFor(jobs_, builds_.size(), [&](size_t j, unsigned) {
     const size_t k = builds_[j];
@@ -373,7 +321,7 @@ size_t GpuForest::run(const Forest& forest, Forest* leaves, const LodView& view,
                   trees_[t.value].rest);
   });
   // The compact form a renderer uploads (its box and buffers per tree, then the same ranges as jobs), then
-  // (unless kept) the float vertices freed.
+  // (unless kept) the float vertices freed or given back to their buffer.
   parallelFor(jobs_, builds_.size(), [&](size_t j, unsigned) {
     Tree& tree = trees_[stale[builds_[j]]];
     beginPackRestMesh(tree.rest, tree.packed);
@@ -387,7 +335,7 @@ size_t GpuForest::run(const Forest& forest, Forest* leaves, const LodView& view,
   if (stage) {
     for (size_t j = 0; j < builds_.size(); ++j) {
       RestMesh& rest = trees_[stale[builds_[j]]].rest;
-      if (staged_[j] != kNotStaged) swapRestVertices(rest, staging_[staged_[j]]);  // back to the buffer
+      if (staged_[j] != kNotStaged) swapRestVertices(rest, staging_[staged_[j]]);
       core::releaseRestVertices(rest);
     }
   }
@@ -401,13 +349,6 @@ size_t GpuForest::run(const Forest& forest, Forest* leaves, const LodView& view,
     tree.bytes = tree.rest.capacityBytes() + tree.packed.capacityBytes();
     if (tree.held == 0) held_.push_back(i), tree.held = 1;
   }
-  advanceSlices(forest);  // may complete some: rebuilt this frame
-  for (size_t k = 0; k < stale.size(); ++k) {
-    if (pass_.action[k] == kDefer) deferredList_.push_back(stale[k]);
-  }
-  for (size_t j = 0; j < sliceCount_; ++j) deferredList_.push_back(slices_[j].tree);
-  std::sort(deferredList_.begin(), deferredList_.end());
-  std::sort(rebuiltList_.begin(), rebuiltList_.end());
   rebuiltVertices_ = rebuiltIndices_ = 0;
   for (const uint32_t i : rebuiltList_) {
     const MeshCounts& c = trees_[i].rest.counts;
@@ -434,129 +375,6 @@ size_t GpuForest::run(const Forest& forest, Forest* leaves, const LodView& view,
   for (const uint32_t i : drawn_) trees_[i].lastDrawn = frame_;
   dropIdle();
   return triangles;
-}
-
-size_t GpuForest::Slice::rangeVertices(size_t r) const {
-  const MeshCounts& a = ranges[r].at;
-  const MeshCounts& b = r + 1 < ranges.size() ? ranges[r + 1].at : rest.counts;
-  return (b.barkVertices - a.barkVertices) + (b.leafVertices - a.leafVertices);
-}
-
-size_t GpuForest::Slice::remainingVertices() const {
-  size_t v = 0;
-  for (size_t r = written; r < ranges.size(); ++r) v += rangeVertices(r);
-  for (size_t r = packedRanges; r < ranges.size(); ++r) v += rangeVertices(r);
-  return v;
-}
-
-void GpuForest::endSlice(size_t slot) {
-  // Its buffers move past the rebuilds in progress (a spare, capacities kept), whose order stays.
-  trees_[slices_[slot].tree].slicing = 0;
-  std::rotate(slices_.begin() + static_cast<std::ptrdiff_t>(slot), slices_.begin() + static_cast<std::ptrdiff_t>(slot) + 1,
-              slices_.begin() + static_cast<std::ptrdiff_t>(sliceCount_));
-  --sliceCount_;
-  for (size_t j = slot; j < sliceCount_; ++j) trees_[slices_[j].tree].slot = static_cast<uint8_t>(j);
-}
-
-void GpuForest::startSlices(const Forest& forest, const LodView& view, float factor) {
-  // Each rebuild the drawn pass starts takes a buffer (a spare one if there is), the pass's selection and the
-  // tree's rest frames (the same skeleton and scale: its rest mesh is valid), then is sized and cut into ranges.
-  const std::span<const uint32_t> stale = pass_.stale;
-  const size_t first = sliceCount_;
-  for (size_t k = 0; k < stale.size(); ++k) {
-    if (pass_.action[k] != kSlice) continue;
-    if (sliceCount_ == slices_.size()) slices_.emplace_back();
-    Slice& sl = slices_[sliceCount_];
-    Tree& tree = trees_[stale[k]];
-    tree.slicing = 1;
-    tree.slot = static_cast<uint8_t>(sliceCount_++);
-    const TreeId t{stale[k]};
-    sl.tree = stale[k];
-    sl.key = projectedScale(forest, t, view, factor);
-    sl.pins = pinnedDepths(forest.animation(t));
-    std::swap(sl.sel, pass_.selections[k]);
-    sl.rest.restFrames.assign(tree.rest.restFrames.begin(), tree.rest.restFrames.end());
-    sl.rest.scale = tree.rest.scale;
-    sl.written = sl.packedRanges = 0;
-    sl.packing = false;
-  }
-  parallelFor(jobs_, sliceCount_ - first, [&](size_t j, unsigned) {
-    Slice& sl = slices_[first + j];
-    const TreeId t{sl.tree};
-    const Skeleton& s = forest.skeleton(t);
-    beginRestMesh(s, forest.scale(t), sl.sel.lod, sl.sel.drawn, boneCountFor(s, forest.animation(t).restFrom), sl.rest,
-                  RestMeshBuffers{settings_.keepFloatVertices, true});
-    splitRestMesh(s, sl.rest, sl.sel.drawn, kRangeVertices, sl.ranges);
-  });
-}
-
-void GpuForest::advanceSlices(const Forest& forest) {
-  // This frame's allowance over the rebuilds in progress, oldest first: their next ranges written; then, for
-  // those whose every range is written, the box and buffers of the compact form and their next ranges packed.
-  // One packed whole replaces the tree's rest mesh: drawn from this frame on, listed by rebuilt().
-  if (sliceCount_ == 0) {
-    if (++slicesIdle_ > kSpareFrames) slices_.clear();  // the spare buffers go after a while without a rebuild
-    return;
-  }
-  slicesIdle_ = 0;
-  size_t allowance = settings_.sliceVertices;
-  sliceJobs_.clear();
-  for (size_t j = 0; j < sliceCount_ && allowance > 0; ++j) {
-    Slice& sl = slices_[j];
-    while (allowance > 0 && sl.written < sl.ranges.size()) {
-      allowance -= std::min(allowance, sl.rangeVertices(sl.written));
-      sliceJobs_.emplace_back(static_cast<uint32_t>(j), sl.written++);
-    }
-  }
-  parallelFor(jobs_, sliceJobs_.size(), [&](size_t q, unsigned) {
-    Slice& sl = slices_[sliceJobs_[q].first];
-    const TreeId t{sl.tree};
-    writeRestMesh(forest.skeleton(t), sl.sel.drawn, sl.ranges[sliceJobs_[q].second], forest.leafCache(t), sl.rest);
-  });
-  uint32_t begun[kMaxSlices];
-  size_t begins = 0;
-  sliceJobs_.clear();
-  for (size_t j = 0; j < sliceCount_ && allowance > 0; ++j) {
-    Slice& sl = slices_[j];
-    if (sl.written < sl.ranges.size()) continue;
-    if (!sl.packing) begun[begins++] = static_cast<uint32_t>(j), sl.packing = true;
-    while (allowance > 0 && sl.packedRanges < sl.ranges.size()) {
-      allowance -= std::min(allowance, sl.rangeVertices(sl.packedRanges));
-      sliceJobs_.emplace_back(static_cast<uint32_t>(j), sl.packedRanges++);
-    }
-  }
-  parallelFor(jobs_, begins, [&](size_t b, unsigned) {
-    Slice& sl = slices_[begun[b]];
-    beginPackRestMesh(sl.rest, sl.packed);
-  });
-  parallelFor(jobs_, sliceJobs_.size(), [&](size_t q, unsigned) {
-    Slice& sl = slices_[sliceJobs_[q].first];
-    const uint32_t r = sliceJobs_[q].second;
-    packRestMeshRange(sl.rest, sl.ranges[r].at, r + 1 < sl.ranges.size() ? sl.ranges[r + 1].at : sl.rest.counts,
-                      sl.packed);
-  });
-  for (size_t j = 0; j < sliceCount_;) {
-    Slice& sl = slices_[j];
-    if (!sl.packing || sl.packedRanges < sl.ranges.size()) {
-      ++j;
-      continue;
-    }
-    Tree& tree = trees_[sl.tree];
-    std::swap(tree.rest, sl.rest);
-    std::swap(tree.packed, sl.packed);
-    if (!settings_.keepFloatVertices) {  // the float vertices stay with the buffer, for the next rebuild
-      swapRestVertices(tree.rest, sl.rest);
-      core::releaseRestVertices(tree.rest);  // the old rest mesh's, if it kept them
-    }
-    sl.packed = PackedRestMesh{};  // the old compact form: a renderer uploads the new one
-    tree.builtKey = sl.key;
-    tree.builtPins = sl.pins;
-    ++tree.version;
-    tree.bytes = tree.rest.capacityBytes() + tree.packed.capacityBytes();
-    if (tree.held == 0) held_.push_back(sl.tree), tree.held = 1;
-    rebuiltList_.push_back(sl.tree);
-    endSlice(j);
-  }
 }
 
 void GpuForest::dropIdle() {

@@ -34,14 +34,6 @@ struct GpuForestSettings {
   /// by the budget) for another frame, the most moved rebuilt first and at least one a frame. Rest meshes never
   /// built, of another skeleton or pins, short of bones or moved past hysteresis² are always built.
   size_t rebuildTriangles = 0;
-  /// A rebuild of more than this many vertices, of a tree whose rest mesh stays valid for it meanwhile (the
-  /// same skeleton, bones and pinned depths: only its LOD moved), is written over frames instead of in one: into
-  /// a second buffer, at most this many vertices a frame over all such rebuilds (written, then packed; one range
-  /// of about 8,192 vertices at least), the tree drawing its current rest mesh until the new one is complete
-  /// (rebuilt() lists it then). Bounds what a near tree's rebuild (100,000 vertices and more) adds to a frame.
-  /// They wait (deferred()) while those in progress hold four frames' worth. Smaller rebuilds are whole, within
-  /// rebuildTriangles. 0: every rebuild completes in its frame.
-  size_t sliceVertices = 0;
   /// At most this many bytes of CPU-side rest meshes (RestMesh::capacityBytes) of trees not drawn this frame:
   /// past it the least recently drawn are dropped (a tree drawn again is rebuilt from its selection, the same
   /// bytes). The drawn trees' rest meshes are not bounded by it. SIZE_MAX: keep every rest mesh ever built.
@@ -72,8 +64,7 @@ class GpuForest {
   /// built: kept rest meshes count as they are, stale trees as their selection at G) and writes every drawn
   /// tree's palette. Returns the triangles drawn. No allocation once warm, apart from rest meshes that grow.
   /// A forest bounded by the view (ForestSettings::memory) drops the Leaf arrays no consumer used lately, at
-  /// its update: this form restores (and so marks used) those of the trees it rebuilds this frame, whole or
-  /// over frames (Forest::restoreLeafArrays).
+  /// its update: this form restores (and so marks used) those of the trees it rebuilds (Forest::restoreLeafArrays).
   size_t prepare(Forest& forest, const LodView& view, LodBudget& budget);
   /// The same at a fixed G.
   size_t prepare(Forest& forest, const LodView& view, float globalFactor);
@@ -102,8 +93,8 @@ class GpuForest {
 
   /// The trees whose rest mesh the last prepare rebuilt (a renderer uploads these), in tree order.
   [[nodiscard]] std::span<const uint32_t> rebuilt() const { return rebuiltList_; }
-  /// The trees whose rebuild the last prepare deferred (GpuForestSettings::rebuildTriangles) or left in progress
-  /// (GpuForestSettings::sliceVertices), in tree order: drawn with their current rest mesh.
+  /// The trees whose rebuild the last prepare deferred (GpuForestSettings::rebuildTriangles), in tree order: drawn
+  /// with their current rest mesh.
   [[nodiscard]] std::span<const uint32_t> deferred() const { return deferredList_; }
   /// Of the last prepare: rest meshes rebuilt, their vertices and indices.
   [[nodiscard]] size_t rebuiltTrees() const { return rebuiltList_.size(); }
@@ -126,8 +117,6 @@ class GpuForest {
     uint32_t lastDrawn = 0;   // the frame (prepare) it was last drawn in
     size_t bytes = 0;         // rest and packed capacities since its last build or release
     uint8_t held = 0;         // in held_
-    uint8_t slicing = 0;      // a rebuild in progress: slices_[slot]
-    uint8_t slot = 0;
   };
   struct Scratch {
     std::vector<uint8_t> mustKeep;
@@ -143,33 +132,15 @@ class GpuForest {
     std::vector<uint32_t> drawn;
     std::vector<uint32_t> stale;
     std::vector<Selection> selections;  // one per stale tree, in stale order (capacities reused)
-    std::vector<uint8_t> action;        // per stale tree: kBuild, kKeep (draws the same), kDefer, kSlice, kSliced
-    std::vector<size_t> vertices;       // per stale tree: its selection's vertices (0 for kSliced)
+    std::vector<uint8_t> action;        // per stale tree: kBuild, kKeep (draws the same) or kDefer
+    std::vector<size_t> vertices;       // per stale tree: its selection's vertices
     void swap(Pass& o) noexcept {
       std::swap(factor, o.factor);
       drawn.swap(o.drawn), stale.swap(o.stale), selections.swap(o.selections), action.swap(o.action);
       vertices.swap(o.vertices);
     }
   };
-  /// A rest mesh written over frames (GpuForestSettings::sliceVertices): its selection, the buffers it is
-  /// written and packed into, and how far it is.
-  struct Slice {
-    uint32_t tree = 0;
-    float key = 0;       // the projected scale it was selected at
-    uint32_t pins = 0;   // the depths pinned then
-    Selection sel;
-    RestMesh rest;       // its float buffers are kept for the next slice (unless they go to the tree)
-    PackedRestMesh packed;
-    std::vector<RestMeshRange> ranges;
-    uint32_t written = 0, packedRanges = 0;  // ranges written, packed
-    bool packing = false;               // beginPackRestMesh done
-    [[nodiscard]] size_t rangeVertices(size_t r) const;
-    [[nodiscard]] size_t remainingVertices() const;
-  };
   size_t run(const Forest& forest, Forest* leaves, const LodView& view, float factor, LodBudget* budget);
-  void startSlices(const Forest& forest, const LodView& view, float factor);
-  void advanceSlices(const Forest& forest);
-  void endSlice(size_t slot);
   void listDrawn(const Forest& forest, const LodView& view, float factor, std::vector<uint32_t>& out) const;
   [[nodiscard]] bool fresh(const Forest& forest, uint32_t i, const LodView& view, float factor) const;
   size_t predictAt(const Forest& forest, const LodView& view, float factor);
@@ -191,7 +162,7 @@ class GpuForest {
   std::vector<uint32_t> deferredList_;
   std::vector<uint32_t> toBuild_;  // stale trees of the drawn pass whose rest mesh is built (their leaves restored)
   std::vector<size_t> counted_;  // per stale tree of pass_: its triangles at the pass's G
-  std::vector<float> moved_;     // per stale tree of pass_: |log(scale / built scale)|, < 0 when its rest mesh is not valid
+  std::vector<float> moved_;     // per stale tree of pass_: |log(scale / built scale)|, < 0 when it must be built
   std::vector<uint32_t> order_;  // optional rebuilds of pass_, most moved first
   std::vector<PaletteEntry> palette_;
   /// About this many vertices per job of a rest-mesh build (a near tree at full detail has 100,000 and more).
@@ -199,17 +170,10 @@ class GpuForest {
   std::vector<uint32_t> builds_;                 // stale trees of pass_ built this frame (indices into stale)
   std::vector<std::vector<RestMeshRange>> ranges_;  // per build: its ranges (capacities reused)
   std::vector<std::pair<uint32_t, uint32_t>> rangeJobs_;  // (build, range)
-  /// Rebuilds in progress (the first sliceCount_, oldest first), then spare buffers; at most kMaxSlices.
-  static constexpr size_t kMaxSlices = 4;
-  static constexpr uint32_t kSpareFrames = 60;
-  std::vector<Slice> slices_;
-  size_t sliceCount_ = 0;
-  size_t sliceQueued_ = 0;     // vertices the rebuilds in progress have left, at the start of this prepare
-  uint32_t slicesIdle_ = 0;    // prepares since one was in progress (the spare buffers go after a while)
-  std::vector<std::pair<uint32_t, uint32_t>> sliceJobs_;  // (slot, range)
   /// Float-vertex buffers of the builds of at least kStageVertices, kept between frames (keepFloatVertices off),
-  /// released after kSpareFrames prepares without such a build.
+  /// released after kStagingFrames prepares without such a build.
   static constexpr size_t kStagingSlots = 1, kStageVertices = 16384;
+  static constexpr uint32_t kStagingFrames = 60;
   static constexpr uint8_t kNotStaged = 0xFF;
   std::vector<RestMesh> staging_;
   std::vector<uint8_t> staged_;  // per build: its staging slot or kNotStaged

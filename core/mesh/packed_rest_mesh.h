@@ -78,7 +78,7 @@ void packRestMesh(const RestMesh& rest, PackedRestMesh& out);
 void beginPackRestMesh(const RestMesh& rest, PackedRestMesh& out);
 /// Its second step for the part of `rest` from `from` to `to` (bark vertices and indices, leaf quads: counts as
 /// RestMeshRange::at, a prefix of the mesh each). Parts write disjoint elements, so they may be packed in any
-/// order, on any threads or over several frames (GpuForest's sliced rebuilds): the same bytes as packRestMesh.
+/// order or on any threads (GpuForest packs a rebuild in its writing ranges): the same bytes as packRestMesh.
 void packRestMeshRange(const RestMesh& rest, const MeshCounts& from, const MeshCounts& to, PackedRestMesh& out);
 
 /// The unit vector of an octahedral snorm16 pair: the shader's decoding (the inverse of

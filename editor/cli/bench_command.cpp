@@ -80,9 +80,6 @@ int runBenchCommand(int argc, char** argv) {
   app.add_option("--rebuild-triangles", s.walk.gpuSettings.rebuildTriangles,
                  "GPU path: optional rest-mesh rebuilds per frame at most this many triangles (0: no allowance)")
       ->check(CLI::Range(size_t{0}, size_t{100000000}))->capture_default_str();
-  app.add_option("--slice-vertices", s.walk.gpuSettings.sliceVertices,
-                 "GPU path: rest-mesh rebuilds written over frames, at most this many vertices a frame (0: whole)")
-      ->check(CLI::Range(size_t{0}, size_t{100000000}))->capture_default_str();
   app.add_option("--idle-rest-mb", idleRestMb, "GPU path: MB of rest meshes kept for trees not drawn")
       ->check(CLI::Range(size_t{0}, size_t{1} << 20))->capture_default_str();
   app.add_option("--ahead-m", s.walk.memory.aheadMargin, "memory bound: build trees up to this many metres ahead of the view (0: off)")

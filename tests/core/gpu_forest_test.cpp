@@ -337,93 +337,35 @@ bool samePacked(const PackedRestMesh& a, const PackedRestMesh& b) {
          sameBytes(a.leaves.data(), b.leaves.data(), a.leaves.size() * sizeof(PackedLeaf));
 }
 
-/// Rebuilds written over frames (GpuForestSettings::sliceVertices): after a jump of the camera, the large ones go
-/// on over frames while their trees draw their previous rest mesh (the same version, listed by deferred()), at
-/// most a slice of vertices a frame; once done each tree holds, bit for bit, the rest mesh and palette a whole
-/// rebuild gives from the same view, and the output is the same on 1 and 2 threads.
-TEST(GpuForest, SlicedRebuildsDrawTheOldRestMeshUntilDoneThenTheSameBytesAsAWholeRebuild) {
-  ThreadPool two(2);
+/// A GpuForest that only packs (the default: no float leaf quads, the largest build written into a buffer kept
+/// between frames) gives the packed bytes of one keeping the float vertices, every frame of a walk with rebuilds;
+/// and each kept float rest mesh packed whole (packRestMesh) gives them too.
+TEST(GpuForest, PackingOnlyGivesThePackedBytesOfTheFloatRestMeshes) {
   Forest f(forest256());
-  f.setJobSystem(&two);
-  GpuForest whole, sliced, sliced2;
-  sliced.settings().sliceVertices = sliced2.settings().sliceVertices = 4096;
-  sliced2.setJobSystem(&two);
-  constexpr float kG = 0.6f;
-  std::vector<uint32_t> versions;
-  size_t slicedTrees = 0, framesSliced = 0;
-  for (int frame = 0; frame < 80; ++frame) {
-    const int k = frame == 0 ? 0 : 12;  // a jump of 9 m, then a still camera
+  GpuForest packed, floats;
+  floats.settings().keepFloatVertices = true;
+  LodBudget ba, bb;
+  ba.targetTriangles = bb.targetTriangles = 150000;
+  size_t rebuilt = 0, large = 0;
+  for (int k = 0; k < 40; ++k) {
     const LodView view = makeLodView(walkCamera(k), kWidth, kHeight);
-    f.update(frame * kStep, kStep, view);
-    const size_t drawn = whole.prepare(f, view, kG);
-    sliced.prepare(f, view, kG);
-    sliced2.prepare(f, view, kG);
-    ASSERT_TRUE(std::equal(sliced.deferred().begin(), sliced.deferred().end(), sliced2.deferred().begin(),
-                           sliced2.deferred().end())) << frame;
-    ASSERT_TRUE(std::equal(sliced.rebuilt().begin(), sliced.rebuilt().end(), sliced2.rebuilt().begin(),
-                           sliced2.rebuilt().end())) << frame;
-    ASSERT_EQ(sliced.palette().size(), sliced2.palette().size());
-    ASSERT_TRUE(sameBytes(sliced.palette().data(), sliced2.palette().data(), sliced.palette().size_bytes())) << frame;
-    if (frame == 0) {
-      ASSERT_TRUE(sliced.deferred().empty()) << "rest meshes never built are built at once";
-    } else if (frame == 1) {
-      slicedTrees = sliced.deferred().size();
-    }
-    for (const uint32_t i : sliced.deferred()) {
-      ASSERT_EQ(sliced.restVersion(TreeId{i}), versions[i]) << "frame " << frame << ": tree " << i << " in progress";
-      ASSERT_TRUE(std::binary_search(sliced.drawn().begin(), sliced.drawn().end(), i)) << "and drawn meanwhile";
-    }
-    framesSliced += sliced.deferred().empty() ? 0 : 1;
-    versions.assign(f.treeCount(), 0);
-    for (uint32_t i = 0; i < f.treeCount(); ++i) versions[i] = sliced.restVersion(TreeId{i});
-    for (const uint32_t i : sliced.drawn()) {
-      ASSERT_TRUE(samePacked(sliced.packedRestMesh(TreeId{i}), sliced2.packedRestMesh(TreeId{i}))) << frame;
-    }
-    if (frame > 1 && sliced.deferred().empty()) {
-      ASSERT_EQ(drawn, sliced.prepare(f, view, kG)) << frame;  // the same triangles as the whole rebuilds
-      ASSERT_TRUE(std::equal(whole.drawn().begin(), whole.drawn().end(), sliced.drawn().begin(), sliced.drawn().end()));
-      for (const uint32_t i : whole.drawn()) {
-        ASSERT_TRUE(samePacked(whole.packedRestMesh(TreeId{i}), sliced.packedRestMesh(TreeId{i})))
-            << "frame " << frame << " tree " << i;
-        const size_t a = whole.paletteOffset(TreeId{i}), b = sliced.paletteOffset(TreeId{i});
-        const size_t n = whole.restMesh(TreeId{i}).boneCount;
-        ASSERT_EQ(n, sliced.restMesh(TreeId{i}).boneCount);
-        ASSERT_TRUE(sameBytes(&whole.palette()[a], &sliced.palette()[b], n * sizeof(PaletteEntry))) << i;
-      }
-      break;
-    }
-    ASSERT_LT(frame, 79) << "the rebuilds never completed";
-  }
-  EXPECT_GT(slicedTrees, 0u) << "the jump rebuilt large rest meshes over frames";
-  EXPECT_GT(framesSliced, 2u);
-}
-
-/// A tree whose skeleton changes (GpuForest::invalidate) while its rebuild goes on over frames is rebuilt whole at
-/// the next prepare, the rebuild in progress dropped: the same bytes as a forest rebuilding it whole.
-TEST(GpuForest, SlicedRebuildOfAnInvalidatedTreeIsDroppedAndTheTreeRebuiltWhole) {
-  Forest f(forest256());
-  GpuForest whole, sliced;
-  sliced.settings().sliceVertices = 4096;
-  constexpr float kG = 0.6f;
-  TreeId tree{0};
-  for (int frame = 0; frame < 4; ++frame) {
-    const LodView view = makeLodView(walkCamera(frame == 0 ? 0 : 12), kWidth, kHeight);
-    f.update(frame * kStep, kStep, view);
-    if (frame == 2) {
-      whole.invalidate(tree);
-      sliced.invalidate(tree);
-    }
-    whole.prepare(f, view, kG);
-    sliced.prepare(f, view, kG);
-    if (frame == 1) {
-      ASSERT_FALSE(sliced.deferred().empty()) << "the jump started rebuilds over frames";
-      tree = TreeId{sliced.deferred().front()};
-    } else if (frame == 2) {
-      EXPECT_TRUE(std::binary_search(sliced.rebuilt().begin(), sliced.rebuilt().end(), tree.value));
-      EXPECT_FALSE(std::binary_search(sliced.deferred().begin(), sliced.deferred().end(), tree.value));
-      EXPECT_TRUE(samePacked(whole.packedRestMesh(tree), sliced.packedRestMesh(tree)));
+    f.update(k * kStep, kStep, view);
+    ASSERT_EQ(packed.prepare(f, view, ba), floats.prepare(f, view, bb)) << k;
+    ASSERT_TRUE(std::equal(packed.rebuilt().begin(), packed.rebuilt().end(), floats.rebuilt().begin(),
+                           floats.rebuilt().end())) << k;
+    for (const uint32_t i : packed.rebuilt()) {
+      const TreeId t{i};
+      ASSERT_TRUE(samePacked(packed.packedRestMesh(t), floats.packedRestMesh(t))) << "frame " << k << " tree " << i;
+      PackedRestMesh whole;
+      packRestMesh(floats.restMesh(t), whole);
+      ASSERT_TRUE(samePacked(whole, floats.packedRestMesh(t))) << "frame " << k << " tree " << i;
+      EXPECT_EQ(packed.restMesh(t).mesh.vertexCount(), 0u);
+      ++rebuilt;
+      if (packed.restMesh(t).vertexCount() >= 16384) ++large;
     }
   }
+  EXPECT_GT(rebuilt, 40u);
+  EXPECT_GT(large, 2u) << "builds through the kept buffer";
 }
 
 /// A game uploads a rest mesh once and may drop the CPU copy (GpuForest::releaseRestVertices): the trees keep
