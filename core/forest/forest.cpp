@@ -578,7 +578,12 @@ void ForestImpl::boundLeafCaches() {
       stats.leafArrays += t.leafArrayDropped ? 1 : 0;
     }
   }
+  releaseLeafCaches();
+}
+
+void ForestImpl::releaseLeafCaches() {
   // Over the bound: release the caches not wanted now, least recently wanted first.
+  const size_t budget = settings.memory.leafCacheBytes;
   lru.clear();
   size_t held = 0;
   for (size_t i = 0; i < trees.size(); ++i) {
@@ -1108,7 +1113,7 @@ ForestMemory ForestImpl::memoryUse() const {
   ForestMemory m;
   m.trees = trees.size();
   m.other = sizeof(ForestImpl) + bytes(trees) + bytes(active) + bytes(meshed) + bytes(order) + bytes(all) +
-            bytes(draws) + bytes(store.entries()) + bytes(scratch) + bytes(centers) + bytes(building) + bytes(lru) +
+            bytes(draws) + bytes(store.entries()) + bytes(scratch) + bytes(centers) + bytes(building) + bytes(heads) + bytes(lru) +
             bytes(ahead) + bytes(jobsList) + bytes(speciesBranches) + bytes(speciesBytes);
   m.other += bytes(leafPool);
   for (const std::vector<Leaf>& v : leafPool) m.skeletons += bytes(v);
@@ -1234,6 +1239,44 @@ void Forest::makeResident(TreeId t) {
   impl_->reserveScratches();
 }
 ForestBuildStats Forest::buildStats() const { return impl_->stats; }
+void Forest::prepareLeaves(std::span<const uint32_t> trees, std::span<const uint32_t> ranks) {
+  ForestImpl& f = *impl_;
+  if (!f.bounded()) return;  // every tree keeps its Leaf array
+  f.building.clear();
+  f.heads.clear();
+  for (size_t k = 0; k < trees.size() && k < ranks.size(); ++k) {
+    const uint32_t i = trees[k];
+    if (i >= f.trees.size() || !f.trees[i].resident) continue;
+    ForestImpl::TreeRuntime& t = f.trees[i];
+    const bool head = ranks[k] <= LeafCache::kHeadRanks;
+    if (t.leafCached && (!t.leafHeadOnly || head)) {  // its cache holds what the caller reads
+      t.leavesUsed = f.frame;
+      continue;
+    }
+    if (head && !f.settings.regenerateEveryFrame) {  // the head of its cache: later calls need no Leaf array
+      t.leavesUsed = f.frame;
+      f.heads.push_back(i);
+    } else {
+      t.leafArrayUsed = t.leafArrayHeld = f.frame;  // read this frame, as restoreLeafArrays
+    }
+    t.builtAhead = false;
+    if (t.leafArrayDropped) {
+      f.building.push_back(i);
+      f.lendLeaves(t, skeletonLeafCount(t.skeleton));
+    }
+  }
+  f.stats.leafArrays += f.building.size();
+  f.stats.leafCaches += f.heads.size();
+  f.forEach(f.building, [&](size_t i, unsigned) { f.restoreLeafArray(f.trees[i]); });
+  f.forEach(f.heads, [&](size_t i, unsigned) {
+    ForestImpl::TreeRuntime& t = f.trees[i];
+    t.leaves = LeafCache{};
+    cacheLeafHeads(t.skeleton, t.leaves);
+    t.leafCached = true;
+    t.leafHeadOnly = true;
+  });
+  if (!f.heads.empty()) f.releaseLeafCaches();
+}
 void Forest::restoreLeafArrays(std::span<const uint32_t> trees) {
   ForestImpl& f = *impl_;
   f.building.clear();

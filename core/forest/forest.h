@@ -265,6 +265,13 @@ class Forest {
   /// its Leaf array until the update after next at least (neither appendMesh nor the next update drops it), so
   /// a tree listed every frame is regenerated once. No effect on other trees or without the bound.
   void restoreLeafArrays(std::span<const uint32_t> trees);
+  /// The same for a caller that reads at most ranks[k] leaves of each branch of trees[k] (the first ranks of the
+  /// thinning order: what a rebuild at a LOD draws): a tree whose leaf cache holds them needs nothing; one
+  /// reading at most LeafCache::kHeadRanks gets the head of its cache (built from its Leaf array, regenerated if
+  /// it was dropped), so that its later rebuilds need no Leaf array, within memory.leafCacheBytes (the caches
+  /// not wanted this frame released, least recently wanted first); the others get their Leaf arrays, as
+  /// restoreLeafArrays. The leaves read are the same bytes either way. No effect without the bound.
+  void prepareLeaves(std::span<const uint32_t> trees, std::span<const uint32_t> ranks);
   /// What the last update and appendMesh built (memory.boundByView).
   [[nodiscard]] ForestBuildStats buildStats() const;
   /// Trees animated by the last update.

@@ -103,6 +103,7 @@ struct ForestImpl {
   [[nodiscard]] size_t buildEstimate(size_t i) const;
   void boundIdle();
   void boundLeafCaches();
+  void releaseLeafCaches();  // the caches over memory.leafCacheBytes not wanted this frame, least recent first
   [[nodiscard]] bool leavesCovered(const TreeRuntime& tree) const;
   void dropLeafArray(TreeRuntime& tree);
   void restoreLeafArray(TreeRuntime& tree);
@@ -163,6 +164,7 @@ struct ForestImpl {
   uint32_t frame = 0;              // updates run (the LRU clocks)
   size_t reservedBranches = 0;     // the branches every thread's animation scratch has room for
   std::vector<uint32_t> building;  // trees whose Leaf arrays Forest::restoreLeafArrays regenerates
+  std::vector<uint32_t> heads;     // trees whose leaf-cache heads Forest::prepareLeaves builds
   std::vector<uint32_t> lru;       // scratch of the memory bound: idle trees or cached leaves, oldest first
   size_t idleAfterBound = 0;       // derived bytes of the idle trees after the last boundIdle
   std::vector<std::pair<float, uint32_t>> ahead;  // trees that may be built ahead (memory.aheadMargin): distance, index

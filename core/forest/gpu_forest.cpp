@@ -64,7 +64,7 @@ size_t GpuForest::restMeshBytes() const {
 size_t GpuForest::scratchBytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(typename std::decay_t<decltype(v)>::value_type); };
   size_t n = bytes(trees_) + bytes(scratch_) + bytes(drawn_) + bytes(rebuiltList_) + bytes(deferredList_) +
-             bytes(toBuild_) + bytes(counted_) + bytes(moved_) + bytes(order_) + bytes(palette_) + bytes(builds_) +
+             bytes(toBuild_) + bytes(ranks_) + bytes(counted_) + bytes(moved_) + bytes(order_) + bytes(palette_) + bytes(builds_) +
              bytes(ranges_) + bytes(rangeJobs_) + bytes(held_) + bytes(idle_) + bytes(staging_) + bytes(staged_);
   for (const auto& r : ranges_) n += bytes(r);
   for (const Pass* p : {&pass_, &best_}) {
@@ -259,11 +259,21 @@ size_t GpuForest::run(const Forest& forest, Forest* leaves, const LodView& view,
   // the projected scale moved past the hysteresis) from the selections the drawn pass counted.
   const std::span<const uint32_t> stale = pass_.stale;
   if (leaves != nullptr) {
+    // Per tree built, the most leaf ranks a branch draws: a far tree drawing only the first ranks is built from
+    // the head of its leaf cache, not its whole Leaf array (Forest::prepareLeaves).
     toBuild_.clear();
+    ranks_.clear();
     for (size_t k = 0; k < stale.size(); ++k) {
-      if (pass_.action[k] == kBuild) toBuild_.push_back(stale[k]);
+      if (pass_.action[k] == kBuild) toBuild_.push_back(stale[k]), ranks_.push_back(static_cast<uint32_t>(k));
     }
-    leaves->restoreLeafArrays(toBuild_);
+    parallelFor(jobs_, ranks_.size(), [&](size_t j, unsigned) {
+      const size_t k = ranks_[j];
+      const Skeleton& s = forest.skeleton(TreeId{stale[k]});
+      uint32_t most = 0;
+      for (const BranchIndex b : pass_.selections[k].drawn) most = std::max(most, lodLeavesDrawn(s, pass_.selections[k].lod, b));
+      ranks_[j] = most;
+    });
+    leaves->prepareLeaves(toBuild_, ranks_);
   }
   // Keeps and deferrals; then the builds in two steps: per tree its frames, LOD, bones and buffers and its cut
   // into ranges of about kRangeVertices vertices (prefix sums of counts: the same ranges, hence the same bytes,

@@ -64,7 +64,8 @@ class GpuForest {
   /// built: kept rest meshes count as they are, stale trees as their selection at G) and writes every drawn
   /// tree's palette. Returns the triangles drawn. No allocation once warm, apart from rest meshes that grow.
   /// A forest bounded by the view (ForestSettings::memory) drops the Leaf arrays no consumer used lately, at
-  /// its update: this form restores (and so marks used) those of the trees it rebuilds (Forest::restoreLeafArrays).
+  /// its update: this form gets the leaves of the trees it rebuilds (Forest::prepareLeaves: the head of a far
+  /// tree's leaf cache, or the Leaf array).
   size_t prepare(Forest& forest, const LodView& view, LodBudget& budget);
   /// The same at a fixed G.
   size_t prepare(Forest& forest, const LodView& view, float globalFactor);
@@ -161,6 +162,7 @@ class GpuForest {
   std::vector<uint32_t> rebuiltList_;
   std::vector<uint32_t> deferredList_;
   std::vector<uint32_t> toBuild_;  // stale trees of the drawn pass whose rest mesh is built (their leaves restored)
+  std::vector<uint32_t> ranks_;    // per tree of toBuild_: the most leaf ranks a branch of it draws
   std::vector<size_t> counted_;  // per stale tree of pass_: its triangles at the pass's G
   std::vector<float> moved_;     // per stale tree of pass_: |log(scale / built scale)|, < 0 when it must be built
   std::vector<uint32_t> order_;  // optional rebuilds of pass_, most moved first

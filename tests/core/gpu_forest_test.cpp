@@ -368,6 +368,37 @@ TEST(GpuForest, PackingOnlyGivesThePackedBytesOfTheFloatRestMeshes) {
   EXPECT_GT(large, 2u) << "builds through the kept buffer";
 }
 
+/// A forest bounded by the view, drawn through the GPU path only: a far tree's rebuild reads the head of its leaf
+/// cache (Forest::prepareLeaves) instead of its whole Leaf array, which the forest then drops; the packed rest
+/// meshes are those of a forest keeping everything, every frame.
+TEST(GpuForest, ABoundedForestBuildsFarTreesFromLeafCacheHeadsWithTheSameBytes) {
+  const ForestDesc desc = forest256();
+  ForestSettings bounded;
+  bounded.memory.boundByView = true;
+  Forest a(desc), b(desc, bounded);
+  GpuForest ga, gb;
+  LodBudget ba, bb;
+  ba.targetTriangles = bb.targetTriangles = 150000;
+  size_t compared = 0;
+  for (int k = 0; k < 40; ++k) {
+    ASSERT_EQ(gpuFrame(a, ga, k, ba), gpuFrame(b, gb, k, bb)) << k;
+    ASSERT_TRUE(std::equal(ga.drawn().begin(), ga.drawn().end(), gb.drawn().begin(), gb.drawn().end())) << k;
+    for (const uint32_t i : gb.rebuilt()) {
+      ASSERT_TRUE(samePacked(ga.packedRestMesh(TreeId{i}), gb.packedRestMesh(TreeId{i}))) << "frame " << k << " tree " << i;
+      ++compared;
+    }
+  }
+  size_t headsWithoutArrays = 0;
+  for (const uint32_t i : gb.drawn()) {
+    const TreeId t{i};
+    if (b.leafCache(t).headOnly() && !b.leafCache(t).leaves.empty() && b.skeleton(t).leaves.size() == 1) {
+      ++headsWithoutArrays;
+    }
+  }
+  EXPECT_GT(compared, 100u);
+  EXPECT_GT(headsWithoutArrays, 10u) << "drawn trees built from their heads, their Leaf arrays dropped";
+}
+
 /// A game uploads a rest mesh once and may drop the CPU copy (GpuForest::releaseRestVertices): the trees keep
 /// drawing with the same palettes, counts and rebuild decisions as with the vertices kept.
 TEST(GpuForest, ReleasedRestVerticesKeepTheSamePalettesAndDecisions) {
