@@ -1239,60 +1239,48 @@ void Forest::makeResident(TreeId t) {
   impl_->reserveScratches();
 }
 ForestBuildStats Forest::buildStats() const { return impl_->stats; }
-void Forest::prepareLeaves(std::span<const uint32_t> trees, std::span<const uint32_t> ranks) {
-  ForestImpl& f = *impl_;
-  if (!f.bounded()) return;  // every tree keeps its Leaf array
-  f.building.clear();
-  f.heads.clear();
-  for (size_t k = 0; k < trees.size() && k < ranks.size(); ++k) {
-    const uint32_t i = trees[k];
-    if (i >= f.trees.size() || !f.trees[i].resident) continue;
-    ForestImpl::TreeRuntime& t = f.trees[i];
-    const bool head = ranks[k] <= LeafCache::kHeadRanks;
-    if (t.leafCached && (!t.leafHeadOnly || head)) {  // its cache holds what the caller reads
-      t.leavesUsed = f.frame;
+void ForestImpl::readLeaves(std::span<const uint32_t> list, std::span<const uint32_t> ranks) {
+  // Forest::prepareLeaves and restoreLeafArrays (no ranks: every tree reads its Leaf array).
+  if (!bounded()) return;  // every tree keeps its Leaf array
+  building.clear();
+  heads.clear();
+  for (size_t k = 0; k < list.size(); ++k) {
+    const uint32_t i = list[k];
+    if (i >= trees.size() || !trees[i].resident) continue;
+    TreeRuntime& t = trees[i];
+    const bool head = k < ranks.size() && ranks[k] <= LeafCache::kHeadRanks;
+    if (k < ranks.size() && t.leafCached && (!t.leafHeadOnly || head)) {  // its cache holds what the caller reads
+      t.leavesUsed = frame;
       continue;
     }
-    if (head && !f.settings.regenerateEveryFrame) {  // the head of its cache: later calls need no Leaf array
-      t.leavesUsed = f.frame;
-      f.heads.push_back(i);
+    if (head && !settings.regenerateEveryFrame) {  // the head of its cache: later calls need no Leaf array
+      t.leavesUsed = frame;
+      heads.push_back(i);
     } else {
-      t.leafArrayUsed = t.leafArrayHeld = f.frame;  // read this frame, as restoreLeafArrays
+      t.leafArrayUsed = t.leafArrayHeld = frame;  // read this frame: kept until the update after next at least
     }
-    t.builtAhead = false;
+    t.builtAhead = false;  // read: built ahead no longer
     if (t.leafArrayDropped) {
-      f.building.push_back(i);
-      f.lendLeaves(t, skeletonLeafCount(t.skeleton));
+      building.push_back(i);
+      lendLeaves(t, skeletonLeafCount(t.skeleton));
     }
   }
-  f.stats.leafArrays += f.building.size();
-  f.stats.leafCaches += f.heads.size();
-  f.forEach(f.building, [&](size_t i, unsigned) { f.restoreLeafArray(f.trees[i]); });
-  f.forEach(f.heads, [&](size_t i, unsigned) {
-    ForestImpl::TreeRuntime& t = f.trees[i];
+  stats.leafArrays += building.size();
+  stats.leafCaches += heads.size();
+  forEach(building, [&](size_t i, unsigned) { restoreLeafArray(trees[i]); });
+  forEach(heads, [&](size_t i, unsigned) {
+    TreeRuntime& t = trees[i];
     t.leaves = LeafCache{};
     cacheLeafHeads(t.skeleton, t.leaves);
     t.leafCached = true;
     t.leafHeadOnly = true;
   });
-  if (!f.heads.empty()) f.releaseLeafCaches();
+  if (!heads.empty()) releaseLeafCaches();
 }
-void Forest::restoreLeafArrays(std::span<const uint32_t> trees) {
-  ForestImpl& f = *impl_;
-  f.building.clear();
-  for (const uint32_t i : trees) {
-    if (i >= f.trees.size() || !f.trees[i].resident) continue;
-    ForestImpl::TreeRuntime& t = f.trees[i];
-    t.leafArrayUsed = t.leafArrayHeld = f.frame;  // read this frame: kept until the update after next at least
-    t.builtAhead = false;                         // read: built ahead no longer
-    if (t.leafArrayDropped) {
-      f.building.push_back(i);
-      f.lendLeaves(t, skeletonLeafCount(t.skeleton));
-    }
-  }
-  f.stats.leafArrays += f.building.size();
-  f.forEach(f.building, [&](size_t i, unsigned) { f.restoreLeafArray(f.trees[i]); });
+void Forest::prepareLeaves(std::span<const uint32_t> trees, std::span<const uint32_t> ranks) {
+  impl_->readLeaves(trees, ranks.first(std::min(ranks.size(), trees.size())));
 }
+void Forest::restoreLeafArrays(std::span<const uint32_t> trees) { impl_->readLeaves(trees, {}); }
 size_t Forest::animatedTrees() const { return impl_->animatedTrees; }
 size_t Forest::meshedTrees() const { return impl_->meshed.size(); }
 std::span<const TreeDraw> Forest::drawnTrees() const { return impl_->draws; }

@@ -109,6 +109,7 @@ struct ForestImpl {
   void restoreLeafArray(TreeRuntime& tree);
   void boundLeafArrays();
   void dropUnusedLeafArrays();
+  void readLeaves(std::span<const uint32_t> trees, std::span<const uint32_t> ranks);  // Forest::prepareLeaves
   void prepareLeaves(TreeRuntime& tree);
   void poolLeaves(std::vector<Leaf>&& leaves);
   void lendLeaves(TreeRuntime& tree, size_t count);

@@ -57,15 +57,14 @@ void GpuForest::forEach(std::span<const uint32_t> trees, Job&& job) {
 size_t GpuForest::restMeshBytes() const {
   size_t bytes = 0;
   for (const uint32_t i : held_) bytes += trees_[i].rest.capacityBytes() + trees_[i].packed.capacityBytes();
-  for (const RestMesh& r : staging_) bytes += r.capacityBytes();
-  return bytes;
+  return bytes + staging_.capacityBytes();
 }
 
 size_t GpuForest::scratchBytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(typename std::decay_t<decltype(v)>::value_type); };
   size_t n = bytes(trees_) + bytes(scratch_) + bytes(drawn_) + bytes(rebuiltList_) + bytes(deferredList_) +
              bytes(toBuild_) + bytes(ranks_) + bytes(counted_) + bytes(moved_) + bytes(order_) + bytes(palette_) + bytes(builds_) +
-             bytes(ranges_) + bytes(rangeJobs_) + bytes(held_) + bytes(idle_) + bytes(staging_) + bytes(staged_);
+             bytes(ranges_) + bytes(rangeJobs_) + bytes(held_) + bytes(idle_);
   for (const auto& r : ranges_) n += bytes(r);
   for (const Pass* p : {&pass_, &best_}) {
     n += bytes(p->drawn) + bytes(p->stale) + bytes(p->selections) + bytes(p->action) + bytes(p->vertices);
@@ -298,16 +297,13 @@ size_t GpuForest::run(const Forest& forest, Forest* leaves, const LodView& view,
   // released once packed, unless kept): a near tree's rebuild then writes into memory it has, instead of
   // megabytes of new pages (this VM's page faults are expensive: docs/gpu-path.md).
   const bool stage = !settings_.keepFloatVertices;
-  staged_.assign(builds_.size(), kNotStaged);
-  size_t slot = 0;
-  for (size_t j = 0; stage && j < builds_.size() && slot < kStagingSlots; ++j) {
-    if (pass_.vertices[builds_[j]] < kStageVertices) continue;
-    if (staging_.size() <= slot) staging_.emplace_back();
-    staged_[j] = static_cast<uint8_t>(slot);
-    swapRestVertices(trees_[stale[builds_[j]]].rest, staging_[slot++]);
+  staged_ = kNotStaged;
+  for (size_t j = 0; stage && j < builds_.size() && staged_ == kNotStaged; ++j) {
+    if (pass_.vertices[builds_[j]] >= kStageVertices) staged_ = j;
   }
-  stagingIdle_ = slot > 0 ? 0 : stagingIdle_ + 1;
-  if (stagingIdle_ > kStagingFrames) staging_.clear();
+  if (staged_ != kNotStaged) swapRestVertices(trees_[stale[builds_[staged_]]].rest, staging_);
+  stagingIdle_ = staged_ != kNotStaged ? 0 : stagingIdle_ + 1;
+  if (stagingIdle_ > kStagingFrames) core::releaseRestVertices(staging_);
   if (ranges_.size() < builds_.size()) ranges_.resize(builds_.size());
   parallelFor(jobs_, builds_.size(), [&](size_t j, unsigned) {
     const size_t k = builds_[j];
@@ -316,7 +312,7 @@ size_t GpuForest::run(const Forest& forest, Forest* leaves, const LodView& view,
     const Skeleton& s = forest.skeleton(t);
     Tree& tree = trees_[t.value];
     beginRestMesh(s, forest.scale(t), sel.lod, sel.drawn, boneCountFor(s, forest.animation(t).restFrom), tree.rest,
-                  RestMeshBuffers{settings_.keepFloatVertices, staged_[j] != kNotStaged});
+                  RestMeshBuffers{settings_.keepFloatVertices, j == staged_});
     splitRestMesh(s, tree.rest, sel.drawn, kRangeVertices, ranges_[j]);
   });
   rangeJobs_.clear();
@@ -345,7 +341,7 @@ size_t GpuForest::run(const Forest& forest, Forest* leaves, const LodView& view,
   if (stage) {
     for (size_t j = 0; j < builds_.size(); ++j) {
       RestMesh& rest = trees_[stale[builds_[j]]].rest;
-      if (staged_[j] != kNotStaged) swapRestVertices(rest, staging_[staged_[j]]);
+      if (j == staged_) swapRestVertices(rest, staging_);
       core::releaseRestVertices(rest);
     }
   }

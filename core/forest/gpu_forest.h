@@ -172,14 +172,13 @@ class GpuForest {
   std::vector<uint32_t> builds_;                 // stale trees of pass_ built this frame (indices into stale)
   std::vector<std::vector<RestMeshRange>> ranges_;  // per build: its ranges (capacities reused)
   std::vector<std::pair<uint32_t, uint32_t>> rangeJobs_;  // (build, range)
-  /// Float-vertex buffers of the builds of at least kStageVertices, kept between frames (keepFloatVertices off),
-  /// released after kStagingFrames prepares without such a build.
-  static constexpr size_t kStagingSlots = 1, kStageVertices = 16384;
+  /// The float-vertex buffers of a frame's first build of at least kStageVertices, kept between frames
+  /// (keepFloatVertices off), released after kStagingFrames prepares without such a build.
+  static constexpr size_t kStageVertices = 16384, kNotStaged = SIZE_MAX;
   static constexpr uint32_t kStagingFrames = 60;
-  static constexpr uint8_t kNotStaged = 0xFF;
-  std::vector<RestMesh> staging_;
-  std::vector<uint8_t> staged_;  // per build: its staging slot or kNotStaged
-  uint32_t stagingIdle_ = 0;     // prepares since a build was staged
+  RestMesh staging_;
+  size_t staged_ = kNotStaged;  // the build (index into builds_) written into staging_ this frame
+  uint32_t stagingIdle_ = 0;    // prepares since a build was staged
   std::vector<uint32_t> held_;  // trees holding a rest mesh (any order)
   std::vector<uint32_t> idle_;  // dropIdle's scratch
   uint32_t frame_ = 0;

@@ -41,7 +41,7 @@ struct RestMesh {
   Mesh mesh;
   bool leafQuads = true;
   std::vector<BranchIndex> barkBranch;  ///< per bark vertex: its branch
-  std::vector<RestLeaf> leaves;         ///< per leaf quad (vertices 4q .. 4q+3 of mesh.leaves)
+  std::vector<RestLeaf> leaves;         ///< per leaf quad (vertices 4q .. 4q+3 of mesh.leaves, with leafQuads)
   std::vector<uint32_t> leafColor;      ///< per leaf quad: its colour (MeshVertex::color of its vertices)
   /// Palette entries: branches [0, boneCount) (a prefix: branches are stored by depth, and the animated
   /// depths are the first ones). A branch at or past boneCount moves with its nearest ancestor below it.
