@@ -667,16 +667,28 @@ void ForestImpl::prepareLeaves(TreeRuntime& t) {
   // overlaps the writing of other trees (meshTrees).
   if ((t.prepare & kPrepareCache) != 0) {
     t.leaves = LeafCache{};  // a head replacing a full cache gives its bytes back
-    restoreLeafArray(t);
-    if (t.leafHeadOnly) {
+    if (t.leafHeadOnly && t.ranksDrawn <= LeafCache::kHeadRanks && (t.prepare & kPrepareArray) == 0) {
+      cacheHead(t);  // what it draws is in the head: no Leaf array needed
+    } else if (t.leafHeadOnly) {
+      restoreLeafArray(t);
       cacheLeafHeads(t.skeleton, t.leaves);
     } else {
+      restoreLeafArray(t);
       cacheLeaves(t.skeleton, t.leaves);
     }
   } else if ((t.prepare & kPrepareArray) != 0) {
     restoreLeafArray(t);
   }
   t.prepare = 0;
+}
+
+void ForestImpl::cacheHead(TreeRuntime& t) {
+  // From the Leaf array if the tree holds it, else each head leaf regenerated alone (the same bytes).
+  if (t.leafArrayDropped) {
+    cacheLeafHeads(t.skeleton, t.species, t.instance.seed, t.leaves);
+  } else {
+    cacheLeafHeads(t.skeleton, t.leaves);
+  }
 }
 
 void ForestImpl::listUpdated() {
@@ -1260,7 +1272,7 @@ void ForestImpl::readLeaves(std::span<const uint32_t> list, std::span<const uint
       t.leafArrayUsed = t.leafArrayHeld = frame;  // read this frame: kept until the update after next at least
     }
     t.builtAhead = false;  // read: built ahead no longer
-    if (t.leafArrayDropped) {
+    if (t.leafArrayDropped && !head) {  // a head is regenerated leaf by leaf, without the array
       building.push_back(i);
       lendLeaves(t, skeletonLeafCount(t.skeleton));
     }
@@ -1271,7 +1283,7 @@ void ForestImpl::readLeaves(std::span<const uint32_t> list, std::span<const uint
   forEach(heads, [&](size_t i, unsigned) {
     TreeRuntime& t = trees[i];
     t.leaves = LeafCache{};
-    cacheLeafHeads(t.skeleton, t.leaves);
+    cacheHead(t);
     t.leafCached = true;
     t.leafHeadOnly = true;
   });

@@ -111,6 +111,8 @@ struct ForestImpl {
   void dropUnusedLeafArrays();
   void readLeaves(std::span<const uint32_t> trees, std::span<const uint32_t> ranks);  // Forest::prepareLeaves
   void prepareLeaves(TreeRuntime& tree);
+  /// Builds the head of the tree's leaf cache into tree.leaves (cacheLeafHeads), with or without its Leaf array.
+  void cacheHead(TreeRuntime& tree);
   void poolLeaves(std::vector<Leaf>&& leaves);
   void lendLeaves(TreeRuntime& tree, size_t count);
   [[nodiscard]] size_t leafPoolBytes() const;

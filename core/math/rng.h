@@ -33,6 +33,8 @@ public:
     z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
     return z ^ (z >> 31);
   }
+  /// Skips the next n values in one step (SplitMix64's state only counts): the same as n calls of next().
+  constexpr void discard(uint64_t n) { state_ += n * 0x9E3779B97F4A7C15ull; }
   /// Uniform float in [0, 1) from the top 24 bits (exact, no rounding up to 1).
   constexpr float uniform() { return static_cast<float>(next() >> 40) * (1.0f / 16777216.0f); }
   /// Uniform float in [lo, hi).

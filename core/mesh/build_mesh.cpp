@@ -15,6 +15,7 @@
 #include "lod/leaf_thinning.h"
 #include "math/noise.h"
 #include "skeleton/centerline.h"
+#include "skeleton/generate_leaves.h"
 
 namespace seedwood::core {
 namespace {
@@ -479,7 +480,10 @@ namespace {
 /// The first `ranks` thinning ranks of every branch (all of them when `ranks` is at least every branch's leaf
 /// count): the head (ranks below kHeadRanks) branch after branch, then the tail (the others) unless `ranks`
 /// stops within the head. cacheLeaves and cacheLeafHeads are this with no limit and with kHeadRanks.
-void cacheLeafRanks(const Skeleton& s, uint32_t ranks, LeafCache& out) {
+/// The first `ranks` ranks of every branch into `out`, leaf j of branch i being leafOf(i, j) (its index in the
+/// branch), as Skeleton::leaves[firstLeaf + j] holds it.
+template <class LeafOf>
+void cacheLeafRanks(const Skeleton& s, uint32_t ranks, LeafOf&& leafOf, LeafCache& out) {
   constexpr uint32_t kHead = LeafCache::kHeadRanks;
   const bool withTail = ranks > kHead;
   const size_t n = s.branches.size();
@@ -506,17 +510,28 @@ void cacheLeafRanks(const Skeleton& s, uint32_t ranks, LeafCache& out) {
     const Centerline line(b);
     const LeafOrder order(b.leafCount, i);
     for (uint32_t m = 0; m < std::min(b.leafCount, ranks); ++m) {
-      const size_t j = b.firstLeaf + order.leaf(m);
-      out.leaves[out.slot(i, m)] = leafLocal(line, s.leaves[j], j, droop);
+      const uint32_t local = order.leaf(m);
+      const size_t j = b.firstLeaf + local;
+      out.leaves[out.slot(i, m)] = leafLocal(line, leafOf(i, local), j, droop);
     }
   }
 }
 
+/// Leaf j of branch i read from the skeleton's Leaf array.
+auto arrayLeaf(const Skeleton& s) {
+  return [&s](size_t i, uint32_t j) -> const Leaf& { return s.leaves[s.branches[i].firstLeaf + j]; };
+}
+
 }  // namespace
 
-void cacheLeafHeads(const Skeleton& s, LeafCache& out) { cacheLeafRanks(s, LeafCache::kHeadRanks, out); }
+void cacheLeafHeads(const Skeleton& s, LeafCache& out) { cacheLeafRanks(s, LeafCache::kHeadRanks, arrayLeaf(s), out); }
 
-void cacheLeaves(const Skeleton& s, LeafCache& out) { cacheLeafRanks(s, 0xFFFFFFFFu, out); }
+void cacheLeafHeads(const Skeleton& s, const SpeciesParams& species, uint32_t seed, LeafCache& out) {
+  cacheLeafRanks(s, LeafCache::kHeadRanks,
+                 [&](size_t i, uint32_t j) { return generateLeaf(species, seed, s, static_cast<BranchIndex>(i), j); }, out);
+}
+
+void cacheLeaves(const Skeleton& s, LeafCache& out) { cacheLeafRanks(s, 0xFFFFFFFFu, arrayLeaf(s), out); }
 
 size_t skeletonLeafCount(const Skeleton& s) {
   size_t n = 0;

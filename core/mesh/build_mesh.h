@@ -14,6 +14,7 @@
 #include "mesh/mesh_detail.h"
 #include "skeleton/forward_kinematics.h"
 #include "skeleton/skeleton.h"
+#include "species/species_params.h"
 
 namespace seedwood::core {
 
@@ -65,6 +66,10 @@ void cacheLeaves(const Skeleton& s, LeafCache& out);
 /// Fills `out` with the head only (the first kHeadRanks ranks of every branch: what a far tree draws), `tail`
 /// left empty; the meshers compute the other ranks, bit for bit what the full cache holds. Pure apart from `out`.
 void cacheLeafHeads(const Skeleton& s, LeafCache& out);
+/// The same head for a skeleton whose Leaf array was dropped (a leaf or more per branch: Skeleton::leaves holds
+/// at least its first leaf): each head leaf is regenerated alone from the species and seed that generated `s`
+/// (generateLeaf), bit for bit the leaves of the array, instead of the whole array.
+void cacheLeafHeads(const Skeleton& s, const SpeciesParams& species, uint32_t seed, LeafCache& out);
 /// Bytes a cache of skeleton `s` holds: full, or head only (from the branches' leaf counts).
 [[nodiscard]] size_t leafCacheBytes(const Skeleton& s, bool headOnly);
 /// The leaves the branches of `s` carry (the sum of Branch::leafCount: Skeleton::leaves.size() unless the

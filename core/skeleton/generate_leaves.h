@@ -13,5 +13,9 @@ namespace seedwood::core {
 /// depends only on the seed, the species and its branch. A memory-bounded Forest regenerates a dropped Leaf
 /// array this way. Defined in generate_skeleton.cpp, next to the leaf rule it shares.
 void generateLeaves(const SpeciesParams& species, uint32_t seed, const Skeleton& s, std::vector<Leaf>& out);
+/// Leaf j of branch `branch` (Skeleton::leaves[firstLeaf + j] of that Leaf array, bit for bit), alone: its
+/// branch's random stream skipped to it. What a far tree's leaf-cache head needs, without the array.
+[[nodiscard]] Leaf generateLeaf(const SpeciesParams& species, uint32_t seed, const Skeleton& s, BranchIndex branch,
+                                uint32_t j);
 
 }  // namespace seedwood::core

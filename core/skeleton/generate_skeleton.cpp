@@ -55,30 +55,43 @@ float limitBend(float curvature, float length, const glm::mat3& restWorld, float
   return std::clamp(curvature, -maxK, maxK);
 }
 
-void addLeaves(const TreeContext& tc, Branch& b, BranchIndex index, std::vector<Leaf>& leaves) {
+/// How many leaves a leaf-bearing branch carries (the species' count, perturbed by noise along the tree).
+uint32_t leafCountOf(const TreeContext& tc, const Branch& b) {
   const SpeciesParams& sp = tc.sp;
-  Rng rng(deriveSeed(tc.seed ^ kLeafSalt, b.id));
   const float perturbed = sp.leavesPerBranch * (1.0f + sp.noiseAmplitude * tc.noise(b.noisePhase, 71.3f));
-  const uint32_t count = std::min(kMaxLeavesPerBranch, static_cast<uint32_t>(std::max(0.0f, std::round(perturbed))));
-  b.firstLeaf = static_cast<uint32_t>(leaves.size());
-  b.leafCount = count;
-  const float golden = glm::radians(137.5f);
-  const float shape = sp.leafShape;
-  for (uint32_t j = 0; j < count; ++j) {
-    Leaf leaf;
-    leaf.branch = index;
-    const float t = (static_cast<float>(j) + 0.5f + 0.6f * (rng.uniform() - 0.5f)) / static_cast<float>(count);
-    leaf.along = b.length * (0.2f + 0.8f * t);
-    leaf.azimuth = static_cast<float>(j) * golden + 0.4f * rng.symmetric();
-    leaf.pitch = glm::radians(50.0f + 25.0f * rng.symmetric());
-    leaf.size = sp.leafSize * (1.0f + 0.2f * rng.symmetric());
-    leaf.width = leaf.size * sp.leafAspect;
-    const float tone = 1.0f + sp.leafColorVar * rng.symmetric();
-    const float hue = 1.0f + 0.5f * sp.leafColorVar * rng.symmetric();
-    leaf.color = packColor(sp.leafColor.r * tone * hue, sp.leafColor.g * tone, sp.leafColor.b * tone / hue, shape);
-    leaves.push_back(leaf);
-  }
+  return std::min(kMaxLeavesPerBranch, static_cast<uint32_t>(std::max(0.0f, std::round(perturbed))));
 }
+
+/// The stream of a branch's leaves: leaf j draws kLeafDraws numbers from it, after those of leaves 0..j-1.
+Rng leafStream(uint64_t treeSeed, const Branch& b) { return Rng(deriveSeed(treeSeed ^ kLeafSalt, b.id)); }
+constexpr uint64_t kLeafDraws = 6;
+
+/// Leaf j of `count` on branch b, `rng` at its first draw (it draws exactly kLeafDraws).
+Leaf makeLeaf(const SpeciesParams& sp, const Branch& b, BranchIndex index, uint32_t j, uint32_t count, Rng& rng) {
+  const float golden = glm::radians(137.5f);
+  Leaf leaf;
+  leaf.branch = index;
+  const float t = (static_cast<float>(j) + 0.5f + 0.6f * (rng.uniform() - 0.5f)) / static_cast<float>(count);
+  leaf.along = b.length * (0.2f + 0.8f * t);
+  leaf.azimuth = static_cast<float>(j) * golden + 0.4f * rng.symmetric();
+  leaf.pitch = glm::radians(50.0f + 25.0f * rng.symmetric());
+  leaf.size = sp.leafSize * (1.0f + 0.2f * rng.symmetric());
+  leaf.width = leaf.size * sp.leafAspect;
+  const float tone = 1.0f + sp.leafColorVar * rng.symmetric();
+  const float hue = 1.0f + 0.5f * sp.leafColorVar * rng.symmetric();
+  leaf.color = packColor(sp.leafColor.r * tone * hue, sp.leafColor.g * tone, sp.leafColor.b * tone / hue, sp.leafShape);
+  return leaf;
+}
+
+/// Appends branch b's b.leafCount leaves (counted by leafCountOf) and sets its first leaf.
+void addLeaves(const TreeContext& tc, Branch& b, BranchIndex index, std::vector<Leaf>& leaves) {
+  Rng rng = leafStream(tc.seed, b);
+  b.firstLeaf = static_cast<uint32_t>(leaves.size());
+  for (uint32_t j = 0; j < b.leafCount; ++j) leaves.push_back(makeLeaf(tc.sp, b, index, j, b.leafCount, rng));
+}
+
+/// Whether branch b bears leaves (the tips of the crown, not the trunk).
+bool bearsLeaves(const Branch& b) { return b.childCount == 0 && b.depth >= 1; }
 
 }  // namespace
 
@@ -181,16 +194,24 @@ void generateSkeleton(const SpeciesParams& sp, uint32_t seed, Skeleton& out) {
     }
   }
 
+  // The leaves: counted first, so that the array is allocated once at its size (growing it as it fills copied
+  // it over and over, and touched twice the pages), then written branch after branch.
+  size_t leafCount = 0;
+  for (Branch& b : out.branches) {
+    b.leafCount = bearsLeaves(b) ? leafCountOf(tc, b) : 0;
+    leafCount += b.leafCount;
+  }
+  out.leaves.reserve(leafCount);
   for (size_t i = 0; i < out.branches.size(); ++i) {
     Branch& b = out.branches[i];
     b.firstLeaf = static_cast<uint32_t>(out.leaves.size());
-    if (b.childCount == 0 && b.depth >= 1) addLeaves(tc, b, static_cast<BranchIndex>(i), out.leaves);
+    addLeaves(tc, b, static_cast<BranchIndex>(i), out.leaves);
   }
 }
 
 void generateLeaves(const SpeciesParams& sp, uint32_t seed, const Skeleton& s, std::vector<Leaf>& out) {
-  // The last loop of generateSkeleton on copies of the branches (addLeaves reads a branch's id, length and noise
-  // phase, and writes its first leaf and count, which the skeleton already holds).
+  // The last loop of generateSkeleton on copies of the branches (addLeaves reads a branch's id, length and leaf
+  // count, and writes its first leaf, which the skeleton already holds).
   out.clear();
   const uint64_t treeSeed = deriveSeed(kTreeSalt, seed);
   const TreeContext tc{sp, treeSeed, static_cast<float>(treeSeed >> 40) * (1.0f / 65536.0f)};
@@ -199,8 +220,15 @@ void generateLeaves(const SpeciesParams& sp, uint32_t seed, const Skeleton& s, s
   out.reserve(count);
   for (size_t i = 0; i < s.branches.size(); ++i) {
     Branch b = s.branches[i];
-    if (b.childCount == 0 && b.depth >= 1) addLeaves(tc, b, static_cast<BranchIndex>(i), out);
+    addLeaves(tc, b, static_cast<BranchIndex>(i), out);
   }
+}
+
+Leaf generateLeaf(const SpeciesParams& sp, uint32_t seed, const Skeleton& s, BranchIndex branch, uint32_t j) {
+  const Branch& b = s.branches[branch];
+  Rng rng = leafStream(deriveSeed(kTreeSalt, seed), b);
+  rng.discard(kLeafDraws * j);  // SplitMix64 skips ahead in one step: leaf j without drawing leaves 0..j-1
+  return makeLeaf(sp, b, branch, j, b.leafCount, rng);
 }
 
 Skeleton generateSkeleton(const SpeciesParams& species, uint32_t seed) {

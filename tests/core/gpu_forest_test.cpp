@@ -19,6 +19,7 @@
 #include "lod/lod_view.h"
 #include "mesh/packed_rest_mesh.h"
 #include "mesh/pose_rest_mesh.h"
+#include "skeleton/generate_skeleton.h"
 #include "parallel/thread_pool.h"
 
 #include "forest_walk.h"
@@ -397,6 +398,45 @@ TEST(GpuForest, ABoundedForestBuildsFarTreesFromLeafCacheHeadsWithTheSameBytes) 
   }
   EXPECT_GT(compared, 100u);
   EXPECT_GT(headsWithoutArrays, 10u) << "drawn trees built from their heads, their Leaf arrays dropped";
+}
+
+/// A far tree whose Leaf array the bound dropped gets the head of its leaf cache without the array coming back:
+/// each head leaf is regenerated alone (generateLeaf), and the head is the one its full skeleton gives.
+TEST(GpuForest, AHeadIsBuiltWithoutRegeneratingADroppedLeafArray) {
+  const ForestDesc desc = forest256();
+  ForestSettings bounded;
+  bounded.memory.boundByView = true;
+  Forest f(desc, bounded);
+  GpuForest g;
+  LodBudget budget;
+  budget.targetTriangles = 150000;
+  for (int k = 0; k < 30; ++k) gpuFrame(f, g, k, budget);
+  std::vector<uint32_t> dropped;
+  for (uint32_t i = 0; i < f.treeCount(); ++i) {
+    const TreeId t{i};
+    if (f.treeResident(t) && f.skeleton(t).leaves.size() == 1 && skeletonLeafCount(f.skeleton(t)) > 1 &&
+        f.leafCache(t).leaves.empty()) {
+      dropped.push_back(i);
+    }
+  }
+  ASSERT_GT(dropped.size(), 3u) << "resident trees whose Leaf array was dropped and which hold no cache";
+  const std::vector<uint32_t> ranks(dropped.size(), 2);  // far trees: two leaf ranks a branch at most
+  const ForestBuildStats before = f.buildStats();
+  f.prepareLeaves(dropped, ranks);
+  EXPECT_EQ(f.buildStats().leafArrays, before.leafArrays) << "no Leaf array regenerated";
+  for (const uint32_t i : dropped) {
+    const TreeId t{i};
+    const TreeInstance& tree = desc.trees[i];
+    const Skeleton full = generateSkeleton(desc.species[tree.species].params, tree.seed);
+    LeafCache expected;
+    cacheLeafHeads(full, expected);
+    const LeafCache& head = f.leafCache(t);
+    EXPECT_EQ(f.skeleton(t).leaves.size(), 1u) << i;
+    ASSERT_TRUE(head.headOnly()) << i;
+    ASSERT_EQ(head.head, expected.head) << i;
+    ASSERT_EQ(head.leaves.size(), expected.leaves.size()) << i;
+    ASSERT_TRUE(sameBytes(head.leaves.data(), expected.leaves.data(), head.leaves.size() * sizeof(LeafLocal))) << i;
+  }
 }
 
 /// A game uploads a rest mesh once and may drop the CPU copy (GpuForest::releaseRestVertices): the trees keep

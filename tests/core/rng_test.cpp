@@ -12,6 +12,15 @@ TEST(Rng, MatchesReferenceSplitMix64Sequence) {
   for (uint64_t e : expected) EXPECT_EQ(rng.next(), e);
 }
 
+TEST(Rng, DiscardSkipsExactlyThatManyValues) {
+  for (const uint64_t n : {0ull, 1ull, 6ull, 2399ull}) {
+    Rng drawn(42), skipped(42);
+    for (uint64_t k = 0; k < n; ++k) (void)drawn.next();
+    skipped.discard(n);
+    for (int k = 0; k < 4; ++k) EXPECT_EQ(drawn.next(), skipped.next()) << n;
+  }
+}
+
 TEST(Rng, UniformStaysInHalfOpenUnitInterval) {
   Rng rng(7);
   double sum = 0;
