@@ -1225,6 +1225,10 @@ const Pose& Forest::pose(TreeId t) const { return impl_->trees[t.value].pose; }
 std::span<const BranchFrame> Forest::frames(TreeId t) const { return impl_->trees[t.value].frames; }
 float Forest::scale(TreeId t) const { return impl_->trees[t.value].scale; }
 const LeafCache& Forest::leafCache(TreeId t) const { return impl_->trees[t.value].leaves; }
+LeafSource Forest::leafSource(TreeId t) const {
+  const ForestImpl::TreeRuntime& tree = impl_->trees[t.value];
+  return LeafSource{&tree.leaves, &tree.species, tree.instance.seed};
+}
 const Transform& Forest::transform(TreeId t) const { return impl_->trees[t.value].instance.transform; }
 BoundingSphere Forest::bounds(TreeId t) const { return impl_->cull[t.value].bounds; }
 const TreeAnimation& Forest::animation(TreeId t) const { return impl_->trees[t.value].animation; }
@@ -1265,16 +1269,18 @@ void ForestImpl::readLeaves(std::span<const uint32_t> list, std::span<const uint
       t.leavesUsed = frame;
       continue;
     }
+    t.builtAhead = false;  // read: built ahead no longer
     if (head && !settings.regenerateEveryFrame) {  // the head of its cache: later calls need no Leaf array
       t.leavesUsed = frame;
       heads.push_back(i);
+    } else if (k < ranks.size()) {
+      continue;  // read through leafSource: what its cache lacks is generated, no Leaf array needed
     } else {
       t.leafArrayUsed = t.leafArrayHeld = frame;  // read this frame: kept until the update after next at least
-    }
-    t.builtAhead = false;  // read: built ahead no longer
-    if (t.leafArrayDropped && !head) {  // a head is regenerated leaf by leaf, without the array
-      building.push_back(i);
-      lendLeaves(t, skeletonLeafCount(t.skeleton));
+      if (t.leafArrayDropped) {
+        building.push_back(i);
+        lendLeaves(t, skeletonLeafCount(t.skeleton));
+      }
     }
   }
   stats.leafArrays += building.size();

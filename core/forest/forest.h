@@ -35,7 +35,8 @@ struct TreeId {
 };
 
 class JobSystem;
-struct LeafCache;  // mesh/build_mesh.h (internal)
+struct LeafCache;   // mesh/build_mesh.h (internal)
+struct LeafSource;  // mesh/build_mesh.h (internal)
 class PhysicalStore;
 struct TreeAnimation;
 struct ForestState;  // forest/forest_state.h (editor and tests; not part of the installed API)
@@ -216,6 +217,10 @@ class Forest {
   [[nodiscard]] float scale(TreeId t) const;
   /// cacheLeaves of tree t's skeleton (empty when the forest regenerates every frame); mesh/build_mesh.h.
   [[nodiscard]] const LeafCache& leafCache(TreeId t) const;
+  /// Tree t's leaf cache and the generator of its skeleton (its species and seed): a mesher reading ranks
+  /// neither the cache nor the Leaf array holds (dropped by memory.boundByView) generates them leaf by leaf, the
+  /// same bytes (mesh/build_mesh.h). Valid until the forest's next update.
+  [[nodiscard]] LeafSource leafSource(TreeId t) const;
   /// Where tree t stands (its ForestDesc instance's transform).
   [[nodiscard]] const Transform& transform(TreeId t) const;
   /// A sphere holding every branch and leaf of tree t in its current pose (treeBounds: culling, picking).
@@ -265,12 +270,13 @@ class Forest {
   /// its Leaf array until the update after next at least (neither appendMesh nor the next update drops it), so
   /// a tree listed every frame is regenerated once. No effect on other trees or without the bound.
   void restoreLeafArrays(std::span<const uint32_t> trees);
-  /// The same for a caller that reads at most ranks[k] leaves of each branch of trees[k] (the first ranks of the
-  /// thinning order: what a rebuild at a LOD draws): a tree whose leaf cache holds them needs nothing; one
-  /// reading at most LeafCache::kHeadRanks gets the head of its cache (built from its Leaf array, regenerated if
-  /// it was dropped), so that its later rebuilds need no Leaf array, within memory.leafCacheBytes (the caches
-  /// not wanted this frame released, least recently wanted first); the others get their Leaf arrays, as
-  /// restoreLeafArrays. The leaves read are the same bytes either way. No effect without the bound.
+  /// For a caller that reads at most ranks[k] leaves of each branch of trees[k] (the first ranks of the thinning
+  /// order: what a rebuild at a LOD draws) through leafSource: a tree whose leaf cache holds them needs nothing;
+  /// one reading at most LeafCache::kHeadRanks gets the head of its cache (from its Leaf array, or each head leaf
+  /// generated alone if the array was dropped) within memory.leafCacheBytes (the caches not wanted this frame
+  /// released, least recently wanted first); the others need nothing either: leafSource generates the ranks
+  /// they draw, and no Leaf array comes back. The leaves read are the same bytes either way. No effect without
+  /// the bound.
   void prepareLeaves(std::span<const uint32_t> trees, std::span<const uint32_t> ranks);
   /// What the last update and appendMesh built (memory.boundByView).
   [[nodiscard]] ForestBuildStats buildStats() const;

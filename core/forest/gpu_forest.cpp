@@ -9,6 +9,7 @@
 
 #include "animation/animate_tree.h"
 #include "lod/leaf_thinning.h"
+#include "mesh/build_mesh.h"
 #include "lod/select_lod.h"
 #include "parallel/job_system.h"
 
@@ -323,7 +324,7 @@ size_t GpuForest::run(const Forest& forest, Forest* leaves, const LodView& view,
     const auto [j, r] = rangeJobs_[q];
     const size_t k = builds_[j];
     const TreeId t{stale[k]};
-    writeRestMesh(forest.skeleton(t), pass_.selections[k].drawn, ranges_[j][r], forest.leafCache(t),
+    writeRestMesh(forest.skeleton(t), pass_.selections[k].drawn, ranges_[j][r], forest.leafSource(t),
                   trees_[t.value].rest);
   });
   // The compact form a renderer uploads (its box and buffers per tree, then the same ranges as jobs), then

@@ -64,13 +64,15 @@ class GpuForest {
   /// built: kept rest meshes count as they are, stale trees as their selection at G) and writes every drawn
   /// tree's palette. Returns the triangles drawn. No allocation once warm, apart from rest meshes that grow.
   /// A forest bounded by the view (ForestSettings::memory) drops the Leaf arrays no consumer used lately, at
-  /// its update: this form gets the leaves of the trees it rebuilds (Forest::prepareLeaves: the head of a far
-  /// tree's leaf cache, or the Leaf array).
+  /// its update: rebuilds read their leaves through Forest::leafSource (the ranks the tree's leaf cache lacks
+  /// generated leaf by leaf, never a whole Leaf array), and this form gives a far tree drawing at most
+  /// LeafCache::kHeadRanks ranks the head of its leaf cache first (Forest::prepareLeaves), so that its later
+  /// rebuilds read them from there.
   size_t prepare(Forest& forest, const LodView& view, LodBudget& budget);
   /// The same at a fixed G.
   size_t prepare(Forest& forest, const LodView& view, float globalFactor);
-  /// The forms on a const forest: it must hold the Leaf arrays of the trees to rebuild (true without the memory
-  /// bound; a bounded forest drops them at its update, so use the forms above).
+  /// The forms on a const forest: the same rest meshes, the ranks no cache holds generated at every rebuild (no
+  /// leaf-cache heads are built).
   size_t prepare(const Forest& forest, const LodView& view, LodBudget& budget);
   size_t prepare(const Forest& forest, const LodView& view, float globalFactor);
 

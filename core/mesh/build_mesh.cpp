@@ -261,20 +261,27 @@ void writeLeaf(const LeafLocal& local, const BranchFrame& f, float scale, float 
 /// on the spot with the function cacheLeaves uses (so both give the same bits).
 class BranchLeaves {
  public:
-  BranchLeaves(const Skeleton& s, size_t branch, const LeafCache* cache, glm::vec2 droop)
+  /// `cache` fits `s` or is null; `source` may name the generator of `s` (LeafSource).
+  BranchLeaves(const Skeleton& s, size_t branch, const LeafCache* cache, const LeafSource& source, glm::vec2 droop)
       : s_(s), branch_(branch), first_(s.branches[branch].firstLeaf), cache_(cache), droop_(droop) {
     cachedRanks_ = cache == nullptr ? 0 : cache->headOnly() ? LeafCache::kHeadRanks : 0xFFFFFFFFu;
-    if (s.branches[branch].leafCount > cachedRanks_) {  // the centreline's per-branch terms and the order, when needed
-      line_.emplace(s.branches[branch]);
-      order_.emplace(s.branches[branch].leafCount, branch);
+    const Branch& b = s.branches[branch];
+    if (b.leafCount > cachedRanks_) {  // the centreline's per-branch terms and the order, when needed
+      line_.emplace(b);
+      order_.emplace(b.leafCount, branch);
+      if (source.species != nullptr && first_ + b.leafCount > s.leaves.size()) {
+        generator_.emplace(*source.species, source.seed, s, static_cast<BranchIndex>(branch));
+      }
     }
   }
   /// The leaf of rank m.
   [[nodiscard]] LeafLocal operator[](uint32_t m) const {
     if (m < cachedRanks_) return cache_->at(branch_, m);
-    const size_t j = first_ + order_->leaf(m);
-    // A skeleton without its Leaf array (a Forest bounded by the view drops it while the tree's leaf cache
-    // holds every rank it draws): a rank neither holds is an empty leaf, never a read past the array.
+    const uint32_t local = order_->leaf(m);
+    const size_t j = first_ + local;
+    if (generator_) return leafLocal(*line_, (*generator_)(local), j, droop_);
+    // A skeleton without its Leaf array and no generator given: a rank the cache does not hold is an empty leaf,
+    // never a read past the array.
     if (j >= s_.leaves.size()) return LeafLocal{{}, {0, 0, 1}, {1, 0, 0}, {1, 0, 0}, 0, 0, 0, 1};
     return leafLocal(*line_, s_.leaves[j], j, droop_);
   }
@@ -288,6 +295,7 @@ class BranchLeaves {
   glm::vec2 droop_;
   std::optional<Centerline> line_;
   std::optional<LeafOrder> order_;
+  std::optional<BranchLeafGenerator> generator_;  // the branch's leaves generated alone (Leaf array dropped)
 };
 
 /// Where the next branch or leaf of one part goes: pointers into the pre-sized buffers and the index of
@@ -404,9 +412,9 @@ MeshCounts meshCounts(const Skeleton& s, const MeshDetail& detail) {
 namespace {
 
 void writeLodMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, std::span<const BranchLod> lod,
-                  const std::span<const BranchIndex>* drawn, const LeafCache* cache, const MeshCounts& at, Mesh& out,
+                  const std::span<const BranchIndex>* drawn, const LeafSource& source, const MeshCounts& at, Mesh& out,
                   bool withLeaves = true) {
-  if (cache != nullptr && !cacheFits(*cache, s)) cache = nullptr;  // not this skeleton's
+  const LeafCache* cache = source.cache != nullptr && cacheFits(*source.cache, s) ? source.cache : nullptr;  // this skeleton's
   const glm::vec2 droop(std::cos(s.leafDroop), std::sin(s.leafDroop));
   Cursor bark = cursorAt(out.bark, at.barkVertices, at.barkIndices);
   Cursor leaves = cursorAt(out.leaves, at.leafVertices, at.leafIndices);
@@ -434,7 +442,7 @@ void writeLodMesh(const Skeleton& s, std::span<const BranchFrame> frames, float 
     const float offset = LeafOrder::offsetOf(b.leafCount, i);  // keys only: BranchLeaves maps ranks to leaves
     const float t = leafThreshold(l.leafDensity);
     const float grow = crownFade * leafGrow(l.leafDensity);
-    const BranchLeaves local(s, i, cache, droop);
+    const BranchLeaves local(s, i, cache, source, droop);
     for (uint32_t m = 0; m < kept; ++m) {
       const float w = std::max(leafWeight(t, LeafOrder::keyOf(offset, b.leafCount, m)), 0.0f);
       writeLeaf(local[m], frames[i], scale, droop.y, grow * w, leaves.base, leaves.v, leaves.idx);
@@ -463,7 +471,7 @@ void writeDetailMesh(const Skeleton& s, std::span<const BranchFrame> frames, flo
     // Low-discrepancy thinning by leaf index: the kept set only grows as density rises, so leaves never swap.
     const Branch& b = s.branches[i];
     if (b.leafCount == 0) continue;
-    const BranchLeaves local(s, i, cache, droop);
+    const BranchLeaves local(s, i, cache, LeafSource{}, droop);
     for (uint32_t m = 0; m < b.leafCount; ++m) {
       const LeafLocal leaf = local[m];
       if (leaf.detailKey >= density) continue;
@@ -546,24 +554,29 @@ size_t leafCacheBytes(const Skeleton& s, bool headOnly) {
 }
 
 void branchLeafLocals(const Skeleton& s, size_t branch, const LeafCache& cache, std::span<LeafLocal> out) {
+  branchLeafLocals(s, branch, LeafSource{&cache}, out);
+}
+
+void branchLeafLocals(const Skeleton& s, size_t branch, const LeafSource& source, std::span<LeafLocal> out) {
   const glm::vec2 droop(std::cos(s.leafDroop), std::sin(s.leafDroop));
-  const BranchLeaves local(s, branch, cacheFits(cache, s) ? &cache : nullptr, droop);
+  const LeafCache* cache = source.cache != nullptr && cacheFits(*source.cache, s) ? source.cache : nullptr;
+  const BranchLeaves local(s, branch, cache, source, droop);
   for (size_t m = 0; m < out.size(); ++m) out[m] = local[static_cast<uint32_t>(m)];
 }
 
 void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, std::span<const BranchLod> lod,
                const MeshCounts& at, Mesh& out) {
-  writeLodMesh(s, frames, scale, lod, nullptr, nullptr, at, out);
+  writeLodMesh(s, frames, scale, lod, nullptr, LeafSource{}, at, out);
 }
 
 void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, std::span<const BranchLod> lod,
                std::span<const BranchIndex> drawn, const LeafCache& leaves, const MeshCounts& at, Mesh& out) {
-  writeLodMesh(s, frames, scale, lod, &drawn, &leaves, at, out);
+  writeLodMesh(s, frames, scale, lod, &drawn, LeafSource{&leaves}, at, out);
 }
 
 void writeBark(const Skeleton& s, std::span<const BranchFrame> frames, float scale, std::span<const BranchLod> lod,
                std::span<const BranchIndex> drawn, const MeshCounts& at, Mesh& out) {
-  writeLodMesh(s, frames, scale, lod, &drawn, nullptr, at, out, false);
+  writeLodMesh(s, frames, scale, lod, &drawn, LeafSource{}, at, out, false);
 }
 
 void writeLeafQuad(const LeafLocal& local, const BranchFrame& f, float scale, float droopSin, float grow,
@@ -578,7 +591,7 @@ void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float sca
 
 void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, std::span<const BranchLod> lod,
                const LeafCache& leaves, const MeshCounts& at, Mesh& out) {
-  writeLodMesh(s, frames, scale, lod, nullptr, &leaves, at, out);
+  writeLodMesh(s, frames, scale, lod, nullptr, LeafSource{&leaves}, at, out);
 }
 
 void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const MeshDetail& detail,
@@ -590,7 +603,7 @@ void buildMesh(const Skeleton& s, std::span<const BranchFrame> frames, float sca
                Mesh& out) {
   const MeshCounts at = countsOf(out);
   resizeFor(out, at, meshCounts(s, lod));
-  writeLodMesh(s, frames, scale, lod, nullptr, nullptr, at, out);
+  writeLodMesh(s, frames, scale, lod, nullptr, LeafSource{}, at, out);
 }
 
 void buildMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const MeshDetail& detail,
@@ -604,7 +617,7 @@ void buildMesh(const Skeleton& s, std::span<const BranchFrame> frames, float sca
                const LeafCache& leaves, Mesh& out) {
   const MeshCounts at = countsOf(out);
   resizeFor(out, at, meshCounts(s, lod));
-  writeLodMesh(s, frames, scale, lod, nullptr, &leaves, at, out);
+  writeLodMesh(s, frames, scale, lod, nullptr, LeafSource{&leaves}, at, out);
 }
 
 void buildMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, const MeshDetail& detail,

@@ -61,6 +61,16 @@ struct LeafCache {
   [[nodiscard]] bool headOnly() const { return tail.empty() && !head.empty(); }
 };
 
+/// Where a mesher finds a tree's leaves: the ranks its leaf cache holds (`cache`, if it is this skeleton's), then
+/// Skeleton::leaves; a skeleton whose Leaf array was dropped, with the generator that made it named (`species`
+/// and `seed`), gets the other ranks generated leaf by leaf (BranchLeafGenerator: the array's leaves, bit for
+/// bit), only those drawn. Without a generator such a rank is an empty leaf.
+struct LeafSource {
+  const LeafCache* cache = nullptr;
+  const SpeciesParams* species = nullptr;
+  uint32_t seed = 0;
+};
+
 /// Fills `out` (resized, capacity reused) for skeleton `s`. Pure apart from writing `out`.
 void cacheLeaves(const Skeleton& s, LeafCache& out);
 /// Fills `out` with the head only (the first kHeadRanks ranks of every branch: what a far tree draws), `tail`
@@ -78,6 +88,8 @@ void cacheLeafHeads(const Skeleton& s, const SpeciesParams& species, uint32_t se
 /// The LeafLocal of the first out.size() thinning ranks of branch `branch`, what the meshers write for them:
 /// the ranks `cache` holds (if it is this skeleton's) read from it, the others computed from Skeleton::leaves.
 void branchLeafLocals(const Skeleton& s, size_t branch, const LeafCache& cache, std::span<LeafLocal> out);
+/// The same from a LeafSource.
+void branchLeafLocals(const Skeleton& s, size_t branch, const LeafSource& source, std::span<LeafLocal> out);
 
 /// Appends the tree's geometry to `out` (does not clear it: a forest appends many trees).
 /// `frames` come from forwardKinematics with the same `scale`. Pure apart from writing `out`.

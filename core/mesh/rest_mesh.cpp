@@ -111,7 +111,7 @@ void splitRestMesh(const Skeleton& s, const RestMesh& rest, std::span<const Bran
 }
 
 void writeRestMesh(const Skeleton& s, std::span<const BranchIndex> drawn, const RestMeshRange& range,
-                   const LeafCache& leaves, RestMesh& out) {
+                   const LeafSource& leaves, RestMesh& out) {
   const std::span<const BranchIndex> part = drawn.subspan(range.first, range.count);
   const float scale = out.scale;
   writeBark(s, out.restFrames, scale, out.lod, part, range.at, out.mesh);
@@ -162,7 +162,7 @@ void writeRestMesh(const Skeleton& s, std::span<const BranchIndex> drawn, const 
 void buildRestMesh(const Skeleton& s, float scale, std::span<const BranchLod> lod, std::span<const BranchIndex> drawn,
                    const LeafCache& leaves, uint32_t boneCount, RestMesh& out) {
   beginRestMesh(s, scale, lod, drawn, boneCount, out);
-  writeRestMesh(s, drawn, RestMeshRange{0, static_cast<uint32_t>(drawn.size()), MeshCounts{}}, leaves, out);
+  writeRestMesh(s, drawn, RestMeshRange{0, static_cast<uint32_t>(drawn.size()), MeshCounts{}}, LeafSource{&leaves}, out);
 }
 
 void releaseRestVertices(RestMesh& rest) {

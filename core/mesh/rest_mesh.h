@@ -106,7 +106,7 @@ void splitRestMesh(const Skeleton& s, const RestMesh& rest, std::span<const Bran
 /// leaf vertices, their branches and RestLeafs. Ranges write disjoint elements, so they may run on any threads
 /// at once. Each leaf's LeafLocal is computed (or read from `leaves`) once, for its quad and its RestLeaf.
 void writeRestMesh(const Skeleton& s, std::span<const BranchIndex> drawn, const RestMeshRange& range,
-                   const LeafCache& leaves, RestMesh& out);
+                   const LeafSource& leaves, RestMesh& out);
 /// Frees a rest mesh's vertices (mesh, barkBranch, leaves) and keeps what its palette needs (bones, rest
 /// frames and shifts, LOD): once a renderer has uploaded the vertices, the CPU copy is not needed to draw.
 void releaseRestVertices(RestMesh& rest);

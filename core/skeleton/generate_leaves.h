@@ -6,6 +6,8 @@
 #include <seedwood/skeleton/skeleton.h>
 #include <seedwood/species/species_params.h>
 
+#include "math/rng.h"
+
 namespace seedwood::core {
 
 /// Writes into `out` (cleared first, capacity reused) the Leaf array that generateSkeleton(species, seed) gives a
@@ -13,6 +15,21 @@ namespace seedwood::core {
 /// depends only on the seed, the species and its branch. A memory-bounded Forest regenerates a dropped Leaf
 /// array this way. Defined in generate_skeleton.cpp, next to the leaf rule it shares.
 void generateLeaves(const SpeciesParams& species, uint32_t seed, const Skeleton& s, std::vector<Leaf>& out);
+/// The leaves of one branch of a generated skeleton, each alone (its branch's random stream skipped to it): leaf j
+/// is Skeleton::leaves[firstLeaf + j] of the Leaf array, bit for bit. Holds references to `species` and the
+/// branch: use it while they live.
+class BranchLeafGenerator {
+ public:
+  BranchLeafGenerator(const SpeciesParams& species, uint32_t seed, const Skeleton& s, BranchIndex branch);
+  [[nodiscard]] Leaf operator()(uint32_t j) const;
+
+ private:
+  const SpeciesParams& species_;
+  const Branch& branch_;
+  BranchIndex index_;
+  Rng stream_;  // at the branch's first leaf
+};
+
 /// Leaf j of branch `branch` (Skeleton::leaves[firstLeaf + j] of that Leaf array, bit for bit), alone: its
 /// branch's random stream skipped to it. What a far tree's leaf-cache head needs, without the array.
 [[nodiscard]] Leaf generateLeaf(const SpeciesParams& species, uint32_t seed, const Skeleton& s, BranchIndex branch,

@@ -224,11 +224,19 @@ void generateLeaves(const SpeciesParams& sp, uint32_t seed, const Skeleton& s, s
   }
 }
 
-Leaf generateLeaf(const SpeciesParams& sp, uint32_t seed, const Skeleton& s, BranchIndex branch, uint32_t j) {
-  const Branch& b = s.branches[branch];
-  Rng rng = leafStream(deriveSeed(kTreeSalt, seed), b);
+BranchLeafGenerator::BranchLeafGenerator(const SpeciesParams& species, uint32_t seed, const Skeleton& s,
+                                         BranchIndex branch)
+    : species_(species), branch_(s.branches[branch]), index_(branch),
+      stream_(leafStream(deriveSeed(kTreeSalt, seed), s.branches[branch])) {}
+
+Leaf BranchLeafGenerator::operator()(uint32_t j) const {
+  Rng rng = stream_;
   rng.discard(kLeafDraws * j);  // SplitMix64 skips ahead in one step: leaf j without drawing leaves 0..j-1
-  return makeLeaf(sp, b, branch, j, b.leafCount, rng);
+  return makeLeaf(species_, branch_, index_, j, branch_.leafCount, rng);
+}
+
+Leaf generateLeaf(const SpeciesParams& sp, uint32_t seed, const Skeleton& s, BranchIndex branch, uint32_t j) {
+  return BranchLeafGenerator(sp, seed, s, branch)(j);
 }
 
 Skeleton generateSkeleton(const SpeciesParams& species, uint32_t seed) {

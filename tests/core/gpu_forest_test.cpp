@@ -370,9 +370,10 @@ TEST(GpuForest, PackingOnlyGivesThePackedBytesOfTheFloatRestMeshes) {
 }
 
 /// A forest bounded by the view, drawn through the GPU path only: a far tree's rebuild reads the head of its leaf
-/// cache (Forest::prepareLeaves) instead of its whole Leaf array, which the forest then drops; the packed rest
-/// meshes are those of a forest keeping everything, every frame.
-TEST(GpuForest, ABoundedForestBuildsFarTreesFromLeafCacheHeadsWithTheSameBytes) {
+/// cache (Forest::prepareLeaves), a near tree's the ranks its cache lacks generated leaf by leaf, never a whole
+/// Leaf array, which the forest then drops; the packed rest meshes are those of a forest keeping everything,
+/// every frame.
+TEST(GpuForest, ABoundedForestBuildsFromHeadsAndGeneratedLeavesWithTheSameBytes) {
   const ForestDesc desc = forest256();
   ForestSettings bounded;
   bounded.memory.boundByView = true;
@@ -380,15 +381,19 @@ TEST(GpuForest, ABoundedForestBuildsFarTreesFromLeafCacheHeadsWithTheSameBytes) 
   GpuForest ga, gb;
   LodBudget ba, bb;
   ba.targetTriangles = bb.targetTriangles = 150000;
-  size_t compared = 0;
+  size_t compared = 0, regenerated = 0;
   for (int k = 0; k < 40; ++k) {
     ASSERT_EQ(gpuFrame(a, ga, k, ba), gpuFrame(b, gb, k, bb)) << k;
+    regenerated += b.buildStats().leafArrays;
     ASSERT_TRUE(std::equal(ga.drawn().begin(), ga.drawn().end(), gb.drawn().begin(), gb.drawn().end())) << k;
     for (const uint32_t i : gb.rebuilt()) {
       ASSERT_TRUE(samePacked(ga.packedRestMesh(TreeId{i}), gb.packedRestMesh(TreeId{i}))) << "frame " << k << " tree " << i;
       ++compared;
     }
   }
+  // Near trees too: the ranks their caches lack are generated leaf by leaf (Forest::leafSource), so the GPU path
+  // never brings a dropped Leaf array back.
+  EXPECT_EQ(regenerated, 0u) << "Leaf arrays regenerated for rest-mesh rebuilds";
   size_t headsWithoutArrays = 0;
   for (const uint32_t i : gb.drawn()) {
     const TreeId t{i};

@@ -281,7 +281,7 @@ TEST(GpuPath, RestMeshWrittenInRangesInAnyOrderIsTheSameBytes) {
         next += r.count;
       }
       EXPECT_EQ(next, c.drawn.size());
-      for (size_t r = ranges.size(); r-- > 0;) writeRestMesh(c.skeleton, c.drawn, ranges[r], LeafCache{}, cut);
+      for (size_t r = ranges.size(); r-- > 0;) writeRestMesh(c.skeleton, c.drawn, ranges[r], LeafSource{}, cut);
       EXPECT_TRUE(sameRestMesh(whole, cut)) << distance << " m, ranges of " << vertices;
     }
   }
