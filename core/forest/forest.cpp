@@ -571,11 +571,14 @@ void ForestImpl::boundLeafCaches() {
     if (!t.leafCached || t.leafHeadOnly != head) {
       t.leafHeadOnly = head;
       t.leafCached = true;
+      t.cacheBytes = leafCacheBytes(t.skeleton, head);
       t.prepare |= kPrepareCache;
       t.prepareCost = 6 * skeletonLeafCount(t.skeleton);  // about a write per leaf
-      if (t.leafArrayDropped) lendLeaves(t, skeletonLeafCount(t.skeleton));
+      // A head holding every rank the tree draws is built without the Leaf array (cacheHead).
+      const bool array = t.leafArrayDropped && !(head && leavesCovered(t));
+      if (array) lendLeaves(t, skeletonLeafCount(t.skeleton));
       ++stats.leafCaches;
-      stats.leafArrays += t.leafArrayDropped ? 1 : 0;
+      stats.leafArrays += array ? 1 : 0;
     }
   }
   releaseLeafCaches();
@@ -590,7 +593,7 @@ void ForestImpl::releaseLeafCaches() {
     if (cull[i].resident == 0) continue;  // a reduced tree holds no cache
     const TreeRuntime& t = trees[i];
     if (!t.leafCached) continue;
-    held += leafCacheBytes(t.skeleton, t.leafHeadOnly);
+    held += t.cacheBytes;
     if (t.leavesUsed != frame) lru.push_back(static_cast<uint32_t>(i));
   }
   if (held <= budget) return;
@@ -599,7 +602,7 @@ void ForestImpl::releaseLeafCaches() {
   });
   for (const uint32_t i : lru) {
     if (held <= budget) break;
-    held -= leafCacheBytes(trees[i].skeleton, trees[i].leafHeadOnly);
+    held -= trees[i].cacheBytes;
     trees[i].leaves = LeafCache{};
     trees[i].leafCached = false;
   }
@@ -667,8 +670,8 @@ void ForestImpl::prepareLeaves(TreeRuntime& t) {
   // overlaps the writing of other trees (meshTrees).
   if ((t.prepare & kPrepareCache) != 0) {
     t.leaves = LeafCache{};  // a head replacing a full cache gives its bytes back
-    if (t.leafHeadOnly && t.ranksDrawn <= LeafCache::kHeadRanks && (t.prepare & kPrepareArray) == 0) {
-      cacheHead(t);  // what it draws is in the head: no Leaf array needed
+    if (t.leafHeadOnly && leavesCovered(t)) {
+      cacheHead(t);  // what it draws is in the head: no Leaf array needed (boundLeafCaches lent it none)
     } else if (t.leafHeadOnly) {
       restoreLeafArray(t);
       cacheLeafHeads(t.skeleton, t.leaves);
@@ -1292,6 +1295,7 @@ void ForestImpl::readLeaves(std::span<const uint32_t> list, std::span<const uint
     cacheHead(t);
     t.leafCached = true;
     t.leafHeadOnly = true;
+    t.cacheBytes = leafCacheBytes(t.skeleton, true);
   });
   if (!heads.empty()) releaseLeafCaches();
 }

@@ -51,6 +51,7 @@ struct ForestImpl {
     bool leafArrayDropped = false;          // skeleton.leaves holds its first leaf only (dropLeafArray)
     uint32_t ranksDrawn = 0;                // most leaf ranks of one branch the last meshing draws
     uint8_t cacheWanted = 0;                // boundLeafCaches: 0 no cache, 1 its head, 2 the full cache
+    size_t cacheBytes = 0;                  // leafCacheBytes of the cache `leaves` holds or is being built into
     size_t builtBytes = 0;                  // derivedBytes when last built by an update (building ahead within idleBytes)
     uint32_t leafCount = 0;                 // of its Leaf array when built (kept while reduced: takeLeaves)
     std::vector<Leaf> spareLeaves;          // a pooled buffer its next build or Leaf-array regeneration writes into

@@ -346,10 +346,12 @@ bool cacheFits(const LeafCache& cache, const Skeleton& s) {
     return cache.head.size() == n && n > 0 &&
            cache.leaves.size() == cache.head[n - 1] + std::min(s.branches[n - 1].leafCount, LeafCache::kHeadRanks);
   }
-  if (cache.head.size() != s.branches.size() || cache.tail.size() != s.branches.size()) return false;
-  size_t leaves = 0;
-  for (const Branch& b : s.branches) leaves += b.leafCount;
-  return cache.leaves.size() == leaves;
+  // In constant time, as for a head: the last branch's tail ends where the cache does (the tails are prefix sums
+  // of the branches' counts). Called per branch by the rest-mesh writer: a sum over the branches was quadratic.
+  const size_t n = s.branches.size();
+  if (n == 0 || cache.head.size() != n || cache.tail.size() != n) return false;
+  const uint32_t last = s.branches[n - 1].leafCount;
+  return cache.leaves.size() == cache.tail[n - 1] + (last - std::min(last, LeafCache::kHeadRanks));
 }
 
 /// Calls visit(i, ahead) for every branch i, or for those of `drawn` when given, in order; `ahead` is the
