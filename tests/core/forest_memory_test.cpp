@@ -61,6 +61,20 @@ ForestSettings bounded(size_t idleBytes, size_t leafCacheBytes) {
   return s;
 }
 
+/// forest256 kept whole (a) and bounded by the view with no idle bytes and 2 MB of leaf caches (b), both on two
+/// threads, with budgets that have run before (the bounded forest's first-frame solve, which the other lacks, off).
+struct BoundedPair {
+  ForestDesc desc = forest256();
+  ThreadPool two{2};
+  Forest a{desc}, b{desc, bounded(0, size_t{2} << 20)};
+  LodBudget ba, bb;
+  BoundedPair() {
+    a.setJobSystem(&two);
+    b.setJobSystem(&two);
+    ba.lastFactor = bb.lastFactor = 1.0f;
+  }
+};
+
 size_t frame(Forest& f, const Camera& cam, double t, LodBudget& budget, Mesh& mesh) {
   const LodView view = makeLodView(cam, kWidth, kHeight);
   f.update(t, kStep, view);
@@ -165,15 +179,11 @@ TEST(ForestMemory, Bounded_BuildsNothingUntilAnUpdateNeedsIt) {
 /// A bounded forest against one keeping everything, over the turning walk with a grab: every frame the same
 /// triangles, mesh bytes, poses, frames and records, while the bounded one reduces and rebuilds trees.
 TEST(ForestMemory, Bounded_ReducedAndRebuiltTreesGiveTheSameFrameBytes) {
-  const ForestDesc desc = forest256();
-  ThreadPool two(2);
-  Forest a(desc), b(desc, bounded(0, size_t{2} << 20));
-  a.setJobSystem(&two);
-  b.setJobSystem(&two);
-  LodBudget ba, bb;
+  BoundedPair pair;
+  const ForestDesc& desc = pair.desc;
+  Forest &a = pair.a, &b = pair.b;
+  LodBudget &ba = pair.ba, &bb = pair.bb;
   ba.targetTriangles = bb.targetTriangles = 100000;
-  // A budget that has run before: the bounded forest's first-frame solve (which the other forest lacks) is off.
-  ba.lastFactor = bb.lastFactor = 1.0f;
   Mesh ma, mb;
   std::vector<uint8_t> wasResident(desc.trees.size(), 0), wasReduced(desc.trees.size(), 0);
   std::vector<uint8_t> leafArrayWasDropped(desc.trees.size(), 0);
@@ -683,13 +693,10 @@ TEST(ForestMemory, Bounded_LeafArraysDropAtUpdateWhenNoConsumerUsedThemLately) {
 /// generating its branches or Leaf array (regenerated only when meshing needs it). Its frames, poses and the mesh bytes
 /// are those of a forest keeping everything, and a reduced tree's accessors stay empty.
 TEST(ForestMemory, Bounded_FarTreesReducedInViewComeBackFromTheirCompactState) {
-  const ForestDesc desc = forest256();
-  ThreadPool two(2);
-  Forest a(desc), b(desc, bounded(0, size_t{2} << 20));
-  a.setJobSystem(&two);
-  b.setJobSystem(&two);
-  LodBudget ba, bb;
-  ba.lastFactor = bb.lastFactor = 1.0f;
+  BoundedPair pair;
+  const ForestDesc& desc = pair.desc;
+  Forest &a = pair.a, &b = pair.b;
+  LodBudget &ba = pair.ba, &bb = pair.bb;
   Mesh ma, mb;
   const Camera cam = turningCamera(10);
   const size_t n = desc.trees.size();
