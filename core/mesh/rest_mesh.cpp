@@ -42,13 +42,14 @@ void rebaseLod(const Skeleton& s, std::span<const BranchFrame> frames, std::span
 
 namespace {
 
-/// Sizes `v` to n, reallocating to exactly n when it must grow or (unless `keep`) holds more than 1.5 n (plus a
-/// little).
+/// Sizes `v` to n, reallocating when it must grow or (unless `keep`) holds more than 1.5 n (plus a little): to
+/// exactly n, or with `keep` (a buffer reused for one build after another) to 1.5 n, so that a near tree
+/// rebuilt a little larger as the camera walks up to it does not reallocate, and fault in, every page again.
 template <class V>
 void fit(V& v, size_t n, bool keep) {
   if (n > v.capacity() || (!keep && v.capacity() > n + n / 2 + 16)) {
     V fresh;
-    fresh.reserve(n);
+    fresh.reserve(keep ? n + n / 2 : n);
     v.swap(fresh);
   }
   v.resize(n);

@@ -320,6 +320,27 @@ TEST(GpuPath, RestMeshRebuiltSmallerReleasesCapacityAndReleasedVerticesKeepThePa
   EXPECT_EQ(0, std::memcmp(a.data(), b.data(), a.size() * sizeof(PaletteEntry)));
 }
 
+/// A buffer kept for one build after another (RestMeshBuffers::keepCapacity: GpuForest's build buffer) grows with
+/// headroom: a near tree rebuilt a little larger as the camera walks up to it writes into the pages it has, where an
+/// exact fit reallocated (and faulted in) the whole buffer at every step.
+TEST(GpuPath, AKeptBuildBufferGrowsWithHeadroom) {
+  const Case farther = makeCase(test::naturalSpecies(), 9, 24.0f, 0);
+  const Case nearer = makeCase(test::naturalSpecies(), 9, 20.0f, 0);
+  const RestMeshBuffers kept{true, true};
+  RestMesh rest;
+  const MeshCounts first = beginRestMesh(farther.skeleton, farther.scale, farther.lod, farther.drawn, 4, rest, kept);
+  const MeshVertex* bark = rest.mesh.bark.vertices.data();
+  const RestLeaf* leaves = rest.leaves.data();
+  const MeshCounts second = beginRestMesh(nearer.skeleton, nearer.scale, nearer.lod, nearer.drawn, 4, rest, kept);
+  ASSERT_GT(second.barkVertices, first.barkVertices) << "the nearer selection is larger";
+  ASSERT_GT(second.leafVertices, first.leafVertices);
+  ASSERT_LE(second.barkVertices, first.barkVertices + first.barkVertices / 2) << "within the headroom";
+  ASSERT_LE(second.leafVertices, first.leafVertices + first.leafVertices / 2);
+  EXPECT_EQ(rest.mesh.bark.vertices.data(), bark) << "grown in place";
+  EXPECT_EQ(rest.leaves.data(), leaves);
+  EXPECT_EQ(rest.mesh.bark.vertices.size(), second.barkVertices);
+}
+
 TEST(GpuPath, PackedRestMeshEqualsTheCpuMeshWithinItsQuantization) {
   const auto oak = loadSpeciesFile(std::string(SEEDWOOD_PRESETS_DIR) + "/species/oak.json");
   ASSERT_TRUE(oak.ok());
