@@ -670,13 +670,12 @@ void ForestImpl::prepareLeaves(TreeRuntime& t) {
   // overlaps the writing of other trees (meshTrees).
   if ((t.prepare & kPrepareCache) != 0) {
     t.leaves = LeafCache{};  // a head replacing a full cache gives its bytes back
-    if (t.leafHeadOnly && leavesCovered(t)) {
-      cacheHead(t);  // what it draws is in the head: no Leaf array needed (boundLeafCaches lent it none)
-    } else if (t.leafHeadOnly) {
-      restoreLeafArray(t);
-      cacheLeafHeads(t.skeleton, t.leaves);
+    // A head holding every rank the tree draws needs no Leaf array (boundLeafCaches lent it none): the mesher
+    // reads the other ranks from the array.
+    if (!(t.leafHeadOnly && leavesCovered(t))) restoreLeafArray(t);
+    if (t.leafHeadOnly) {
+      cacheHead(t);
     } else {
-      restoreLeafArray(t);
       cacheLeaves(t.skeleton, t.leaves);
     }
   } else if ((t.prepare & kPrepareArray) != 0) {
@@ -1267,23 +1266,25 @@ void ForestImpl::readLeaves(std::span<const uint32_t> list, std::span<const uint
     const uint32_t i = list[k];
     if (i >= trees.size() || !trees[i].resident) continue;
     TreeRuntime& t = trees[i];
-    const bool head = k < ranks.size() && ranks[k] <= LeafCache::kHeadRanks;
-    if (k < ranks.size() && t.leafCached && (!t.leafHeadOnly || head)) {  // its cache holds what the caller reads
-      t.leavesUsed = frame;
+    if (k < ranks.size()) {
+      // Read through leafSource: what the cache lacks is generated, so only a head is ever built here.
+      const bool head = ranks[k] <= LeafCache::kHeadRanks;
+      if (t.leafCached && (!t.leafHeadOnly || head)) {  // its cache holds what the caller reads
+        t.leavesUsed = frame;
+        continue;
+      }
+      t.builtAhead = false;  // read: built ahead no longer
+      if (head && !settings.regenerateEveryFrame) {
+        t.leavesUsed = frame;
+        heads.push_back(i);
+      }
       continue;
     }
-    t.builtAhead = false;  // read: built ahead no longer
-    if (head && !settings.regenerateEveryFrame) {  // the head of its cache: later calls need no Leaf array
-      t.leavesUsed = frame;
-      heads.push_back(i);
-    } else if (k < ranks.size()) {
-      continue;  // read through leafSource: what its cache lacks is generated, no Leaf array needed
-    } else {
-      t.leafArrayUsed = t.leafArrayHeld = frame;  // read this frame: kept until the update after next at least
-      if (t.leafArrayDropped) {
-        building.push_back(i);
-        lendLeaves(t, skeletonLeafCount(t.skeleton));
-      }
+    t.builtAhead = false;
+    t.leafArrayUsed = t.leafArrayHeld = frame;  // read this frame: kept until the update after next at least
+    if (t.leafArrayDropped) {
+      building.push_back(i);
+      lendLeaves(t, skeletonLeafCount(t.skeleton));
     }
   }
   stats.leafArrays += building.size();

@@ -9,8 +9,8 @@
 
 #include "animation/animate_tree.h"
 #include "lod/leaf_thinning.h"
-#include "mesh/build_mesh.h"
 #include "lod/select_lod.h"
+#include "mesh/build_mesh.h"
 #include "parallel/job_system.h"
 
 namespace seedwood::core {

@@ -490,10 +490,10 @@ namespace {
 /// The first `ranks` thinning ranks of every branch (all of them when `ranks` is at least every branch's leaf
 /// count): the head (ranks below kHeadRanks) branch after branch, then the tail (the others) unless `ranks`
 /// stops within the head. cacheLeaves and cacheLeafHeads are this with no limit and with kHeadRanks.
-/// The first `ranks` ranks of every branch into `out`, leaf j of branch i being leafOf(i, j) (its index in the
-/// branch), as Skeleton::leaves[firstLeaf + j] holds it.
-template <class LeafOf>
-void cacheLeafRanks(const Skeleton& s, uint32_t ranks, LeafOf&& leafOf, LeafCache& out) {
+/// `leavesOf(i)` gives branch i's leaves by their index j in the branch, as Skeleton::leaves[firstLeaf + j] holds
+/// them.
+template <class LeavesOf>
+void cacheLeafRanks(const Skeleton& s, uint32_t ranks, LeavesOf&& leavesOf, LeafCache& out) {
   constexpr uint32_t kHead = LeafCache::kHeadRanks;
   const bool withTail = ranks > kHead;
   const size_t n = s.branches.size();
@@ -519,29 +519,31 @@ void cacheLeafRanks(const Skeleton& s, uint32_t ranks, LeafOf&& leafOf, LeafCach
     if (b.leafCount == 0) continue;
     const Centerline line(b);
     const LeafOrder order(b.leafCount, i);
+    const auto leaf = leavesOf(i);
     for (uint32_t m = 0; m < std::min(b.leafCount, ranks); ++m) {
       const uint32_t local = order.leaf(m);
-      const size_t j = b.firstLeaf + local;
-      out.leaves[out.slot(i, m)] = leafLocal(line, leafOf(i, local), j, droop);
+      out.leaves[out.slot(i, m)] = leafLocal(line, leaf(local), b.firstLeaf + local, droop);
     }
   }
 }
 
-/// Leaf j of branch i read from the skeleton's Leaf array.
-auto arrayLeaf(const Skeleton& s) {
-  return [&s](size_t i, uint32_t j) -> const Leaf& { return s.leaves[s.branches[i].firstLeaf + j]; };
+/// Branch i's leaves read from the skeleton's Leaf array.
+auto arrayLeaves(const Skeleton& s) {
+  return [&s](size_t i) {
+    return [&s, first = s.branches[i].firstLeaf](uint32_t j) -> const Leaf& { return s.leaves[first + j]; };
+  };
 }
 
 }  // namespace
 
-void cacheLeafHeads(const Skeleton& s, LeafCache& out) { cacheLeafRanks(s, LeafCache::kHeadRanks, arrayLeaf(s), out); }
+void cacheLeafHeads(const Skeleton& s, LeafCache& out) { cacheLeafRanks(s, LeafCache::kHeadRanks, arrayLeaves(s), out); }
 
 void cacheLeafHeads(const Skeleton& s, const SpeciesParams& species, uint32_t seed, LeafCache& out) {
   cacheLeafRanks(s, LeafCache::kHeadRanks,
-                 [&](size_t i, uint32_t j) { return generateLeaf(species, seed, s, static_cast<BranchIndex>(i), j); }, out);
+                 [&](size_t i) { return BranchLeafGenerator(species, seed, s, static_cast<BranchIndex>(i)); }, out);
 }
 
-void cacheLeaves(const Skeleton& s, LeafCache& out) { cacheLeafRanks(s, 0xFFFFFFFFu, arrayLeaf(s), out); }
+void cacheLeaves(const Skeleton& s, LeafCache& out) { cacheLeafRanks(s, 0xFFFFFFFFu, arrayLeaves(s), out); }
 
 size_t skeletonLeafCount(const Skeleton& s) {
   size_t n = 0;
@@ -553,10 +555,6 @@ size_t leafCacheBytes(const Skeleton& s, bool headOnly) {
   const size_t n = s.branches.size();
   return headOnly ? headLeaves(s) * sizeof(LeafLocal) + n * sizeof(uint32_t)
                   : skeletonLeafCount(s) * sizeof(LeafLocal) + 2 * n * sizeof(uint32_t);
-}
-
-void branchLeafLocals(const Skeleton& s, size_t branch, const LeafCache& cache, std::span<LeafLocal> out) {
-  branchLeafLocals(s, branch, LeafSource{&cache}, out);
 }
 
 void branchLeafLocals(const Skeleton& s, size_t branch, const LeafSource& source, std::span<LeafLocal> out) {

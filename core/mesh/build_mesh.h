@@ -78,7 +78,7 @@ void cacheLeaves(const Skeleton& s, LeafCache& out);
 void cacheLeafHeads(const Skeleton& s, LeafCache& out);
 /// The same head for a skeleton whose Leaf array was dropped (a leaf or more per branch: Skeleton::leaves holds
 /// at least its first leaf): each head leaf is regenerated alone from the species and seed that generated `s`
-/// (generateLeaf), bit for bit the leaves of the array, instead of the whole array.
+/// (BranchLeafGenerator), bit for bit the leaves of the array, instead of the whole array.
 void cacheLeafHeads(const Skeleton& s, const SpeciesParams& species, uint32_t seed, LeafCache& out);
 /// Bytes a cache of skeleton `s` holds: full, or head only (from the branches' leaf counts).
 [[nodiscard]] size_t leafCacheBytes(const Skeleton& s, bool headOnly);
@@ -86,9 +86,8 @@ void cacheLeafHeads(const Skeleton& s, const SpeciesParams& species, uint32_t se
 /// Leaf array was dropped).
 [[nodiscard]] size_t skeletonLeafCount(const Skeleton& s);
 /// The LeafLocal of the first out.size() thinning ranks of branch `branch`, what the meshers write for them:
-/// the ranks `cache` holds (if it is this skeleton's) read from it, the others computed from Skeleton::leaves.
-void branchLeafLocals(const Skeleton& s, size_t branch, const LeafCache& cache, std::span<LeafLocal> out);
-/// The same from a LeafSource.
+/// the ranks source.cache holds (if it is this skeleton's) read from it, the others computed from
+/// Skeleton::leaves, or generated (LeafSource).
 void branchLeafLocals(const Skeleton& s, size_t branch, const LeafSource& source, std::span<LeafLocal> out);
 
 /// Appends the tree's geometry to `out` (does not clear it: a forest appends many trees).

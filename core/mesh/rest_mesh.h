@@ -87,7 +87,7 @@ struct RestMeshRange {
 /// How beginRestMesh sizes a rest mesh's buffers.
 struct RestMeshBuffers {
   bool leafQuads = true;      ///< write the leaf quads into mesh.leaves (RestMesh::leafQuads)
-  bool keepCapacity = false;  ///< never release capacity: a buffer reused for one tree after another
+  bool keepCapacity = false;  ///< a buffer reused for one tree after another: never released, grown to 1.5 times a build
 };
 
 /// buildRestMesh's first step: the rest frames (kept while skeleton and scale are the same), the LOD, bones,

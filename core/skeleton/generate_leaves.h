@@ -16,8 +16,8 @@ namespace seedwood::core {
 /// array this way. Defined in generate_skeleton.cpp, next to the leaf rule it shares.
 void generateLeaves(const SpeciesParams& species, uint32_t seed, const Skeleton& s, std::vector<Leaf>& out);
 /// The leaves of one branch of a generated skeleton, each alone (its branch's random stream skipped to it): leaf j
-/// is Skeleton::leaves[firstLeaf + j] of the Leaf array, bit for bit. Holds references to `species` and the
-/// branch: use it while they live.
+/// is Skeleton::leaves[firstLeaf + j] of the Leaf array, bit for bit. What the meshers read when the array was
+/// dropped (LeafSource, mesh/build_mesh.h). Holds references to `species` and the branch: use it while they live.
 class BranchLeafGenerator {
  public:
   BranchLeafGenerator(const SpeciesParams& species, uint32_t seed, const Skeleton& s, BranchIndex branch);
@@ -29,10 +29,5 @@ class BranchLeafGenerator {
   BranchIndex index_;
   Rng stream_;  // at the branch's first leaf
 };
-
-/// Leaf j of branch `branch` (Skeleton::leaves[firstLeaf + j] of that Leaf array, bit for bit), alone: its
-/// branch's random stream skipped to it. What a far tree's leaf-cache head needs, without the array.
-[[nodiscard]] Leaf generateLeaf(const SpeciesParams& species, uint32_t seed, const Skeleton& s, BranchIndex branch,
-                                uint32_t j);
 
 }  // namespace seedwood::core

@@ -235,9 +235,6 @@ Leaf BranchLeafGenerator::operator()(uint32_t j) const {
   return makeLeaf(species_, branch_, index_, j, branch_.leafCount, rng);
 }
 
-Leaf generateLeaf(const SpeciesParams& sp, uint32_t seed, const Skeleton& s, BranchIndex branch, uint32_t j) {
-  return BranchLeafGenerator(sp, seed, s, branch)(j);
-}
 
 Skeleton generateSkeleton(const SpeciesParams& species, uint32_t seed) {
   Skeleton s;

@@ -41,6 +41,13 @@ size_t gpuFrame(Forest& f, GpuForest& g, int k, LodBudget& budget) {
 
 bool sameBytes(const void* a, const void* b, size_t n) { return n == 0 || std::memcmp(a, b, n) == 0; }
 
+/// A forest's settings with the memory bound by the view (ForestSettings::memory at its defaults).
+ForestSettings boundedByView() {
+  ForestSettings s;
+  s.memory.boundByView = true;
+  return s;
+}
+
 TEST(GpuForest, OneAndTwoThreads_GiveIdenticalRestMeshesAndPalettes) {
   const ForestDesc desc = forest256();
   ThreadPool two(2);
@@ -175,8 +182,7 @@ TEST(GpuForest, HoldsTheBudgetEveryFrameOfAWalkAndFollowsANewOne) {
 /// keeping everything, leaf for leaf (it used to miss the leaves whose ranks no cache held).
 TEST(GpuForest, AfterCpuFramesABoundedForestGivesTheRestMeshesOfOneKeepingEverything) {
   const ForestDesc desc = forest256();
-  ForestSettings boundedSettings;
-  boundedSettings.memory.boundByView = true;
+  ForestSettings boundedSettings = boundedByView();
   boundedSettings.memory.leafCacheBytes = size_t{1} << 20;  // heads for most trees: their Leaf arrays dropped
   Forest a(desc), b(desc, boundedSettings);
   LodBudget ca, cb;
@@ -375,9 +381,7 @@ TEST(GpuForest, PackingOnlyGivesThePackedBytesOfTheFloatRestMeshes) {
 /// every frame.
 TEST(GpuForest, ABoundedForestBuildsFromHeadsAndGeneratedLeavesWithTheSameBytes) {
   const ForestDesc desc = forest256();
-  ForestSettings bounded;
-  bounded.memory.boundByView = true;
-  Forest a(desc), b(desc, bounded);
+  Forest a(desc), b(desc, boundedByView());
   GpuForest ga, gb;
   LodBudget ba, bb;
   ba.targetTriangles = bb.targetTriangles = 150000;
@@ -406,12 +410,10 @@ TEST(GpuForest, ABoundedForestBuildsFromHeadsAndGeneratedLeavesWithTheSameBytes)
 }
 
 /// A far tree whose Leaf array the bound dropped gets the head of its leaf cache without the array coming back:
-/// each head leaf is regenerated alone (generateLeaf), and the head is the one its full skeleton gives.
+/// each head leaf is regenerated alone (BranchLeafGenerator), and the head is the one its full skeleton gives.
 TEST(GpuForest, AHeadIsBuiltWithoutRegeneratingADroppedLeafArray) {
   const ForestDesc desc = forest256();
-  ForestSettings bounded;
-  bounded.memory.boundByView = true;
-  Forest f(desc, bounded);
+  Forest f(desc, boundedByView());
   GpuForest g;
   LodBudget budget;
   budget.targetTriangles = 150000;

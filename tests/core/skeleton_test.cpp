@@ -47,7 +47,7 @@ TEST(Skeleton, LeavesRegeneratedFromTheBranchesAreTheGeneratorsBitForBit) {
   EXPECT_GT(compared, 1000u);
 }
 
-TEST(Skeleton, GenerateLeaf_GivesEachLeafOfTheArrayAlone) {
+TEST(Skeleton, BranchLeafGenerator_GivesEachLeafOfTheArrayAlone) {
   // A far tree's leaf-cache head is built from a few leaves per branch, each generated alone (its branch's stream
   // skipped to it): they must be the array's, bit for bit, at every index of every branch.
   size_t compared = 0;
@@ -55,8 +55,9 @@ TEST(Skeleton, GenerateLeaf_GivesEachLeafOfTheArrayAlone) {
     for (uint32_t seed : {1u, 7u, 123456u}) {
       const Skeleton s = generateSkeleton(sp, seed);
       for (BranchIndex b = 0; b < s.branches.size(); ++b) {
+        const BranchLeafGenerator leaves(sp, seed, s, b);
         for (uint32_t j = 0; j < s.branches[b].leafCount; ++j) {
-          const Leaf alone = generateLeaf(sp, seed, s, b, j);
+          const Leaf alone = leaves(j);
           ASSERT_EQ(0, std::memcmp(&alone, &s.leaves[s.branches[b].firstLeaf + j], sizeof(Leaf)))
               << "seed " << seed << " branch " << b << " leaf " << j;
           ++compared;
