@@ -26,8 +26,8 @@ Json benchGpuPath(const core::ForestDesc& base, const BenchSettings& settings) {
     g["cpuPerFrame"].push_back({cpuWalk.frameMs[k], b.firstBuilds, b.rebuilds, b.leafArrays, b.leafCaches, b.ahead});
   }
   g["perFrame"] = {{"frameMs", gpuWalk.frameMs}, {"updateMs", gpuWalk.updateMs}, {"prepareMs", gpuWalk.meshMs},
-                   {"rebuiltTrees", gpuWalk.rebuiltTrees}, {"triangles", gpuWalk.triangles},
-                   {"cpuMeshingFrameMs", cpuWalk.frameMs}};
+                   {"rebuiltTrees", gpuWalk.rebuiltTrees}, {"rebuiltVertices", gpuWalk.rebuiltVertices},
+                   {"triangles", gpuWalk.triangles}, {"cpuMeshingFrameMs", cpuWalk.frameMs}};
   for (const core::ForestBuildStats& b : gpuWalk.builds) {
     g["perFrame"]["builds"].push_back({b.firstBuilds, b.rebuilds, b.leafArrays, b.leafCaches, b.ahead});
   }

@@ -143,6 +143,7 @@ WalkResult runWalk(const core::ForestDesc& desc, const Walk& walk, const WalkOpt
       r.paletteBytes.push_back(static_cast<double>(gpu.palette().size_bytes()));
       r.uploadBytes.push_back(static_cast<double>(restBytes + gpu.palette().size_bytes()));
       r.rebuiltTrees.push_back(static_cast<double>(gpu.rebuilt().size()));
+      r.rebuiltVertices.push_back(static_cast<double>(gpu.rebuiltVertices()));
     } else {
       r.triangles.push_back(static_cast<double>(mesh.triangleCount()));
       r.trianglesPerFrame.push_back(mesh.triangleCount());
@@ -152,6 +153,7 @@ WalkResult runWalk(const core::ForestDesc& desc, const Walk& walk, const WalkOpt
       r.paletteBytes.push_back(0.0);
       r.uploadBytes.push_back(static_cast<double>(meshBytes(mesh)));
       r.rebuiltTrees.push_back(0.0);
+      r.rebuiltVertices.push_back(0.0);
     }
     {
       const core::ForestMemory m = forest.memoryUse();

@@ -34,7 +34,8 @@ struct WalkResult {
   std::vector<double> physical, procedural, fixed;  ///< branches of the animated trees by mode (blending counts physical)
   std::vector<double> culledTrees, physicsSteps, physicalBranchSteps;
   std::vector<size_t> trianglesPerFrame;
-  std::vector<double> uploadBytes, meshUploadBytes, paletteBytes, rebuiltTrees;  ///< what a renderer sends
+  std::vector<double> uploadBytes, meshUploadBytes, paletteBytes;  ///< what a renderer sends
+  std::vector<double> rebuiltTrees, rebuiltVertices;  ///< the GPU path's rest meshes rebuilt, and their vertices
   std::vector<core::ForestBuildStats> builds;  ///< what the forest built (Forest::buildStats)
   std::vector<double> memoryBytes;  ///< Forest::memoryUse().total() + output mesh (+ rest meshes), capacities
   core::ForestMemory steadyMemory;  ///< memoryUse() after the last frame
