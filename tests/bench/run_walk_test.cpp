@@ -53,5 +53,23 @@ TEST(BenchRunWalk, HashIsTheSameOnOneAndTwoThreads_CpuAndGpuPath) {
   EXPECT_NE(runWalk(desc, walk, other, &one).hash, cpuHash);  // the hash sees the meshes
 }
 
+/// On the GPU path the walk records, per frame, the rest meshes rebuilt and their vertices: the first frame
+/// builds every tree it draws, and a later frame rebuilds only trees it draws.
+TEST(BenchRunWalk, GpuPathRecordsTheRebuiltVerticesOfEveryFrame) {
+  const core::ForestDesc desc = grove();
+  const Walk walk = walkAcross(desc, 12);
+  WalkOptions gpu;
+  gpu.gpu = true;
+  const WalkResult r = runWalk(desc, walk, gpu, nullptr);
+  ASSERT_EQ(r.rebuiltVertices.size(), 12u);
+  ASSERT_EQ(r.rebuiltTrees.size(), 12u);
+  EXPECT_GT(r.rebuiltVertices[0], 0.0);
+  EXPECT_EQ(r.rebuiltVertices[0], r.vertices[0]) << "the first frame builds every drawn tree";
+  for (size_t k = 1; k < r.rebuiltVertices.size(); ++k) {
+    EXPECT_EQ(r.rebuiltVertices[k] == 0.0, r.rebuiltTrees[k] == 0.0) << k;
+    EXPECT_LE(r.rebuiltVertices[k], r.vertices[k]) << k;
+  }
+}
+
 }  // namespace
 }  // namespace seedwood::bench
