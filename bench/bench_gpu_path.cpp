@@ -27,10 +27,8 @@ Json benchGpuPath(const core::ForestDesc& base, const BenchSettings& settings) {
   }
   g["perFrame"] = {{"frameMs", gpuWalk.frameMs}, {"updateMs", gpuWalk.updateMs}, {"prepareMs", gpuWalk.meshMs},
                    {"rebuiltTrees", gpuWalk.rebuiltTrees}, {"rebuiltVertices", gpuWalk.rebuiltVertices},
-                   {"triangles", gpuWalk.triangles}, {"cpuMeshingFrameMs", cpuWalk.frameMs}};
-  for (const core::ForestBuildStats& b : gpuWalk.builds) {
-    g["perFrame"]["builds"].push_back({b.firstBuilds, b.rebuilds, b.leafArrays, b.leafCaches, b.ahead});
-  }
+                   {"triangles", gpuWalk.triangles}, {"cpuMeshingFrameMs", cpuWalk.frameMs},
+                   {"builds", buildsPerFrame(gpuWalk)}};
   j["gpuPath"] = g;
   return j;
 }

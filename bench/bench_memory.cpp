@@ -45,12 +45,8 @@ Json benchMemory(const core::ForestDesc& base, const BenchSettings& settings) {
     row["withLod"]["budget"] = budgetReport(a, lod.budget);
     // Every frame, for stalls beyond the five slowest (stall.slowest): ms of the frame and its phases, and
     // what the forest built in it (first builds, rebuilds, Leaf arrays, leaf caches, of them built ahead).
-    Json builds = Json::array();
-    for (const core::ForestBuildStats& b : a.builds) {
-      builds.push_back({b.firstBuilds, b.rebuilds, b.leafArrays, b.leafCaches, b.ahead});
-    }
     row["withLod"]["perFrame"] = {{"frameMs", a.frameMs}, {"updateMs", a.updateMs}, {"lodMs", a.lodMs},
-                                  {"meshMs", a.meshMs}, {"builds", builds}};
+                                  {"meshMs", a.meshMs}, {"builds", buildsPerFrame(a)}};
     row["reference256FrameMs"] = median(reference.frameMs);
     row["lodFrameCostRatioTo256"] = median(a.frameMs) / median(reference.frameMs);
     counts.push_back(static_cast<double>(tiled.trees.size()));

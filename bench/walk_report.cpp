@@ -77,6 +77,14 @@ double mean(const std::vector<double>& v) {
 
 }  // namespace
 
+Json buildsPerFrame(const WalkResult& r) {
+  Json frames = Json::array();
+  for (const core::ForestBuildStats& b : r.builds) {
+    frames.push_back({b.firstBuilds, b.rebuilds, b.leafArrays, b.leafCaches, b.ahead});
+  }
+  return frames;
+}
+
 Json walkReport(const WalkResult& r) {
   Json j;
   j["frameMs"] = median(r.frameMs);

@@ -17,6 +17,10 @@ using Json = nlohmann::ordered_json;
 /// the forest built in them) with `builds` (the walk's totals).
 [[nodiscard]] Json walkReport(const WalkResult& r);
 
+/// What the forest built in each frame of the walk, one array per frame: first builds, rebuilds, Leaf arrays
+/// regenerated, leaf caches built, and of them those built ahead of need (ForestBuildStats, in that order).
+[[nodiscard]] Json buildsPerFrame(const WalkResult& r);
+
 /// Budget tracking: the first frame from which every later frame is within ±10 % of `target` triangles, and
 /// the largest deviation after frame 5.
 [[nodiscard]] Json budgetReport(const WalkResult& r, size_t target);
