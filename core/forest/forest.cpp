@@ -569,13 +569,11 @@ void ForestImpl::boundLeafCaches() {
     const bool head = t.cacheWanted == 1;
     t.leavesUsed = frame;
     if (!t.leafCached || t.leafHeadOnly != head) {
-      t.leafHeadOnly = head;
-      t.leafCached = true;
-      t.cacheBytes = leafCacheBytes(t.skeleton, head);
+      markCached(t, head);
       t.prepare |= kPrepareCache;
       t.prepareCost = 6 * skeletonLeafCount(t.skeleton);  // about a write per leaf
       // A head holding every rank the tree draws is built without the Leaf array (cacheHead).
-      const bool array = t.leafArrayDropped && !(head && leavesCovered(t));
+      const bool array = t.leafArrayDropped && !(head && headHoldsDrawn(t));
       if (array) lendLeaves(t, skeletonLeafCount(t.skeleton));
       ++stats.leafCaches;
       stats.leafArrays += array ? 1 : 0;
@@ -608,8 +606,16 @@ void ForestImpl::releaseLeafCaches() {
   }
 }
 
+void ForestImpl::markCached(TreeRuntime& t, bool head) {
+  t.leafCached = true;
+  t.leafHeadOnly = head;
+  t.cacheBytes = leafCacheBytes(t.skeleton, head);
+}
+
+bool ForestImpl::headHoldsDrawn(const TreeRuntime& t) { return t.ranksDrawn <= LeafCache::kHeadRanks; }
+
 bool ForestImpl::leavesCovered(const TreeRuntime& t) const {
-  return t.leafCached && (!t.leafHeadOnly || t.ranksDrawn <= LeafCache::kHeadRanks);
+  return t.leafCached && (!t.leafHeadOnly || headHoldsDrawn(t));
 }
 
 void ForestImpl::dropLeafArray(TreeRuntime& t) {
@@ -672,7 +678,7 @@ void ForestImpl::prepareLeaves(TreeRuntime& t) {
     t.leaves = LeafCache{};  // a head replacing a full cache gives its bytes back
     // A head holding every rank the tree draws needs no Leaf array (boundLeafCaches lent it none): the mesher
     // reads the other ranks from the array.
-    if (!(t.leafHeadOnly && leavesCovered(t))) restoreLeafArray(t);
+    if (!(t.leafHeadOnly && headHoldsDrawn(t))) restoreLeafArray(t);
     if (t.leafHeadOnly) {
       cacheHead(t);
     } else {
@@ -718,7 +724,7 @@ void ForestImpl::buildCaches(TreeRuntime& tree) {
     tree.leafCached = tree.leafHeadOnly = false;
   } else {
     cacheLeaves(tree.skeleton, tree.leaves);
-    tree.leafCached = true;
+    markCached(tree, false);
   }
 }
 
@@ -1294,9 +1300,7 @@ void ForestImpl::readLeaves(std::span<const uint32_t> list, std::span<const uint
     TreeRuntime& t = trees[i];
     t.leaves = LeafCache{};
     cacheHead(t);
-    t.leafCached = true;
-    t.leafHeadOnly = true;
-    t.cacheBytes = leafCacheBytes(t.skeleton, true);
+    markCached(t, true);
   });
   if (!heads.empty()) releaseLeafCaches();
 }

@@ -106,6 +106,10 @@ struct ForestImpl {
   void boundLeafCaches();
   void releaseLeafCaches();  // the caches over memory.leafCacheBytes not wanted this frame, least recent first
   [[nodiscard]] bool leavesCovered(const TreeRuntime& tree) const;
+  /// Whether the head of a leaf cache holds every rank the tree's last meshing drew (LeafCache::kHeadRanks).
+  [[nodiscard]] static bool headHoldsDrawn(const TreeRuntime& tree);
+  /// Marks tree.leaves as its cache, full or head only, with its bytes (cacheBytes).
+  static void markCached(TreeRuntime& tree, bool head);
   void dropLeafArray(TreeRuntime& tree);
   void restoreLeafArray(TreeRuntime& tree);
   void boundLeafArrays();

@@ -76,9 +76,9 @@ void cacheLeaves(const Skeleton& s, LeafCache& out);
 /// Fills `out` with the head only (the first kHeadRanks ranks of every branch: what a far tree draws), `tail`
 /// left empty; the meshers compute the other ranks, bit for bit what the full cache holds. Pure apart from `out`.
 void cacheLeafHeads(const Skeleton& s, LeafCache& out);
-/// The same head for a skeleton whose Leaf array was dropped (a leaf or more per branch: Skeleton::leaves holds
-/// at least its first leaf): each head leaf is regenerated alone from the species and seed that generated `s`
-/// (BranchLeafGenerator), bit for bit the leaves of the array, instead of the whole array.
+/// The same head for a skeleton whose Leaf array was dropped (Skeleton::leaves keeps its first leaf only): each
+/// head leaf is regenerated alone from the species and seed that generated `s` (BranchLeafGenerator), bit for
+/// bit the leaves of the array, instead of the whole array.
 void cacheLeafHeads(const Skeleton& s, const SpeciesParams& species, uint32_t seed, LeafCache& out);
 /// Bytes a cache of skeleton `s` holds: full, or head only (from the branches' leaf counts).
 [[nodiscard]] size_t leafCacheBytes(const Skeleton& s, bool headOnly);

@@ -203,9 +203,7 @@ void generateSkeleton(const SpeciesParams& sp, uint32_t seed, Skeleton& out) {
   }
   out.leaves.reserve(leafCount);
   for (size_t i = 0; i < out.branches.size(); ++i) {
-    Branch& b = out.branches[i];
-    b.firstLeaf = static_cast<uint32_t>(out.leaves.size());
-    addLeaves(tc, b, static_cast<BranchIndex>(i), out.leaves);
+    addLeaves(tc, out.branches[i], static_cast<BranchIndex>(i), out.leaves);
   }
 }
 
@@ -234,7 +232,6 @@ Leaf BranchLeafGenerator::operator()(uint32_t j) const {
   rng.discard(kLeafDraws * j);  // SplitMix64 skips ahead in one step: leaf j without drawing leaves 0..j-1
   return makeLeaf(species_, branch_, index_, j, branch_.leafCount, rng);
 }
-
 
 Skeleton generateSkeleton(const SpeciesParams& species, uint32_t seed) {
   Skeleton s;
