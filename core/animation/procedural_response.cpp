@@ -28,6 +28,11 @@ void softClampMotion(float limit, float& d, float& v, float& a) {
 
 void buildProceduralRest(const Skeleton& s, const BranchFrame& root, float scale, const AnimationParams& params,
                          ProceduralRest& out) {
+  buildProceduralRest(s, root, scale, params, {}, out);
+}
+
+void buildProceduralRest(const Skeleton& s, const BranchFrame& root, float scale, const AnimationParams& params,
+                         std::span<const float> branchLeafArea, ProceduralRest& out) {
   const size_t n = s.branches.size();
   Pose pose;
   restPose(s, pose);
@@ -56,12 +61,16 @@ void buildProceduralRest(const Skeleton& s, const BranchFrame& root, float scale
     const glm::vec3 mid = frames[i].origin + scale * (frames[i].rotation * centerlinePoint(b, 0.5f * b.length));
     const glm::vec3 tip = frames[i].origin + scale * (frames[i].rotation * centerlinePoint(b, b.length));
     out.ground[i] = glm::vec2(mid.x, mid.y);
-    float leafArea = 0;
-    for (uint32_t j = 0; j < b.leafCount; ++j) {
-      const Leaf& leaf = s.leaves[b.firstLeaf + j];
-      leafArea += 0.785398f * leaf.size * leaf.width;  // ellipse
+    float leaves = 0;
+    if (!branchLeafArea.empty()) {
+      leaves = branchLeafArea[i];
+    } else {
+      for (uint32_t j = 0; j < b.leafCount; ++j) {
+        const Leaf& leaf = s.leaves[b.firstLeaf + j];
+        leaves += leafArea(leaf.size, leaf.width);
+      }
     }
-    out.area[i] = l * d + params.leafDrag * scale * scale * leafArea;
+    out.area[i] = l * d + params.leafDrag * scale * scale * leaves;
     const glm::vec2 reach(tip.x - out.root.x, tip.y - out.root.y);
     out.crownRadius = std::max(out.crownRadius, std::sqrt(reach.x * reach.x + reach.y * reach.y));
   }

@@ -28,6 +28,10 @@ struct ProceduralRest {
 /// Builds the rest constants of a tree placed by `root` with uniform `scale`. Allocates (per skeleton change).
 void buildProceduralRest(const Skeleton& s, const BranchFrame& root, float scale, const AnimationParams& params,
                          ProceduralRest& out);
+/// The same with each branch's leaf area given (`branchLeafArea`, one per branch: the sum of leafArea over its
+/// leaves, as the other form adds them up from Skeleton::leaves): for a skeleton whose Leaf array was not made.
+void buildProceduralRest(const Skeleton& s, const BranchFrame& root, float scale, const AnimationParams& params,
+                         std::span<const float> branchLeafArea, ProceduralRest& out);
 
 /// One joint's motion: deviation from rest (rad) of both angles and their first two time derivatives.
 struct JointMotion {

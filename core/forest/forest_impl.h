@@ -93,7 +93,12 @@ struct ForestImpl {
   void renumberTree(size_t i);
   void reserveScratches();
   void buildCaches(TreeRuntime& tree);
+  /// The tree's rest constants (tree.rest); returns its leaves' largest reach (maxLeafReach).
+  float buildRest(TreeRuntime& tree);
   bool bounded() const { return settings.memory.boundByView; }
+  /// Whether Leaf arrays are made only when a consumer needs them and dropped after (regenerating every frame,
+  /// each update makes them anyway).
+  bool leafArraysBounded() const { return bounded() && !settings.regenerateEveryFrame; }
   void makeResident(size_t i);
   void reduce(size_t i, bool pool = false, bool keepCompact = false);
   void releaseCompact(TreeRuntime& tree);
@@ -112,7 +117,9 @@ struct ForestImpl {
   static void markCached(TreeRuntime& tree, bool head);
   void dropLeafArray(TreeRuntime& tree);
   void restoreLeafArray(TreeRuntime& tree);
-  void boundLeafArrays();
+  void boundLeafArrays(bool generateFew);
+  /// A tree drawing under 1 / kGenerateBelow of its leaves meshes without its Leaf array (boundLeafArrays).
+  static constexpr size_t kGenerateBelow = 4;
   void dropUnusedLeafArrays();
   void readLeaves(std::span<const uint32_t> trees, std::span<const uint32_t> ranks);  // Forest::prepareLeaves
   void prepareLeaves(TreeRuntime& tree);

@@ -574,6 +574,11 @@ void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float sca
   writeLodMesh(s, frames, scale, lod, &drawn, LeafSource{&leaves}, at, out);
 }
 
+void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, std::span<const BranchLod> lod,
+               std::span<const BranchIndex> drawn, const LeafSource& leaves, const MeshCounts& at, Mesh& out) {
+  writeLodMesh(s, frames, scale, lod, &drawn, leaves, at, out);
+}
+
 void writeBark(const Skeleton& s, std::span<const BranchFrame> frames, float scale, std::span<const BranchLod> lod,
                std::span<const BranchIndex> drawn, const MeshCounts& at, Mesh& out) {
   writeLodMesh(s, frames, scale, lod, &drawn, LeafSource{}, at, out, false);

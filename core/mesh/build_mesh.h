@@ -133,6 +133,10 @@ void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float sca
                                     std::span<const BranchIndex> drawn);
 void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, std::span<const BranchLod> lod,
                std::span<const BranchIndex> drawn, const LeafCache& leaves, const MeshCounts& at, Mesh& out);
+/// The same reading the leaves through `leaves` (its cache, then Skeleton::leaves, then the generator if the Leaf
+/// array was dropped): a skeleton without its array meshes the ranks it draws without making the array.
+void writeMesh(const Skeleton& s, std::span<const BranchFrame> frames, float scale, std::span<const BranchLod> lod,
+               std::span<const BranchIndex> drawn, const LeafSource& leaves, const MeshCounts& at, Mesh& out);
 
 /// The bark of the LOD form above only (no leaf is written; `at`'s leaf counts are unused): the same bytes as
 /// that form's bark. With writeLeafQuad, what the GPU path's rest mesh builds (mesh/rest_mesh.h), which

@@ -66,6 +66,10 @@ uint32_t leafCountOf(const TreeContext& tc, const Branch& b) {
 Rng leafStream(uint64_t treeSeed, const Branch& b) { return Rng(deriveSeed(treeSeed ^ kLeafSalt, b.id)); }
 constexpr uint64_t kLeafDraws = 6;
 
+/// A leaf's length from its draw number kSizeDraw (makeLeaf draws the others around it).
+constexpr uint64_t kSizeDraw = 3;
+float leafSizeDraw(const SpeciesParams& sp, Rng& rng) { return sp.leafSize * (1.0f + 0.2f * rng.symmetric()); }
+
 /// Leaf j of `count` on branch b, `rng` at its first draw (it draws exactly kLeafDraws).
 Leaf makeLeaf(const SpeciesParams& sp, const Branch& b, BranchIndex index, uint32_t j, uint32_t count, Rng& rng) {
   const float golden = glm::radians(137.5f);
@@ -75,7 +79,7 @@ Leaf makeLeaf(const SpeciesParams& sp, const Branch& b, BranchIndex index, uint3
   leaf.along = b.length * (0.2f + 0.8f * t);
   leaf.azimuth = static_cast<float>(j) * golden + 0.4f * rng.symmetric();
   leaf.pitch = glm::radians(50.0f + 25.0f * rng.symmetric());
-  leaf.size = sp.leafSize * (1.0f + 0.2f * rng.symmetric());
+  leaf.size = leafSizeDraw(sp, rng);
   leaf.width = leaf.size * sp.leafAspect;
   const float tone = 1.0f + sp.leafColorVar * rng.symmetric();
   const float hue = 1.0f + 0.5f * sp.leafColorVar * rng.symmetric();
@@ -102,7 +106,10 @@ float maxBranchAngle(float rho) {
   return std::acos(std::clamp(c, -1.0f, 1.0f));
 }
 
-void generateSkeleton(const SpeciesParams& sp, uint32_t seed, Skeleton& out) {
+namespace {
+
+/// generateSkeleton, with its Leaf array or (`leafArray` false) with the first leaf only.
+void generate(const SpeciesParams& sp, uint32_t seed, Skeleton& out, bool leafArray) {
   out.clear();
   out.levels = static_cast<uint8_t>(std::clamp(sp.levels, 0, kMaxLevels));
   out.barkColor = packColor(sp.barkColor.r, sp.barkColor.g, sp.barkColor.b, 1.0f);
@@ -201,10 +208,54 @@ void generateSkeleton(const SpeciesParams& sp, uint32_t seed, Skeleton& out) {
     b.leafCount = bearsLeaves(b) ? leafCountOf(tc, b) : 0;
     leafCount += b.leafCount;
   }
+  if (!leafArray) {
+    // The branches' first leaves as the array would number them, and the array's first leaf.
+    uint32_t first = 0;
+    for (size_t i = 0; i < out.branches.size(); ++i) {
+      Branch& b = out.branches[i];
+      b.firstLeaf = first;
+      if (first == 0 && b.leafCount > 0) {
+        Rng rng = leafStream(tc.seed, b);
+        out.leaves.push_back(makeLeaf(sp, b, static_cast<BranchIndex>(i), 0, b.leafCount, rng));
+      }
+      first += b.leafCount;
+    }
+    return;
+  }
   out.leaves.reserve(leafCount);
   for (size_t i = 0; i < out.branches.size(); ++i) {
     addLeaves(tc, out.branches[i], static_cast<BranchIndex>(i), out.leaves);
   }
+}
+
+}  // namespace
+
+void generateSkeleton(const SpeciesParams& sp, uint32_t seed, Skeleton& out) { generate(sp, seed, out, true); }
+
+void generateWithoutLeafArray(const SpeciesParams& species, uint32_t seed, Skeleton& out) {
+  generate(species, seed, out, false);
+}
+
+float leafAreas(const SpeciesParams& species, uint32_t seed, const Skeleton& s, std::vector<float>& area) {
+  // Each leaf's length alone, its stream skipped over the other draws: what makeLeaf gives it, bit for bit.
+  const uint64_t treeSeed = deriveSeed(kTreeSalt, seed);
+  area.assign(s.branches.size(), 0.0f);
+  float reach = 0;
+  for (size_t i = 0; i < s.branches.size(); ++i) {
+    const Branch& b = s.branches[i];
+    Rng rng = leafStream(treeSeed, b);
+    float sum = 0;
+    for (uint32_t j = 0; j < b.leafCount; ++j) {
+      rng.discard(kSizeDraw);
+      const float size = leafSizeDraw(species, rng);
+      const float width = size * species.leafAspect;
+      rng.discard(kLeafDraws - kSizeDraw - 1);
+      sum += leafArea(size, width);
+      reach = std::max(reach, size + width);
+    }
+    area[i] = sum;
+  }
+  return reach;
 }
 
 void generateLeaves(const SpeciesParams& sp, uint32_t seed, const Skeleton& s, std::vector<Leaf>& out) {

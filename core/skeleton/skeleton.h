@@ -50,6 +50,9 @@ struct Leaf {
   uint32_t color = 0;         ///< RGBA8, alpha = leaf shape
 };
 
+/// The frontal area of a leaf `size` long and `width` wide, an ellipse, m²: what the wind pushes (docs/model.md §2.2).
+[[nodiscard]] inline float leafArea(float size, float width) { return 0.785398f * size * width; }
+
 /// The generated rest shape of a tree, in the tree's local frame (z up, trunk base at the origin).
 struct Skeleton {
   std::vector<Branch> branches;

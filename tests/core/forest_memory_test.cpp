@@ -187,7 +187,7 @@ TEST(ForestMemory, Bounded_ReducedAndRebuiltTreesGiveTheSameFrameBytes) {
   Mesh ma, mb;
   std::vector<uint8_t> wasResident(desc.trees.size(), 0), wasReduced(desc.trees.size(), 0);
   std::vector<uint8_t> leafArrayWasDropped(desc.trees.size(), 0);
-  size_t rebuilt = 0, droppedLeafArrays = 0, restoredLeafArrays = 0;
+  size_t rebuilt = 0, droppedLeafArrays = 0, restoredLeafArrays = 0, generatedDraws = 0;
   std::optional<TreeId> held;
   for (int k = 0; k < 90; ++k) {
     const Camera cam = turningCamera(k);
@@ -259,7 +259,17 @@ TEST(ForestMemory, Bounded_ReducedAndRebuiltTreesGiveTheSameFrameBytes) {
     if (held) {
       ASSERT_TRUE(b.treeResident(*held)) << "frame " << k;
     }
+    // Trees drawing more leaves than a cache head holds, their Leaf array never made (built without it) or dropped:
+    // the mesher generated the ranks they draw, and the bytes above are those of the forest keeping everything.
+    for (const TreeDraw& d : b.drawnTrees()) {
+      const LeafCache& cache = b.leafCache(d.tree);
+      if (b.skeleton(d.tree).leaves.size() > 1 || (!cache.leaves.empty() && !cache.headOnly())) continue;
+      size_t headLeaves = 0;
+      for (const Branch& br : b.skeleton(d.tree).branches) headLeaves += std::min(br.leafCount, LeafCache::kHeadRanks);
+      generatedDraws += d.leafVertices.count / 4 > headLeaves ? 1 : 0;
+    }
   }
+  EXPECT_GT(generatedDraws, 10u) << "trees drew leaves generated one by one, with no Leaf array";
   EXPECT_GT(rebuilt, 10u) << "trees were reduced and rebuilt on the walk";
   EXPECT_GT(droppedLeafArrays, 10u) << "resident trees dropped their Leaf arrays";
   EXPECT_GT(restoredLeafArrays, 0u) << "trees coming near regenerated their Leaf arrays";
@@ -494,6 +504,11 @@ TEST(ForestMemory, Bounded_MakeResidentRebuildsAReducedTreeAsItWas) {
     if (b.treeResident(id)) continue;
     b.makeResident(id);
     ASSERT_TRUE(b.treeResident(id));
+    // Built without its Leaf array (the first leaf only), which a reader makes whole: then the same bits.
+    EXPECT_LE(b.skeleton(id).leaves.size(), 1u);
+    EXPECT_EQ(skeletonLeafCount(b.skeleton(id)), a.skeleton(id).leaves.size());
+    const uint32_t one[] = {t};
+    b.restoreLeafArrays(one);
     EXPECT_EQ(hashSkeleton(a.skeleton(id)), hashSkeleton(b.skeleton(id)));
     EXPECT_EQ(a.pose(id), b.pose(id));
     ASSERT_EQ(a.frames(id).size(), b.frames(id).size());
@@ -602,8 +617,8 @@ namespace seedwood::core {
 namespace {
 
 /// The Leaf-array bound is the forest's, whichever consumer reads the leaves. Driven as the GPU path drives it (update,
-/// then restoreLeafArrays of the trees whose leaves it reads; never appendMesh), a bounded forest keeps a tree's Leaf
-/// array while it is built or listed in that frame or the one before, and drops the others': a tree listed on
+/// then restoreLeafArrays of the trees whose leaves it reads; never appendMesh), a bounded forest holds a tree's Leaf
+/// array while it is listed in that frame or the one before (a build makes none), and drops the others': a tree listed on
 /// consecutive frames is not regenerated in between, the restored arrays are those of a forest keeping everything, the
 /// skeleton bytes fall with the dropped arrays, and 1 and 2 threads hold the same.
 TEST(ForestMemory, Bounded_LeafArraysDropAtUpdateWhenNoConsumerUsedThemLately) {
@@ -614,8 +629,7 @@ TEST(ForestMemory, Bounded_LeafArraysDropAtUpdateWhenNoConsumerUsedThemLately) {
   c.setJobSystem(&two);
   const size_t n = desc.trees.size();
   constexpr int kNever = -100;
-  std::vector<int> listedAt(n, kNever), builtAt(n, kNever);
-  std::vector<uint8_t> resident(n, 0);
+  std::vector<int> listedAt(n, kNever);
   std::vector<uint32_t> list;
   size_t dropped = 0, keptListed = 0, regenerated = 0, checkedRestores = 0;
   for (int k = 0; k < 90; ++k) {
@@ -623,28 +637,23 @@ TEST(ForestMemory, Bounded_LeafArraysDropAtUpdateWhenNoConsumerUsedThemLately) {
     a.update(k * kStep, kStep, view);
     b.update(k * kStep, kStep, view);
     c.update(k * kStep, kStep, view);
-    // After the update, before anything is read: a Leaf array is whole exactly when its tree was built or listed
-    // by this frame or the one before.
+    // After the update, before anything is read: a Leaf array is whole exactly when its tree was listed by the
+    // frame before (a build makes none: only a reader does).
     for (uint32_t t = 0; t < n; ++t) {
       const TreeId id{t};
       ASSERT_EQ(b.treeResident(id), c.treeResident(id)) << "frame " << k << " tree " << t;
-      if (!b.treeResident(id)) {
-        resident[t] = 0;
-        continue;
-      }
-      if (resident[t] == 0) builtAt[t] = k;
-      resident[t] = 1;
+      if (!b.treeResident(id)) continue;
       ASSERT_EQ(a.pose(id), b.pose(id)) << "frame " << k << " tree " << t;
       const size_t whole = a.skeleton(id).leaves.size();
       ASSERT_EQ(skeletonLeafCount(b.skeleton(id)), whole);
       ASSERT_EQ(b.skeleton(id).leaves.size(), c.skeleton(id).leaves.size()) << "frame " << k << " tree " << t;
       if (whole <= 1) continue;
-      const bool used = std::max(listedAt[t], builtAt[t]) >= k - 1;
+      const bool used = listedAt[t] >= k - 1;
       if (used) {
-        ASSERT_EQ(b.skeleton(id).leaves.size(), whole) << "frame " << k << " tree " << t << " used lately: kept";
+        ASSERT_EQ(b.skeleton(id).leaves.size(), whole) << "frame " << k << " tree " << t << " read lately: kept";
         keptListed += listedAt[t] == k - 1 ? 1 : 0;
       } else {
-        ASSERT_EQ(b.skeleton(id).leaves.size(), 1u) << "frame " << k << " tree " << t << " unused: dropped";
+        ASSERT_EQ(b.skeleton(id).leaves.size(), 1u) << "frame " << k << " tree " << t << " unread: dropped or never made";
         ++dropped;
       }
     }

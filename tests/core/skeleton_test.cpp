@@ -1,3 +1,4 @@
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <set>
@@ -5,6 +6,9 @@
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
 
+#include "animation/procedural_response.h"
+#include "lod/tree_bounds.h"
+#include "mesh/build_mesh.h"
 #include "skeleton/centerline.h"
 #include "skeleton/forward_kinematics.h"
 #include "skeleton/generate_leaves.h"
@@ -66,6 +70,53 @@ TEST(Skeleton, BranchLeafGenerator_GivesEachLeafOfTheArrayAlone) {
     }
   }
   EXPECT_GT(compared, 1000u);
+}
+
+TEST(Skeleton, WithoutLeafArray_GivesTheBranchesFirstLeafAndLeafAreasOfTheWholeSkeleton) {
+  // A bounded forest builds its trees without the Leaf array: the branches (leaf counts and first leaves as the
+  // array numbers them) and the array's first leaf must be the whole skeleton's, the array regenerated from them
+  // its array, and the rest constants and reach read from the leaves' areas alone the same bits.
+  size_t branchesWithLeaves = 0;
+  for (const SpeciesParams& sp : {test::regularSpecies(), test::naturalSpecies(), test::modelTree()}) {
+    for (uint32_t seed : {1u, 7u, 123456u}) {
+      const Skeleton whole = generateSkeleton(sp, seed);
+      Skeleton lean;
+      generateWithoutLeafArray(sp, seed, lean);
+      ASSERT_EQ(lean.branches.size(), whole.branches.size());
+      ASSERT_EQ(lean.leaves.size(), whole.leaves.empty() ? 0u : 1u);
+      if (!whole.leaves.empty()) {
+        ASSERT_EQ(0, std::memcmp(&lean.leaves[0], &whole.leaves[0], sizeof(Leaf)));
+      }
+      EXPECT_EQ(skeletonLeafCount(lean), whole.leaves.size());
+
+      std::vector<Leaf> regenerated;
+      generateLeaves(sp, seed, lean, regenerated);
+      lean.leaves = regenerated;
+      EXPECT_EQ(hashSkeleton(lean), hashSkeleton(whole));  // every field of every branch and leaf
+
+      std::vector<float> area;
+      const float reach = leafAreas(sp, seed, whole, area);
+      EXPECT_EQ(std::bit_cast<uint32_t>(reach), std::bit_cast<uint32_t>(maxLeafReach(whole)));
+      ASSERT_EQ(area.size(), whole.branches.size());
+      BranchFrame root;
+      root.origin = glm::vec3(3.0f, -2.0f, 0.0f);
+      const AnimationParams params;
+      ProceduralRest fromArray, fromAreas;
+      buildProceduralRest(whole, root, 1.3f, params, fromArray);
+      buildProceduralRest(whole, root, 1.3f, params, area, fromAreas);
+      ASSERT_EQ(fromArray.area.size(), fromAreas.area.size());
+      EXPECT_EQ(0, std::memcmp(fromArray.area.data(), fromAreas.area.data(), fromArray.area.size() * sizeof(float)));
+      for (size_t i = 0; i < whole.branches.size(); ++i) {
+        if (whole.branches[i].leafCount == 0) {
+          EXPECT_EQ(area[i], 0.0f);
+          continue;
+        }
+        EXPECT_GT(area[i], 0.0f);
+        ++branchesWithLeaves;
+      }
+    }
+  }
+  EXPECT_GT(branchesWithLeaves, 100u);
 }
 
 TEST(Skeleton, DifferentSeedsGiveDifferentIndividuals) {
