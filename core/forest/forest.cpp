@@ -206,11 +206,11 @@ void ForestImpl::makeResident(size_t i) {
       s.leaves.reserve(tree.leafCount);
       generateSkeleton(tree.species, tree.instance.seed, s);
       tree.leafArrayDropped = false;
+      tree.leafArrayUsed = frame;  // just built: kept for this frame's consumers and the next (dropUnusedLeafArrays)
     }
     if (s.branches.capacity() > s.branches.size()) s.branches.shrink_to_fit();
     if (s.leaves.capacity() > s.leaves.size() + s.leaves.size() / 4) s.leaves.shrink_to_fit();
     tree.leafCount = static_cast<uint32_t>(skeletonLeafCount(s));
-    tree.leafArrayUsed = frame;  // just built: kept for this frame's consumers and the next (dropUnusedLeafArrays)
     buildCaches(tree);
   } else {
     tree.skeleton.clear();
@@ -262,7 +262,6 @@ void ForestImpl::reduce(size_t i, bool pool, bool keepCompact) {
   if (tree.poseAtRest) tree.pose = Pose{};
   tree.resident = false;
   cull[i].resident = 0;
-  tree.builtAhead = false;
 }
 
 size_t ForestImpl::derivedBytes(const TreeRuntime& t) const {
@@ -371,9 +370,8 @@ void ForestImpl::updateBounded(const LodView& view, double time, float dt, const
     }
   }
   // Building ahead, nearest first, up to buildsAhead trees and aheadBranches branches (one tree at least), while
-  // the idle trees' data has room for what it builds (a tree built ahead keeps its Leaf array: the bytes it held
-  // when last built, or for one never built the most of its species), so that the idle bound does not reduce
-  // at once what was built ahead.
+  // the idle trees' data has room for what it builds (the bytes it held when last built, or for one never built
+  // the most of its species), so that the idle bound does not reduce at once what was built ahead.
   std::sort(ahead.begin(), ahead.end());
   size_t idle = idleAfterBound, work = 0, aheadCount = 0;
   for (const auto& [distance, i] : ahead) {
@@ -420,7 +418,6 @@ void ForestImpl::updateBounded(const LodView& view, double time, float dt, const
       tree.builtBytes = derivedBytes(tree);
     }
     if (j.kind == TreeJob::Ahead) {
-      tree.builtAhead = true;
       tree.lastUsed = frame;
       return;
     }
@@ -431,8 +428,7 @@ void ForestImpl::updateBounded(const LodView& view, double time, float dt, const
                          !(lodFactor > 0.0f && trunkTooSmall(i, view, 2.0f * lodFactor)));
       if (!need) {
         if (nearView(i, view)) {
-          tree.builtAhead = true;  // near the view: kept for when it is needed
-          tree.lastUsed = frame;
+          tree.lastUsed = frame;  // near the view: kept for when it is needed
         } else {
           reduce(i);  // here, in parallel: the first frame of a large forest reduces thousands
         }
@@ -678,13 +674,12 @@ void ForestImpl::dropUnusedLeafArrays() {
   // the end of meshTrees) or a caller listing the trees it reads in Forest::restoreLeafArrays (GpuForest, which never
   // meshes here). A resident tree whose Leaf array was neither built, regenerated nor read by the last update or
   // the frame after it drops it now: kept one frame after its last use, so that a tree read every frame is never
-  // dropped and regenerated each frame, and a tree built by an update is there for that frame's consumers. A tree
-  // built ahead keeps it until it is first meshed or read. Tree order, one thread: the pool's order is fixed.
+  // dropped and regenerated each frame. Tree order, one thread: the pool's order is fixed.
   if (settings.regenerateEveryFrame) return;
   for (size_t i = 0; i < trees.size(); ++i) {
     if (cull[i].resident == 0) continue;
     TreeRuntime& t = trees[i];
-    if (t.leafArrayDropped || t.builtAhead || t.leafArrayUsed + 1 >= frame) continue;
+    if (t.leafArrayDropped || t.leafArrayUsed + 1 >= frame) continue;
     dropLeafArray(t);
   }
 }
@@ -1148,9 +1143,8 @@ void ForestImpl::meshTrees(const LodView& view, const MeshDetail* detail, Mesh& 
     for (size_t i = 0; i < trees.size(); ++i) {
       TreeRuntime& t = trees[i];
       if (cull[i].resident == 0) continue;
-      if (cull[i].meshed != 0) t.builtAhead = false;
       if (t.leafArrayHeld == frame) continue;  // a caller reads it this frame (Forest::restoreLeafArrays)
-      if (t.resident && !t.leafArrayDropped && !t.builtAhead && (cull[i].meshed == 0 || leavesCovered(t))) dropLeafArray(t);
+      if (t.resident && !t.leafArrayDropped && (cull[i].meshed == 0 || leavesCovered(t))) dropLeafArray(t);
     }
   }
 }
@@ -1308,14 +1302,12 @@ void ForestImpl::readLeaves(std::span<const uint32_t> list, std::span<const uint
         t.leavesUsed = frame;
         continue;
       }
-      t.builtAhead = false;  // read: built ahead no longer
       if (head && !settings.regenerateEveryFrame) {
         t.leavesUsed = frame;
         heads.push_back(i);
       }
       continue;
     }
-    t.builtAhead = false;
     t.leafArrayUsed = t.leafArrayHeld = frame;  // read this frame: kept until the update after next at least
     if (t.leafArrayDropped) {
       building.push_back(i);

@@ -56,7 +56,6 @@ struct ForestImpl {
     uint32_t leafCount = 0;                 // of its Leaf array when built (kept while reduced: takeLeaves)
     std::vector<Leaf> spareLeaves;          // a pooled buffer its next build or Leaf-array regeneration writes into
     bool compactKept = false;               // reduced, keeping its branches, first leaf, rest and reach (boundCompact)
-    bool builtAhead = false;                // built ahead of need and not meshed (nor restored) since: keeps its Leaf array
     uint32_t leafArrayUsed = 0;             // update (frame) that last built, regenerated or had its Leaf array read
     uint32_t leafArrayHeld = 0;             // update after which Forest::restoreLeafArrays last listed it
     uint8_t prepare = 0;                    // meshTrees: kPrepareCache / kPrepareArray, done in the tree's writing job

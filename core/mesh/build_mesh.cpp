@@ -404,8 +404,10 @@ MeshCounts meshCounts(const Skeleton& s, const MeshDetail& detail) {
     c.barkIndices += branchIndexCount(radial, r);
   }
   const float density = std::clamp(detail.leafDensity, 1e-3f, 1.0f);
+  // Over the leaves the branches carry (a skeleton whose Leaf array was dropped holds its first leaf only).
   size_t kept = 0;
-  for (size_t j = 0; j < s.leaves.size(); ++j) kept += leafKey(j) < density ? 1 : 0;
+  const size_t leaves = skeletonLeafCount(s);
+  for (size_t j = 0; j < leaves; ++j) kept += leafKey(j) < density ? 1 : 0;
   c.leafVertices = 4 * kept;
   c.leafIndices = 6 * kept;
   return c;

@@ -6,6 +6,7 @@
 #include "app/shortcuts.h"
 #include "app/script/item_registry.h"
 #include "app/script/tracked_items.h"
+#include "mesh/build_mesh.h"
 #include "widgets/ui_probe.h"
 #include "widgets/tree_editor.h"
 #include "widgets/wind_editor.h"
@@ -65,7 +66,7 @@ widgets::EditResult treeInspector(App& app, uint32_t index) {
     const core::TreeId id{index};
     ImGui::Separator();
     ImGui::TextDisabled("%zu branches, %zu leaves", forest.skeleton(id).branches.size(),
-                        forest.skeleton(id).leaves.size());
+                        core::skeletonLeafCount(forest.skeleton(id)));  // also when its Leaf array is dropped
     ImGui::TextDisabled("%zu physical records%s", forest.physicalStore().countTree(index),
                         forest.grabbedTree() == std::optional<core::TreeId>(id) ? " (held)" : "");
   }

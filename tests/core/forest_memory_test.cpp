@@ -276,6 +276,37 @@ TEST(ForestMemory, Bounded_ReducedAndRebuiltTreesGiveTheSameFrameBytes) {
   EXPECT_LT(b.memoryUse().total(), a.memoryUse().total() / 3);
 }
 
+/// Meshing at a uniform detail (MeshDetail: every leaf tested against one density, so every rank drawn) reads
+/// every tree's whole Leaf array: a bounded forest, whose trees are built without it, makes it first. On the
+/// turning walk, frames at full detail, at a thinned detail and with the budget's LOD in turn give the bytes of a
+/// forest keeping everything.
+TEST(ForestMemory, Bounded_UniformDetailMeshingGivesTheSameBytesAsKeepingEverything) {
+  BoundedPair pair;
+  Forest &a = pair.a, &b = pair.b;
+  LodBudget &ba = pair.ba, &bb = pair.bb;
+  ba.targetTriangles = bb.targetTriangles = 100000;
+  Mesh ma, mb;
+  MeshDetail thinned;
+  thinned.leafDensity = 0.3f;
+  size_t leafVertices = 0;
+  for (int k = 0; k < 36; ++k) {
+    const LodView view = makeLodView(turningCamera(k), kWidth, kHeight);
+    a.update(k * kStep, kStep, view);
+    b.update(k * kStep, kStep, view);
+    ma.clear(), mb.clear();
+    if (k % 3 == 0) {
+      ASSERT_EQ(a.appendMesh(view, MeshDetail{}, ma), b.appendMesh(view, MeshDetail{}, mb)) << "frame " << k;
+    } else if (k % 3 == 1) {
+      ASSERT_EQ(a.appendMesh(view, thinned, ma), b.appendMesh(view, thinned, mb)) << "frame " << k;
+    } else {
+      ASSERT_EQ(a.appendMesh(view, &ba, ma), b.appendMesh(view, &bb, mb)) << "frame " << k;
+    }
+    ASSERT_TRUE(test::sameMeshBytes(ma, mb)) << "frame " << k;
+    leafVertices += mb.leaves.vertices.size();
+  }
+  EXPECT_GT(leafVertices, 100000u);
+}
+
 /// Building ahead (memory.aheadMargin) changes only when trees are built: the frames are those of a forest keeping
 /// everything, bit for bit, on the walk that turns back; trees are built and rebuilt ahead of need, the needed
 /// builds of the later frames are fewer than without it, and the memory stays bounded.
