@@ -61,10 +61,10 @@ struct ForestMemorySettings {
   /// caches for the trees drawing the most leaves, least recently used out first (the mesher computes the
   /// other trees' kept leaves, bit for bit the same). A tree is built without its Leaf array (its build reads only
   /// the leaves' areas and reach, each leaf's length drawn alone): skeleton(t).leaves holds its first leaf only
-  /// (skeletonLeafCount gives the count), and the array is made, bit-identical, when a consumer needs it: appendMesh
-  /// for a tree drawing ranks its cache lacks and at least a quarter of its leaves (a tree drawing fewer has the
-  /// ranks it draws generated one by one), or restoreLeafArrays (a consumer meshing it elsewhere). A resident tree
-  /// keeps the array while it is so used. appendMesh drops the arrays of the trees it found no use for and no
+  /// (skeletonLeafCount gives the count), and the array is made, bit-identical, only when a consumer needs it:
+  /// appendMesh at a uniform MeshDetail, for a tree its cache does not cover, or restoreLeafArrays (a consumer
+  /// meshing it elsewhere). appendMesh with LOD never makes one: the ranks a tree's cache lacks, and its caches, are
+  /// generated leaf by leaf. A resident tree keeps the array while it is so used. appendMesh drops the arrays of the trees it found no use for and no
   /// caller listed this frame; an update drops those unused by it and the frame before (kept one frame after
   /// their last use, whichever consumer reads them). The
   /// accessors of a reduced tree (skeleton, frames, leafCache, and pose at rest) return empty values: see

@@ -61,8 +61,8 @@ struct ForestImpl {
     uint8_t prepare = 0;                    // meshTrees: kPrepareCache / kPrepareArray, done in the tree's writing job
     size_t prepareCost = 0;                 // of `prepare`, in the units of the writing jobs' cost (indices)
   };
-  static constexpr uint8_t kPrepareCache = 1;  // build the leaf cache boundLeafCaches chose (Leaf array first)
-  static constexpr uint8_t kPrepareArray = 2;  // regenerate the dropped Leaf array (boundLeafArrays)
+  static constexpr uint8_t kPrepareCache = 1;  // build the leaf cache boundLeafCaches chose (buildLeafCache)
+  static constexpr uint8_t kPrepareArray = 2;  // regenerate the dropped Leaf array, before the cache (boundLeafArrays)
   /// One job of a bounded update (ForestImpl::updateBounded): a tree to build and/or animate.
   enum class TreeJob : uint8_t { Animate, RebuildAnimate, First, Ahead };
   struct UpdateJob {
@@ -116,14 +116,13 @@ struct ForestImpl {
   static void markCached(TreeRuntime& tree, bool head);
   void dropLeafArray(TreeRuntime& tree);
   void restoreLeafArray(TreeRuntime& tree);
-  void boundLeafArrays(bool generateFew);
-  /// A tree drawing under 1 / kGenerateBelow of its leaves meshes without its Leaf array (boundLeafArrays).
-  static constexpr size_t kGenerateBelow = 4;
+  void boundLeafArrays();
   void dropUnusedLeafArrays();
   void readLeaves(std::span<const uint32_t> trees, std::span<const uint32_t> ranks);  // Forest::prepareLeaves
   void prepareLeaves(TreeRuntime& tree);
   /// Builds the head of the tree's leaf cache into tree.leaves (cacheLeafHeads), with or without its Leaf array.
-  void cacheHead(TreeRuntime& tree);
+  /// Builds tree.leaves, the head or the full cache as markCached set it (tree.leafHeadOnly).
+  void buildLeafCache(TreeRuntime& tree);
   void poolLeaves(std::vector<Leaf>&& leaves);
   void lendLeaves(TreeRuntime& tree, size_t count);
   [[nodiscard]] size_t leafPoolBytes() const;

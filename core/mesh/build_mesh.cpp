@@ -547,6 +547,11 @@ void cacheLeafHeads(const Skeleton& s, const SpeciesParams& species, uint32_t se
 
 void cacheLeaves(const Skeleton& s, LeafCache& out) { cacheLeafRanks(s, 0xFFFFFFFFu, arrayLeaves(s), out); }
 
+void cacheLeaves(const Skeleton& s, const SpeciesParams& species, uint32_t seed, LeafCache& out) {
+  cacheLeafRanks(s, 0xFFFFFFFFu,
+                 [&](size_t i) { return BranchLeafGenerator(species, seed, s, static_cast<BranchIndex>(i)); }, out);
+}
+
 size_t skeletonLeafCount(const Skeleton& s) {
   size_t n = 0;
   for (const Branch& b : s.branches) n += b.leafCount;

@@ -80,6 +80,9 @@ void cacheLeafHeads(const Skeleton& s, LeafCache& out);
 /// head leaf is regenerated alone from the species and seed that generated `s` (BranchLeafGenerator), bit for
 /// bit the leaves of the array, instead of the whole array.
 void cacheLeafHeads(const Skeleton& s, const SpeciesParams& species, uint32_t seed, LeafCache& out);
+/// The full cache for a skeleton whose Leaf array was dropped: each leaf regenerated alone from the species and
+/// seed that generated `s` (BranchLeafGenerator), the same bytes as cacheLeaves on the whole array.
+void cacheLeaves(const Skeleton& s, const SpeciesParams& species, uint32_t seed, LeafCache& out);
 /// Bytes a cache of skeleton `s` holds: full, or head only (from the branches' leaf counts).
 [[nodiscard]] size_t leafCacheBytes(const Skeleton& s, bool headOnly);
 /// The leaves the branches of `s` carry (the sum of Branch::leafCount: Skeleton::leaves.size() unless the

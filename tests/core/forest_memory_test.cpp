@@ -272,7 +272,7 @@ TEST(ForestMemory, Bounded_ReducedAndRebuiltTreesGiveTheSameFrameBytes) {
   EXPECT_GT(generatedDraws, 10u) << "trees drew leaves generated one by one, with no Leaf array";
   EXPECT_GT(rebuilt, 10u) << "trees were reduced and rebuilt on the walk";
   EXPECT_GT(droppedLeafArrays, 10u) << "resident trees dropped their Leaf arrays";
-  EXPECT_GT(restoredLeafArrays, 0u) << "trees coming near regenerated their Leaf arrays";
+  EXPECT_EQ(restoredLeafArrays, 0u) << "meshing with LOD makes no Leaf array: it generates the ranks caches lack";
   EXPECT_LT(b.memoryUse().total(), a.memoryUse().total() / 3);
 }
 
@@ -288,7 +288,7 @@ TEST(ForestMemory, Bounded_UniformDetailMeshingGivesTheSameBytesAsKeepingEveryth
   Mesh ma, mb;
   MeshDetail thinned;
   thinned.leafDensity = 0.3f;
-  size_t leafVertices = 0;
+  size_t leafVertices = 0, wholeAfterDetail = 0;
   for (int k = 0; k < 36; ++k) {
     const LodView view = makeLodView(turningCamera(k), kWidth, kHeight);
     a.update(k * kStep, kStep, view);
@@ -303,8 +303,24 @@ TEST(ForestMemory, Bounded_UniformDetailMeshingGivesTheSameBytesAsKeepingEveryth
     }
     ASSERT_TRUE(test::sameMeshBytes(ma, mb)) << "frame " << k;
     leafVertices += mb.leaves.vertices.size();
+    // The uniform detail keeps the arrays it read; a LOD frame drops them all (it reads none).
+    size_t whole = 0;
+    for (uint32_t t = 0; t < b.treeCount(); ++t) {
+      const TreeId id{t};
+      if (!b.treeResident(id) || a.skeleton(id).leaves.size() <= 1) continue;
+      if (b.skeleton(id).leaves.size() == a.skeleton(id).leaves.size()) {
+        ASSERT_EQ(hashSkeleton(a.skeleton(id)), hashSkeleton(b.skeleton(id))) << "frame " << k << " tree " << t;
+        ++whole;
+      }
+    }
+    if (k % 3 == 2) {
+      ASSERT_EQ(whole, 0u) << "frame " << k;
+    } else {
+      wholeAfterDetail += whole;
+    }
   }
   EXPECT_GT(leafVertices, 100000u);
+  EXPECT_GT(wholeAfterDetail, 10u) << "the uniform detail made Leaf arrays";
 }
 
 /// Building ahead (memory.aheadMargin) changes only when trees are built: the frames are those of a forest keeping

@@ -75,7 +75,8 @@ TEST(Skeleton, BranchLeafGenerator_GivesEachLeafOfTheArrayAlone) {
 TEST(Skeleton, WithoutLeafArray_GivesTheBranchesFirstLeafAndLeafAreasOfTheWholeSkeleton) {
   // A bounded forest builds its trees without the Leaf array: the branches (leaf counts and first leaves as the
   // array numbers them) and the array's first leaf must be the whole skeleton's, the array regenerated from them
-  // its array, and the rest constants and reach read from the leaves' areas alone the same bits.
+  // its array, its full leaf cache that of the array, and the rest constants and reach read from the leaves'
+  // areas alone the same bits.
   size_t branchesWithLeaves = 0;
   for (const SpeciesParams& sp : {test::regularSpecies(), test::naturalSpecies(), test::modelTree()}) {
     for (uint32_t seed : {1u, 7u, 123456u}) {
@@ -88,6 +89,16 @@ TEST(Skeleton, WithoutLeafArray_GivesTheBranchesFirstLeafAndLeafAreasOfTheWholeS
         ASSERT_EQ(0, std::memcmp(&lean.leaves[0], &whole.leaves[0], sizeof(Leaf)));
       }
       EXPECT_EQ(skeletonLeafCount(lean), whole.leaves.size());
+
+      // The full leaf cache made from leaves generated alone is the array's.
+      LeafCache arrayCache, generated;
+      cacheLeaves(whole, arrayCache);
+      cacheLeaves(lean, sp, seed, generated);
+      ASSERT_EQ(generated.leaves.size(), arrayCache.leaves.size());
+      EXPECT_EQ(generated.head, arrayCache.head);
+      EXPECT_EQ(generated.tail, arrayCache.tail);
+      EXPECT_EQ(0, std::memcmp(generated.leaves.data(), arrayCache.leaves.data(),
+                               arrayCache.leaves.size() * sizeof(LeafLocal)));
 
       std::vector<Leaf> regenerated;
       generateLeaves(sp, seed, lean, regenerated);
