@@ -97,8 +97,10 @@ TEST(Skeleton, WithoutLeafArray_GivesTheBranchesFirstLeafAndLeafAreasOfTheWholeS
       ASSERT_EQ(generated.leaves.size(), arrayCache.leaves.size());
       EXPECT_EQ(generated.head, arrayCache.head);
       EXPECT_EQ(generated.tail, arrayCache.tail);
-      EXPECT_EQ(0, std::memcmp(generated.leaves.data(), arrayCache.leaves.data(),
-                               arrayCache.leaves.size() * sizeof(LeafLocal)));
+      if (!arrayCache.leaves.empty()) {  // a leafless species has none (memcmp takes no null pointer)
+        EXPECT_EQ(0, std::memcmp(generated.leaves.data(), arrayCache.leaves.data(),
+                                 arrayCache.leaves.size() * sizeof(LeafLocal)));
+      }
 
       std::vector<Leaf> regenerated;
       generateLeaves(sp, seed, lean, regenerated);
