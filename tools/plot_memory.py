@@ -10,8 +10,9 @@ import json
 import math
 
 MB = 1024.0 * 1024.0
-W, H = 720, 440
-LEFT, RIGHT, TOP, BOTTOM = 80, 24, 40, 64
+W, H = 720, 520
+LEFT, RIGHT, TOP, BOTTOM = 80, 24, 120, 64
+LEGEND = 40  # the legend rows start here, above the plot area, so that no value label runs into them
 
 
 def rows(path):
@@ -71,7 +72,7 @@ def main():
             svg.append(f'<circle cx="{px(t):.1f}" cy="{py(v):.1f}" r="3.5" fill="{color}"/>')
             if annotate:
                 svg.append(f'<text x="{px(t) + 6:.1f}" y="{py(v) - 6:.1f}" fill="{color}">{v:,.0f} MB</text>')
-        y = TOP + 10 + 16 * row
+        y = LEGEND + 16 * row
         svg.append(f'<line x1="{LEFT + 12}" x2="{LEFT + 36}" y1="{y}" y2="{y}" stroke="{color}" stroke-width="2" '
                    f'stroke-dasharray="{dash}"/>')
         svg.append(f'<text x="{LEFT + 42}" y="{y + 4}">{label}</text>')
@@ -87,7 +88,7 @@ def main():
     series([(t, r) for t, _, r in bounded], "#2f6f4f", "4 3", "bounded: process RSS peak", row + 1, False)
     for t, v in ((256, 64), (4096, 512)):
         svg.append(f'<rect x="{px(t) - 5:.1f}" y="{py(v) - 5:.1f}" width="10" height="10" fill="none" stroke="#333"/>')
-    y = TOP + 10 + 16 * (row + 2)
+    y = LEGEND + 16 * (row + 2)
     svg.append(f'<rect x="{LEFT + 19}" y="{y - 5}" width="10" height="10" fill="none" stroke="#333"/>')
     svg.append(f'<text x="{LEFT + 42}" y="{y + 4}">targets: 64 MB at 256 trees, 512 MB at 4,096</text>')
     svg.append("</svg>")

@@ -616,10 +616,8 @@ void ForestImpl::markCached(TreeRuntime& t, bool head) {
   t.cacheBytes = leafCacheBytes(t.skeleton, head);
 }
 
-bool ForestImpl::headHoldsDrawn(const TreeRuntime& t) { return t.ranksDrawn <= LeafCache::kHeadRanks; }
-
 bool ForestImpl::leavesCovered(const TreeRuntime& t) const {
-  return t.leafCached && (!t.leafHeadOnly || headHoldsDrawn(t));
+  return t.leafCached && (!t.leafHeadOnly || t.ranksDrawn <= LeafCache::kHeadRanks);
 }
 
 void ForestImpl::dropLeafArray(TreeRuntime& t) {
@@ -689,17 +687,11 @@ void ForestImpl::prepareLeaves(TreeRuntime& t) {
 void ForestImpl::buildLeafCache(TreeRuntime& t) {
   // The head or the full cache (t.leafHeadOnly): from the Leaf array if the tree holds it, else each leaf
   // regenerated alone (the same bytes).
-  const bool head = t.leafHeadOnly;
-  if (t.leafArrayDropped) {
-    if (head) {
-      cacheLeafHeads(t.skeleton, t.species, t.instance.seed, t.leaves);
-    } else {
-      cacheLeaves(t.skeleton, t.species, t.instance.seed, t.leaves);
-    }
-  } else if (head) {
-    cacheLeafHeads(t.skeleton, t.leaves);
+  const bool generate = t.leafArrayDropped;
+  if (t.leafHeadOnly) {
+    generate ? cacheLeafHeads(t.skeleton, t.species, t.instance.seed, t.leaves) : cacheLeafHeads(t.skeleton, t.leaves);
   } else {
-    cacheLeaves(t.skeleton, t.leaves);
+    generate ? cacheLeaves(t.skeleton, t.species, t.instance.seed, t.leaves) : cacheLeaves(t.skeleton, t.leaves);
   }
 }
 
@@ -1126,8 +1118,7 @@ void ForestImpl::meshTrees(const LodView& view, const MeshDetail* detail, Mesh& 
     if (detail != nullptr) {
       writeMesh(t.skeleton, t.frames, t.scale, *detail, t.leaves, t.meshAt, out);
     } else {
-      writeMesh(t.skeleton, t.frames, t.scale, t.lod, t.drawn, LeafSource{&t.leaves, &t.species, t.instance.seed},
-                t.meshAt, out);
+      writeMesh(t.skeleton, t.frames, t.scale, t.lod, t.drawn, leafSourceOf(t), t.meshAt, out);
     }
   });
   if (boundLeaves) {
@@ -1251,7 +1242,7 @@ float Forest::scale(TreeId t) const { return impl_->trees[t.value].scale; }
 const LeafCache& Forest::leafCache(TreeId t) const { return impl_->trees[t.value].leaves; }
 LeafSource Forest::leafSource(TreeId t) const {
   const ForestImpl::TreeRuntime& tree = impl_->trees[t.value];
-  return LeafSource{&tree.leaves, &tree.species, tree.instance.seed};
+  return ForestImpl::leafSourceOf(tree);
 }
 const Transform& Forest::transform(TreeId t) const { return impl_->trees[t.value].instance.transform; }
 BoundingSphere Forest::bounds(TreeId t) const { return impl_->cull[t.value].bounds; }

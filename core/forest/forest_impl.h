@@ -110,8 +110,10 @@ struct ForestImpl {
   void boundLeafCaches();
   void releaseLeafCaches();  // the caches over memory.leafCacheBytes not wanted this frame, least recent first
   [[nodiscard]] bool leavesCovered(const TreeRuntime& tree) const;
-  /// Whether the head of a leaf cache holds every rank the tree's last meshing drew (LeafCache::kHeadRanks).
-  [[nodiscard]] static bool headHoldsDrawn(const TreeRuntime& tree);
+  /// Where the meshers read tree's leaves: its cache, its Leaf array, else the generator (Forest::leafSource).
+  [[nodiscard]] static LeafSource leafSourceOf(const TreeRuntime& tree) {
+    return LeafSource{&tree.leaves, &tree.species, tree.instance.seed};
+  }
   /// Marks tree.leaves as its cache, full or head only, with its bytes (cacheBytes).
   static void markCached(TreeRuntime& tree, bool head);
   void dropLeafArray(TreeRuntime& tree);
