@@ -466,12 +466,14 @@ void ForestImpl::updateBounded(const LodView& view, double time, float dt, const
 
 void ForestImpl::boundIdle() {
   // The trees this update did not animate keep their derived data while it fits in the bound, the least
-  // recently used reduced first. A physical tree is always animated, so never reduced.
+  // recently used reduced first. A physical tree is always animated, so never reduced; nor is one a caller made
+  // resident since the last update.
   lru.clear();
   size_t bytes = 0;
   for (size_t i = 0; i < trees.size(); ++i) {
     const TreeRuntime& t = trees[i];
     if (cull[i].resident == 0 || cull[i].updated != 0 || cull[i].physical != 0) continue;
+    if (t.keptFor == frame) continue;  // a caller reads it between updates (Forest::makeResident)
     lru.push_back(static_cast<uint32_t>(i));
     bytes += derivedBytes(t);
   }
@@ -1265,7 +1267,9 @@ void Forest::restoreState(const ForestState& state) { impl_->restoreState(state)
 ForestMemory Forest::memoryUse() const { return impl_->memoryUse(); }
 bool Forest::treeResident(TreeId t) const { return impl_->trees[t.value].resident; }
 void Forest::makeResident(TreeId t) {
-  if (t.value >= impl_->trees.size() || impl_->trees[t.value].resident) return;
+  if (t.value >= impl_->trees.size()) return;
+  impl_->trees[t.value].keptFor = impl_->frame + 1;  // the next update does not reduce it (boundIdle)
+  if (impl_->trees[t.value].resident) return;
   impl_->makeResident(t.value);
   impl_->reserveScratches();
 }

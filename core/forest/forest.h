@@ -55,7 +55,8 @@ struct ForestMemorySettings {
   /// and reach too, those of all such trees within 16 KB per tree of the forest, least recently used out first: far
   /// trees that a rise of the LOD factor brings back at once are then rebuilt without generating them again, their
   /// Leaf arrays regenerated only when a consumer needs them). A grabbed tree or one holding physical records is
-  /// animated every frame and never reduced. A reduced tree is rebuilt bit-identical when it is needed again, so the
+  /// animated every frame and never reduced, nor is an idle tree made resident (makeResident) since the last
+  /// update. A reduced tree is rebuilt bit-identical when it is needed again, so the
   /// output is the same as without the bound. Leaf caches (mesh/build_mesh.h) are kept for the meshed trees
   /// within `leafCacheBytes`: first the head of every meshed tree's cache (what a far tree draws), then full
   /// caches for the trees drawing the most leaves, least recently used out first (the mesher computes the
@@ -262,8 +263,9 @@ class Forest {
   [[nodiscard]] ForestMemory memoryUse() const;
   /// Whether tree t holds its skeleton and caches now (always, unless ForestSettings::memory.boundByView).
   [[nodiscard]] bool treeResident(TreeId t) const;
-  /// Builds tree t now if it is not resident (e.g. to pick or grab a tree the forest reduced); it stays until
-  /// an update finds it idle beyond the memory bound.
+  /// Builds tree t now if it is not resident (e.g. to pick or grab a tree the forest reduced). The next update does
+  /// not reduce it, however idle; a later one may, if it finds it idle beyond the memory bound. A caller reading a
+  /// tree every frame (an editor's selected tree) calls this after each update.
   void makeResident(TreeId t);
 
   /// Makes whole again the Leaf arrays that memory.boundByView dropped (skeleton(t).leaves holding its first leaf

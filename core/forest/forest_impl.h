@@ -39,6 +39,7 @@ struct ForestImpl {
     MeshCounts meshSize;                    // what this tree appends to the mesh this frame
     MeshCounts meshAt;                      // where in the mesh it writes
     uint32_t lastUsed = 0;                  // update (ForestImpl::frame) that last animated it or kept it near the view
+    uint32_t keptFor = 0;                   // update (frame) that keeps it however idle: Forest::makeResident since the last
     uint32_t leavesUsed = 0;                // meshing (ForestImpl::frame) that last wanted its leaf cache
     uint32_t branchCount = 0;               // of its skeleton when built (kept while reduced: scratch sizes)
     uint32_t leavesDrawn = 0;               // leaves the last LOD meshing draws (leaf-cache priority)

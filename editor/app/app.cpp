@@ -77,6 +77,17 @@ uint32_t freshSeed(const core::ForestDesc& f) {
   return seed;
 }
 
+/// The trees the panels and overlays read between updates (the selected tree, the plotted one) stay built, in
+/// view or not: the forest is bounded by the view (viewportForestSettings), and would reduce them when idle.
+void keepShownTreesResident(App& app) {
+  core::Forest& forest = app.scene.forest;
+  if (app.selection.kind == Selection::Kind::Tree && app.selection.index < forest.treeCount()) {
+    forest.makeResident(core::TreeId{app.selection.index});
+  }
+  const PlotsState& plots = app.view.authoring.plots;
+  if (plots.open && plots.tree.value < forest.treeCount()) forest.makeResident(plots.tree);
+}
+
 void frameAll(App& app) {
   const core::Forest& forest = app.scene.forest;
   if (forest.treeCount() == 0) return;
@@ -615,6 +626,7 @@ void runAppFrame(App& app, double realDt) {
     dt = std::clamp(realDt, 0.0, 0.1);
     app.clock.time += dt;
   }
+  app.scene.settings = app.view.physics;  // what a Forest rebuilt below starts with
   if (app.clock.time < app.scene.lastTime && physicsLive) {
     // Time went back (loop, scrub): physics state only runs forwards, so start the forest afresh.
     endGrab(app);
@@ -633,6 +645,7 @@ void runAppFrame(App& app, double realDt) {
                app.view.lod.gpuPath);
   app.stats.updateMs = app.scene.updateMs;
   app.stats.meshMs = std::max(0.0, (nowSeconds() - animateStart) * 1000.0 - app.scene.updateMs);
+  keepShownTreesResident(app);
   buildSceneLines(app.document.forest, app.scene.forest, app.scene.crowns, app.selection, app.view, app.clock.time,
                   app.scene.lines);
 

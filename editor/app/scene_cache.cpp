@@ -46,6 +46,37 @@ void invalidateChangedTrees(core::GpuForest& gpu, const core::ForestDesc& before
   }
 }
 
+/// Each tree's crown from its frames. A tree the forest holds no frames of (bounded by the view: not seen yet, or
+/// reduced) gets the widest crown per unit of scale of its species' trees that have frames, this frame or the
+/// last one that had any, so that the map draws every tree.
+void updateCrowns(SceneCache& cache) {
+  const core::Forest& forest = cache.forest;
+  const std::vector<core::TreeInstance>& trees = forest.desc().trees;
+  std::vector<float>& perScale = cache.speciesCrowns;
+  perScale.resize(forest.desc().species.size(), 0.0f);
+  std::vector<float> seen(perScale.size(), 0.0f);
+  cache.crowns.assign(forest.treeCount(), 0.0f);
+  for (size_t i = 0; i < cache.crowns.size(); ++i) {
+    const core::TreeId t{static_cast<uint32_t>(i)};
+    const auto frames = forest.frames(t);
+    if (frames.empty()) continue;
+    float crown = 0.5f;
+    for (const core::BranchFrame& f : frames) crown = std::max(crown, glm::length(glm::vec2(f.origin - frames[0].origin)));
+    cache.crowns[i] = crown + 0.5f;  // the outermost branch bases plus a little for their twigs
+    const uint32_t species = i < trees.size() ? trees[i].species : 0;
+    if (species < seen.size()) seen[species] = std::max(seen[species], cache.crowns[i] / std::max(forest.scale(t), 1e-3f));
+  }
+  for (size_t k = 0; k < seen.size(); ++k) {
+    if (seen[k] > 0.0f) perScale[k] = seen[k];
+  }
+  for (size_t i = 0; i < cache.crowns.size(); ++i) {
+    if (cache.crowns[i] > 0.0f) continue;
+    const uint32_t species = i < trees.size() ? trees[i].species : 0;
+    const float ratio = species < perScale.size() ? perScale[species] : 0.0f;
+    cache.crowns[i] = ratio > 0.0f && i < trees.size() ? ratio * trees[i].transform.scale : 1.0f;
+  }
+}
+
 }  // namespace
 
 bool syncScene(SceneCache& cache, const core::ForestDesc& doc) {
@@ -61,7 +92,7 @@ bool syncScene(SceneCache& cache, const core::ForestDesc& doc) {
       resetGpu(cache);
     }
   } else {
-    cache.forest = core::Forest(cache.applied);
+    cache.forest = core::Forest(cache.applied, cache.settings);
     cache.built = true;
     resetGpu(cache);
   }
@@ -70,6 +101,7 @@ bool syncScene(SceneCache& cache, const core::ForestDesc& doc) {
 
 void rebuildScene(SceneCache& cache, const core::ForestDesc& doc) {
   cache.built = false;
+  cache.speciesCrowns.clear();
   cache.applied = {};
   cache.lastTime = 0;
   syncScene(cache, doc);
@@ -82,7 +114,7 @@ bool buildScene(SceneCache& cache, const core::ForestDesc& doc, const std::funct
   cache.source = doc;
   core::ForestDesc empty = cache.applied;
   empty.trees.clear();
-  cache.forest = core::Forest(empty);
+  cache.forest = core::Forest(empty, cache.settings);
   for (size_t i = 0; i < cache.applied.trees.size(); ++i) {
     cache.forest.addTree(cache.applied.trees[i]);
     if (!progress(i + 1)) return false;
@@ -119,13 +151,7 @@ void animateScene(SceneCache& cache, double time, double dt, const core::Camera&
     updated();
     cache.triangles = cache.forest.appendMesh(all, detail, cache.mesh);
   }
-  cache.crowns.resize(cache.forest.treeCount());
-  for (size_t i = 0; i < cache.crowns.size(); ++i) {
-    const auto frames = cache.forest.frames(core::TreeId{static_cast<uint32_t>(i)});
-    float crown = 0.5f;
-    for (const core::BranchFrame& f : frames) crown = std::max(crown, glm::length(glm::vec2(f.origin - frames[0].origin)));
-    cache.crowns[i] = crown + 0.5f;  // the outermost branch bases plus a little for their twigs
-  }
+  updateCrowns(cache);
 }
 
 bool sceneValid(const SceneCache& cache) {

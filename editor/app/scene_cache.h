@@ -10,6 +10,7 @@
 #include "forest/forest_desc.h"
 #include "lod/lod_budget.h"
 #include "mesh/mesh.h"
+#include "app/view_state.h"
 #include "render/line_vertex.h"
 #include "species/validate_species.h"
 
@@ -17,7 +18,10 @@ namespace seedwood::editor {
 
 /// The derived scene of one document.
 struct SceneCache {
-  core::Forest forest;                               ///< built from `applied`
+  core::Forest forest;                               ///< built from `applied`, with `settings`
+  /// The runtime settings the Forest is built with (the App keeps them those of ViewState::physics): bounded by
+  /// the view, a new Forest builds no tree until an update may see it.
+  core::ForestSettings settings = viewportForestSettings();
   core::ForestDesc source;                           ///< document the cache was last synced with
   core::ForestDesc applied;                          ///< what the Forest runs: `source` with invalid species
                                                      ///< replaced by their last valid parameters
@@ -31,6 +35,7 @@ struct SceneCache {
   size_t triangles = 0;                              ///< triangles of this frame, either path
   std::vector<LineVertex> lines;                     ///< this frame's overlay lines (capacity kept)
   std::vector<float> crowns;                         ///< m, horizontal reach of each tree's branches this frame
+  std::vector<float> speciesCrowns;                  ///< per species: the widest crown per unit of scale seen lately
   core::LodBudget budget;                            ///< the LOD loop's state when the viewport draws with LOD
   /// The GPU path's LOD loop (GpuForest solves G on each frame's predicted count, the hysteresis included).
   core::LodBudget gpuBudget;

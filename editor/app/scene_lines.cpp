@@ -98,7 +98,8 @@ void buildSceneLines(const core::ForestDesc& doc, const core::Forest& forest, st
   appendViewportWindLines(doc, view, time, out);  // the wind sock, the field at tree height
   if (view.showSelection && selection.kind == Selection::Kind::Tree && selection.index < forest.treeCount()) {
     const auto frames = forest.frames(core::TreeId{selection.index});
-    const glm::vec3 base = frames.empty() ? glm::vec3(0.0f) : frames[0].origin;
+    const core::TreeId t{selection.index};  // a tree without frames (not built: bounded by the view) at its place
+    const glm::vec3 base = frames.empty() ? forest.transform(t).position : frames[0].origin;
     const float crown = selection.index < crowns.size() ? crowns[selection.index] : 1.0f;
     circle(out, {base.x, base.y, kGroundLift}, crown, kSelection, 96);
     circle(out, {base.x, base.y, kGroundLift}, 0.25f, kSelection, 16);

@@ -508,6 +508,41 @@ TEST(ForestMemory, Bounded_NeverReducesTheGrabbedTreeOrOneHoldingRecords) {
   EXPECT_EQ(f.memoryUse().skeletons, 0u);
 }
 
+TEST(ForestMemory, Bounded_ATreeMadeResidentAfterEachUpdateIsNotReducedByTheNext) {
+  // An editor reads its selected tree (inspector, overlays) between updates, in view or not: makeResident after
+  // each update keeps it, where the idle bound reduces the others (and, left alone, the tree too).
+  Forest kept(forest256(), bounded(0, 0)), left(forest256(), bounded(0, 0));
+  LodBudget bk, bl;
+  bk.targetTriangles = bl.targetTriangles = 100000;
+  Mesh mk, ml;
+  frame(kept, turningCamera(0), 0.0, bk, mk);
+  frame(left, turningCamera(0), 0.0, bl, ml);
+  TreeId tree{0};
+  while (tree.value < kept.treeCount() && !kept.treeAnimated(tree)) ++tree.value;
+  ASSERT_LT(tree.value, kept.treeCount());
+  const uint64_t hash = hashSkeleton(kept.skeleton(tree));
+  Camera away;  // nothing in view
+  away.target = glm::vec3(0.0f, -400.0f, 3.0f);
+  away.yaw = 180.0f;
+  away.distance = 5.0f;
+  away.farPlane = 250.0f;
+  kept.makeResident(tree);
+  for (int k = 1; k < 10; ++k) {
+    frame(kept, away, k * kStep, bk, mk);
+    frame(left, away, k * kStep, bl, ml);
+    ASSERT_TRUE(kept.treeResident(tree)) << "frame " << k;
+    ASSERT_EQ(kept.memoryUse().residentTrees, 1u) << "the other idle trees are reduced, frame " << k;
+    ASSERT_FALSE(left.treeResident(tree)) << "not made resident: reduced, frame " << k;
+    ASSERT_EQ(hashSkeleton(kept.skeleton(tree)), hash);
+    kept.makeResident(tree);
+  }
+  frame(kept, away, 10 * kStep, bk, mk);  // kept by the last call
+  ASSERT_TRUE(kept.treeResident(tree));
+  frame(kept, away, 11 * kStep, bk, mk);  // no call since the last update: idle like the others
+  EXPECT_FALSE(kept.treeResident(tree));
+  EXPECT_EQ(kept.memoryUse().residentTrees, 0u);
+}
+
 TEST(ForestMemory, Bounded_OneAndTwoThreadsGiveIdenticalOutputAndMemory) {
   const ForestDesc desc = forest256();
   ThreadPool two(2);
