@@ -286,11 +286,7 @@ Expected<ForestDesc> readForestJson(const Json& top, const std::string& fileName
       for (SpeciesEntry& e : runs.species) {
         if (speciesProblems != nullptr && !validateSpecies(e.params).empty()) e.params = SpeciesParams{};
       }
-      const double bytes = estimateForestBytes(runs);
-      if (bytes > kMaxForestBytes) {
-        r.error("/trees", "this forest would need up to " + formatDouble(std::round(bytes / (1 << 20))) + " MB with every tree at full detail (limit " +
-                              formatDouble(kMaxForestBytes / (1 << 20)) + " MB, estimated from each species' largest tree): use fewer trees or lighter species");
-      }
+      if (const std::string problem = forestBytesProblem(runs); !problem.empty()) r.error("/trees", problem);
     }
   }
   std::vector<LoadError> warnings = r.takeWarnings();
@@ -379,6 +375,14 @@ double estimateForestBytes(const ForestDesc& f) {
   double total = 0;
   for (const TreeInstance& t : f.trees) total += t.species < perSpecies.size() ? perSpecies[t.species] : 0;
   return total;
+}
+
+std::string forestBytesProblem(const ForestDesc& f) {
+  const double bytes = estimateForestBytes(f);
+  if (bytes <= kMaxForestBytes) return {};
+  return "this forest would need up to " + formatDouble(std::round(bytes / (1 << 20))) +
+         " MB with every tree at full detail (limit " + formatDouble(kMaxForestBytes / (1 << 20)) +
+         " MB, estimated from each species' largest tree): use fewer trees or lighter species";
 }
 
 Expected<ForestDesc> parseForest(std::string_view text, std::string_view fileName, const SpeciesResolver& resolve) {

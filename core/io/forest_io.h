@@ -84,6 +84,10 @@ struct SpeciesPathRules {
 /// Upper bound of the memory a forest needs with every tree at full detail (skeleton, leaf cache,
 /// pose and frames, mesh), from estimateMaxCounts of each tree's species. Pure.
 [[nodiscard]] double estimateForestBytes(const ForestDesc& f);
+/// Empty when estimateForestBytes(f) is within kMaxForestBytes; else why `f` is refused: how much it would need, the
+/// limit and what to do. The error a forest file over the limit gets at /trees, and what the editor says when it
+/// refuses an edit that would take its forest over (a file it could not open again).
+[[nodiscard]] std::string forestBytesProblem(const ForestDesc& f);
 
 /// Parses a forest file's text; `fileName` labels errors; species paths are handed to `resolve`
 /// and parsed (their errors name the species). Refuses a forest over kMaxForestBytes. Returns

@@ -19,7 +19,9 @@
 #include "app/variation_gallery.h"
 #include "app/script/item_registry.h"
 #include "forest/picking.h"
+#include "io/forest_io.h"
 #include "math/rng.h"
+#include "species/validate_species.h"
 #include "widgets/wind_editor.h"
 
 namespace seedwood::editor {
@@ -35,7 +37,6 @@ void clampSelection(App& app) {
   if (s.species >= f.species.size()) s.species = 0;
 }
 
-/// Starts over on `doc`: history, selection, view, clock and scene (rebuilt, or `built` from the same desc).
 /// What the scene runs: the document, or while numbers of it are out of range (a file opened for repair),
 /// a copy with those numbers at their defaults (core::withForestValuesInRange).
 const core::ForestDesc& runnableForest(App& app) {
@@ -45,10 +46,34 @@ const core::ForestDesc& runnableForest(App& app) {
   return app.runnable;
 }
 
+/// An edit that would take the forest over the memory limit of forest files (core::kMaxForestBytes), or further over
+/// it, is undone before the scene builds anything, with a message: the editor never makes a forest file that
+/// opening would refuse. It is estimated as opening would: numbers and species values out of range at their
+/// defaults. The first document (opened, so within the limit, or a seed pack, not limited) is accepted as it is.
+void refuseEditsOverMemoryLimit(App& app) {
+  core::ForestDesc& doc = app.document.forest;
+  if (app.withinMemoryLimit && doc == app.withinMemoryLimit->forest) return;
+  core::ForestDesc opened = runnableForest(app);
+  for (core::SpeciesEntry& e : opened.species) {
+    if (!core::validateSpecies(e.params).empty()) e.params = core::SpeciesParams{};
+  }
+  const double bytes = core::estimateForestBytes(opened);
+  if (!app.withinMemoryLimit || bytes <= core::kMaxForestBytes || bytes <= app.withinMemoryLimit->bytes) {
+    app.withinMemoryLimit = App::WithinMemoryLimit{doc, bytes};
+    return;
+  }
+  app.messages.status = "Not applied: " + core::forestBytesProblem(opened);
+  if (app.view.grab.active) endGrab(app);
+  doc = app.withinMemoryLimit->forest;
+  clampSelection(app);
+}
+
+/// Starts over on `doc`: history, selection, view, clock and scene (rebuilt, or `built` from the same desc).
 void adoptDocument(App& app, Document doc, std::unique_ptr<SceneCache> built = nullptr) {
   if (app.view.grab.active) endGrab(app);
   dropRecovery(app.autosave);  // the old document was saved or its changes discarded by the user
   app.document = std::move(doc);
+  app.withinMemoryLimit.reset();  // accepted as opened
   resetHistory(app.history, app.document.forest);
   app.selection = {};
   const core::ForestDesc& runs = runnableForest(app);
@@ -376,7 +401,7 @@ void startOpen(App& app, const std::string& path) {
     openInApp(app, path);
     return;
   }
-  app.opening = std::make_unique<OpenJob>(path);
+  app.opening = std::make_unique<OpenJob>(path, app.view.viewportSize);
   app.messages.status = "Opening " + path;
 }
 
@@ -614,6 +639,7 @@ void runAppFrame(App& app, double realDt) {
   }
   applyAuthoringEdits(app);
   clampSelection(app);
+  refuseEditsOverMemoryLimit(app);
 
   // 3. One history step per finished gesture.
   if (edits.committed || app.pendingCommit) commitEdit(app);

@@ -115,6 +115,13 @@ struct App {
   /// this frame: marked red in the Inspector, refusing the save; `runnable` is what the scene runs meanwhile.
   std::vector<core::LoadError> forestProblems;
   core::ForestDesc runnable;
+  /// The document as last accepted by the memory limit of forest files (core::kMaxForestBytes, what opening one
+  /// checks) and its estimate: an edit taking the forest over the limit, or further over, goes back to it.
+  struct WithinMemoryLimit {
+    core::ForestDesc forest;
+    double bytes = 0;
+  };
+  std::optional<WithinMemoryLimit> withinMemoryLimit;
   /// What the viewport texture shows (GPU path): when this frame's would be the same, it is not redrawn.
   struct ViewportImageKey {
     core::Camera camera;

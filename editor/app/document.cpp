@@ -231,6 +231,10 @@ bool saveDocument(Document& doc, const std::string& path, const SaveOptions& opt
     return true;
   }
 
+  if (const std::string over = core::forestBytesProblem(doc.forest); !over.empty()) {
+    if (error) *error = over + " (opening the file would refuse it)";
+    return false;
+  }
   for (size_t i = 0; i < doc.forest.species.size(); ++i) {
     const std::string& id = doc.forest.species[i].id;
     bool duplicate = false;

@@ -6,22 +6,25 @@
 
 namespace seedwood::editor {
 
-OpenJob::OpenJob(std::string path) : path_(std::move(path)) { task_.start([this] { run(); }); }
+OpenJob::OpenJob(std::string path, glm::vec2 viewport) : path_(std::move(path)), viewport_(viewport) {
+  task_.start([this] { run(); });
+}
 
 void OpenJob::run() {
   core::Expected<Document> doc = openDocument(path_);
   if (!doc) {
     error_ = core::formatErrors(doc.errors());
   } else if (!cancelled()) {
-    total_.store(doc.value().forest.trees.size(), std::memory_order_relaxed);
     // Numbers out of range (a file opened for repair) run at their defaults, as runAppFrame runs them.
     const core::ForestDesc runs = core::forestValueProblems(doc.value().forest).empty()
                                       ? doc.value().forest
                                       : core::withForestValuesInRange(doc.value().forest);
-    const bool finished = buildScene(*scene_, runs, [this](size_t built) {
-      built_.store(built, std::memory_order_relaxed);
-      return !cancelled();
-    });
+    const bool finished = buildScene(*scene_, runs, [this](size_t) { return !cancelled(); }) &&
+                          buildFirstView(*scene_, runs.camera, viewport_, [this](size_t built, size_t of) {
+                            total_.store(of, std::memory_order_relaxed);
+                            built_.store(built, std::memory_order_relaxed);
+                            return !cancelled();
+                          });
     if (finished) document_ = std::move(doc).value();
   }
 }

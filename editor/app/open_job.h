@@ -1,12 +1,15 @@
 #pragma once
-/// Opening a document off the UI thread: the file is read and validated and its Forest built tree by tree on a
-/// worker thread, so the window keeps drawing (a progress bar and a Cancel button, message_modal.cpp) while
-/// a large forest opens. The worker touches only the job's own Document and SceneCache; the UI thread reads
+/// Opening a document off the UI thread: the file is read and validated, its Forest made and the trees its first view
+/// may see built tree by tree on a worker thread (the viewport's forest is bounded by the view: the others are built
+/// when a view first may see them), so the window keeps drawing (a progress bar and a Cancel button,
+/// message_modal.cpp) while a large forest opens. The worker touches only the job's own Document and SceneCache; the UI thread reads
 /// progress through atomics and takes the result once done().
 #include <atomic>
 #include <memory>
 #include <optional>
 #include <string>
+
+#include <glm/vec2.hpp>
 
 #include "app/background_task.h"
 #include "app/document.h"
@@ -17,13 +20,13 @@ namespace seedwood::editor {
 /// One document being opened. Not copyable; destroying it cancels and joins the worker.
 class OpenJob {
  public:
-  /// Starts reading `path` on a worker thread.
-  explicit OpenJob(std::string path);
+  /// Starts reading `path` on a worker thread; the document's camera on a viewport of `viewport` px is the first view.
+  explicit OpenJob(std::string path, glm::vec2 viewport = glm::vec2(1.0f));
 
   [[nodiscard]] const std::string& path() const { return path_; }
   /// The worker finished: opened, failed or cancelled. The results below may be read from then on.
   [[nodiscard]] bool done() const { return task_.done(); }
-  /// Trees built so far and in all (0 in all while the file is still being read).
+  /// Trees of the first view built so far and in all (0 in all while the file is still being read).
   [[nodiscard]] size_t treesBuilt() const { return built_.load(std::memory_order_relaxed); }
   [[nodiscard]] size_t treeCount() const { return total_.load(std::memory_order_relaxed); }
   /// Asks the worker to stop at the next tree; done() follows soon, and the job then holds no document.
@@ -40,6 +43,7 @@ class OpenJob {
   void run();
 
   std::string path_;
+  glm::vec2 viewport_;
   std::optional<Document> document_;
   std::unique_ptr<SceneCache> scene_ = std::make_unique<SceneCache>();
   std::string error_;

@@ -124,6 +124,23 @@ bool buildScene(SceneCache& cache, const core::ForestDesc& doc, const std::funct
   return true;
 }
 
+bool buildFirstView(SceneCache& cache, const core::Camera& camera, glm::vec2 viewport,
+                    const std::function<bool(size_t, size_t)>& progress) {
+  core::Forest& forest = cache.forest;
+  const core::LodView view = core::makeLodView(camera, std::max(viewport.x, 1.0f), std::max(viewport.y, 1.0f));
+  std::vector<core::TreeId> seen;
+  for (uint32_t i = 0; i < forest.treeCount(); ++i) {
+    const core::TreeId t{i};
+    const core::BoundingSphere b = forest.bounds(t);
+    if (!forest.treeResident(t) && core::sphereVisible(view, b.center, b.radius)) seen.push_back(t);
+  }
+  for (size_t k = 0; k < seen.size(); ++k) {
+    forest.makeResident(seen[k]);
+    if (!progress(k + 1, seen.size())) return false;
+  }
+  return true;
+}
+
 void animateScene(SceneCache& cache, double time, double dt, const core::Camera& camera,
                   const core::MeshDetail& detail, size_t lodBudget, glm::vec2 viewport, bool gpuPath) {
   cache.lastTime = time;

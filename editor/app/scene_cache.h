@@ -56,6 +56,13 @@ void rebuildScene(SceneCache& cache, const core::ForestDesc& doc);
 /// (then buildScene returns false and the cache is not usable). The Forest is the one rebuildScene builds.
 bool buildScene(SceneCache& cache, const core::ForestDesc& doc, const std::function<bool(size_t)>& progress);
 
+/// The trees of `cache`'s Forest that a view of `camera` on a viewport of `viewport` px may see, built now, one at a
+/// time (their sphere in the view: what the first update would build, bounded by the view), calling
+/// `progress(built, of)` after each; it returns false to stop (then buildFirstView returns false). An open job runs it
+/// on its worker, so that the first frame of a large forest does not wait for its trees.
+bool buildFirstView(SceneCache& cache, const core::Camera& camera, glm::vec2 viewport,
+                    const std::function<bool(size_t, size_t)>& progress);
+
 /// Animates the forest at `time` (s), `dt` (s) after the last frame, and rebuilds `cache.mesh` and `crowns`:
 /// every tree at `detail`, or, when `lodBudget` > 0, culled and with levels of detail held to that many
 /// triangles for a viewport of `viewport` pixels. With `lodBudget` > 0 and `gpuPath`, nothing is meshed:

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -30,6 +31,7 @@
 #include "version.h"
 #include "app/script/script_runner.h"
 #include "io/forest_io.h"
+#include "lod/lod_view.h"
 #include "skeleton/skeleton.h"
 #include "io/species_io.h"
 #include "render/image_io.h"
@@ -169,6 +171,75 @@ TEST_F(Workflow, AForestNeverOverwritesItsOwnSpeciesFile) {
   EXPECT_FALSE(saveFromApp(app(), oak.string(), SaveRequest{core::DocumentKind::Forest, false, std::nullopt}));
   EXPECT_NE(app().messages.modalText.find("species file of 'oak'"), std::string::npos) << app().messages.modalText;
   EXPECT_EQ(readAll(oak), oakBytes);
+}
+
+TEST_F(Workflow, AnEditTakingTheForestOverTheMemoryLimitOfFilesIsRefusedSoWhatIsSavedOpensAgain) {
+  // Opening refuses a forest over core::kMaxForestBytes (estimated at full detail): the editor never makes one.
+  const fs::path dir = presetCopy("memory_limit");
+  const fs::path grove = dir / "forests" / "grove.json";
+  ASSERT_TRUE(openInApp(app(), grove.string())) << app().messages.modalText;
+  frames(1);
+  const core::ForestDesc opened = app().document.forest;
+  core::ForestDesc& f = app().document.forest;
+
+  // A scatter of 2,000 copies of tree 0 in one edit: refused before anything is built.
+  for (int k = 0; k < 2000; ++k) f.trees.push_back(opened.trees[0]);
+  ASSERT_GT(core::estimateForestBytes(f), core::kMaxForestBytes);
+  app().messages = {};
+  frames(1);
+  EXPECT_EQ(app().document.forest, opened) << "the edit is undone";
+  EXPECT_EQ(app().scene.forest.treeCount(), opened.trees.size()) << "the refused trees were never built";
+  EXPECT_NE(app().messages.status.find("would need up to"), std::string::npos) << app().messages.status;
+  EXPECT_NE(app().messages.status.find("limit 4096 MB"), std::string::npos) << app().messages.status;
+
+  // Copies placed far out of view (never built: the viewport's forest is bounded by the view) up to two short of
+  // the limit; then duplicating tree 0 is accepted until the next one would go over, and refused.
+  core::ForestDesc one = opened;
+  one.trees.push_back(opened.trees[0]);
+  const double perTree = core::estimateForestBytes(one) - core::estimateForestBytes(opened);
+  ASSERT_GT(perTree, 0.0);
+  const auto fit = static_cast<int>((core::kMaxForestBytes - core::estimateForestBytes(opened)) / perTree);
+  ASSERT_GT(fit, 2);
+  for (int k = 0; k < fit - 2; ++k) {
+    core::TreeInstance t = opened.trees[0];
+    t.transform.position += glm::vec3(2000.0f + 3.0f * static_cast<float>(k % 40), 3.0f * static_cast<float>(k / 40), 0.0f);
+    f.trees.push_back(t);
+  }
+  frames(1);
+  ASSERT_EQ(f.trees.size(), opened.trees.size() + static_cast<size_t>(fit - 2)) << app().messages.status;
+  size_t accepted = 0;
+  for (int k = 0; k < 10; ++k) {
+    const size_t before = f.trees.size();
+    queue(EditAction::Kind::DuplicateTree, 0);
+    frames(1);
+    if (f.trees.size() == before) break;
+    ++accepted;
+  }
+  EXPECT_EQ(accepted, 2u) << "the two that fit, then refused";
+  EXPECT_LE(core::estimateForestBytes(f), core::kMaxForestBytes);
+  core::ForestDesc over = f;
+  over.trees.push_back(over.trees[0]);
+  EXPECT_GT(core::estimateForestBytes(over), core::kMaxForestBytes) << "refused exactly at the limit";
+  EXPECT_EQ(app().scene.forest.treeCount(), f.trees.size());
+
+  // What is left saves, and opens again; removing a tree is accepted.
+  const fs::path saved = dir / "forests" / "bigger.json";
+  ASSERT_TRUE(saveFromApp(app(), saved.string())) << app().messages.modalText;
+  const core::Expected<core::ForestDesc> again = core::loadForestFile(saved.string());
+  ASSERT_TRUE(again) << core::formatErrors(again.errors());
+  EXPECT_EQ(again.value().trees.size(), f.trees.size());
+  queue(EditAction::Kind::RemoveTree, 0);
+  frames(1);
+  EXPECT_EQ(f.trees.size(), again.value().trees.size() - 1);
+
+  // The document layer refuses on its own too: a forest over the limit is never written.
+  Document copy = app().document;
+  copy.forest = over;
+  std::string error;
+  const fs::path refused = dir / "forests" / "refused.json";
+  EXPECT_FALSE(saveDocument(copy, refused.string(), SaveOptions{}, &error));
+  EXPECT_NE(error.find("would need up to"), std::string::npos) << error;
+  EXPECT_FALSE(fs::exists(refused));
 }
 
 /// A second forest using ../species/oak.json, next to the grove.
@@ -458,19 +529,35 @@ TEST_F(Workflow, ABackgroundOpenKeepsTheCurrentDocumentUntilTheNewOneIsBuiltTheS
     std::string error;
     ASSERT_TRUE(writePng(std::string(out) + "/editor_opening.png", host.width(), host.height(), host.readRgba(), &error));
   }
+  // Off the UI thread, the trees the document's camera may see are built one by one (the viewport's forest is
+  // bounded by the view, so the others wait for a view that sees them), the same trees as a Forest built at once.
+  while (app().opening && !app().opening->done()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ASSERT_NE(app().opening, nullptr);
+  {
+    SceneCache& opened = app().opening->scene();
+    const core::Forest reference(opened.applied);
+    const core::Forest unbuilt(opened.applied, opened.settings);  // bounded: each tree's sphere before it is built
+    const core::LodView view = core::makeLodView(opened.applied.camera, app().view.viewportSize.x, app().view.viewportSize.y);
+    size_t built = 0;
+    for (uint32_t i = 0; i < opened.forest.treeCount(); ++i) {
+      const core::TreeId t{i};
+      const core::BoundingSphere b = unbuilt.bounds(t);
+      ASSERT_EQ(opened.forest.treeResident(t), core::sphereVisible(view, b.center, b.radius)) << "tree " << i;
+      if (!opened.forest.treeResident(t)) continue;
+      ++built;
+      const uint32_t one[] = {i};
+      opened.forest.restoreLeafArrays(one);  // built without its Leaf array, which a reader makes whole
+      ASSERT_EQ(core::hashSkeleton(opened.forest.skeleton(t)), core::hashSkeleton(reference.skeleton(t))) << "tree " << i;
+    }
+    EXPECT_GT(built, 0u);
+    EXPECT_EQ(app().opening->treesBuilt(), built);
+  }
   framesUntilOpened(app(), host);
   ASSERT_EQ(app().opening, nullptr);
   EXPECT_EQ(app().document.path, forest);
   EXPECT_TRUE(app().messages.modalTitle.empty()) << app().messages.modalText;
   ASSERT_EQ(app().scene.forest.treeCount(), 256u);
   EXPECT_FALSE(isDirty(app().document));
-  // Built tree by tree off the UI thread, the same trees as the Forest built at once.
-  const core::Forest reference(app().scene.applied);
-  for (const uint32_t i : {0u, 17u, 255u}) {
-    EXPECT_EQ(core::hashSkeleton(app().scene.forest.skeleton(core::TreeId{i})),
-              core::hashSkeleton(reference.skeleton(core::TreeId{i})))
-        << "tree " << i;
-  }
   frames(2);
   EXPECT_GT(app().scene.triangles, 0u) << "and it draws";
 }
