@@ -242,6 +242,71 @@ TEST_F(Workflow, AnEditTakingTheForestOverTheMemoryLimitOfFilesIsRefusedSoWhatIs
   EXPECT_FALSE(fs::exists(refused));
 }
 
+TEST_F(Workflow, FrameAllFitsTheForestAsIfEveryTreeWereBuiltWhenTheViewSawOnlyAFew) {
+  // The viewport's forest is bounded by the view: from a close view, most trees are not built, and their spheres
+  // (what any seed of the species may reach) are several times the trees. Frame all still fits the forest itself.
+  const fs::path dir = presetCopy("frame_all");
+  core::Expected<core::ForestDesc> desc = core::loadForestFile((kPresets / "forests" / "forest256.json").string());
+  ASSERT_TRUE(desc);
+  core::Camera& close = desc.value().camera;  // in a corner, looking out of the forest
+  close.target = glm::vec3(-60.0f, -60.0f, 3.0f);
+  close.yaw = 225.0f;
+  close.pitch = 5.0f;
+  close.distance = 8.0f;
+  const fs::path file = dir / "forests" / "close.json";
+  std::ofstream(file) << core::writeForest(desc.value());
+  app().view.lod.enabled = true;  // as the window starts (without LOD, every tree is drawn, so built)
+  ASSERT_TRUE(openInApp(app(), file.string())) << app().messages.modalText;
+  frames(2);
+  const core::Forest& forest = app().scene.forest;
+  size_t resident = 0;
+  for (uint32_t i = 0; i < forest.treeCount(); ++i) resident += forest.treeResident(core::TreeId{i}) ? 1 : 0;
+  ASSERT_LT(resident, forest.treeCount() / 2) << "the close view built a few trees only";
+  queue(EditAction::Kind::FrameAll);
+  frames(1);
+  const core::Camera framed = app().view.camera;
+
+  // Every tree built, in its rest pose: the box frame all would fit.
+  const core::Forest every(app().scene.applied);
+  glm::vec3 lo{1e30f}, hi{-1e30f};
+  for (uint32_t i = 0; i < every.treeCount(); ++i) {
+    const core::BoundingSphere b = every.bounds(core::TreeId{i});
+    lo = glm::min(lo, b.center - glm::vec3(b.radius));
+    hi = glm::max(hi, b.center + glm::vec3(b.radius));
+  }
+  lo.z = std::max(lo.z, 0.0f);
+  const core::Camera expected = core::frameBox(close, lo, hi);
+  EXPECT_NEAR(framed.distance / expected.distance, 1.0, 0.1) << framed.distance << " against " << expected.distance;
+  EXPECT_LT(glm::length(framed.target - expected.target), 0.05f * expected.distance);
+}
+
+TEST_F(Workflow, TheSelectedTreeStaysBuiltWhenTheViewLeavesItAndTheOthersAreReduced) {
+  // The inspector and the overlays read the selected tree between updates, in view or not.
+  app().view.lod.enabled = true;
+  ASSERT_TRUE(openInApp(app(), (kPresets / "forests" / "forest256.json").string()));
+  frames(2);
+  const core::Forest& forest = app().scene.forest;
+  core::TreeId tree{0};
+  while (tree.value < forest.treeCount() && !forest.treeResident(tree)) ++tree.value;
+  ASSERT_LT(tree.value, forest.treeCount());
+  const size_t branches = forest.skeleton(tree).branches.size();
+  app().selection = Selection{Selection::Kind::Tree, tree.value, app().document.forest.trees[tree.value].species};
+  frames(1);
+  core::Camera away = app().view.camera;  // far from the forest, looking out
+  away.target = glm::vec3(0.0f, -900.0f, 3.0f);
+  away.yaw = 180.0f;
+  away.distance = 5.0f;
+  app().view.camera = away;
+  frames(4);
+  EXPECT_LT(forest.memoryUse().residentTrees, 64u) << "the idle bound reduced the trees out of view";
+  EXPECT_TRUE(forest.treeResident(tree)) << "but not the selected one";
+  EXPECT_EQ(forest.skeleton(tree).branches.size(), branches);
+  EXPECT_FALSE(forest.frames(tree).empty());
+  app().selection = {};
+  frames(3);
+  EXPECT_FALSE(forest.treeResident(tree)) << "unselected, it is idle like the others";
+}
+
 /// A second forest using ../species/oak.json, next to the grove.
 void writeOtherForest(const fs::path& dir) {
   std::ofstream(dir / "forests" / "other.json") << R"({"format": "seedwood.forest", "version": 1,
