@@ -65,8 +65,12 @@ widgets::EditResult treeInspector(App& app, uint32_t index) {
   if (index < forest.treeCount()) {
     const core::TreeId id{index};
     ImGui::Separator();
-    ImGui::TextDisabled("%zu branches, %zu leaves", forest.skeleton(id).branches.size(),
-                        core::skeletonLeafCount(forest.skeleton(id)));  // also when its Leaf array is dropped
+    if (forest.treeResident(id)) {
+      ImGui::TextDisabled("%zu branches, %zu leaves", forest.skeleton(id).branches.size(),
+                          core::skeletonLeafCount(forest.skeleton(id)));  // also when its Leaf array is dropped
+    } else {
+      ImGui::TextDisabled("not built yet (out of view): built next frame");  // the App keeps the selection built
+    }
     ImGui::TextDisabled("%zu physical records%s", forest.physicalStore().countTree(index),
                         forest.grabbedTree() == std::optional<core::TreeId>(id) ? " (held)" : "");
   }

@@ -98,12 +98,14 @@ struct ViewportQuality {
 /// drawn longer than 24 px on screen (LodSettings::maxLeafPx, docs/model.md §2.7), so the small budgets of
 /// a software renderer never show near trees with a few oversized leaves; and memory bounded by what is seen
 /// (ForestMemorySettings::boundByView, docs/runtime.md "Memory"), as in a game: a tree is built when the view
-/// first may see it, and the trees out of view are reduced to their compact state. The frames are the same
-/// bytes as with every tree kept.
+/// first may see it (or, two an update, when it comes within 12 m of the view: a moving camera meets trees
+/// built, as the bench's walk does), and the trees out of view are reduced to their compact state. The frames are
+/// the same bytes as with every tree kept.
 inline core::ForestSettings viewportForestSettings() {
   core::ForestSettings s;
   s.lod.maxLeafPx = 24.0f;
   s.memory.boundByView = true;
+  s.memory.aheadMargin = 12.0f;
   return s;
 }
 

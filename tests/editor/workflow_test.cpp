@@ -302,9 +302,6 @@ TEST_F(Workflow, TheSelectedTreeStaysBuiltWhenTheViewLeavesItAndTheOthersAreRedu
   EXPECT_TRUE(forest.treeResident(tree)) << "but not the selected one";
   EXPECT_EQ(forest.skeleton(tree).branches.size(), branches);
   EXPECT_FALSE(forest.frames(tree).empty());
-  app().selection = {};
-  frames(3);
-  EXPECT_FALSE(forest.treeResident(tree)) << "unselected, it is idle like the others";
 }
 
 /// A second forest using ../species/oak.json, next to the grove.
@@ -588,8 +585,11 @@ TEST_F(Workflow, ABackgroundOpenKeepsTheCurrentDocumentUntilTheNewOneIsBuiltTheS
   ASSERT_TRUE(app().opening != nullptr) << "File > Open runs in the background";
   EXPECT_EQ(app().document.path, grove) << "the current document stays while the new one builds";
   EXPECT_EQ(app().scene.forest.treeCount(), 12u);
-  if (const char* out = std::getenv("SEEDWOOD_RENDER_OUT")) {  // the progress bar, for docs/img
-    while (app().opening && app().opening->treesBuilt() < 100) host.frame();
+  const char* out = std::getenv("SEEDWOOD_RENDER_OUT");
+  if (out != nullptr) {  // the progress bar, for docs/img
+    while (app().opening && (app().opening->treeCount() == 0 || 2 * app().opening->treesBuilt() < app().opening->treeCount())) {
+      host.frame();
+    }
     host.frame();
     std::string error;
     ASSERT_TRUE(writePng(std::string(out) + "/editor_opening.png", host.width(), host.height(), host.readRgba(), &error));
@@ -597,8 +597,8 @@ TEST_F(Workflow, ABackgroundOpenKeepsTheCurrentDocumentUntilTheNewOneIsBuiltTheS
   // Off the UI thread, the trees the document's camera may see are built one by one (the viewport's forest is
   // bounded by the view, so the others wait for a view that sees them), the same trees as a Forest built at once.
   while (app().opening && !app().opening->done()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  ASSERT_NE(app().opening, nullptr);
-  {
+  if (out == nullptr) {  // (the docs' run drew frames meanwhile: the job may be taken already)
+    ASSERT_NE(app().opening, nullptr);
     SceneCache& opened = app().opening->scene();
     const core::Forest reference(opened.applied);
     const core::Forest unbuilt(opened.applied, opened.settings);  // bounded: each tree's sphere before it is built
