@@ -10,6 +10,7 @@
 #include <imgui_internal.h>  // ClearActiveID: a path field being edited shows the entry the arrows chose
 #include <imgui_stdlib.h>
 
+#include "app/background_task.h"
 #include "app/export_pack.h"
 #include "app/script/item_registry.h"
 #include "app/script/tracked_items.h"
@@ -25,6 +26,21 @@ namespace seedwood::editor {
 struct FilePreviewJob {
   uint64_t key = 0;
   std::future<ThumbnailScene> scene;
+};
+
+/// A folder listed on a worker thread: listFolder reads every species, forest and seed pack file it lists (to tell
+/// them apart and count what they hold), which a folder of many or large files makes slow. Destroying it stops
+/// the listing at its next file and joins the worker.
+struct FolderScan {
+  FolderScan(std::string folderIn, FileFilter filterIn) : folder(std::move(folderIn)), filter(filterIn) {
+    task.start([this] { read = listFolder(folder, filter, &entries, &error, [this] { return task.cancelled(); }); });
+  }
+  const std::string folder;
+  const FileFilter filter;
+  std::vector<FileEntry> entries;
+  std::string error;
+  bool read = false;
+  BackgroundTask task;  // last: joined before the rest is destroyed
 };
 
 namespace {
@@ -163,15 +179,37 @@ std::vector<std::string> places(const App& app) {
   return out;
 }
 
-void rescan(App& app) {
-  FileDialog& d = app.view.fileDialog;
-  d.folderError.clear();
-  if (!listFolder(d.folder, d.filter, &d.entries, &d.folderError)) d.entries.clear();
+/// The entry named as the path field's file, selected (after a listing).
+void selectTyped(FileDialog& d) {
   d.selected = -1;
   const std::string current = lower(fs::path(d.path).filename().string());
   for (size_t i = 0; i < d.entries.size(); ++i) {
     if (lower(d.entries[i].name) == current && d.entries[i].kind != FileKind::Folder) d.selected = static_cast<int>(i);
   }
+}
+
+void rescan(App& app) {
+  FileDialog& d = app.view.fileDialog;
+  d.folderError.clear();
+  d.entries.clear();
+  d.selected = -1;
+  if (app.backgroundOpen) {  // the window: read on a worker (the last scan, if any, is stopped first)
+    d.scan.reset();
+    d.scan = std::make_shared<FolderScan>(d.folder, d.filter);
+    return;
+  }
+  if (!listFolder(d.folder, d.filter, &d.entries, &d.folderError)) d.entries.clear();
+  selectTyped(d);
+}
+
+/// Takes a finished background listing.
+void pumpScan(FileDialog& d) {
+  if (!d.scan || !d.scan->task.done()) return;
+  FolderScan& scan = *d.scan;
+  d.folderError = scan.error;
+  d.entries = scan.read ? std::move(scan.entries) : std::vector<FileEntry>{};
+  d.scan.reset();
+  selectTyped(d);
 }
 
 void select(FileDialog& d, int index) {
@@ -307,6 +345,7 @@ const char* hint(const App& app) {
 
 void closeBrowser(App& app) {
   app.view.fileDialog.open = false;
+  app.view.fileDialog.scan.reset();  // a listing still being read is stopped
   ImGui::CloseCurrentPopup();
 }
 
@@ -341,7 +380,8 @@ const char* filterName(FileFilter filter) {
   return "";
 }
 
-bool listFolder(const std::string& folder, FileFilter filter, std::vector<FileEntry>* entries, std::string* error) {
+bool listFolder(const std::string& folder, FileFilter filter, std::vector<FileEntry>* entries, std::string* error,
+                const std::function<bool()>& stop) {
   entries->clear();
   const fs::path dir = folder.empty() ? fs::path(".") : fs::path(folder);
   std::error_code ec;
@@ -374,6 +414,7 @@ bool listFolder(const std::string& folder, FileFilter filter, std::vector<FileEn
       continue;
     }
     if ((ext != ".json" && ext != ".swpack") || filter == FileFilter::Gltf) continue;
+    if (stop && stop()) return false;
     FileEntry f = describeFile(dir / name, name, ext == ".swpack");
     if (passesFilter(f, filter)) files.push_back(std::move(f));
   }
@@ -469,6 +510,7 @@ void drawFileBrowser(App& app) {
     if (d.open && !ImGui::IsPopupOpen(name)) d.open = false;
     return;
   }
+  pumpScan(d);
   GalleryState& g = app.view.authoring.gallery;
   if (!g.thumbnails) g.thumbnails = std::make_shared<ThumbnailRenderer>();
   ThumbnailRenderer& thumbs = *g.thumbnails;
@@ -523,6 +565,8 @@ void drawFileBrowser(App& app) {
     ImGui::TextWrapped("%s", d.folderError.c_str());
     ImGui::PopStyleColor();
     registerItem("##folder-error");
+  } else if (d.scan) {
+    ImGui::TextDisabled("Reading the folder...");
   } else if (d.entries.empty()) {
     ImGui::TextDisabled("No %s files here.", d.filter == FileFilter::All ? "Seedwood" : filterName(d.filter));
   }
@@ -592,6 +636,7 @@ void drawFileBrowser(App& app) {
 
 void shutdownFileBrowser(App& app) {
   FileDialog& d = app.view.fileDialog;
+  d.scan.reset();
   if (d.preview && d.preview->scene.valid()) d.preview->scene.wait();
   d.preview.reset();
 }

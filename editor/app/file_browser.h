@@ -7,6 +7,7 @@
 /// Alt+Up goes to the parent folder, Esc cancels. Every button and entry is in the script registry
 /// (entries by name: "oak.json", folders with a slash: "species/").
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -19,8 +20,9 @@ namespace seedwood::editor {
 /// glTF *.glb / *.gltf (only for FileFilter::Gltf). A file that does not load is kept, Unreadable with its
 /// error, under All and the filters of its extension. A wind setup is a forest file that holds winds or a
 /// global wind. Returns false with `*error` set when the folder cannot be read.
+/// `stop` (optional) is asked before each file is read: true ends the listing early (returning false, no error).
 [[nodiscard]] bool listFolder(const std::string& folder, FileFilter filter, std::vector<FileEntry>* entries,
-                              std::string* error);
+                              std::string* error, const std::function<bool()>& stop = {});
 /// Whether `entry` is shown under `filter`. Pure.
 [[nodiscard]] bool passesFilter(const FileEntry& entry, FileFilter filter);
 /// The name the browser shows for a filter ("Species", "Wind setups", ...). Pure.

@@ -37,6 +37,7 @@ struct FileEntry {
 };
 
 struct FilePreviewJob;
+struct FolderScan;
 
 /// The Open / Save As / export destination browser.
 struct FileDialog {
@@ -50,6 +51,8 @@ struct FileDialog {
   std::string folderField; ///< the folder field being edited
   FileFilter filter = FileFilter::All;
   std::vector<FileEntry> entries;  ///< `folder` under `filter`
+  /// The listing being read off the UI thread (in the window: App::backgroundOpen), `entries` empty meanwhile.
+  std::shared_ptr<FolderScan> scan;
   std::string folderError;         ///< non-empty: `folder` could not be read
   int selected = -1;               ///< index in `entries`, -1: none
   bool scrollToSelected = false;   ///< the keyboard moved the selection: keep it in view

@@ -194,6 +194,52 @@ TEST_F(FileBrowserUi, AScriptGoesUpIntoAFolderFiltersAndOpensAFile) {
   EXPECT_EQ(error, "");
 }
 
+TEST_F(FileBrowserUi, InTheWindowAFolderIsReadOffTheUiThreadAndAScanLeftBehindIsStopped) {
+  // Listing reads every species, forest and pack file it shows: the window (App::backgroundOpen) reads them on a
+  // worker, the list empty and "Reading the folder..." meanwhile; going elsewhere stops the listing left behind.
+  app().backgroundOpen = true;
+  std::vector<FileEntry> expected;
+  std::string error;
+  ASSERT_TRUE(listFolder(dir.file("species"), FileFilter::All, &expected, &error)) << error;
+  openFileBrowser(app(), FileBrowserPurpose::Open, dir.file("forests/grove.json"));
+  host.frame();
+  browseFolder(app(), dir.file("forests"));
+  browseFolder(app(), dir.file("species"));  // the forests' listing is left behind
+  const FileDialog& d = app().view.fileDialog;
+  ASSERT_NE(d.scan, nullptr) << "read on a worker";
+  EXPECT_TRUE(d.entries.empty());
+  int n = 0;
+  while (d.scan != nullptr && n < 2000) {
+    host.frame();
+    ++n;
+  }
+  ASSERT_EQ(d.scan, nullptr) << "the listing was taken";
+  EXPECT_EQ(names(d.entries), names(expected)) << "the species folder, as listFolder lists it on the UI thread";
+  for (const FileEntry& e : expected) {
+    EXPECT_EQ(entry(d.entries, e.name).kind, e.kind) << e.name;
+    EXPECT_EQ(entry(d.entries, e.name).error, e.error) << e.name;
+  }
+  EXPECT_TRUE(d.folderError.empty());
+  browseFolder(app(), dir.file("no such folder"));
+  while (d.scan != nullptr && n < 4000) {
+    host.frame();
+    ++n;
+  }
+  EXPECT_TRUE(d.entries.empty());
+  EXPECT_NE(d.folderError.find("cannot read the folder"), std::string::npos) << d.folderError;
+}
+
+TEST(FileBrowser, AListingAskedToStopEndsBeforeReadingTheNextFile) {
+  test::TempDir dir;
+  fillFolder(dir);
+  std::vector<FileEntry> e;
+  std::string error;
+  int asked = 0;
+  EXPECT_FALSE(listFolder(dir.file("species"), FileFilter::All, &e, &error, [&] { return ++asked > 2; }));
+  EXPECT_EQ(asked, 3) << "asked before each file, stopped at the third";
+  EXPECT_TRUE(error.empty()) << "stopping is no error";
+}
+
 TEST_F(FileBrowserUi, TheKeyboardMovesTheSelectionEntersFoldersAndOpens) {
   const std::string error = run(R"([
     {"key": "ctrl+o"},
