@@ -65,9 +65,9 @@ struct ForestMemorySettings {
   /// (skeletonLeafCount gives the count), and the array is made, bit-identical, only when a consumer needs it:
   /// appendMesh at a uniform MeshDetail, for a tree its cache does not cover, or restoreLeafArrays (a consumer
   /// meshing it elsewhere). appendMesh with LOD never makes one: the ranks a tree's cache lacks, and its caches, are
-  /// generated leaf by leaf. A resident tree keeps the array while it is so used. appendMesh drops the arrays of the trees it found no use for and no
-  /// caller listed this frame; an update drops those unused by it and the frame before (kept one frame after
-  /// their last use, whichever consumer reads them). The
+  /// generated leaf by leaf. A resident tree keeps the array while it is so used. appendMesh drops the arrays of
+  /// the trees it found no use for and no caller listed this frame; an update drops those unused by it and the
+  /// frame before (kept one frame after their last use, whichever consumer reads them). The
   /// accessors of a reduced tree (skeleton, frames, leafCache, and pose at rest) return empty values: see
   /// treeResident(). The first appendMesh with a budget solves G on that frame's counts before meshing, so the
   /// first frame holds the budget too.

@@ -39,7 +39,7 @@ struct ForestImpl {
     MeshCounts meshSize;                    // what this tree appends to the mesh this frame
     MeshCounts meshAt;                      // where in the mesh it writes
     uint32_t lastUsed = 0;                  // update (ForestImpl::frame) that last animated it or kept it near the view
-    uint32_t keptFor = 0;                   // update (frame) that keeps it however idle: Forest::makeResident since the last
+    uint32_t keptFor = 0;                   // update (frame) not to reduce it however idle (Forest::makeResident)
     uint32_t leavesUsed = 0;                // meshing (ForestImpl::frame) that last wanted its leaf cache
     uint32_t branchCount = 0;               // of its skeleton when built (kept while reduced: scratch sizes)
     uint32_t leavesDrawn = 0;               // leaves the last LOD meshing draws (leaf-cache priority)
@@ -123,8 +123,8 @@ struct ForestImpl {
   void dropUnusedLeafArrays();
   void readLeaves(std::span<const uint32_t> trees, std::span<const uint32_t> ranks);  // Forest::prepareLeaves
   void prepareLeaves(TreeRuntime& tree);
-  /// Builds the head of the tree's leaf cache into tree.leaves (cacheLeafHeads), with or without its Leaf array.
-  /// Builds tree.leaves, the head or the full cache as markCached set it (tree.leafHeadOnly).
+  /// Builds tree.leaves, the head or the full cache as markCached set it (tree.leafHeadOnly), from the Leaf array if
+  /// the tree holds it, else from its leaves generated alone.
   void buildLeafCache(TreeRuntime& tree);
   void poolLeaves(std::vector<Leaf>&& leaves);
   void lendLeaves(TreeRuntime& tree, size_t count);

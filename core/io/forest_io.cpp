@@ -280,13 +280,11 @@ Expected<ForestDesc> readForestJson(const Json& top, const std::string& fileName
     }
     if (const Json* g = fr.object(top, "", "globalWind")) readGlobalWind(fr, *g, "/globalWind", f.globalWind);
     if (r.errors().empty()) {
-      // Repair mode: species out of range run as the defaults (what the editor shows until fixed).
-      // Repair mode: forest numbers out of range run as their defaults too (withForestValuesInRange).
-      ForestDesc runs = speciesProblems != nullptr ? withForestValuesInRange(f) : f;
-      for (SpeciesEntry& e : runs.species) {
-        if (speciesProblems != nullptr && !validateSpecies(e.params).empty()) e.params = SpeciesParams{};
+      // Repair mode: species and forest numbers out of range run as their defaults (what the editor shows until
+      // fixed), and count so.
+      if (const std::string problem = forestBytesProblem(estimateOpenedForestBytes(f)); !problem.empty()) {
+        r.error("/trees", problem);
       }
-      if (const std::string problem = forestBytesProblem(runs); !problem.empty()) r.error("/trees", problem);
     }
   }
   std::vector<LoadError> warnings = r.takeWarnings();
@@ -377,8 +375,15 @@ double estimateForestBytes(const ForestDesc& f) {
   return total;
 }
 
-std::string forestBytesProblem(const ForestDesc& f) {
-  const double bytes = estimateForestBytes(f);
+double estimateOpenedForestBytes(const ForestDesc& f) {
+  ForestDesc runs = withForestValuesInRange(f);
+  for (SpeciesEntry& e : runs.species) {
+    if (!validateSpecies(e.params).empty()) e.params = SpeciesParams{};
+  }
+  return estimateForestBytes(runs);
+}
+
+std::string forestBytesProblem(double bytes) {
   if (bytes <= kMaxForestBytes) return {};
   return "this forest would need up to " + formatDouble(std::round(bytes / (1 << 20))) +
          " MB with every tree at full detail (limit " + formatDouble(kMaxForestBytes / (1 << 20)) +

@@ -84,10 +84,14 @@ struct SpeciesPathRules {
 /// Upper bound of the memory a forest needs with every tree at full detail (skeleton, leaf cache,
 /// pose and frames, mesh), from estimateMaxCounts of each tree's species. Pure.
 [[nodiscard]] double estimateForestBytes(const ForestDesc& f);
-/// Empty when estimateForestBytes(f) is within kMaxForestBytes; else why `f` is refused: how much it would need, the
-/// limit and what to do. The error a forest file over the limit gets at /trees, and what the editor says when it
-/// refuses an edit that would take its forest over (a file it could not open again).
-[[nodiscard]] std::string forestBytesProblem(const ForestDesc& f);
+/// estimateForestBytes of `f` as it runs once opened: its numbers out of range (withForestValuesInRange) and its
+/// invalid species at their defaults, as for a file opened for repair. What opening a forest file holds against
+/// kMaxForestBytes, and what the editor holds its edits against. Pure.
+[[nodiscard]] double estimateOpenedForestBytes(const ForestDesc& f);
+/// Empty when `bytes` (estimateOpenedForestBytes) is within kMaxForestBytes; else why the forest is refused: how much
+/// it would need, the limit and what to do. The error a forest file over the limit gets at /trees, and what the
+/// editor says when it refuses an edit that would take its forest over (a file it could not open again).
+[[nodiscard]] std::string forestBytesProblem(double bytes);
 
 /// Parses a forest file's text; `fileName` labels errors; species paths are handed to `resolve`
 /// and parsed (their errors name the species). Refuses a forest over kMaxForestBytes. Returns

@@ -20,6 +20,9 @@
 namespace seedwood::core {
 namespace {
 
+/// A leaf cache or a cache builder holding every rank of every branch.
+constexpr uint32_t kAllRanks = 0xFFFFFFFFu;
+
 constexpr float kTwoPi = 2.0f * std::numbers::pi_v<float>;
 constexpr int kMaxRadial = 32;
 
@@ -264,7 +267,7 @@ class BranchLeaves {
   /// `cache` fits `s` or is null; `source` may name the generator of `s` (LeafSource).
   BranchLeaves(const Skeleton& s, size_t branch, const LeafCache* cache, const LeafSource& source, glm::vec2 droop)
       : s_(s), branch_(branch), first_(s.branches[branch].firstLeaf), cache_(cache), droop_(droop) {
-    cachedRanks_ = cache == nullptr ? 0 : cache->headOnly() ? LeafCache::kHeadRanks : 0xFFFFFFFFu;
+    cachedRanks_ = cache == nullptr ? 0 : cache->headOnly() ? LeafCache::kHeadRanks : kAllRanks;
     const Branch& b = s.branches[branch];
     if (b.leafCount > cachedRanks_) {  // the centreline's per-branch terms and the order, when needed
       line_.emplace(b);
@@ -536,20 +539,23 @@ auto arrayLeaves(const Skeleton& s) {
   };
 }
 
+/// Branch i's leaves each regenerated alone from the species and seed that generated `s`.
+auto generatedLeaves(const Skeleton& s, const SpeciesParams& species, uint32_t seed) {
+  return [&s, &species, seed](size_t i) { return BranchLeafGenerator(species, seed, s, static_cast<BranchIndex>(i)); };
+}
+
 }  // namespace
 
 void cacheLeafHeads(const Skeleton& s, LeafCache& out) { cacheLeafRanks(s, LeafCache::kHeadRanks, arrayLeaves(s), out); }
 
 void cacheLeafHeads(const Skeleton& s, const SpeciesParams& species, uint32_t seed, LeafCache& out) {
-  cacheLeafRanks(s, LeafCache::kHeadRanks,
-                 [&](size_t i) { return BranchLeafGenerator(species, seed, s, static_cast<BranchIndex>(i)); }, out);
+  cacheLeafRanks(s, LeafCache::kHeadRanks, generatedLeaves(s, species, seed), out);
 }
 
-void cacheLeaves(const Skeleton& s, LeafCache& out) { cacheLeafRanks(s, 0xFFFFFFFFu, arrayLeaves(s), out); }
+void cacheLeaves(const Skeleton& s, LeafCache& out) { cacheLeafRanks(s, kAllRanks, arrayLeaves(s), out); }
 
 void cacheLeaves(const Skeleton& s, const SpeciesParams& species, uint32_t seed, LeafCache& out) {
-  cacheLeafRanks(s, 0xFFFFFFFFu,
-                 [&](size_t i) { return BranchLeafGenerator(species, seed, s, static_cast<BranchIndex>(i)); }, out);
+  cacheLeafRanks(s, kAllRanks, generatedLeaves(s, species, seed), out);
 }
 
 size_t skeletonLeafCount(const Skeleton& s) {

@@ -21,7 +21,6 @@
 #include "forest/picking.h"
 #include "io/forest_io.h"
 #include "math/rng.h"
-#include "species/validate_species.h"
 #include "widgets/wind_editor.h"
 
 namespace seedwood::editor {
@@ -48,21 +47,17 @@ const core::ForestDesc& runnableForest(App& app) {
 
 /// An edit that would take the forest over the memory limit of forest files (core::kMaxForestBytes), or further over
 /// it, is undone before the scene builds anything, with a message: the editor never makes a forest file that
-/// opening would refuse. It is estimated as opening would: numbers and species values out of range at their
-/// defaults. The first document (opened, so within the limit, or a seed pack, not limited) is accepted as it is.
+/// opening would refuse (estimated as opening does: core::estimateOpenedForestBytes). The first document (opened,
+/// so within the limit, or a seed pack, not limited) is accepted as it is.
 void refuseEditsOverMemoryLimit(App& app) {
   core::ForestDesc& doc = app.document.forest;
   if (app.withinMemoryLimit && doc == app.withinMemoryLimit->forest) return;
-  core::ForestDesc opened = runnableForest(app);
-  for (core::SpeciesEntry& e : opened.species) {
-    if (!core::validateSpecies(e.params).empty()) e.params = core::SpeciesParams{};
-  }
-  const double bytes = core::estimateForestBytes(opened);
+  const double bytes = core::estimateOpenedForestBytes(doc);
   if (!app.withinMemoryLimit || bytes <= core::kMaxForestBytes || bytes <= app.withinMemoryLimit->bytes) {
     app.withinMemoryLimit = App::WithinMemoryLimit{doc, bytes};
     return;
   }
-  app.messages.status = "Not applied: " + core::forestBytesProblem(opened);
+  app.messages.status = "Not applied: " + core::forestBytesProblem(bytes);
   if (app.view.grab.active) endGrab(app);
   doc = app.withinMemoryLimit->forest;
   clampSelection(app);

@@ -231,7 +231,7 @@ bool saveDocument(Document& doc, const std::string& path, const SaveOptions& opt
     return true;
   }
 
-  if (const std::string over = core::forestBytesProblem(doc.forest); !over.empty()) {
+  if (const std::string over = core::forestBytesProblem(core::estimateOpenedForestBytes(doc.forest)); !over.empty()) {
     if (error) *error = over + " (opening the file would refuse it)";
     return false;
   }

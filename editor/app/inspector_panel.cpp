@@ -69,7 +69,7 @@ widgets::EditResult treeInspector(App& app, uint32_t index) {
       ImGui::TextDisabled("%zu branches, %zu leaves", forest.skeleton(id).branches.size(),
                           core::skeletonLeafCount(forest.skeleton(id)));  // also when its Leaf array is dropped
     } else {
-      ImGui::TextDisabled("not built yet (out of view): built next frame");  // the App keeps the selection built
+      ImGui::TextDisabled("not built yet (out of view)");  // for a frame: the App keeps the selection built
     }
     ImGui::TextDisabled("%zu physical records%s", forest.physicalStore().countTree(index),
                         forest.grabbedTree() == std::optional<core::TreeId>(id) ? " (held)" : "");

@@ -19,12 +19,13 @@ void OpenJob::run() {
     const core::ForestDesc runs = core::forestValueProblems(doc.value().forest).empty()
                                       ? doc.value().forest
                                       : core::withForestValuesInRange(doc.value().forest);
-    const bool finished = buildScene(*scene_, runs, [this](size_t) { return !cancelled(); }) &&
-                          buildFirstView(*scene_, runs.camera, viewport_, [this](size_t built, size_t of) {
-                            total_.store(of, std::memory_order_relaxed);
-                            built_.store(built, std::memory_order_relaxed);
-                            return !cancelled();
-                          });
+    // Bounded by the view (SceneCache::settings), the Forest builds no tree: those of the first view, here.
+    rebuildScene(*scene_, runs);
+    const bool finished = buildFirstView(*scene_, runs.camera, viewport_, [this](size_t built, size_t of) {
+      total_.store(of, std::memory_order_relaxed);
+      built_.store(built, std::memory_order_relaxed);
+      return !cancelled();
+    });
     if (finished) document_ = std::move(doc).value();
   }
 }

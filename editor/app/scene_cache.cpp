@@ -107,23 +107,6 @@ void rebuildScene(SceneCache& cache, const core::ForestDesc& doc) {
   syncScene(cache, doc);
 }
 
-bool buildScene(SceneCache& cache, const core::ForestDesc& doc, const std::function<bool(size_t)>& progress) {
-  cache.built = false;
-  cache.lastTime = 0;
-  cache.applied = applicableDesc(doc, {}, cache.problems);
-  cache.source = doc;
-  core::ForestDesc empty = cache.applied;
-  empty.trees.clear();
-  cache.forest = core::Forest(empty, cache.settings);
-  for (size_t i = 0; i < cache.applied.trees.size(); ++i) {
-    cache.forest.addTree(cache.applied.trees[i]);
-    if (!progress(i + 1)) return false;
-  }
-  cache.built = true;
-  resetGpu(cache);
-  return true;
-}
-
 bool buildFirstView(SceneCache& cache, const core::Camera& camera, glm::vec2 viewport,
                     const std::function<bool(size_t, size_t)>& progress) {
   core::Forest& forest = cache.forest;

@@ -52,10 +52,6 @@ bool syncScene(SceneCache& cache, const core::ForestDesc& doc);
 /// Drops the Forest and rebuilds it from `doc` (after New / Open: no state survives).
 void rebuildScene(SceneCache& cache, const core::ForestDesc& doc);
 
-/// rebuildScene one tree at a time, calling `progress(trees built)` after each; it returns false to stop
-/// (then buildScene returns false and the cache is not usable). The Forest is the one rebuildScene builds.
-bool buildScene(SceneCache& cache, const core::ForestDesc& doc, const std::function<bool(size_t)>& progress);
-
 /// The trees of `cache`'s Forest that a view of `camera` on a viewport of `viewport` px may see, built now, one at a
 /// time (their sphere in the view: what the first update would build, bounded by the view), calling
 /// `progress(built, of)` after each; it returns false to stop (then buildFirstView returns false). An open job runs it
