@@ -21,7 +21,9 @@ struct Scene {
 };
 
 /// Loads a species file, a forest file (read and parsed once) or a seed pack (told by its magic). A species becomes a forest of one tree
-/// with `seed`, framed; a forest's species paths follow `rules` (fileSpeciesResolver). Never throws.
+/// with `seed`, framed; a forest's species paths follow `rules` (fileSpeciesResolver). A pack is refused over
+/// kMaxForestBytes as a forest file is (what the tools load may be built at full detail; loadPack reads any pack).
+/// Never throws.
 [[nodiscard]] Expected<Scene> loadSceneFile(const std::string& path, uint32_t seed = 1, const SpeciesPathRules& rules = {});
 /// Same in repair mode (the editor opening a broken file): species values out of range (validateSpecies)
 /// are kept in the scene and listed in `speciesProblems` instead of failing; anything else still fails.

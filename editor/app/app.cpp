@@ -47,8 +47,8 @@ const core::ForestDesc& runnableForest(App& app) {
 
 /// An edit that would take the forest over the memory limit of forest files (core::kMaxForestBytes), or further over
 /// it, is undone before the scene builds anything, with a message: the editor never makes a forest file that
-/// opening would refuse (estimated as opening does: core::estimateOpenedForestBytes). The first document (opened,
-/// so within the limit, or a seed pack, not limited) is accepted as it is.
+/// opening would refuse (estimated as opening does: core::estimateOpenedForestBytes). The first document (opened, so
+/// within the limit: core::loadSceneFile holds seed packs to it too) is accepted as it is.
 void refuseEditsOverMemoryLimit(App& app) {
   core::ForestDesc& doc = app.document.forest;
   if (app.withinMemoryLimit && doc == app.withinMemoryLimit->forest) return;

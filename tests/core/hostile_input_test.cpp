@@ -14,6 +14,7 @@
 #include "io/forest_io.h"
 #include "io/json_reader.h"
 #include "io/load_scene.h"
+#include "io/seed_pack.h"
 #include "io/species_io.h"
 #include "species/param_table.h"
 #include "species/validate_species.h"
@@ -127,6 +128,49 @@ TEST(HostileForest, AForestOverTheMemoryBudgetIsRefusedAtLoad) {
   EXPECT_EQ(r.errors()[0].pointer, "/trees");
   EXPECT_NE(r.errors()[0].message.find("this forest would need up to"), std::string::npos) << errorsOf(r);
   EXPECT_NE(r.errors()[0].message.find("(limit 4096 MB"), std::string::npos) << errorsOf(r);
+}
+
+TEST(HostileForest, ASeedPackOverTheMemoryBudgetIsRefusedByTheToolsAndReadByTheRuntime) {
+  // The heavy forest above, 100 trees as a file (within the budget), then 2,000 in memory, written as a pack: the
+  // pack format has no budget of its own (a game's runtime bounded by the view reads it), but the tools' loader
+  // holds it to the forest files' one (`render` without a budget built 10,000 trees to std::bad_alloc).
+  const std::string heavy =
+      R"({"id": "heavy", "params": {"levels": [{"children": 12}, {"children": 12}, {"children": 12}],
+          "leaves": {"perBranch": 40}}})";
+  std::string trees;
+  for (int i = 0; i < 50; ++i) trees += std::string(i ? "," : "") + R"({"species": "heavy", "seed": )" + std::to_string(i) + "}";
+  const std::string text = R"({"format": "seedwood.forest", "version": 1, "species": [)" + heavy + R"(], "trees": [)" + trees + "]}";
+  const Expected<ForestDesc> small = parseForest(text, "f.json", "");
+  ASSERT_TRUE(small) << errorsOf(small);
+  ASSERT_LT(estimateForestBytes(small.value()), kMaxForestBytes);
+  ForestDesc big = small.value();
+  for (uint32_t i = 50; i < 2000; ++i) {
+    TreeInstance t;
+    t.seed = i;
+    big.trees.push_back(t);
+  }
+  ASSERT_GT(estimateForestBytes(big), kMaxForestBytes);
+
+  const TempDir dir;
+  const auto bytesOf = [](const std::vector<std::byte>& b) { return std::string(reinterpret_cast<const char*>(b.data()), b.size()); };
+  const std::string fits = dir.write("fits.pack", bytesOf(writePack(small.value())));
+  const Expected<Scene> opened = loadSceneFile(fits);
+  ASSERT_TRUE(opened) << errorsOf(opened);
+  EXPECT_EQ(opened.value().forest.trees.size(), 50u);
+
+  const std::vector<std::byte> packed = writePack(big);
+  const std::string over = dir.write("big.pack", bytesOf(packed));
+  const Expected<Scene> refused = loadSceneFile(over);
+  ASSERT_FALSE(refused);
+  ASSERT_EQ(refused.errors().size(), 1u) << errorsOf(refused);
+  EXPECT_EQ(refused.errors()[0].file, over);
+  EXPECT_EQ(refused.errors()[0].pointer, "/trees");
+  EXPECT_NE(refused.errors()[0].message.find("this forest would need up to"), std::string::npos) << errorsOf(refused);
+  EXPECT_NE(refused.errors()[0].message.find("(limit 4096 MB"), std::string::npos) << errorsOf(refused);
+  EXPECT_NE(refused.errors()[0].message.find("loadPack"), std::string::npos) << errorsOf(refused);
+  const Expected<ForestDesc> runtime = loadPack(packed, "big.pack");
+  ASSERT_TRUE(runtime) << errorsOf(runtime);
+  EXPECT_EQ(runtime.value().trees.size(), 2000u);
 }
 
 TEST(HostileForest, ThePresetForestsAreWithinTheBudget) {
