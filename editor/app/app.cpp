@@ -365,6 +365,8 @@ void expireStatus(Messages& m, double dt) {
 
 }  // namespace
 
+unsigned editorThreads() { return std::min(core::resolveThreadCount(0), 8u); }
+
 bool initApp(App& app, std::string* error) {
   adoptDocument(app, newDocument());
   app.messages.status = "New forest";
@@ -631,6 +633,7 @@ void runAppFrame(App& app, double realDt) {
   expireStatus(app.messages, realDt);
   finishOpen(app);
   finishExport(app);  // app/export_job.h
+  useJobSystem(app.scene, app.jobs.get());
   const core::Camera cameraBefore = app.view.camera;
 
   // 1. Panels draw and edit values in place (registering their items for scripts); structural edits are queued.

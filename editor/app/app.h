@@ -21,6 +21,7 @@
 #include "app/selection.h"
 #include "app/view_state.h"
 #include "app/viewport_target.h"
+#include "parallel/thread_pool.h"
 #include "render/renderer.h"
 
 namespace seedwood::editor {
@@ -88,6 +89,9 @@ struct FrameStats {
 /// that shows it.
 inline constexpr int kWarmUpFrames = 2;
 
+/// Threads the editor's forest runs on: the machine's, at most 8 (the rest for the renderer and the system).
+[[nodiscard]] unsigned editorThreads();
+
 /// The editor. Members are independent; functions below take the App and do one thing each.
 struct App {
   Document document;
@@ -96,6 +100,8 @@ struct App {
   ViewState view;
   Clock clock;
   SceneCache scene;
+  /// The threads the scene's Forest and GPU path run on (useJobSystem each frame: an adopted scene gets them too).
+  std::unique_ptr<core::ThreadPool> jobs = std::make_unique<core::ThreadPool>(editorThreads());
   Renderer renderer;
   ViewportTarget viewport;
   EditQueue actions;   ///< structural edits of this frame, applied after the panels

@@ -31,6 +31,7 @@ core::ForestDesc applicableDesc(const core::ForestDesc& doc, const core::ForestD
 /// Starts the GPU path afresh (a new tree list): no rest mesh of the old one is kept, on the CPU or the GPU.
 void resetGpu(SceneCache& cache) {
   cache.gpu = std::make_unique<core::GpuForest>();
+  cache.gpu->setJobSystem(cache.jobs);
   ++cache.gpuEpoch;
 }
 
@@ -93,10 +94,18 @@ bool syncScene(SceneCache& cache, const core::ForestDesc& doc) {
     }
   } else {
     cache.forest = core::Forest(cache.applied, cache.settings);
+    cache.forest.setJobSystem(cache.jobs);
     cache.built = true;
     resetGpu(cache);
   }
   return true;
+}
+
+void useJobSystem(SceneCache& cache, core::JobSystem* jobs) {
+  if (cache.jobs == jobs) return;
+  cache.jobs = jobs;
+  cache.forest.setJobSystem(jobs);
+  cache.gpu->setJobSystem(jobs);
 }
 
 void rebuildScene(SceneCache& cache, const core::ForestDesc& doc) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "forest/forest.h"
+#include "parallel/job_system.h"
 #include "forest/gpu_forest.h"
 #include "forest/forest_desc.h"
 #include "lod/lod_budget.h"
@@ -39,6 +40,9 @@ struct SceneCache {
   core::LodBudget budget;                            ///< the LOD loop's state when the viewport draws with LOD
   /// The GPU path's LOD loop (GpuForest solves G on each frame's predicted count, the hysteresis included).
   core::LodBudget gpuBudget;
+  /// Runs the Forest's and the GPU path's per-tree work (not owned; set by useJobSystem; null: the calling thread).
+  /// Used from the UI thread only: a scene built on an open job's worker has none until the App adopts it.
+  core::JobSystem* jobs = nullptr;
   bool built = false;
   double lastTime = 0;                               ///< s, time of the last animate
   double updateMs = 0;                               ///< wall time of the last animate's Forest::update
@@ -48,6 +52,9 @@ struct SceneCache {
 /// document changed since the last sync. A species with problems is not regenerated (the forest keeps
 /// its last valid parameters) and its problems are listed in `problems`. Returns whether setDesc ran.
 bool syncScene(SceneCache& cache, const core::ForestDesc& doc);
+
+/// Runs `cache`'s Forest and GPU path, and those it makes later, on `jobs` (the same output on any thread count).
+void useJobSystem(SceneCache& cache, core::JobSystem* jobs);
 
 /// Drops the Forest and rebuilds it from `doc` (after New / Open: no state survives).
 void rebuildScene(SceneCache& cache, const core::ForestDesc& doc);

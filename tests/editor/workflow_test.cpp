@@ -616,6 +616,7 @@ TEST_F(Workflow, ABackgroundOpenKeepsTheCurrentDocumentUntilTheNewOneIsBuiltTheS
     }
     EXPECT_GT(built, 0u);
     EXPECT_EQ(app().opening->treesBuilt(), built);
+    EXPECT_EQ(opened.jobs, nullptr) << "the worker's scene runs on the worker alone (the editor's threads are the UI's)";
   }
   framesUntilOpened(app(), host);
   ASSERT_EQ(app().opening, nullptr);
@@ -625,6 +626,9 @@ TEST_F(Workflow, ABackgroundOpenKeepsTheCurrentDocumentUntilTheNewOneIsBuiltTheS
   EXPECT_FALSE(isDirty(app().document));
   frames(2);
   EXPECT_GT(app().scene.triangles, 0u) << "and it draws";
+  ASSERT_NE(app().jobs, nullptr);
+  EXPECT_EQ(app().jobs->threadCount(), editorThreads());
+  EXPECT_EQ(app().scene.jobs, app().jobs.get()) << "the adopted scene runs on the editor's threads";
 }
 
 TEST_F(Workflow, ACancelledOrFailedBackgroundOpenLeavesTheDocumentAsItWas) {
