@@ -113,36 +113,29 @@ void frameAll(App& app) {
   if (forest.treeCount() == 0) return;
   // The forest is bounded by the view: a tree not built has only the sphere its species bounds (any seed, any pose),
   // several times the tree. Such a tree counts as the largest built tree of its species does, per unit of scale
-  // (its sphere's radius and height above the root), one tree of each species built first if none is.
+  // (SceneCache::speciesExtents: its sphere's radius and height above the root), one tree of a species never
+  // measured built and measured first.
   const std::vector<core::TreeInstance>& trees = forest.desc().trees;
-  const size_t speciesCount = forest.desc().species.size();
-  std::vector<uint8_t> built(speciesCount, 0);
-  for (uint32_t i = 0; i < trees.size(); ++i) {
-    if (trees[i].species < speciesCount && forest.treeResident(core::TreeId{i})) built[trees[i].species] = 1;
-  }
-  for (uint32_t i = 0; i < trees.size(); ++i) {
-    if (trees[i].species < speciesCount && built[trees[i].species] == 0) {
-      forest.makeResident(core::TreeId{i});
-      built[trees[i].species] = 1;
-    }
-  }
-  std::vector<glm::vec2> perScale(speciesCount, glm::vec2(0.0f));  // radius, height of the centre above the root
+  std::vector<SpeciesExtent>& extents = app.scene.speciesExtents;
+  extents.resize(forest.desc().species.size());
   for (uint32_t i = 0; i < trees.size(); ++i) {
     const core::TreeId t{i};
-    if (trees[i].species >= speciesCount || !forest.treeResident(t)) continue;
+    if (trees[i].species >= extents.size() || extents[trees[i].species].radius > 0.0f) continue;
+    forest.makeResident(t);
     const core::BoundingSphere b = forest.bounds(t);
     const float scale = std::max(trees[i].transform.scale, 1e-3f);
-    glm::vec2& p = perScale[trees[i].species];
-    if (b.radius / scale > p.x) p = glm::vec2(b.radius, b.center.z - trees[i].transform.position.z) / scale;
+    extents[trees[i].species].radius = b.radius / scale;
+    extents[trees[i].species].centreHeight = (b.center.z - trees[i].transform.position.z) / scale;
   }
   glm::vec3 lo{1e30f}, hi{-1e30f};
   for (uint32_t i = 0; i < forest.treeCount(); ++i) {
     const core::TreeId t{i};
     core::BoundingSphere b = forest.bounds(t);
-    if (!forest.treeResident(t) && i < trees.size() && trees[i].species < speciesCount &&
-        perScale[trees[i].species].x > 0.0f) {
-      const glm::vec2 p = perScale[trees[i].species] * trees[i].transform.scale;
-      b = core::BoundingSphere{trees[i].transform.position + glm::vec3(0.0f, 0.0f, p.y), p.x};
+    if (!forest.treeResident(t) && i < trees.size() && trees[i].species < extents.size() &&
+        extents[trees[i].species].radius > 0.0f) {
+      const SpeciesExtent& e = extents[trees[i].species];
+      b = core::BoundingSphere{trees[i].transform.position + glm::vec3(0.0f, 0.0f, e.centreHeight * trees[i].transform.scale),
+                               e.radius * trees[i].transform.scale};
     }
     lo = glm::min(lo, b.center - glm::vec3(b.radius));
     hi = glm::max(hi, b.center + glm::vec3(b.radius));

@@ -51,11 +51,13 @@ void invalidateChangedTrees(core::GpuForest& gpu, const core::ForestDesc& before
 /// reduced) gets the widest crown per unit of scale of its species' trees that have frames, this frame or the
 /// last one that had any, so that the map draws every tree.
 void updateCrowns(SceneCache& cache) {
+  // Per built tree its crown; per species the widest crown and the largest sphere of its built trees, per unit of
+  // scale (kept from an earlier frame for a species none of whose trees is built now); the trees not built count so.
   const core::Forest& forest = cache.forest;
   const std::vector<core::TreeInstance>& trees = forest.desc().trees;
-  std::vector<float>& perScale = cache.speciesCrowns;
-  perScale.resize(forest.desc().species.size(), 0.0f);
-  std::vector<float> seen(perScale.size(), 0.0f);
+  std::vector<SpeciesExtent>& extents = cache.speciesExtents;
+  extents.resize(forest.desc().species.size());
+  std::vector<SpeciesExtent> seen(extents.size());
   cache.crowns.assign(forest.treeCount(), 0.0f);
   for (size_t i = 0; i < cache.crowns.size(); ++i) {
     const core::TreeId t{static_cast<uint32_t>(i)};
@@ -65,15 +67,20 @@ void updateCrowns(SceneCache& cache) {
     for (const core::BranchFrame& f : frames) crown = std::max(crown, glm::length(glm::vec2(f.origin - frames[0].origin)));
     cache.crowns[i] = crown + 0.5f;  // the outermost branch bases plus a little for their twigs
     const uint32_t species = i < trees.size() ? trees[i].species : 0;
-    if (species < seen.size()) seen[species] = std::max(seen[species], cache.crowns[i] / std::max(forest.scale(t), 1e-3f));
+    if (species >= seen.size()) continue;
+    const float scale = std::max(forest.scale(t), 1e-3f);
+    SpeciesExtent& e = seen[species];
+    e.crown = std::max(e.crown, cache.crowns[i] / scale);
+    const core::BoundingSphere b = forest.bounds(t);
+    if (b.radius / scale > e.radius) e.radius = b.radius / scale, e.centreHeight = (b.center.z - trees[i].transform.position.z) / scale;
   }
   for (size_t k = 0; k < seen.size(); ++k) {
-    if (seen[k] > 0.0f) perScale[k] = seen[k];
+    if (seen[k].crown > 0.0f) extents[k] = seen[k];
   }
   for (size_t i = 0; i < cache.crowns.size(); ++i) {
     if (cache.crowns[i] > 0.0f) continue;
     const uint32_t species = i < trees.size() ? trees[i].species : 0;
-    const float ratio = species < perScale.size() ? perScale[species] : 0.0f;
+    const float ratio = species < extents.size() ? extents[species].crown : 0.0f;
     cache.crowns[i] = ratio > 0.0f && i < trees.size() ? ratio * trees[i].transform.scale : 1.0f;
   }
 }
@@ -110,7 +117,7 @@ void useJobSystem(SceneCache& cache, core::JobSystem* jobs) {
 
 void rebuildScene(SceneCache& cache, const core::ForestDesc& doc) {
   cache.built = false;
-  cache.speciesCrowns.clear();
+  cache.speciesExtents.clear();
   cache.applied = {};
   cache.lastTime = 0;
   syncScene(cache, doc);

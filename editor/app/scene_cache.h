@@ -17,6 +17,14 @@
 
 namespace seedwood::editor {
 
+/// What the built trees of one species measure per unit of scale: what a tree of it not built yet (the viewport's
+/// forest is bounded by the view) counts as, for the map's crown circles and for Frame all.
+struct SpeciesExtent {
+  float crown = 0;         ///< the widest crown (SceneCache::crowns)
+  float radius = 0;        ///< the largest bounds sphere's radius ...
+  float centreHeight = 0;  ///< ... and the height of its centre above the root
+};
+
 /// The derived scene of one document.
 struct SceneCache {
   core::Forest forest;                               ///< built from `applied`, with `settings`
@@ -36,7 +44,7 @@ struct SceneCache {
   size_t triangles = 0;                              ///< triangles of this frame, either path
   std::vector<LineVertex> lines;                     ///< this frame's overlay lines (capacity kept)
   std::vector<float> crowns;                         ///< m, horizontal reach of each tree's branches this frame
-  std::vector<float> speciesCrowns;                  ///< per species: the widest crown per unit of scale seen lately
+  std::vector<SpeciesExtent> speciesExtents;         ///< per species, from its trees built in the last frame that had one
   core::LodBudget budget;                            ///< the LOD loop's state when the viewport draws with LOD
   /// The GPU path's LOD loop (GpuForest solves G on each frame's predicted count, the hysteresis included).
   core::LodBudget gpuBudget;
