@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "io/forest_io.h"
+#include "io/seed_pack.h"
 #include "run_command.h"
 #include <nlohmann/json.hpp>
 
@@ -84,6 +86,37 @@ TEST(Cli, RenderOfABadFileFailsWithoutWriting) {
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.out.find(bad.string()), std::string::npos) << r.out;
   EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(Cli, ASeedPackTooLargeForFullDetailIsRefusedWithoutWriting) {
+  // 2,000 trees of a heavy species (about 50 MB each at full detail, estimated) in a pack: `render` without a
+  // budget would build them all at once. The tools refuse it as they refuse such a forest file, naming the file,
+  // the field and the limit.
+  const std::string heavy =
+      R"({"id": "heavy", "params": {"levels": [{"children": 12}, {"children": 12}, {"children": 12}],
+          "leaves": {"perBranch": 40}}})";
+  const auto parsed = seedwood::core::parseForest(
+      R"({"format": "seedwood.forest", "version": 1, "species": [)" + heavy + R"(], "trees": [{"species": "heavy"}]})",
+      "f.json", "");
+  ASSERT_TRUE(parsed) << seedwood::core::formatErrors(parsed.errors());
+  seedwood::core::ForestDesc f = parsed.value();
+  for (uint32_t i = 1; i < 2000; ++i) {
+    seedwood::core::TreeInstance t;
+    t.seed = i + 1;
+    t.transform.position = glm::vec3(static_cast<float>(i % 50) * 20.0f, static_cast<float>(i / 50) * 20.0f, 0.0f);
+    f.trees.push_back(t);
+  }
+  const auto dir = tempDir();
+  const auto pack = dir / "heavy.pack";
+  const std::vector<std::byte> bytes = seedwood::core::writePack(f);
+  std::ofstream(pack, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  const auto out = dir / "never.png";
+  const Outcome r = runSeedwood("render '" + pack.string() + "' -o '" + out.string() + "' --width 64 --height 48");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.out.find(pack.string() + ": /trees: this forest would need up to"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(limit 4096 MB"), std::string::npos) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  EXPECT_EQ(runSeedwood("validate '" + pack.string() + "'").code, 1);
 }
 
 TEST(Cli, FormatCheckPassesOnShippedPresets) {
