@@ -113,15 +113,19 @@ TEST(HostileJson, FileSizeLimitsAreWhatTheFormatsNeed) {
 // ---------------------------------------------------------------------------------------------
 // Forest size and value ranges
 
-TEST(HostileForest, AForestOverTheMemoryBudgetIsRefusedAtLoad) {
-  // A heavy but valid species (about 50 MB per tree by the estimate): three levels of 12 children
-  // and 40 leaves per twig.
+/// A forest file of `trees` trees of a heavy but valid species (about 50 MB per tree by the estimate): three levels
+/// of 12 children and 40 leaves per twig.
+std::string heavyForestText(int trees) {
   const std::string heavy =
       R"({"id": "heavy", "params": {"levels": [{"children": 12}, {"children": 12}, {"children": 12}],
           "leaves": {"perBranch": 40}}})";
-  std::string trees;
-  for (int i = 0; i < 2000; ++i) trees += std::string(i ? "," : "") + R"({"species": "heavy", "seed": )" + std::to_string(i) + "}";
-  const std::string text = R"({"format": "seedwood.forest", "version": 1, "species": [)" + heavy + R"(], "trees": [)" + trees + "]}";
+  std::string list;
+  for (int i = 0; i < trees; ++i) list += std::string(i ? "," : "") + R"({"species": "heavy", "seed": )" + std::to_string(i) + "}";
+  return R"({"format": "seedwood.forest", "version": 1, "species": [)" + heavy + R"(], "trees": [)" + list + "]}";
+}
+
+TEST(HostileForest, AForestOverTheMemoryBudgetIsRefusedAtLoad) {
+  const std::string text = heavyForestText(2000);
   const Expected<ForestDesc> r = parseForest(text, "f.json", "");
   ASSERT_FALSE(r);
   ASSERT_EQ(r.errors().size(), 1u) << errorsOf(r);
@@ -131,15 +135,10 @@ TEST(HostileForest, AForestOverTheMemoryBudgetIsRefusedAtLoad) {
 }
 
 TEST(HostileForest, ASeedPackOverTheMemoryBudgetIsRefusedByTheToolsAndReadByTheRuntime) {
-  // The heavy forest above, 100 trees as a file (within the budget), then 2,000 in memory, written as a pack: the
+  // The heavy forest above, 50 trees as a file (within the budget), then 2,000 in memory, written as a pack: the
   // pack format has no budget of its own (a game's runtime bounded by the view reads it), but the tools' loader
   // holds it to the forest files' one (`render` without a budget built 10,000 trees to std::bad_alloc).
-  const std::string heavy =
-      R"({"id": "heavy", "params": {"levels": [{"children": 12}, {"children": 12}, {"children": 12}],
-          "leaves": {"perBranch": 40}}})";
-  std::string trees;
-  for (int i = 0; i < 50; ++i) trees += std::string(i ? "," : "") + R"({"species": "heavy", "seed": )" + std::to_string(i) + "}";
-  const std::string text = R"({"format": "seedwood.forest", "version": 1, "species": [)" + heavy + R"(], "trees": [)" + trees + "]}";
+  const std::string text = heavyForestText(50);
   const Expected<ForestDesc> small = parseForest(text, "f.json", "");
   ASSERT_TRUE(small) << errorsOf(small);
   ASSERT_LT(estimateForestBytes(small.value()), kMaxForestBytes);
