@@ -53,9 +53,9 @@ Expected<Scene> loadSceneFile(const std::string& path, uint32_t seed, const Spec
     // The tools may build every tree at full detail (render without a budget, simulate, export, the editor with LOD
     // off): a pack is held to the limit of forest files there. A game's runtime reads any pack (loadPack).
     if (const std::string over = forestBytesProblem(estimateOpenedForestBytes(pack.value())); !over.empty()) {
-      return Expected<Scene>::failure({LoadError{path, "/trees", over + ": too large for the editor and the command-line "
-                                                 "tools, which may build every tree at full detail; a game's runtime "
-                                                 "bounded by the view (ForestSettings::memory) reads it with loadPack"}});
+      return Expected<Scene>::failure({LoadError{path, "/trees", over + "; the editor and the command-line tools may "
+                                                 "build every tree at full detail (a game's runtime bounded by the view, "
+                                                 "ForestSettings::memory, reads any pack with loadPack)"}});
     }
     return Scene{std::move(pack).value(), DocumentKind::Pack};
   }
