@@ -6,11 +6,11 @@
 #include <vector>
 
 #include "forest/forest.h"
-#include "parallel/job_system.h"
 #include "forest/gpu_forest.h"
 #include "forest/forest_desc.h"
 #include "lod/lod_budget.h"
 #include "mesh/mesh.h"
+#include "parallel/job_system.h"
 #include "app/view_state.h"
 #include "render/line_vertex.h"
 #include "species/validate_species.h"
