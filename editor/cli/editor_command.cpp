@@ -52,6 +52,7 @@ struct EditorArgs {
   bool fullDetail = false;  ///< no levels of detail: every tree at full detail (reference images)
   bool cpuPath = false;     ///< mesh on the CPU every frame instead of the GPU path
   double autosaveSeconds = 0;  ///< > 0: autosave unsaved work every this many seconds (headless too)
+  unsigned threads = 0;        ///< > 0: the forest runs on this many threads (0: editorThreads())
 };
 
 /// Median and 95th percentile of `v` (sorted in place).
@@ -84,6 +85,10 @@ int scriptExit(const ScriptRunner& script) {
 }
 
 void applyViewArgs(const EditorArgs& args, App& app) {
+  if (args.threads > 0) {
+    app.jobs = std::make_unique<core::ThreadPool>(args.threads);
+    useJobSystem(app.scene, app.jobs.get());
+  }
   if (args.fullDetail) {
     app.view.lod.enabled = false;
     if (args.autosaveSeconds > 0.0) {
@@ -202,6 +207,7 @@ int runHeadless(const EditorArgs& args) {
     out["warmupFrames"] = warmup;
     const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
     out["renderer"] = renderer ? renderer : "";
+    out["threads"] = app.jobs->threadCount();
     out["lod"] = {{"enabled", app.view.lod.enabled}, {"adaptive", app.view.lod.adaptive},
                   {"targetMs", app.view.lod.targetMs}, {"budgetStart", budgetStart},
                   {"budgetEnd", app.view.lod.triangleBudget}};
@@ -278,6 +284,8 @@ int runEditorCommand(int argc, char** argv) {
   cli.add_flag("--demo-grab", args.demoGrab, "headless: grab a branch half-way and drag it (for screenshots)");
   cli.add_option("--lod", args.lodBudget, "start the viewport with levels of detail held to this many triangles")
       ->check(CLI::Range(1000, 100000000));
+  cli.add_option("--threads", args.threads, "threads the forest runs on (default: the machine's, at most 8)")
+      ->check(CLI::Range(1u, 256u));
   if (argc > 0) {
     if (auto code = parseArgs(cli, argc, argv)) return *code;
   }

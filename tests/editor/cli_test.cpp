@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "app/app.h"
 #include "io/forest_io.h"
 #include "io/seed_pack.h"
 #include "run_command.h"
@@ -117,6 +118,21 @@ TEST(Cli, ASeedPackTooLargeForFullDetailIsRefusedWithoutWriting) {
   EXPECT_NE(r.out.find("(limit 4096 MB"), std::string::npos) << r.out;
   EXPECT_FALSE(std::filesystem::exists(out));
   EXPECT_EQ(runSeedwood("validate '" + pack.string() + "'").code, 1);
+}
+
+TEST(Cli, EditRunsTheForestOnTheThreadsAskedAndReportsThem) {
+  const auto dir = tempDir();
+  const auto json = dir / "bench.json";
+  for (const unsigned threads : {0u, 1u, 3u}) {
+    const std::string option = threads > 0 ? " --threads " + std::to_string(threads) : "";
+    const Outcome r = runSeedwood("edit '" + preset("forests/grove.json") + "' --headless --width 320 --height 240 "
+                                  "--frames 3 --bench-json '" + json.string() + "'" + option);
+    ASSERT_EQ(r.code, 0) << r.out;
+    std::ifstream in(json);
+    const auto j = nlohmann::json::parse(in);
+    EXPECT_EQ(j.at("threads").get<unsigned>(), threads > 0 ? threads : seedwood::editor::editorThreads()) << option;
+  }
+  EXPECT_EQ(runSeedwood("edit '" + preset("forests/grove.json") + "' --headless --frames 1 --threads 0").code, 2);
 }
 
 TEST(Cli, FormatCheckPassesOnShippedPresets) {
