@@ -122,10 +122,7 @@ void frameAll(App& app) {
     const core::TreeId t{i};
     if (trees[i].species >= extents.size() || extents[trees[i].species].radius > 0.0f) continue;
     forest.makeResident(t);
-    const core::BoundingSphere b = forest.bounds(t);
-    const float scale = std::max(trees[i].transform.scale, 1e-3f);
-    extents[trees[i].species].radius = b.radius / scale;
-    extents[trees[i].species].centreHeight = (b.center.z - trees[i].transform.position.z) / scale;
+    measureSphere(forest.bounds(t), trees[i], extents[trees[i].species]);
   }
   glm::vec3 lo{1e30f}, hi{-1e30f};
   for (uint32_t i = 0; i < forest.treeCount(); ++i) {
@@ -133,9 +130,7 @@ void frameAll(App& app) {
     core::BoundingSphere b = forest.bounds(t);
     if (!forest.treeResident(t) && i < trees.size() && trees[i].species < extents.size() &&
         extents[trees[i].species].radius > 0.0f) {
-      const SpeciesExtent& e = extents[trees[i].species];
-      b = core::BoundingSphere{trees[i].transform.position + glm::vec3(0.0f, 0.0f, e.centreHeight * trees[i].transform.scale),
-                               e.radius * trees[i].transform.scale};
+      b = standInSphere(extents[trees[i].species], trees[i]);
     }
     lo = glm::min(lo, b.center - glm::vec3(b.radius));
     hi = glm::max(hi, b.center + glm::vec3(b.radius));

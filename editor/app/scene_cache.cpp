@@ -71,8 +71,7 @@ void updateCrowns(SceneCache& cache) {
     const float scale = std::max(forest.scale(t), 1e-3f);
     SpeciesExtent& e = seen[species];
     e.crown = std::max(e.crown, cache.crowns[i] / scale);
-    const core::BoundingSphere b = forest.bounds(t);
-    if (b.radius / scale > e.radius) e.radius = b.radius / scale, e.centreHeight = (b.center.z - trees[i].transform.position.z) / scale;
+    if (i < trees.size()) measureSphere(forest.bounds(t), trees[i], e);
   }
   for (size_t k = 0; k < seen.size(); ++k) {
     if (seen[k].crown > 0.0f) extents[k] = seen[k];
@@ -86,6 +85,18 @@ void updateCrowns(SceneCache& cache) {
 }
 
 }  // namespace
+
+void measureSphere(const core::BoundingSphere& b, const core::TreeInstance& t, SpeciesExtent& e) {
+  const float scale = std::max(t.transform.scale, 1e-3f);
+  if (b.radius / scale <= e.radius) return;
+  e.radius = b.radius / scale;
+  e.centreHeight = (b.center.z - t.transform.position.z) / scale;
+}
+
+core::BoundingSphere standInSphere(const SpeciesExtent& e, const core::TreeInstance& t) {
+  return core::BoundingSphere{t.transform.position + glm::vec3(0.0f, 0.0f, e.centreHeight * t.transform.scale),
+                              e.radius * t.transform.scale};
+}
 
 bool syncScene(SceneCache& cache, const core::ForestDesc& doc) {
   if (cache.built && doc == cache.source) return false;

@@ -25,6 +25,11 @@ struct SpeciesExtent {
   float centreHeight = 0;  ///< ... and the height of its centre above the root
 };
 
+/// Takes tree `t`'s bounds `b` into `e` (per unit of its scale) when they are the largest sphere yet.
+void measureSphere(const core::BoundingSphere& b, const core::TreeInstance& t, SpeciesExtent& e);
+/// The sphere a tree `t` not built yet counts as: its species' largest, at its position and scale.
+[[nodiscard]] core::BoundingSphere standInSphere(const SpeciesExtent& e, const core::TreeInstance& t);
+
 /// The derived scene of one document.
 struct SceneCache {
   core::Forest forest;                               ///< built from `applied`, with `settings`
